@@ -1,34 +1,36 @@
-/* ancf.h - planar ANCF wire library: element, mesh, discrete elements, solvers.
+/* ancf.h - planar ANCF wire library: mesh, discrete elements, solvers.
  *
- * The front door of ancf/.  No ODE, no file I/O, no printing: every function that can fail
- * returns an ancfStatus and, when err is not NULL, writes a message of at most
- * ANCF_ERR_MAX bytes saying what failed and where (element, node, spring, iteration).
+ * The front door of ancf/.  No ODE, no file I/O, no printing.  Every function that can fail
+ * returns an ancfStatus and ends with (char *err, size_t errSize): a caller-owned buffer
+ * (may be NULL) that receives one line saying what failed and where (function or
+ * TypeName.field, element, node, spring, time).  ANCF_ERR_MAX is the recommended size.
+ * Numerical trouble that is not an error is a counted warning (ancfWarning), never printed.
  *
  * Frame and units: the wires live in the x-z plane of the world frame (x along the track,
  * z up, gravity along -z).  SI units everywhere: m, kg, s, N.
  *
  * Coordinates.  Each node carries four generalised coordinates q = [x, z, dx/ds, dz/ds]:
  * its position and the slope of the wire with respect to the element's reference arc
- * coordinate s (seed paper eq. 1-2).  An element j between nodes A and B has the reference
- * length l_j and r(s) = S(xi) e_j with xi = (s - s_A)/l_j, e_j = [q_A, q_B] (8 entries) and
- * the cubic Hermite shape functions of ancf.md.
- *
- * A wire is an ordered chain of nodes and elements; its arc coordinate s runs from 0 at its
- * first node and adds up the reference lengths l_j.  Everything that attaches to a wire
- * (springs, masses, forces, the pantograph contact of a later module) names a material
- * point (wire, s).  The reference lengths are those of the positions given at creation;
- * the stress-free length of each element is separate (pre-strain, see ancfWireDef).
+ * coordinate s.  A wire is an ordered chain of nodes and elements; its arc coordinate s runs
+ * from 0 at its first node and adds up the reference lengths (those of the positions given
+ * at creation; the stress-free length of each element is separate, see ancfWireDef).
+ * Everything that attaches to a wire (springs, masses, forces, a pantograph contact) names a
+ * material point (wire, s).  The element functions are in ancf_element.h (internal).
  *
  * Typical use:
- *     ancfMesh *m = ancfMeshCreate(err);
- *     int w = ancfMeshAddWire(m, &wireDef, err);           // nodes + elements
- *     ancfMeshFixNode(m, ancfWireNode(m, w, 0), ANCF_FIX_POSITION, err);
- *     ancfMeshAddSpring(m, &springDef, err);               // droppers, ...
- *     ancfMeshFinalize(m, err);                            // sparse pattern, symbolic analysis
- *     ancfStaticSolve(m, &staticOpts, &staticReport, err); // equilibrium under gravity
- *     ancfDynamics *d = ancfDynamicsCreate(m, &dynDef, err);
- *     ancfDynamicsStep(d, loads, nloads, &stepReport, err); // one macro step H
- */
+ *     ancfMesh *m;  int w;
+ *     ancfMeshCreate(&m, err, sizeof err);
+ *     ancfMeshAddWire(m, &wireDef, &w, err, sizeof err);           // nodes + elements
+ *     ancfMeshFixNode(m, ancfWireNode(m, w, 0), ANCF_FIX_POSITION, err, sizeof err);
+ *     ancfMeshAddSpring(m, &springDef, NULL, err, sizeof err);     // droppers, ...
+ *     ancfMeshFinalize(m, err, sizeof err);                        // sparse pattern
+ *     ancfStaticDef sd = ancfDefaultStaticDef();
+ *     ancfStaticSolve(m, &sd, &staticReport, err, sizeof err);     // equilibrium
+ *     ancfDynamicsDef dd = ancfDefaultDynamicsDef();  ancfDynamics *d;
+ *     ancfDynamicsCreate(m, &dd, &d, err, sizeof err);             // borrows m
+ *     ancfDynamicsStep(d, loads, nloads, &stepReport, err, sizeof err); // one step h
+ *     ancfDynamicsDestroy(d);  ancfMeshDestroy(m);
+ * (each call returns ANCF_OK or a status to check). */
 #ifndef ANCF_H
 #define ANCF_H
 
@@ -38,20 +40,44 @@
 extern "C" {
 #endif
 
-#define ANCF_ERR_MAX 256 /* size of the caller's error buffer */
+#define ANCF_ERR_MAX 256 /* recommended size of the caller's error buffer */
 
+/* Status of a fallible call; the values are those of every railode module. */
 typedef enum ancfStatus {
     ANCF_OK = 0,
-    ANCF_EINVAL,     /* an invalid definition or argument (the message names it) */
-    ANCF_ESTATE,     /* a call out of order (e.g. adding to a finalised mesh) */
-    ANCF_ENOMEM,     /* allocation failed */
-    ANCF_ESINGULAR,  /* the system matrix is singular or not positive definite */
-    ANCF_ENOCONV,    /* a Newton solve did not converge in the allowed iterations */
-    ANCF_ENAN        /* a NaN or infinity appeared in the state or the residual */
+    ANCF_EINVAL = 1,    /* an invalid definition, argument or input value (the message names it) */
+    ANCF_ESTATE = 2,    /* a call out of order (e.g. adding to a finalised mesh) */
+    ANCF_ENOMEM = 3,    /* allocation failed */
+    ANCF_ENOCONV = 6,   /* a Newton solve did not converge in its allowed iterations */
+    ANCF_ESINGULAR = 7, /* the system matrix is singular or not positive definite */
+    ANCF_ENAN = 8       /* a NaN or infinity appeared in the state or the residual */
 } ancfStatus;
 
 /* The enum's name as text, e.g. "ANCF_ENOCONV". */
 const char *ancfStatusName(ancfStatus s);
+
+/* Numerical trouble that is not an error: the call succeeded, its result is within the
+ * tolerances it was given, but the solver had to work harder or accept on a weaker test
+ * than usual.  A report carries the bit mask (1u << w) of what the call raised. */
+typedef enum ancfWarning {
+    /* ancfDynamicsStep: the step needed more Newton corrections than slowIterations (the
+     * threshold at which ANCF_REFACTOR_WHEN_SLOW renews its factor), e.g. a sudden load or
+     * a slack/taut switch of a dropper that the predictor did not see coming */
+    ANCF_WARN_NEWTON_SLOW = 0,
+    /* ancfDynamicsStep: the step was accepted only because the last correction fell below
+     * tolStep while the residual was still above both residual tests (tolResidual and
+     * tolLoadFraction of the load scale): Newton stagnated (ill conditioning or roundoff) */
+    ANCF_WARN_NEWTON_STAGNATED = 1,
+    /* ancfStaticSolve: the set of slack tension-only springs changed after the first solve,
+     * so the solve was repeated at full load from the previous solution (without load
+     * stepping); the result is an equilibrium, but not necessarily the one the load path
+     * from the start state reaches */
+    ANCF_WARN_ACTIVE_SET = 2,
+    ANCF_WARN_COUNT
+} ancfWarning;
+
+/* The enum's name as text, e.g. "ANCF_WARN_NEWTON_SLOW". */
+const char *ancfWarningName(ancfWarning w);
 
 /* Optional log sink for progress lines of the solvers (NULL: silent, the default). */
 typedef void (*ancfLogFn)(void *user, const char *line);
@@ -60,69 +86,39 @@ typedef struct ancfMesh ancfMesh;
 typedef struct ancfDynamics ancfDynamics;
 
 /* ---------------------------------------------------------------------------------------
- * Element level (pure functions, used by the mesh and by the tests)
- *
- * Strain measures (ancf.md, choice documented in element.c): see ancfElementForces. */
+ * Mesh definitions */
 
-/* Shape functions S1..S4 at xi in [0,1] for an element of reference length l, and their
- * first and second derivatives with respect to s (not xi). Any output may be NULL. */
-void ancfShape(double xi, double l, double S[4], double dS[4], double ddS[4]);
+/* Material of a wire (a plain value inside ancfWireDef). */
+typedef struct ancfMaterial {
+    double EA;    /* axial stiffness E*A [N], (0, inf); 17.7e6 (118 GPa x 150 mm^2) [2] */
+    double EI;    /* bending stiffness E*I [N m^2], [0, inf); 195 [1] */
+    double rhoA;  /* mass per length [kg/m], (0, inf); 1.35 [2] */
+    double alpha; /* Rayleigh damping, mass-proportional part [1/s], [0, inf); 0.0125 [choice] */
+    double beta;  /* Rayleigh damping, stiffness-proportional part [s], [0, inf); 1e-4 [choice] */
+} ancfMaterial;
 
-/* Consistent mass matrix of one element, 8x8 row-major, for mass per length rhoA [kg/m]
- * and reference length l [m] (ancf.md). */
-void ancfElementMass(double rhoA, double l, double M[64]);
-
-/* Consistent gravity load of one element, 8 entries, for gravity g [m/s^2] along -z. */
-void ancfElementGravity(double rhoA, double l, double g, double Q[8]);
-
-/* Elastic forces of one element.  e: the 8 coordinates; l: reference length [m];
- * lambda0: stress-free stretch = stress-free length / reference length (1 = unstressed in
- * the reference shape; < 1 = pre-tensioned); EA [N], EI [N m^2].
- * Strain measures (choice A of ancf.md, Gerstmayr & Irschik 2008): eps = |r'|/lambda0 - 1,
- * bending K = e_z.(r' x r'')/|r'|^2; U = 1/2 int EA eps^2 ds0 + 1/2 int EI (K/lambda0)^2 ds0
- * over the stress-free length ds0 = lambda0 ds, so the tension is EA eps.  3-point Gauss
- * quadrature (justified in element.c).
- * Outputs: F = dU/de (8 entries, the internal force: the residual adds -F), K = dF/de
- * (8x8 row-major, analytic, may be NULL), U = strain energy [J] (may be NULL). */
-void ancfElementForces(const double e[8], double l, double lambda0, double EA, double EI,
-                       double F[8], double K[64], double *U);
-
-/* K(e) v without forming K: the directional derivative of the elastic forces along v
- * (8 entries), used for the stiffness-proportional Rayleigh damping beta K_t v. */
-void ancfElementTangentProduct(const double e[8], const double v[8], double l, double lambda0,
-                               double EA, double EI, double Kv[8]);
-
-/* ---------------------------------------------------------------------------------------
- * Mesh */
-
-typedef struct ancfMaterialDef {
-    double EA;    /* axial stiffness E*A [N], > 0 */
-    double EI;    /* bending stiffness E*I [N m^2], >= 0 */
-    double rhoA;  /* mass per length [kg/m], > 0 */
-    double alpha; /* Rayleigh damping, mass-proportional part [1/s], >= 0 */
-    double beta;  /* Rayleigh damping, stiffness-proportional part [s], >= 0 */
-} ancfMaterialDef;
-
+/* One wire: a chain of nodeCount nodes.  Defaults: the EN 50318 contact wire (en50318.md). */
 typedef struct ancfWireDef {
-    int nodeCount;          /* number of nodes, >= 2; elements = nodeCount - 1 */
-    const double *x;        /* nodeCount initial x positions [m] */
-    const double *z;        /* nodeCount initial z positions [m] */
-    const double *slopeX;   /* nodeCount initial slopes dx/ds, or NULL: from the polyline */
-    const double *slopeZ;   /* nodeCount initial slopes dz/ds, or NULL: from the polyline;
-                               when both are given each (dx/ds, dz/ds) must be nonzero */
-    ancfMaterialDef material;
+    int nodeCount;          /* number of nodes, [2, inf); elements = nodeCount - 1; 0: must be
+                               set */
+    const double *x;        /* nodeCount initial x positions [m], finite; NULL: must be set */
+    const double *z;        /* nodeCount initial z positions [m], finite; NULL: must be set;
+                               neighbouring nodes at least 1e-9 m apart */
+    const double *slopeX;   /* nodeCount initial slopes dx/ds, finite, or NULL (default):
+                               from the polyline */
+    const double *slopeZ;   /* nodeCount initial slopes dz/ds, or NULL (default): from the
+                               polyline; when both are given each (dx/ds, dz/ds) must be
+                               nonzero */
+    ancfMaterial material;  /* see ancfMaterial */
     /* Stress-free length of each element as a multiple of its reference length, nodeCount-1
-     * entries; NULL = all equal to lambda0 below. Pre-tension T in a straight element is
-     * T = EA (1/lambda0 - 1), i.e. lambda0 = 1 / (1 + T/EA). */
+     * entries, each (0, 1.5]; NULL (default) = all equal to lambda0.  Pre-tension T in a
+     * straight element: lambda0 = 1 / (1 + T/EA). */
     const double *elementLambda0;
-    double lambda0;         /* used when elementLambda0 is NULL; (0, 1.5], default 1 */
-    const char *name;       /* for messages (copied), may be NULL */
+    double lambda0;         /* used when elementLambda0 is NULL, (0, 1.5]; 1 [choice] */
+    const char *name;       /* for messages (copied), may be NULL (default) */
+    int cookie;             /* set by ancfDefaultWireDef; do not change */
 } ancfWireDef;
 
-/* Defaults: no nodes (nodeCount 0, x = z = NULL must be set), lambda0 = 1, and the
- * material of the EN 50318 contact wire (en50318.md): EA = 17.7 MN (118 GPa x 150 mm^2),
- * EI = 195 N m^2, rhoA = 1.35 kg/m, Rayleigh alpha = 0.0125 1/s, beta = 1e-4 s (the
- * commonly quoted pair, a documented modelling choice). */
 ancfWireDef ancfDefaultWireDef(void);
 
 /* Which coordinates of a node to fix (bit mask of ANCF_FIX_X .. ANCF_FIX_DZ). */
@@ -143,101 +139,125 @@ typedef struct ancfPoint {
     double s;
 } ancfPoint;
 
-/* Spring between two material points (a dropper, a registration link). Force along the
+/* Spring between two material points (a dropper, a registration link).  Force along the
  * current line between them: f = k (d - freeLength) + c d', zero for a slack tension-only
- * spring (d <= freeLength) and for a taut one whose damper would make f negative. */
+ * spring (d <= freeLength) and for a taut one whose damper would make f negative.
+ * Defaults: an EN 50318 dropper. */
 typedef struct ancfSpringDef {
-    ancfPoint a, b;
-    double k;          /* stiffness [N/m], > 0 */
-    double c;          /* damping along the line [N s/m], >= 0 */
-    double freeLength; /* [m], >= 0; form finding may reset it (ancfMeshSetSpringFreeLength) */
-    double mass;       /* total mass [kg], >= 0, lumped half at each end */
-    ancfSpringLaw law;
+    ancfPoint a, b;    /* end points, inside their wires; wire -1: must be set */
+    double k;          /* stiffness [N/m], (0, inf); 1e5 [2] */
+    double c;          /* damping along the line [N s/m], [0, inf); 0 [choice] */
+    double freeLength; /* [m], [0, inf); 0; form finding may reset it
+                          (ancfMeshSetSpringFreeLength) */
+    double mass;       /* total mass [kg], [0, inf), lumped half at each end; 0 [choice] */
+    ancfSpringLaw law; /* ANCF_SPRING_TENSION_ONLY [2] (a dropper buckles) */
+    int cookie;        /* set by ancfDefaultSpringDef; do not change */
 } ancfSpringDef;
 
-/* Defaults: an EN 50318 dropper, k = 1e5 N/m, tension-only, c = 0, mass 0, free length 0;
- * the end points a, b (wire -1) must be set. */
 ancfSpringDef ancfDefaultSpringDef(void);
 
 /* Spring from a material point to ground (steady arm, messenger support, elastic fixing):
- * f = preload - K (r - anchor) - C v, with K = diag(kx, kz), C = diag(cx, cz). */
+ * f = preload - K (r - anchor) - C v, with K = diag(kx, kz), C = diag(cx, cz).  Every
+ * value finite; defaults zero [choice]. */
 typedef struct ancfGroundSpringDef {
-    ancfPoint p;
-    double anchorX, anchorZ;    /* rest position [m] */
-    double kx, kz;              /* [N/m], >= 0 */
-    double cx, cz;              /* [N s/m], >= 0 */
-    double preloadX, preloadZ;  /* constant force at the rest position [N] */
+    ancfPoint p;                /* the point, inside its wire; wire -1: must be set */
+    double anchorX, anchorZ;    /* rest position [m]; 0 */
+    double kx, kz;              /* stiffness [N/m], [0, inf); 0 */
+    double cx, cz;              /* damping [N s/m], [0, inf); 0 */
+    double preloadX, preloadZ;  /* constant force at the rest position [N]; 0 */
+    int cookie;                 /* set by ancfDefaultGroundSpringDef; do not change */
 } ancfGroundSpringDef;
 
-/* Defaults: everything zero; the point p (wire -1) must be set. */
 ancfGroundSpringDef ancfDefaultGroundSpringDef(void);
 
-/* Mesh life cycle.  Add wires, fixings and discrete elements, then finalise once; after
- * that only values may change (free lengths, preloads, loads), not the structure. */
-ancfMesh *ancfMeshCreate(char *err);
+/* ---------------------------------------------------------------------------------------
+ * Mesh life cycle.  Add wires, fixings and discrete elements, then finalise once; after
+ * that only values may change (free lengths, preloads, forces, pre-strain), not the
+ * structure.  Adding after ancfMeshFinalize is ANCF_ESTATE. */
+
+/* Creates an empty mesh (gravity 9.81 m/s^2).  On failure *out is NULL (ANCF_ENOMEM). */
+ancfStatus ancfMeshCreate(ancfMesh **out, char *err, size_t errSize);
+/* Frees the mesh; NULL is a no-op.  Destroy every ancfDynamics made on it first. */
 void ancfMeshDestroy(ancfMesh *m);
+/* Sets the progress-line sink of the solvers (fn NULL: silent). */
 void ancfMeshSetLog(ancfMesh *m, ancfLogFn fn, void *user);
-/* Gravity [m/s^2] along -z; default 9.81. */
-ancfStatus ancfMeshSetGravity(ancfMesh *m, double g, char *err);
+/* Gravity [m/s^2] along -z, finite; default 9.81. */
+ancfStatus ancfMeshSetGravity(ancfMesh *m, double g, char *err, size_t errSize);
 
-/* Returns the new wire's index (>= 0) or -1 with err filled. */
-int ancfMeshAddWire(ancfMesh *m, const ancfWireDef *def, char *err);
-/* Global index of node k of a wire, -1 when out of range. */
-int ancfWireNode(const ancfMesh *m, int wire, int k);
-int ancfWireNodeCount(const ancfMesh *m, int wire);
-double ancfWireLength(const ancfMesh *m, int wire);      /* reference length [m] */
-/* Arc coordinate of node k of a wire [m]. */
-double ancfWireNodeS(const ancfMesh *m, int wire, int k);
+/* Adds a wire; *index (may be NULL) receives its index.  EINVAL names the wire and the
+ * field (ancfWireDef.x, ancfMaterial.EA, ...) or node/element. */
+ancfStatus ancfMeshAddWire(ancfMesh *m, const ancfWireDef *def, int *index, char *err,
+                           size_t errSize);
+/* Accessors by index (-1 / 0 / NaN when the wire or k is out of range). */
+int ancfWireNode(const ancfMesh *m, int wire, int k);     /* global node index of node k */
+int ancfWireNodeCount(const ancfMesh *m, int wire);        /* 0 when out of range */
+double ancfWireLength(const ancfMesh *m, int wire);        /* reference length [m], 0 */
+double ancfWireNodeS(const ancfMesh *m, int wire, int k);  /* arc coordinate of node k [m], 0 */
 
-ancfStatus ancfMeshFixNode(ancfMesh *m, int node, int mask, char *err);
-/* Returns the index of the new element (>= 0) or -1 with err filled. */
-int ancfMeshAddSpring(ancfMesh *m, const ancfSpringDef *def, char *err);
-int ancfMeshAddGroundSpring(ancfMesh *m, const ancfGroundSpringDef *def, char *err);
-int ancfMeshAddPointMass(ancfMesh *m, ancfPoint p, double mass, char *err);
+/* Fixes the coordinates mask (ANCF_FIX_*) of a node (global index). */
+ancfStatus ancfMeshFixNode(ancfMesh *m, int node, int mask, char *err, size_t errSize);
+/* Discrete elements; *index (may be NULL) receives the new element's index. */
+ancfStatus ancfMeshAddSpring(ancfMesh *m, const ancfSpringDef *def, int *index, char *err,
+                             size_t errSize);
+ancfStatus ancfMeshAddGroundSpring(ancfMesh *m, const ancfGroundSpringDef *def, int *index,
+                                   char *err, size_t errSize);
+/* A point mass [kg], [0, inf), at a material point. */
+ancfStatus ancfMeshAddPointMass(ancfMesh *m, ancfPoint p, double mass, int *index, char *err,
+                                size_t errSize);
 /* A constant force [N] at a material point, part of the static and dynamic load. */
-int ancfMeshAddPointForce(ancfMesh *m, ancfPoint p, double fx, double fz, char *err);
+ancfStatus ancfMeshAddPointForce(ancfMesh *m, ancfPoint p, double fx, double fz, int *index,
+                                 char *err, size_t errSize);
 
-ancfStatus ancfMeshFinalize(ancfMesh *m, char *err);
+/* Builds the sparse pattern and its symbolic factorisation.  EINVAL: no wire, or every
+ * coordinate fixed. */
+ancfStatus ancfMeshFinalize(ancfMesh *m, char *err, size_t errSize);
 
-/* Values that may change after finalising. */
-ancfStatus ancfMeshSetSpringFreeLength(ancfMesh *m, int spring, double freeLength, char *err);
-ancfStatus ancfMeshSetGroundSpringPreload(ancfMesh *m, int gs, double fx, double fz, char *err);
-ancfStatus ancfMeshSetGroundSpringAnchor(ancfMesh *m, int gs, double x, double z, char *err);
-ancfStatus ancfMeshSetPointForce(ancfMesh *m, int pf, double fx, double fz, char *err);
-ancfStatus ancfMeshSetElementLambda0(ancfMesh *m, int wire, int element, double lambda0, char *err);
+/* Values that may change after finalising (finite; EINVAL names the item). */
+ancfStatus ancfMeshSetSpringFreeLength(ancfMesh *m, int spring, double freeLength, char *err,
+                                       size_t errSize);
+ancfStatus ancfMeshSetGroundSpringPreload(ancfMesh *m, int gs, double fx, double fz, char *err,
+                                          size_t errSize);
+ancfStatus ancfMeshSetGroundSpringAnchor(ancfMesh *m, int gs, double x, double z, char *err,
+                                         size_t errSize);
+ancfStatus ancfMeshSetPointForce(ancfMesh *m, int pf, double fx, double fz, char *err,
+                                 size_t errSize);
+/* Stress-free stretch of one element, (0, 1.5]. */
+ancfStatus ancfMeshSetElementLambda0(ancfMesh *m, int wire, int element, double lambda0,
+                                     char *err, size_t errSize);
 
-/* Sizes. */
+/* Sizes (0 for a NULL mesh). */
 int ancfMeshNodeCount(const ancfMesh *m);
 int ancfMeshElementCount(const ancfMesh *m);
 int ancfMeshDofCount(const ancfMesh *m);    /* free (unfixed) coordinates */
 int ancfMeshSpringCount(const ancfMesh *m);
 
 /* State: q and v are 4*nodeCount entries (all coordinates, fixed ones included; node k's
- * entries at 4k .. 4k+3 = x, z, dx/ds, dz/ds).  SetState refuses non-finite values
- * (ANCF_ENAN, naming the node); either pointer may be NULL to keep that part. */
+ * entries at 4k .. 4k+3 = x, z, dx/ds, dz/ds).  Either pointer may be NULL to skip (Get) or
+ * keep (Set) that part.  SetState refuses non-finite values (ANCF_ENAN, naming the node). */
 void ancfMeshGetState(const ancfMesh *m, double *q, double *v);
-ancfStatus ancfMeshSetState(ancfMesh *m, const double *q, const double *v, char *err);
+ancfStatus ancfMeshSetState(ancfMesh *m, const double *q, const double *v, char *err,
+                            size_t errSize);
 
-/* Queries at a material point.  Any output may be NULL.  r: position, t: slope dr/ds,
- * v: velocity.  Returns ANCF_EINVAL when the wire or s is out of range. */
-ancfStatus ancfWireEval(const ancfMesh *m, ancfPoint p, double r[2], double t[2], double v[2]);
-/* Arc coordinate where the wire's current x equals x (for nearly horizontal wires: the
- * contact point under a pantograph at x); EINVAL when x is outside the wire.  Bisection
- * over the nodes when their x is monotone along the wire (otherwise the first element
- * whose ends bracket x), then a safeguarded Newton solve inside the element. */
-ancfStatus ancfWireLocateX(const ancfMesh *m, int wire, double x, double *s);
-/* Current length of a spring [m] and its force [N] (positive in tension). */
+/* Position r, slope t = dr/ds and velocity v at a material point of the current state; any
+ * output may be NULL.  EINVAL when the wire or s is out of range. */
+ancfStatus ancfWireEval(const ancfMesh *m, ancfPoint p, double r[2], double t[2], double v[2],
+                        char *err, size_t errSize);
+/* Arc coordinate *s where the wire's current x equals x (for nearly horizontal wires: the
+ * contact point under a pantograph at x).  EINVAL when x is outside the wire. */
+ancfStatus ancfWireLocateX(const ancfMesh *m, int wire, double x, double *s, char *err,
+                           size_t errSize);
+/* Current length [m] and force [N] (positive in tension) of a spring; NaN when out of range. */
 void ancfSpringState(const ancfMesh *m, int spring, double *length, double *force);
-/* Force [N] a ground spring puts on the wire now (x, z). */
+/* Force [N] a ground spring puts on the wire now (x, z); NaN when out of range. */
 void ancfGroundSpringForce(const ancfMesh *m, int gs, double f[2]);
 
 /* Energies [J] of the current state: kinetic (wires, point and spring masses), elastic
  * (wires), springs (two-point and ground, preload work included), gravity potential (zero
- * at z = 0). The work of point forces and step loads is not included. Any may be NULL. */
+ * at z = 0).  The work of point forces and step loads is not included.  Any may be NULL. */
 void ancfMeshEnergy(const ancfMesh *m, double *kinetic, double *elastic, double *springs,
                     double *gravity);
 
-/* A point load for one step: force [N] at a material point. */
+/* A point load for one solve or step: force [N] at a material point. */
 typedef struct ancfPointLoad {
     ancfPoint p;
     double fx, fz;
@@ -245,19 +265,22 @@ typedef struct ancfPointLoad {
 
 /* ---------------------------------------------------------------------------------------
  * Static solver: Newton-Raphson with load stepping on gravity and constant loads, and an
- * active set for the tension-only springs.  Solves for the state's q; v is set to zero. */
-typedef struct ancfStaticOptions {
-    int loadSteps;        /* number of equal load increments, >= 1 (default 1) */
-    int maxIterations;    /* Newton iterations per load step (default 50) */
-    double tolResidual;   /* converged when |residual|_inf < tolResidual [N] (default 1e-6;
-                             the roundoff floor 4 max(EA/l) eps max|r| is used when larger) */
-    double tolStep;       /* ... and |dq|_inf < tolStep [m] (default 1e-10) */
-    int maxActiveSetSweeps; /* re-solves when the set of slack springs changes (default 20) */
-    const ancfPointLoad *loads; /* extra point loads during the solve, may be NULL */
-    int loadCount;
-} ancfStaticOptions;
+ * active set for the tension-only springs. */
+typedef struct ancfStaticDef {
+    int loadSteps;          /* equal load increments, [1, 10000]; 1 [choice] */
+    int maxIterations;      /* Newton iterations per load step, [1, 1000]; 50 [choice] */
+    double tolResidual;     /* converged when |residual|_inf < tolResidual [N], (0, inf); 1e-6
+                               [choice]; the roundoff floor is used when larger (static.c) */
+    double tolStep;         /* ... and |dq|_inf < tolStep [m], (0, inf); 1e-10 [choice] */
+    int maxActiveSetSweeps; /* solves while the set of slack springs changes, [1, 1000]; 20
+                               [choice] */
+    const ancfPointLoad *loads; /* extra point loads during the solve (read during the call
+                                   only), NULL (default) when loadCount is 0 */
+    int loadCount;          /* entries of loads, [0, inf); 0 */
+    int cookie;             /* set by ancfDefaultStaticDef; do not change */
+} ancfStaticDef;
 
-ancfStaticOptions ancfDefaultStaticOptions(void);
+ancfStaticDef ancfDefaultStaticDef(void);
 
 typedef struct ancfStaticReport {
     int iterations;       /* total Newton iterations */
@@ -265,23 +288,29 @@ typedef struct ancfStaticReport {
     int activeSetSweeps;
     double residual;      /* final |residual|_inf [N] */
     int slackSprings;     /* tension-only springs slack at the solution */
+    unsigned warnings;    /* bit mask (1u << ancfWarning) raised by this solve */
 } ancfStaticReport;
 
-ancfStatus ancfStaticSolve(ancfMesh *m, const ancfStaticOptions *opt, ancfStaticReport *rep,
-                           char *err);
+/* Solves for the static equilibrium from the mesh's current q (gravity, point forces,
+ * preloads, def->loads); on success the mesh holds the solution with v = 0, on failure it
+ * keeps its state.  rep (may be NULL) is filled in both cases.  ESTATE before
+ * ancfMeshFinalize; ENOCONV, ESINGULAR, ENAN name the load scale and the coordinate. */
+ancfStatus ancfStaticSolve(ancfMesh *m, const ancfStaticDef *def, ancfStaticReport *rep,
+                           char *err, size_t errSize);
 
 /* ---------------------------------------------------------------------------------------
  * Modal analysis about the current state: the lowest natural frequencies of the linearised
  * undamped system K phi = omega^2 M phi on the free coordinates (slack tension-only
- * springs carry no stiffness). freqs [Hz] ascending, count entries; modes (may be NULL):
- * count vectors of 4*nodeCount entries (fixed coordinates zero), mass-normalised. */
-ancfStatus ancfModalAnalysis(ancfMesh *m, int count, double *freqs, double *modes, char *err);
+ * springs carry no stiffness).  freqs [Hz] ascending, count entries, count in [1, free
+ * coordinates]; modes (may be NULL): count vectors of 4*nodeCount entries (fixed
+ * coordinates zero), mass-normalised.  ESINGULAR for an unsupported mesh. */
+ancfStatus ancfModalAnalysis(ancfMesh *m, int count, double *freqs, double *modes, char *err,
+                             size_t errSize);
 
 /* ---------------------------------------------------------------------------------------
  * Dynamics: generalised-alpha (Chung & Hulbert 1993) with Newton iterations on the sparse
- * symmetric effective stiffness, solved with CHOLMOD (symbolic analysis once).  rhoInf = 1
- * is the undamped trapezoidal rule (energy-conserving for linear systems); lower values
- * damp the high frequencies. */
+ * symmetric effective matrix (CHOLMOD).  rhoInf = 1 is the undamped trapezoidal rule;
+ * lower values damp the high frequencies.  Method and convergence tests: dynamics.c. */
 typedef enum ancfRefactor {
     ANCF_REFACTOR_EVERY_ITERATION = 0, /* full Newton */
     ANCF_REFACTOR_EVERY_STEP = 1,      /* modified Newton within the step */
@@ -289,62 +318,63 @@ typedef enum ancfRefactor {
 } ancfRefactor;
 
 typedef struct ancfDynamicsDef {
-    double h;             /* time step [s], (0, 1] (default 1e-3) */
-    double rhoInf;        /* spectral radius at infinite frequency, [0, 1] (default 0.9) */
-    int maxIterations;    /* Newton iterations per step (default 20) */
-    double tolResidual;   /* converged when |residual|_inf < tolResidual [N] (default 1e-6;
-                             the roundoff floor 4 max(EA/l) eps max|r| is used when larger:
-                             ~2e-5 N for the 600 m EN 50318 line) */
-    double tolStep;       /* ... or |da|_inf * beta h^2 < tolStep [m] (default 1e-10) */
-    ancfRefactor refactor;/* factorisation reuse policy (default ANCF_REFACTOR_WHEN_SLOW) */
-    int slowIterations;   /* WHEN_SLOW: renew the factor when a step needed more, or when a
-                             correction other than the step's first made the residual grow
-                             (default 4) */
-    /* A physically scaled convergence test, in addition to the two above: a step is also
-     * converged when the last Newton correction |dq|_inf < tolDisplacement [m] AND
-     * |residual|_inf < tolLoadFraction times the step's load scale [N] (the largest nodal
-     * load: step loads, point forces, half the weight of an element, weight of a point
-     * mass).  The absolute residual test is ruled by the stiff axial direction (EA/l ~ 3.5e7
-     * N/m on the EN 50318 line, where 0.1 N is 3e-9 m) and by the roundoff floor.
-     * tolDisplacement = 0 switches the test off (so does a zero load scale: no gravity
-     * and no loads).  Defaults tolDisplacement = 2e-6 m, tolLoadFraction = 1e-3
-     * (0.12 N for the 120 N EN 50318 load), from a convergence study: 8640 steps of
-     * EN 50318 at 250 km/h against the tight test, the contact wire's height under the load
-     * and at the supports, and every node's position, agree to 1e-6 m (8e-7 m measured;
-     * the step h = 1 ms itself differs from h = 0.5 ms by 6e-5 m); 2.5 instead of 4.3
-     * Newton iterations per step.  tolDisplacement = 1e-5 m gives 2.0 iterations per step
-     * and 1.4e-6 m. */
-    double tolDisplacement; /* [m], >= 0 */
-    double tolLoadFraction; /* [-], in (0, 1] */
+    double h;             /* time step [s], (0, 1]; 1e-3 [choice] (0.1-1 ms in the literature) */
+    double rhoInf;        /* spectral radius at infinite frequency, [0, 1]; 0.9 [choice] */
+    int maxIterations;    /* Newton iterations per step, [1, 1000]; 20 [choice] */
+    double tolResidual;   /* converged when |residual|_inf < tolResidual [N], (0, inf); 1e-6
+                             [choice]; the roundoff floor is used when larger */
+    double tolStep;       /* ... or the last correction |dq|_inf < tolStep [m], (0, inf);
+                             1e-10 [choice] */
+    ancfRefactor refactor;/* factorisation reuse; ANCF_REFACTOR_WHEN_SLOW [choice] */
+    int slowIterations;   /* WHEN_SLOW renews the factor when a step needed this many
+                             corrections, or when a correction other than the step's first
+                             made the residual grow; [1, 1000]; 4 [choice]; a step with more
+                             raises ANCF_WARN_NEWTON_SLOW (every policy) */
+    /* The scaled test: a step is also converged when the last correction is below
+     * tolDisplacement AND the residual below tolLoadFraction times the step's largest nodal
+     * load (0 switches the test off).  Defaults from a convergence study on EN 50318
+     * (dynamics.c) [choice]. */
+    double tolDisplacement; /* [m], [0, inf); 2e-6 */
+    double tolLoadFraction; /* [-], (0, 1]; 1e-3 */
+    int cookie;           /* set by ancfDefaultDynamicsDef; do not change */
 } ancfDynamicsDef;
 
 ancfDynamicsDef ancfDefaultDynamicsDef(void);
 
 typedef struct ancfStepReport {
-    int iterations;       /* Newton iterations of this step */
+    int iterations;       /* Newton corrections of this step */
     int factorizations;   /* numeric factorisations done in this step */
     double residual;      /* final |residual|_inf [N] */
     double tolerance;     /* residual tolerance applied [N]: max(tolResidual, roundoff floor) */
+    unsigned warnings;    /* bit mask (1u << ancfWarning) raised by this step */
 } ancfStepReport;
 
-/* Starts from the mesh's current state (q, v; accelerations from M a = f).  The mass
- * matrix is factorised here; a step allocates nothing.  When the mesh's state was changed
- * between steps (ancfMeshSetState), the next step restarts from it (new accelerations).
- * Rayleigh damping uses the full tangent K_t(q) v (tension part included) at the current
- * iterate; the Newton matrix leaves out the derivative of K_t in that term.  Slack
- * tension-only springs carry no force; a taut one whose damper would push carries none. */
-ancfDynamics *ancfDynamicsCreate(ancfMesh *m, const ancfDynamicsDef *def, char *err);
+/* Creates an integrator that starts from the mesh's current state (q, v; accelerations
+ * from M a = f) with the definition def (not NULL, from ancfDefaultDynamicsDef).
+ * Borrowed: the mesh (finalised, ESTATE otherwise) must outlive the dynamics object; every
+ * accepted step writes the mesh's state (q, v), and the factor lives in the mesh's CHOLMOD
+ * workspace.  The other values of the mesh may change between steps (ancfMeshSet*); a
+ * state set with ancfMeshSetState restarts the integration from it.  On failure *out is
+ * NULL. */
+ancfStatus ancfDynamicsCreate(ancfMesh *mesh, const ancfDynamicsDef *def, ancfDynamics **out,
+                              char *err, size_t errSize);
+/* Frees the integrator (not the mesh); NULL is a no-op. */
 void ancfDynamicsDestroy(ancfDynamics *d);
-/* Advances the mesh by one step h under the constant loads (held over the step), in
- * addition to gravity and the mesh's point forces.  On failure the mesh keeps the state of
- * the start of the step and err says when (time) and where. */
+/* Advances the mesh by one step h under the loads (held over the step; loadCount >= 0), in
+ * addition to gravity and the mesh's point forces.  rep (may be NULL) is filled in every
+ * case.  On failure the mesh keeps the state of the start of the step and err says when
+ * (time) and where. */
 ancfStatus ancfDynamicsStep(ancfDynamics *d, const ancfPointLoad *loads, int loadCount,
-                            ancfStepReport *rep, char *err);
+                            ancfStepReport *rep, char *err, size_t errSize);
+/* Time [s] of the last accepted step (0 at creation). */
 double ancfDynamicsTime(const ancfDynamics *d);
 /* Totals since creation: accepted steps, Newton iterations and numeric factorisations
  * (those of failed steps included).  Any output may be NULL. */
 void ancfDynamicsCounters(const ancfDynamics *d, long *steps, long *iterations,
                           long *factorizations);
+/* How many accepted steps raised the warning w since creation (-1 for a NULL d or a w out
+ * of range). */
+long ancfDynamicsWarningCount(const ancfDynamics *d, ancfWarning w);
 
 #ifdef __cplusplus
 }

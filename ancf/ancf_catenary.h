@@ -17,12 +17,12 @@
  * z up.  Spans are numbered 0 .. N-1 from the left, supports 0 .. N, where N = spanCount +
  * 2 extraSpans counts the extra spans too (the first defined span is span extraSpans).
  * Units: SI (m, kg, s, N).  No printing, no file I/O; errors come back as an ancfStatus
- * with a message in the caller's buffer of ANCF_ERR_MAX bytes.
+ * with a message in the caller's buffer (err, errSize), as everywhere in ancf.h.
  *
  * Typical use:
  *     ancfCatenaryDef def = ancfDefaultCatenaryDef();
  *     ancfCatenary *cat = NULL;
- *     if (ancfCatenaryCreate(&def, &cat, err) != ANCF_OK) { ... err ... }
+ *     if (ancfCatenaryCreate(&def, &cat, err, sizeof err) != ANCF_OK) { ... err ... }
  *     const ancfCatenaryReport *rep = ancfCatenaryGetReport(cat);
  *     ancfMesh *mesh = ancfCatenaryMesh(cat);        // in its form-found static state
  *     ...
@@ -39,16 +39,17 @@ extern "C" {
 
 #define ANCF_CAT_MAX_DROPPERS 32 /* droppers per span, upper bound of dropperX */
 
-/* Data of one wire of the catenary. */
-typedef struct ancfCatenaryWireDef {
+/* Data of one wire of the catenary (a plain value inside ancfCatenaryDef; defaults and
+ * their sources at contactWire / messengerWire below). */
+typedef struct ancfCatenaryWire {
     double tension; /* horizontal tension component H [N], (0, 1e7] (= the tensioning force at
                        the weighted end; the axial force is H/cos(slope), <= 0.3 % more) */
     double rhoA;    /* mass per length [kg/m], (0, 1000] */
-    double EA;      /* axial stiffness [N], > 2 * tension (pre-strain T/EA below 0.5) */
+    double EA;      /* axial stiffness [N], (2 * tension, inf) (pre-strain T/EA below 0.5) */
     double EI;      /* bending stiffness [N m^2], [0, 1e9] */
     double alpha;   /* Rayleigh damping, mass part [1/s], [0, 1000] */
     double beta;    /* Rayleigh damping, stiffness part (tangent stiffness) [s], [0, 1] */
-} ancfCatenaryWireDef;
+} ancfCatenaryWire;
 
 /* How the messenger is held at the interior supports (the end supports always fix z). */
 typedef enum ancfCatenarySupport {
@@ -81,7 +82,7 @@ typedef struct ancfCatenaryDef {
     double encumbrance;         /* messenger height above the contact wire at a support [m],
                                    (0, 10]; 1.2 [1] */
     double contactWireHeight;   /* contact wire height at the supports [m], [0, 20]; 5.3 [1] */
-    ancfCatenaryPresagLaw presagLaw; /* ANCF_CAT_PRESAG_PARABOLIC */
+    ancfCatenaryPresagLaw presagLaw; /* ANCF_CAT_PRESAG_PARABOLIC, the only law [choice] */
     double presag;              /* contact wire pre-sag at mid-span [m], [0, encumbrance);
                                    0 [1] (the 2015 benchmark: up to 0.055) */
 
@@ -105,8 +106,8 @@ typedef struct ancfCatenaryDef {
     /* Wires.  Contact wire: 20 kN, 1.35 kg/m, EA = 118 GPa * 150 mm^2 = 17.7 MN [2], EI =
      * 195 N m^2 [1].  Messenger: 16 kN, 1.07 kg/m, EA = 110 GPa * 65.49 mm^2 = 7.2039 MN,
      * EI = 131.7 N m^2 [1].  Both: Rayleigh alpha = 0.0125 1/s, beta = 1e-4 s [choice]. */
-    ancfCatenaryWireDef contactWire;
-    ancfCatenaryWireDef messengerWire;
+    ancfCatenaryWire contactWire;
+    ancfCatenaryWire messengerWire;
 
     /* Supports */
     ancfCatenarySupport messengerSupport; /* ANCF_CAT_SUPPORT_FIXED [1] */
@@ -123,12 +124,13 @@ typedef struct ancfCatenaryDef {
     double elementLength;       /* target element length [m], (0, 10]; nodes sit at every
                                    support and dropper, intervals split into equal elements
                                    no longer than this; 0.5 [choice, en50318.md lessons] */
-    double gravity;             /* [m/s^2], [0, 100]; 9.81 */
+    double gravity;             /* [m/s^2], [0, 100]; 9.81 [choice] */
 
     /* Form finding */
     double formTolerance;       /* target |height error| of the contact wire [m], (0, 1];
-                                   1e-5 */
-    int formMaxIterations;      /* correction passes of the full model, 0..1000; 20 */
+                                   1e-5 [choice] */
+    int formMaxIterations;      /* correction passes of the full model, [0, 1000]; 20
+                                   [choice] */
 
     int cookie;                 /* set by ancfDefaultCatenaryDef; do not change */
 } ancfCatenaryDef;
@@ -137,8 +139,9 @@ typedef struct ancfCatenaryDef {
  * 0.5 m elements).  The source of each value is written beside it in catenary.c. */
 ancfCatenaryDef ancfDefaultCatenaryDef(void);
 
-/* Checks a definition without building anything; ANCF_EINVAL names the first bad field. */
-ancfStatus ancfCatenaryValidate(const ancfCatenaryDef *def, char *err);
+/* Checks a definition without building anything; ANCF_EINVAL names the first bad field
+ * (ancfCatenaryDef.field) or says that def was not made by ancfDefaultCatenaryDef(). */
+ancfStatus ancfCatenaryDefValidate(const ancfCatenaryDef *def, char *err, size_t errSize);
 
 typedef struct ancfCatenary ancfCatenary;
 
@@ -158,6 +161,8 @@ typedef struct ancfCatenaryReport {
     double maxDropperLength;   /* free length [m] */
     double maxSteadyArmPreload;/* [N], upward */
     double residual;           /* |residual|_inf of the final static solve [N] */
+    unsigned warnings;         /* bit mask (1u << ancfWarning) of the static solves of form
+                                  finding (ANCF_WARN_ACTIVE_SET) */
 } ancfCatenaryReport;
 
 /* One dropper. */
@@ -174,11 +179,18 @@ typedef struct ancfCatenaryDropper {
 
 /* Validates def, builds the mesh and form-finds it.  On success *out owns a catenary whose
  * mesh is in the form-found static state; on failure *out is NULL and err says why
- * (ANCF_EINVAL: the named field; solver codes: which stage of form finding failed). */
-ancfStatus ancfCatenaryCreate(const ancfCatenaryDef *def, ancfCatenary **out, char *err);
+ * (ANCF_EINVAL: the named field; solver codes: which stage of form finding failed).  The
+ * def and its arrays are copied: they may die after the call. */
+ancfStatus ancfCatenaryCreate(const ancfCatenaryDef *def, ancfCatenary **out, char *err,
+                              size_t errSize);
+/* Frees the catenary and its mesh; NULL is a no-op.  Destroy the ancfDynamics made on the
+ * mesh first. */
 void ancfCatenaryDestroy(ancfCatenary *cat);
 
 /* Accessors.  Indices out of range return -1 / NaN. */
+/* The catenary's mesh, owned by the catenary: valid until ancfCatenaryDestroy.  The caller
+ * may step it (ancfDynamicsCreate borrows it) and change its values; the form-found state
+ * stays available (ancfCatenaryRestoreStatic). */
 ancfMesh *ancfCatenaryMesh(ancfCatenary *cat);
 /* The definition the catenary was built from; its spanLengths and spanDropperX point to the
  * catenary's own copies (filled in for every span even when the caller passed NULL). */
@@ -195,23 +207,25 @@ int ancfCatenarySteadyArm(const ancfCatenary *cat, int i);
 /* Static upward force of the steady arm at support i [N] (0 at the ends). */
 double ancfCatenarySteadyArmPreload(const ancfCatenary *cat, int i);
 int ancfCatenaryDropperCount(const ancfCatenary *cat);
-/* Copies dropper k (0 .. count-1, left to right); EINVAL when out of range. */
-ancfStatus ancfCatenaryGetDropper(const ancfCatenary *cat, int k, ancfCatenaryDropper *d);
+/* Copies dropper k (0 .. count-1, left to right) into *d; EINVAL when out of range. */
+ancfStatus ancfCatenaryGetDropper(const ancfCatenary *cat, int k, ancfCatenaryDropper *d,
+                                  char *err, size_t errSize);
 /* Design height of the contact wire at x [m] (contact wire height minus pre-sag). */
 double ancfCatenaryDesignHeight(const ancfCatenary *cat, double x);
 
 /* The form-found static state: 4*nodeCount coordinates (see ancfMeshGetState). */
 const double *ancfCatenaryStaticState(const ancfCatenary *cat);
 /* Puts the mesh back into the static state (v = 0). */
-ancfStatus ancfCatenaryRestoreStatic(ancfCatenary *cat, char *err);
+ancfStatus ancfCatenaryRestoreStatic(ancfCatenary *cat, char *err, size_t errSize);
 /* Height of the contact wire at x in the static state [m] (EINVAL outside the wire). */
-ancfStatus ancfCatenaryStaticHeight(const ancfCatenary *cat, double x, double *z, char *err);
+ancfStatus ancfCatenaryStaticHeight(const ancfCatenary *cat, double x, double *z, char *err,
+                                    size_t errSize);
 
 /* Static elasticity: applies the upward force 'force' [N] (> 0) on the contact wire at x,
  * solves the static equilibrium, and returns the uplift of the loaded point per newton
  * [m/N] in *elasticity.  The mesh is put back into the static state afterwards. */
 ancfStatus ancfCatenaryElasticity(ancfCatenary *cat, double x, double force, double *elasticity,
-                                  char *err);
+                                  char *err, size_t errSize);
 
 #ifdef __cplusplus
 }

@@ -11,14 +11,45 @@
 #include <cholmod.h>
 
 #include "ancf.h"
+#include "ancf_element.h"
 
 #define ANCF_NAME_MAX 48
+
+/* The value every ancfDefault...Def() function puts into the def's cookie field. */
+#define ANCF_DEF_COOKIE 0x0CA7E7A7
+
+/* status.c: the error text and the checks that write it ---------------------------------- */
+
+/* Writes a printf-style message of at most errSize - 1 characters into err (nothing when err
+ * is NULL or errSize is 0).  The one way an ancf function fills the caller's buffer. */
+void ancf_set_error(char *err, size_t errSize, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+/* Puts prefix in front of the message a callee already wrote into err (e.g. the stage of
+ * form finding, the time of a step). */
+void ancf_prefix_error(char *err, size_t errSize, const char *prefix);
+/* ANCF_OK when v is finite and inside the interval lo..hi (each end open or closed), else
+ * EINVAL with "ctx: field = v is out of range, expected [lo, hi]" or "... is not a finite
+ * number" (ctx may be NULL: the message starts with field, e.g. "ancfDynamicsDef.h"). */
+ancfStatus ancf_check_range(const char *ctx, const char *field, double v, double lo, int loOpen,
+                            double hi, int hiOpen, char *err, size_t errSize);
+/* The same for an integer in the closed range [lo, hi] (hi = LONG_MAX: no upper bound). */
+ancfStatus ancf_check_int(const char *ctx, const char *field, long v, long lo, long hi, char *err,
+                          size_t errSize);
+/* ANCF_OK when def is not NULL and its cookie says it was made by its Default function; else
+ * EINVAL naming the function fn, the type and its Default function.  Use ANCF_CHECK_DEF. */
+ancfStatus ancf_check_def(const void *def, int cookie, const char *fn, const char *type, char *err,
+                          size_t errSize);
+#define ANCF_CHECK_DEF(def, fn, type, err, errSize)                                               \
+    ancf_check_def((def), (def) ? (def)->cookie : 0, (fn), (type), (err), (errSize))
 
 typedef struct ancfWire {
     int firstNode, nodeCount; /* nodes firstNode .. firstNode+nodeCount-1 */
     int firstElem;            /* elements firstElem .. firstElem+nodeCount-2 */
     double length;            /* reference length [m] */
-    ancfMaterialDef mat;
+    ancfMaterial mat;
     char name[ANCF_NAME_MAX];
 } ancfWire;
 
@@ -95,21 +126,13 @@ struct ancfMesh {
     double *fwork, *rwork; /* 4*nNodes and nFree scratch */
 };
 
-/* element.c: F (dU/de), optionally Kv = K(e) ve (needs ve), K (8x8) and U. */
-void ancfElementEval(const double e[8], const double *ve, double l, double lambda0, double EA,
-                     double EI, double F[8], double *Kv, double *K, double *U);
-
 /* mesh.c */
 /* ANCF_OK when m is a finalised mesh; else EINVAL (NULL) or ESTATE (not finalised) with a
  * message naming the function fn. */
-ancfStatus ancf_check_ready(const ancfMesh *m, const char *fn, char *err);
-void ancf_err(char *err, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 2, 3)))
-#endif
-    ;
+ancfStatus ancf_check_ready(const ancfMesh *m, const char *fn, char *err, size_t errSize);
 /* Resolves (wire, s) to an element and xi; EINVAL with a message naming what when invalid. */
-ancfStatus ancf_resolve(const ancfMesh *m, ancfPoint p, ancfMatPt *mp, const char *what, char *err);
+ancfStatus ancf_resolve(const ancfMesh *m, ancfPoint p, ancfMatPt *mp, const char *what, char *err,
+                        size_t errSize);
 /* Describes coordinate c (0..4*nNodes-1) as "node k (x) of wire 'name'" into buf. */
 void ancf_coord_name(const ancfMesh *m, int c, char *buf, size_t n);
 /* r = S e and its velocity at a resolved point for state arrays q, v (either may be NULL). */
@@ -146,10 +169,11 @@ void ancf_symv(const ancfMesh *m, const double *Ax, const double *x, double *y);
 /* Numeric factorisation of the values Ax into L, with a relative pivot test; on failure
  * ESINGULAR and a message naming the coordinate. */
 ancfStatus ancf_factor(ancfMesh *m, cholmod_factor *L, const double *Ax, const char *who,
-                       char *err);
+                       char *err, size_t errSize);
 /* Solves A x = b with the factor L of A (nFree entries) using the mesh's workspace; x may
  * alias b. */
-ancfStatus ancf_solve(ancfMesh *m, cholmod_factor *L, const double *b, double *x, char *err);
+ancfStatus ancf_solve(ancfMesh *m, cholmod_factor *L, const double *b, double *x, char *err,
+                      size_t errSize);
 /* Index of the largest |entry| of a free vector. */
 int ancf_argmax_abs(const double *x, int n);
 

@@ -172,7 +172,7 @@ int ancf_force(const ancfMesh *m, const double *q, const double *v, double loadS
     }
     for (int i = 0; i < nloads; i++) {
         ancfMatPt mp;
-        if (ancf_resolve(m, loads[i].p, &mp, "load", NULL) == ANCF_OK)
+        if (ancf_resolve(m, loads[i].p, &mp, "load", NULL, 0) == ANCF_OK)
             ancf_point_add(m, &mp, loads[i].fx, loads[i].fz, f);
     }
     return bad;
@@ -292,20 +292,20 @@ int ancf_argmax_abs(const double *x, int n) {
 #define ANCF_PIVOT_TOL 1e-13
 
 ancfStatus ancf_factor(ancfMesh *m, cholmod_factor *L, const double *Ax, const char *who,
-                       char *err) {
+                       char *err, size_t errSize) {
     size_t nnz = ((const int *)m->A->p)[m->nFree];
     double *x = m->A->x;
     if (Ax != x) memcpy(x, Ax, nnz * sizeof(double));
     for (size_t k = 0; k < nnz; k++)
         if (!isfinite(x[k])) {
-            ancf_err(err, "%s: the system matrix has a non-finite entry", who);
+            ancf_set_error(err, errSize, "%s: the system matrix has a non-finite entry", who);
             return ANCF_ENAN;
         }
     int ok = cholmod_factorize(m->A, L, &m->cc);
     int bad = -1;
     double piv = 0.0, diag = 0.0;
     if (!ok || m->cc.status == CHOLMOD_OUT_OF_MEMORY) {
-        ancf_err(err, "%s: CHOLMOD factorisation failed (status %d)", who, m->cc.status);
+        ancf_set_error(err, errSize, "%s: CHOLMOD factorisation failed (status %d)", who, m->cc.status);
         return ANCF_ENOMEM;
     }
     const int *Ap = m->A->p, *Ai = m->A->i, *Lp = L->p, *perm = L->Perm;
@@ -330,7 +330,7 @@ ancfStatus ancf_factor(ancfMesh *m, cholmod_factor *L, const double *Ax, const c
         ancf_coord_name(m, m->coordOf[c], where, sizeof where);
         if (m->cc.status != CHOLMOD_NOT_POSDEF)
             snprintf(size, sizeof size, " (pivot %.3g, diagonal %.3g)", piv, diag);
-        ancf_err(err,
+        ancf_set_error(err, errSize,
                  "%s: the matrix is singular or not positive definite at %s%s: is the "
                  "wire supported (fixed coordinates, springs)?",
                  who, where, size);
@@ -339,12 +339,13 @@ ancfStatus ancf_factor(ancfMesh *m, cholmod_factor *L, const double *Ax, const c
     return ANCF_OK;
 }
 
-ancfStatus ancf_solve(ancfMesh *m, cholmod_factor *L, const double *b, double *x, char *err) {
+ancfStatus ancf_solve(ancfMesh *m, cholmod_factor *L, const double *b, double *x, char *err,
+                      size_t errSize) {
     /* A = P^T L D L^T P from cholmod_factorize (simplicial; LL^T when is_ll): two triangular
      * sweeps over L's columns, written here because cholmod_solve2 allocates per call */
     int n = m->nFree;
     if (L->is_super || L->xtype != CHOLMOD_REAL || (int)L->n != n) {
-        ancf_err(err, "ancf_solve: unexpected factor type (supernodal or not real)");
+        ancf_set_error(err, errSize, "ancf_solve: unexpected factor type (supernodal or not real)");
         return ANCF_EINVAL;
     }
     const int *Lp = L->p, *Li = L->i, *Lnz = L->nz, *perm = L->Perm;

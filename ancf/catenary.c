@@ -8,22 +8,12 @@
 #include "catenary_internal.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#define CAT_COOKIE 0x0CA7E7A7
 #define CAT_MIN_GAP 1e-3         /* smallest distance between a dropper and its neighbours [m] */
 #define CAT_MAX_ELEMENTS 2000000 /* per wire: guards against absurd meshes */
-
-void catSetErr(char *err, const char *fmt, ...) {
-    if (!err) return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, ANCF_ERR_MAX, fmt, ap);
-    va_end(ap);
-}
 
 ancfCatenaryDef ancfDefaultCatenaryDef(void) {
     ancfCatenaryDef d;
@@ -81,54 +71,45 @@ ancfCatenaryDef ancfDefaultCatenaryDef(void) {
     d.gravity = 9.81;         /* [choice] standard value used throughout the project */
     d.formTolerance = 1.0e-5; /* [choice] 0.01 mm, ten times below the test's 0.1 mm */
     d.formMaxIterations = 20; /* [choice] */
-    d.cookie = CAT_COOKIE;
+    d.cookie = ANCF_DEF_COOKIE;
     return d;
 }
 
 /* --- validation ------------------------------------------------------------------------ */
 
-static int badRange(double v, double lo, double hi, int loOpen, int hiOpen) {
-    if (!isfinite(v)) return 1;
-    if (loOpen ? !(v > lo) : !(v >= lo)) return 1;
-    if (hiOpen ? !(v < hi) : !(v <= hi)) return 1;
-    return 0;
-}
+#define CTX "ancfCatenaryDefValidate"
 
-#define CHECK_RANGE(field, lo, hi, loOpen, hiOpen, unit)                                           \
+/* field of def in a closed/open range; returns from the calling function on failure */
+#define CHECK_RANGE(field, lo, loOpen, hi, hiOpen)                                                \
     do {                                                                                           \
-        if (badRange(def->field, lo, hi, loOpen, hiOpen)) {                                        \
-            catSetErr(err, "ancfCatenaryDef." #field " = %g %s: expected %s%g, %g%s", def->field,     \
-                   unit, loOpen ? "(" : "[", (double)(lo), (double)(hi), hiOpen ? ")" : "]");      \
-            return ANCF_EINVAL;                                                                    \
-        }                                                                                          \
+        ancfStatus st_ = ancf_check_range(CTX, "ancfCatenaryDef." #field, def->field, lo, loOpen,  \
+                                          hi, hiOpen, err, errSize);                               \
+        if (st_ != ANCF_OK) return st_;                                                            \
+    } while (0)
+#define CHECK_INT(field, lo, hi)                                                                   \
+    do {                                                                                           \
+        ancfStatus st_ = ancf_check_int(CTX, "ancfCatenaryDef." #field, (long)def->field, lo, hi,  \
+                                        err, errSize);                                             \
+        if (st_ != ANCF_OK) return st_;                                                            \
     } while (0)
 
-static ancfStatus validateWire(const ancfCatenaryWireDef *w, const char *name, char *err) {
-    if (badRange(w->tension, 0, 1e7, 1, 0)) {
-        catSetErr(err, "ancfCatenaryDef.%s.tension = %g N: expected > 0 and <= 1e7", name, w->tension);
-        return ANCF_EINVAL;
-    }
-    if (badRange(w->rhoA, 0, 1e3, 1, 0)) {
-        catSetErr(err, "ancfCatenaryDef.%s.rhoA = %g kg/m: expected (0, 1000]", name, w->rhoA);
-        return ANCF_EINVAL;
-    }
+static ancfStatus validateWire(const ancfCatenaryWire *w, const char *name, char *err,
+                               size_t errSize) {
+    char f[96];
+    ancfStatus st;
+#define WIRE_RANGE(member, lo, loOpen, hi, hiOpen)                                                 \
+    snprintf(f, sizeof f, "ancfCatenaryDef.%s." #member, name);                                    \
+    if ((st = ancf_check_range(CTX, f, w->member, lo, loOpen, hi, hiOpen, err, errSize)) !=        \
+        ANCF_OK)                                                                                   \
+        return st;
+    WIRE_RANGE(tension, 0, 1, 1e7, 0)
+    WIRE_RANGE(rhoA, 0, 1, 1e3, 0)
     /* the pre-strain T/EA must stay small: lambda0 = 1/(1 + T/EA) lies in (2/3, 1) */
-    if (!isfinite(w->EA) || !(w->EA > 2.0 * w->tension)) {
-        catSetErr(err, "ancfCatenaryDef.%s.EA = %g N: expected finite and > 2 * tension (%g N)", name,
-               w->EA, 2.0 * w->tension);
-        return ANCF_EINVAL;
-    }
-    if (badRange(w->EI, 0, 1e9, 0, 0)) {
-        catSetErr(err, "ancfCatenaryDef.%s.EI = %g N m^2: expected [0, 1e9]", name, w->EI);
-        return ANCF_EINVAL;
-    }
-    if (badRange(w->alpha, 0, 1e3, 0, 0) || badRange(w->beta, 0, 1.0, 0, 0)) {
-        catSetErr(err,
-               "ancfCatenaryDef.%s.alpha/beta = %g 1/s, %g s: expected alpha in [0, 1000], "
-               "beta in [0, 1]",
-               name, w->alpha, w->beta);
-        return ANCF_EINVAL;
-    }
+    WIRE_RANGE(EA, 2.0 * w->tension, 1, INFINITY, 1)
+    WIRE_RANGE(EI, 0, 0, 1e9, 0)
+    WIRE_RANGE(alpha, 0, 0, 1e3, 0)
+    WIRE_RANGE(beta, 0, 0, 1.0, 0)
+#undef WIRE_RANGE
     return ANCF_OK;
 }
 
@@ -141,138 +122,110 @@ static double dropperPos(const ancfCatenaryDef *def, int span, int k) {
                              : def->dropperX[k];
 }
 
-ancfStatus ancfCatenaryValidate(const ancfCatenaryDef *def, char *err) {
-    if (!def) {
-        catSetErr(err, "ancfCatenaryValidate: def is NULL");
-        return ANCF_EINVAL;
-    }
-    if (def->cookie != CAT_COOKIE) {
-        catSetErr(err, "ancfCatenaryDef: not initialised by ancfDefaultCatenaryDef() (cookie %d)",
-               def->cookie);
-        return ANCF_EINVAL;
-    }
-    if (def->spanCount < 1 || def->spanCount > 1000) {
-        catSetErr(err, "ancfCatenaryDef.spanCount = %d: expected 1..1000", def->spanCount);
-        return ANCF_EINVAL;
-    }
-    if (def->extraSpans < 0 || def->extraSpans > 100 ||
-        def->spanCount + 2 * def->extraSpans > 1000) {
-        catSetErr(err,
-               "ancfCatenaryDef.extraSpans = %d: expected 0..100 with spanCount + 2 "
-               "extraSpans <= 1000",
-               def->extraSpans);
+/* An enum field that must be one of two values a, b (named na, nb). */
+static ancfStatus checkEnum(const char *field, int v, int a, const char *na, int b, const char *nb,
+                            char *err, size_t errSize) {
+    if (v == a || v == b) return ANCF_OK;
+    ancf_set_error(err, errSize, CTX ": ancfCatenaryDef.%s = %d, expected %s (%d) or %s (%d)",
+                   field, v, na, a, nb, b);
+    return ANCF_EINVAL;
+}
+
+ancfStatus ancfCatenaryDefValidate(const ancfCatenaryDef *def, char *err, size_t errSize) {
+    ancfStatus st = ANCF_CHECK_DEF(def, CTX, "ancfCatenaryDef", err, errSize);
+    if (st != ANCF_OK) return st;
+    CHECK_INT(spanCount, 1, 1000);
+    CHECK_INT(extraSpans, 0, 100);
+    if (def->spanCount + 2 * def->extraSpans > 1000) {
+        ancf_set_error(err, errSize,
+                       CTX ": ancfCatenaryDef.extraSpans = %d: spanCount + 2 extraSpans = %d is "
+                           "out of range, expected [1, 1000]",
+                       def->extraSpans, def->spanCount + 2 * def->extraSpans);
         return ANCF_EINVAL;
     }
     double total = 0.0;
     for (int i = 0; i < def->spanCount; i++) {
         double L = spanLen(def, i);
-        if (badRange(L, 0, 500, 1, 0)) {
-            if (def->spanLengths)
-                catSetErr(err, "ancfCatenaryDef.spanLengths[%d] = %g m: expected (0, 500]", i, L);
-            else
-                catSetErr(err, "ancfCatenaryDef.spanLength = %g m: expected (0, 500]", L);
-            return ANCF_EINVAL;
-        }
+        char f[96];
+        if (def->spanLengths)
+            snprintf(f, sizeof f, "ancfCatenaryDef.spanLengths[%d]", i);
+        else
+            snprintf(f, sizeof f, "ancfCatenaryDef.spanLength");
+        if ((st = ancf_check_range(CTX, f, L, 0, 1, 500, 0, err, errSize)) != ANCF_OK) return st;
         total += L;
     }
-    CHECK_RANGE(encumbrance, 0, 10, 1, 0, "m");
-    CHECK_RANGE(contactWireHeight, 0, 20, 0, 0, "m");
-    if (def->presagLaw != ANCF_CAT_PRESAG_PARABOLIC) {
-        catSetErr(err, "ancfCatenaryDef.presagLaw = %d: expected ANCF_CAT_PRESAG_PARABOLIC (0)",
-               (int)def->presagLaw);
-        return ANCF_EINVAL;
-    }
-    if (badRange(def->presag, 0, def->encumbrance, 0, 1)) {
-        catSetErr(err, "ancfCatenaryDef.presag = %g m: expected [0, encumbrance = %g m)", def->presag,
-               def->encumbrance);
-        return ANCF_EINVAL;
-    }
-    if (def->droppersPerSpan < 0 || def->droppersPerSpan > ANCF_CAT_MAX_DROPPERS) {
-        catSetErr(err, "ancfCatenaryDef.droppersPerSpan = %d: expected 0..%d", def->droppersPerSpan,
-               ANCF_CAT_MAX_DROPPERS);
-        return ANCF_EINVAL;
-    }
+    CHECK_RANGE(encumbrance, 0, 1, 10, 0);
+    CHECK_RANGE(contactWireHeight, 0, 0, 20, 0);
+    CHECK_INT(presagLaw, ANCF_CAT_PRESAG_PARABOLIC, ANCF_CAT_PRESAG_PARABOLIC);
+    CHECK_RANGE(presag, 0, 0, def->encumbrance, 1);
+    CHECK_INT(droppersPerSpan, 0, ANCF_CAT_MAX_DROPPERS);
     for (int i = 0; i < def->spanCount; i++) {
         double L = spanLen(def, i), prev = 0.0;
         for (int k = 0; k < def->droppersPerSpan; k++) {
             double x = dropperPos(def, i, k);
-            if (!isfinite(x) || x < prev + CAT_MIN_GAP || x > L - CAT_MIN_GAP) {
-                if (def->spanDropperX)
-                    catSetErr(err,
-                           "ancfCatenaryDef.spanDropperX[%d] (span %d, dropper %d) = %g m: "
-                           "expected increasing, inside the span (%g, %g) m with %g m gaps",
-                           i * def->droppersPerSpan + k, i, k, x, prev, L, CAT_MIN_GAP);
-                else
-                    catSetErr(err,
-                           "ancfCatenaryDef.dropperX[%d] = %g m (span %d of length %g m): "
-                           "expected increasing, inside the span (%g, %g) m with %g m gaps",
-                           k, x, i, L, prev, L, CAT_MIN_GAP);
-                return ANCF_EINVAL;
-            }
+            char f[128];
+            if (def->spanDropperX)
+                snprintf(f, sizeof f, "ancfCatenaryDef.spanDropperX[%d] (span %d, dropper %d)",
+                         i * def->droppersPerSpan + k, i, k);
+            else
+                snprintf(f, sizeof f, "ancfCatenaryDef.dropperX[%d] (span %d of length %g m)", k,
+                         i, L);
+            /* increasing, inside the span, CAT_MIN_GAP from the neighbours and the supports */
+            st = ancf_check_range(CTX, f, x, prev + CAT_MIN_GAP, 0, L - CAT_MIN_GAP, 0, err,
+                                  errSize);
+            if (st != ANCF_OK) return st;
             prev = x;
         }
     }
-    CHECK_RANGE(dropperStiffness, 0, 1e10, 1, 0, "N/m");
-    CHECK_RANGE(dropperDamping, 0, 1e6, 0, 0, "N s/m");
-    if (def->dropperLaw != ANCF_SPRING_TENSION_ONLY && def->dropperLaw != ANCF_SPRING_LINEAR) {
-        catSetErr(err,
-               "ancfCatenaryDef.dropperLaw = %d: expected ANCF_SPRING_TENSION_ONLY or "
-               "ANCF_SPRING_LINEAR",
-               (int)def->dropperLaw);
-        return ANCF_EINVAL;
-    }
-    CHECK_RANGE(dropperMass, 0, 100, 0, 0, "kg");
-    CHECK_RANGE(contactClampMass, 0, 100, 0, 0, "kg");
-    CHECK_RANGE(messengerClampMass, 0, 100, 0, 0, "kg");
-    ancfStatus s = validateWire(&def->contactWire, "contactWire", err);
-    if (s != ANCF_OK) return s;
-    s = validateWire(&def->messengerWire, "messengerWire", err);
-    if (s != ANCF_OK) return s;
-    if (def->messengerSupport != ANCF_CAT_SUPPORT_FIXED &&
-        def->messengerSupport != ANCF_CAT_SUPPORT_SPRING) {
-        catSetErr(err,
-               "ancfCatenaryDef.messengerSupport = %d: expected ANCF_CAT_SUPPORT_FIXED or "
-               "ANCF_CAT_SUPPORT_SPRING",
-               (int)def->messengerSupport);
-        return ANCF_EINVAL;
-    }
+    CHECK_RANGE(dropperStiffness, 0, 1, 1e10, 0);
+    CHECK_RANGE(dropperDamping, 0, 0, 1e6, 0);
+    if ((st = checkEnum("dropperLaw", (int)def->dropperLaw, ANCF_SPRING_TENSION_ONLY,
+                        "ANCF_SPRING_TENSION_ONLY", ANCF_SPRING_LINEAR, "ANCF_SPRING_LINEAR", err,
+                        errSize)) != ANCF_OK)
+        return st;
+    CHECK_RANGE(dropperMass, 0, 0, 100, 0);
+    CHECK_RANGE(contactClampMass, 0, 0, 100, 0);
+    CHECK_RANGE(messengerClampMass, 0, 0, 100, 0);
+    if ((st = validateWire(&def->contactWire, "contactWire", err, errSize)) != ANCF_OK) return st;
+    if ((st = validateWire(&def->messengerWire, "messengerWire", err, errSize)) != ANCF_OK)
+        return st;
+    if ((st = checkEnum("messengerSupport", (int)def->messengerSupport, ANCF_CAT_SUPPORT_FIXED,
+                        "ANCF_CAT_SUPPORT_FIXED", ANCF_CAT_SUPPORT_SPRING,
+                        "ANCF_CAT_SUPPORT_SPRING", err, errSize)) != ANCF_OK)
+        return st;
     if (def->messengerSupport == ANCF_CAT_SUPPORT_SPRING)
-        CHECK_RANGE(messengerSupportStiffness, 0, 1e10, 1, 0, "N/m");
-    CHECK_RANGE(messengerSupportDamping, 0, 1e6, 0, 0, "N s/m");
-    CHECK_RANGE(steadyArmStiffness, 0, 1e10, 0, 0, "N/m");
-    CHECK_RANGE(steadyArmDamping, 0, 1e6, 0, 0, "N s/m");
-    CHECK_RANGE(steadyArmMass, 0, 100, 0, 0, "kg");
-    if (def->ends != ANCF_CAT_ENDS_WEIGHT && def->ends != ANCF_CAT_ENDS_FIXED) {
-        catSetErr(err,
-               "ancfCatenaryDef.ends = %d: expected ANCF_CAT_ENDS_WEIGHT or "
-               "ANCF_CAT_ENDS_FIXED",
-               (int)def->ends);
-        return ANCF_EINVAL;
-    }
-    CHECK_RANGE(elementLength, 0, 10, 1, 0, "m");
+        CHECK_RANGE(messengerSupportStiffness, 0, 1, 1e10, 0);
+    CHECK_RANGE(messengerSupportDamping, 0, 0, 1e6, 0);
+    CHECK_RANGE(steadyArmStiffness, 0, 0, 1e10, 0);
+    CHECK_RANGE(steadyArmDamping, 0, 0, 1e6, 0);
+    CHECK_RANGE(steadyArmMass, 0, 0, 100, 0);
+    if ((st = checkEnum("ends", (int)def->ends, ANCF_CAT_ENDS_WEIGHT, "ANCF_CAT_ENDS_WEIGHT",
+                        ANCF_CAT_ENDS_FIXED, "ANCF_CAT_ENDS_FIXED", err, errSize)) != ANCF_OK)
+        return st;
+    CHECK_RANGE(elementLength, 0, 1, 10, 0);
     total *= (double)(def->spanCount + 2 * def->extraSpans) / def->spanCount; /* about */
     if (total / def->elementLength > CAT_MAX_ELEMENTS) {
-        catSetErr(err,
-               "ancfCatenaryDef.elementLength = %g m: %.0f m of line would need more than "
-               "%d elements per wire",
-               def->elementLength, total, CAT_MAX_ELEMENTS);
+        ancf_set_error(err, errSize,
+                       CTX ": ancfCatenaryDef.elementLength = %g m: %.0f m of line would need "
+                           "more than %d elements per wire",
+                       def->elementLength, total, CAT_MAX_ELEMENTS);
         return ANCF_EINVAL;
     }
-    CHECK_RANGE(gravity, 0, 100, 0, 0, "m/s^2");
-    CHECK_RANGE(formTolerance, 0, 1, 1, 0, "m");
-    if (def->formMaxIterations < 0 || def->formMaxIterations > 1000) {
-        catSetErr(err, "ancfCatenaryDef.formMaxIterations = %d: expected 0..1000",
-               def->formMaxIterations);
-        return ANCF_EINVAL;
-    }
+    CHECK_RANGE(gravity, 0, 0, 100, 0);
+    CHECK_RANGE(formTolerance, 0, 1, 1, 0);
+    CHECK_INT(formMaxIterations, 0, 1000);
     return ANCF_OK;
 }
+
+#undef CHECK_RANGE
+#undef CHECK_INT
+#undef CTX
 
 /* --- layout ---------------------------------------------------------------------------- */
 
 /* Node positions: break points at every support and dropper, each interval split into
  * ceil(length / elementLength) equal elements. */
-static ancfStatus buildLayout(ancfCatenary *c, char *err) {
+static ancfStatus buildLayout(ancfCatenary *c, char *err, size_t errSize) {
     const ancfCatenaryDef *d = &c->def;
     int nd = d->droppersPerSpan, spans = c->spans;
     int nb = spans * (nd + 1) + 1; /* break points */
@@ -281,7 +234,7 @@ static ancfStatus buildLayout(ancfCatenary *c, char *err) {
     if (!bx || !bkind) {
         free(bx);
         free(bkind);
-        catSetErr(err, "ancfCatenaryCreate: out of memory (layout)");
+        ancf_set_error(err, errSize, "ancfCatenaryCreate: out of memory (layout)");
         return ANCF_ENOMEM;
     }
     int j = 0;
@@ -306,7 +259,7 @@ static ancfStatus buildLayout(ancfCatenary *c, char *err) {
     if (!c->nodeX) {
         free(bx);
         free(bkind);
-        catSetErr(err, "ancfCatenaryCreate: out of memory (%d nodes)", nodes);
+        ancf_set_error(err, errSize, "ancfCatenaryCreate: out of memory (%d nodes)", nodes);
         return ANCF_ENOMEM;
     }
     int node = 0;
@@ -327,7 +280,7 @@ static ancfStatus buildLayout(ancfCatenary *c, char *err) {
     return ANCF_OK;
 }
 
-double ancfCat_designHeight(const ancfCatenary *c, double x) {
+double ancf_cat_design_height(const ancfCatenary *c, double x) {
     int lo = 0, hi = c->spans; /* find the span: supportX[lo] <= x < supportX[lo+1] */
     if (x <= c->supportX[0]) return c->def.contactWireHeight;
     if (x >= c->supportX[hi]) return c->def.contactWireHeight;
@@ -364,18 +317,19 @@ void ancfCatenaryDestroy(ancfCatenary *c) {
     free(c);
 }
 
-ancfStatus ancfCatenaryCreate(const ancfCatenaryDef *def, ancfCatenary **out, char *err) {
+ancfStatus ancfCatenaryCreate(const ancfCatenaryDef *def, ancfCatenary **out, char *err,
+                              size_t errSize) {
     if (!out) {
-        catSetErr(err, "ancfCatenaryCreate: out is NULL");
+        ancf_set_error(err, errSize, "ancfCatenaryCreate: out is NULL");
         return ANCF_EINVAL;
     }
     *out = NULL;
-    ancfStatus s = ancfCatenaryValidate(def, err);
+    ancfStatus s = ancfCatenaryDefValidate(def, err, errSize);
     if (s != ANCF_OK) return s;
 
     ancfCatenary *c = calloc(1, sizeof *c);
     if (!c) {
-        catSetErr(err, "ancfCatenaryCreate: out of memory");
+        ancf_set_error(err, errSize, "ancfCatenaryCreate: out of memory");
         return ANCF_ENOMEM;
     }
     c->def = *def;
@@ -397,7 +351,7 @@ ancfStatus ancfCatenaryCreate(const ancfCatenaryDef *def, ancfCatenary **out, ch
         !c->droppers || !c->steadyArm || !c->steadyArmPreload || !c->msgSupport ||
         !c->msgSupportPreload) {
         ancfCatenaryDestroy(c);
-        catSetErr(err, "ancfCatenaryCreate: out of memory");
+        ancf_set_error(err, errSize, "ancfCatenaryCreate: out of memory");
         return ANCF_ENOMEM;
     }
     /* own copies of the caller's arrays: the def's pointers may die after this call */
@@ -416,8 +370,8 @@ ancfStatus ancfCatenaryCreate(const ancfCatenaryDef *def, ancfCatenary **out, ch
     for (int i = 0; i <= spans; i++)
         c->steadyArm[i] = c->msgSupport[i] = -1;
 
-    s = buildLayout(c, err);
-    if (s == ANCF_OK) s = ancfCat_formFind(c, err);
+    s = buildLayout(c, err, errSize);
+    if (s == ANCF_OK) s = ancf_cat_form_find(c, err, errSize);
     if (s != ANCF_OK) {
         ancfCatenaryDestroy(c);
         return s;
@@ -453,31 +407,41 @@ double ancfCatenarySteadyArmPreload(const ancfCatenary *c, int i) {
 
 int ancfCatenaryDropperCount(const ancfCatenary *c) { return c ? c->nDroppers : -1; }
 
-ancfStatus ancfCatenaryGetDropper(const ancfCatenary *c, int k, ancfCatenaryDropper *d) {
-    if (!c || !d || k < 0 || k >= c->nDroppers) return ANCF_EINVAL;
+ancfStatus ancfCatenaryGetDropper(const ancfCatenary *c, int k, ancfCatenaryDropper *d, char *err,
+                                  size_t errSize) {
+    if (!c || !d) {
+        ancf_set_error(err, errSize, "ancfCatenaryGetDropper: NULL argument");
+        return ANCF_EINVAL;
+    }
+    if (k < 0 || k >= c->nDroppers) {
+        ancf_set_error(err, errSize, "ancfCatenaryGetDropper: dropper %d does not exist (0..%d)", k,
+                       c->nDroppers - 1);
+        return ANCF_EINVAL;
+    }
     *d = c->droppers[k];
     return ANCF_OK;
 }
 
 double ancfCatenaryDesignHeight(const ancfCatenary *c, double x) {
-    return c ? ancfCat_designHeight(c, x) : NAN;
+    return c ? ancf_cat_design_height(c, x) : NAN;
 }
 
 const double *ancfCatenaryStaticState(const ancfCatenary *c) { return c ? c->qStatic : NULL; }
 
-ancfStatus ancfCatenaryRestoreStatic(ancfCatenary *c, char *err) {
+ancfStatus ancfCatenaryRestoreStatic(ancfCatenary *c, char *err, size_t errSize) {
     if (!c) {
-        catSetErr(err, "ancfCatenaryRestoreStatic: cat is NULL");
+        ancf_set_error(err, errSize, "ancfCatenaryRestoreStatic: cat is NULL");
         return ANCF_EINVAL;
     }
-    return ancfMeshSetState(c->mesh, c->qStatic, c->vZero, err);
+    return ancfMeshSetState(c->mesh, c->qStatic, c->vZero, err, errSize);
 }
 
 /* Contact wire height at x in the static state: the element whose static nodes bracket x,
  * then Newton on xi for x(xi) = x with the element's Hermite shape functions. */
-ancfStatus ancfCatenaryStaticHeight(const ancfCatenary *c, double x, double *z, char *err) {
+ancfStatus ancfCatenaryStaticHeight(const ancfCatenary *c, double x, double *z, char *err,
+                                    size_t errSize) {
     if (!c || !z) {
-        catSetErr(err, "ancfCatenaryStaticHeight: NULL argument");
+        ancf_set_error(err, errSize, "ancfCatenaryStaticHeight: NULL argument");
         return ANCF_EINVAL;
     }
     const ancfMesh *m = c->mesh;
@@ -485,7 +449,7 @@ ancfStatus ancfCatenaryStaticHeight(const ancfCatenary *c, double x, double *z, 
     const double *q = c->qStatic;
 #define QN(k) (q + 4 * ancfWireNode(m, c->cw, (k)))
     if (!(x >= QN(0)[0] && x <= QN(n - 1)[0])) {
-        catSetErr(err, "ancfCatenaryStaticHeight: x = %g m is outside the contact wire [%g, %g] m", x,
+        ancf_set_error(err, errSize, "ancfCatenaryStaticHeight: x = %g m is outside the contact wire [%g, %g] m", x,
                QN(0)[0], QN(n - 1)[0]);
         return ANCF_EINVAL;
     }

@@ -4,6 +4,7 @@
 #define ANCF_CATENARY_INTERNAL_H
 
 #include "ancf_catenary.h"
+#include "ancf_internal.h"
 
 struct ancfCatenary {
     ancfCatenaryDef def; /* copy; its pointers are redirected to the arrays below */
@@ -35,16 +36,11 @@ struct ancfCatenary {
     ancfCatenaryReport report;
 };
 
-/* catenary.c */
-/* Writes a printf-style message of at most ANCF_ERR_MAX bytes into err (nothing when NULL). */
-void catSetErr(char *err, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 2, 3)))
-#endif
-    ;
-double ancfCat_designHeight(const ancfCatenary *cat, double x);
+/* catenary.c: design height of the contact wire at x [m] (contact wire height minus the
+ * pre-sag law). */
+double ancf_cat_design_height(const ancfCatenary *cat, double x);
 
 /* formfind.c: builds cat->mesh and form-finds it (layout already filled). */
-ancfStatus ancfCat_formFind(ancfCatenary *cat, char *err);
+ancfStatus ancf_cat_form_find(ancfCatenary *cat, char *err, size_t errSize);
 
 #endif

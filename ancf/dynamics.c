@@ -30,7 +30,28 @@
  * accepts there.  Accepting after the first correction is not possible without another
  * force evaluation: the next step needs f(q1) of the accepted state (the af f0 term).
  * The predictor is a1 = a0; the Newmark predictor (a1 = 0) and a linear extrapolation of
- * a gave the same iterations on EN 50318 (4.26-4.29/step with the tight test). */
+ * a gave the same iterations on EN 50318 (4.26-4.29/step with the tight test).
+ *
+ * The scaled test (ancfDynamicsDef.tolDisplacement, tolLoadFraction): a step is also
+ * converged when the last Newton correction |dq|_inf < tolDisplacement [m] AND
+ * |residual|_inf < tolLoadFraction times the step's load scale [N] (the largest nodal load:
+ * step loads, point forces, half the weight of an element, weight of a point mass).  The
+ * absolute residual test is ruled by the stiff axial direction (EA/l ~ 3.5e7 N/m on the
+ * EN 50318 line, where 0.1 N is 3e-9 m) and by the roundoff floor (~2e-5 N for the 600 m
+ * line).  tolDisplacement = 0 switches the test off (so does a zero load scale: no gravity
+ * and no loads).  Defaults tolDisplacement = 2e-6 m, tolLoadFraction = 1e-3 (0.12 N for the
+ * 120 N EN 50318 load), from a convergence study: 8640 steps of EN 50318 at 250 km/h against
+ * the tight test, the contact wire's height under the load and at the supports, and every
+ * node's position, agree to 1e-6 m (8e-7 m measured; the step h = 1 ms itself differs from
+ * h = 0.5 ms by 6e-5 m); 2.5 instead of 4.3 Newton iterations per step.  tolDisplacement =
+ * 1e-5 m gives 2.0 iterations per step and 1.4e-6 m.
+ *
+ * Warnings (ancf.h).  ANCF_WARN_NEWTON_SLOW: more corrections than slowIterations in one
+ * step; the moving-load runs of the tests need at most 4 with the default 4 (the WHEN_SLOW
+ * renewal keeps a step there), so a step beyond it met something the predictor and the
+ * factor did not foresee.  ANCF_WARN_NEWTON_STAGNATED: accepted on tolStep alone, i.e. the
+ * correction vanished while the residual stayed above max(tolResidual, floor) and the
+ * scaled test: the accepted state is not balanced to the asked tolerance. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -54,6 +75,7 @@ struct ancfDynamics {
     double wScale; /* largest nodal weight (elements, point masses) [N] ... */
     double wScaleG; /* ... for this gravity [m/s^2] (recomputed when the mesh's changes) */
     long steps, iterations, factorizations;
+    long warnings[ANCF_WARN_COUNT]; /* accepted steps that raised each warning */
 };
 
 ancfDynamicsDef ancfDefaultDynamicsDef(void) {
@@ -70,6 +92,7 @@ ancfDynamicsDef ancfDefaultDynamicsDef(void) {
      * load and at the supports agrees with the tight test to 1e-6 m over the 600 m run */
     d.tolDisplacement = 2e-6;
     d.tolLoadFraction = 1e-3;
+    d.cookie = ANCF_DEF_COOKIE;
     return d;
 }
 
@@ -94,7 +117,7 @@ void ancfDynamicsDestroy(ancfDynamics *d) {
 }
 
 /* Takes the mesh's state as the start state: f0 and the accelerations M a0 = f0. */
-static ancfStatus restart(ancfDynamics *d, char *err) {
+static ancfStatus restart(ancfDynamics *d, char *err, size_t errSize) {
     ancfMesh *m = d->m;
     size_t nc = 4 * (size_t)m->nNodes;
     int n = m->nFree;
@@ -109,13 +132,14 @@ static ancfStatus restart(ancfDynamics *d, char *err) {
     if (bad >= 0 || !isfinite(d->r[im])) {
         char where[128];
         ancf_coord_name(m, m->coordOf[im], where, sizeof where);
-        ancf_err(err, "ancfDynamics: t = %g s: non-finite force in the start state at %s", d->t,
-                 where);
+        ancf_set_error(err, errSize,
+                       "ancfDynamics: t = %g s: non-finite force in the start state at %s", d->t,
+                       where);
         return ANCF_ENAN;
     }
-    ancfStatus st = ancf_factor(m, d->L, m->Mx, "ancfDynamics (mass matrix)", err);
+    ancfStatus st = ancf_factor(m, d->L, m->Mx, "ancfDynamics (mass matrix)", err, errSize);
     if (st != ANCF_OK) return st;
-    st = ancf_solve(m, d->L, d->r, d->tmp, err);
+    st = ancf_solve(m, d->L, d->r, d->tmp, err, errSize);
     if (st != ANCF_OK) return st;
     memset(d->a0, 0, nc * sizeof(double));
     for (int i = 0; i < n; i++)
@@ -139,42 +163,51 @@ static void updateWeightScale(ancfDynamics *d) {
     d->wScaleG = m->g;
 }
 
-ancfDynamics *ancfDynamicsCreate(ancfMesh *m, const ancfDynamicsDef *def, char *err) {
-    if (ancf_check_ready(m, "ancfDynamicsCreate", err) != ANCF_OK) return NULL;
-    ancfDynamicsDef df = def ? *def : ancfDefaultDynamicsDef();
-    /* each field on its own, so the message names the first bad one */
-    const char *bad = NULL;
-    double badValue = 0.0;
-#define ANCF_DYN_CHECK(cond, field, value, range)                                             \
-    if (!bad && !(cond)) {                                                                    \
-        bad = field " must be " range;                                                        \
-        badValue = (double)(value);                                                           \
+/* Every field of a dynamics definition (the pointer checked by the caller). */
+static ancfStatus checkDef(const ancfDynamicsDef *df, char *err, size_t errSize) {
+    const char *fn = "ancfDynamicsCreate";
+    const double inf = INFINITY;
+    ancfStatus st;
+    if ((st = ancf_check_range(fn, "ancfDynamicsDef.h", df->h, 0, 1, 1, 0, err, errSize)) !=
+            ANCF_OK ||
+        (st = ancf_check_range(fn, "ancfDynamicsDef.rhoInf", df->rhoInf, 0, 0, 1, 0, err,
+                               errSize)) != ANCF_OK ||
+        (st = ancf_check_int(fn, "ancfDynamicsDef.maxIterations", df->maxIterations, 1, 1000, err,
+                             errSize)) != ANCF_OK ||
+        (st = ancf_check_range(fn, "ancfDynamicsDef.tolResidual", df->tolResidual, 0, 1, inf, 1,
+                               err, errSize)) != ANCF_OK ||
+        (st = ancf_check_range(fn, "ancfDynamicsDef.tolStep", df->tolStep, 0, 1, inf, 1, err,
+                               errSize)) != ANCF_OK ||
+        (st = ancf_check_int(fn, "ancfDynamicsDef.refactor", (long)df->refactor,
+                             ANCF_REFACTOR_EVERY_ITERATION, ANCF_REFACTOR_WHEN_SLOW, err,
+                             errSize)) != ANCF_OK ||
+        (st = ancf_check_int(fn, "ancfDynamicsDef.slowIterations", df->slowIterations, 1, 1000,
+                             err, errSize)) != ANCF_OK ||
+        (st = ancf_check_range(fn, "ancfDynamicsDef.tolDisplacement", df->tolDisplacement, 0, 0,
+                               inf, 1, err, errSize)) != ANCF_OK ||
+        (st = ancf_check_range(fn, "ancfDynamicsDef.tolLoadFraction", df->tolLoadFraction, 0, 1,
+                               1, 0, err, errSize)) != ANCF_OK)
+        return st;
+    return ANCF_OK;
+}
+
+ancfStatus ancfDynamicsCreate(ancfMesh *m, const ancfDynamicsDef *def, ancfDynamics **out,
+                              char *err, size_t errSize) {
+    if (!out) {
+        ancf_set_error(err, errSize, "ancfDynamicsCreate: out is NULL");
+        return ANCF_EINVAL;
     }
-    ANCF_DYN_CHECK(df.h > 0.0 && df.h <= 1.0, "h [s]", df.h, "in (0, 1]")
-    ANCF_DYN_CHECK(df.rhoInf >= 0.0 && df.rhoInf <= 1.0, "rhoInf", df.rhoInf, "in [0, 1]")
-    ANCF_DYN_CHECK(df.maxIterations >= 1, "maxIterations", df.maxIterations, ">= 1")
-    ANCF_DYN_CHECK(df.tolResidual > 0.0 && isfinite(df.tolResidual), "tolResidual [N]",
-                   df.tolResidual, "finite and > 0")
-    ANCF_DYN_CHECK(df.tolStep > 0.0 && isfinite(df.tolStep), "tolStep [m]", df.tolStep,
-                   "finite and > 0")
-    ANCF_DYN_CHECK(df.refactor == ANCF_REFACTOR_EVERY_ITERATION ||
-                       df.refactor == ANCF_REFACTOR_EVERY_STEP ||
-                       df.refactor == ANCF_REFACTOR_WHEN_SLOW,
-                   "refactor", (int)df.refactor, "0, 1 or 2 (an ancfRefactor)")
-    ANCF_DYN_CHECK(df.slowIterations >= 1, "slowIterations", df.slowIterations, ">= 1")
-    ANCF_DYN_CHECK(df.tolDisplacement >= 0.0 && isfinite(df.tolDisplacement),
-                   "tolDisplacement [m]", df.tolDisplacement, "finite and >= 0")
-    ANCF_DYN_CHECK(df.tolLoadFraction > 0.0 && df.tolLoadFraction <= 1.0, "tolLoadFraction",
-                   df.tolLoadFraction, "in (0, 1]")
-#undef ANCF_DYN_CHECK
-    if (bad) {
-        ancf_err(err, "ancfDynamicsCreate: invalid definition: %s (got %g)", bad, badValue);
-        return NULL;
-    }
+    *out = NULL;
+    ancfStatus st = ancf_check_ready(m, "ancfDynamicsCreate", err, errSize);
+    if (st == ANCF_OK)
+        st = ANCF_CHECK_DEF(def, "ancfDynamicsCreate", "ancfDynamicsDef", err, errSize);
+    if (st == ANCF_OK) st = checkDef(def, err, errSize);
+    if (st != ANCF_OK) return st;
+    const ancfDynamicsDef df = *def;
     ancfDynamics *d = calloc(1, sizeof *d);
     if (!d) {
-        ancf_err(err, "ancfDynamicsCreate: out of memory");
-        return NULL;
+        ancf_set_error(err, errSize, "ancfDynamicsCreate: out of memory");
+        return ANCF_ENOMEM;
     }
     d->m = m;
     d->def = df;
@@ -197,18 +230,19 @@ ancfDynamics *ancfDynamicsCreate(ancfMesh *m, const ancfDynamicsDef *def, char *
     for (size_t k = 0; k < sizeof full / sizeof full[0]; k++)
         ok = ok && *full[k];
     if (!ok) {
-        ancf_err(err, "ancfDynamicsCreate: out of memory");
+        ancf_set_error(err, errSize, "ancfDynamicsCreate: out of memory");
         ancfDynamicsDestroy(d);
-        return NULL;
+        return ANCF_ENOMEM;
     }
     double floor = ancf_residual_floor(m);
     d->tolRes = df.tolResidual > floor ? df.tolResidual : floor;
     updateWeightScale(d);
-    if (restart(d, err) != ANCF_OK) {
+    if ((st = restart(d, err, errSize)) != ANCF_OK) {
         ancfDynamicsDestroy(d);
-        return NULL;
+        return st;
     }
-    return d;
+    *out = d;
+    return ANCF_OK;
 }
 
 double ancfDynamicsTime(const ancfDynamics *d) { return d ? d->t : 0.0; }
@@ -218,6 +252,11 @@ void ancfDynamicsCounters(const ancfDynamics *d, long *steps, long *iterations,
     if (steps) *steps = d ? d->steps : 0;
     if (iterations) *iterations = d ? d->iterations : 0;
     if (factorizations) *factorizations = d ? d->factorizations : 0;
+}
+
+long ancfDynamicsWarningCount(const ancfDynamics *d, ancfWarning w) {
+    if (!d || (int)w < 0 || w >= ANCF_WARN_COUNT) return -1;
+    return d->warnings[w];
 }
 
 /* Residual of the balance on the free coordinates into d->r; returns |r|_inf, and the
@@ -244,9 +283,9 @@ static double residual(ancfDynamics *d, int *bad, int *where) {
 }
 
 ancfStatus ancfDynamicsStep(ancfDynamics *d, const ancfPointLoad *loads, int loadCount,
-                            ancfStepReport *rep, char *err) {
+                            ancfStepReport *rep, char *err, size_t errSize) {
     if (!d) {
-        ancf_err(err, "ancfDynamicsStep: dynamics is NULL");
+        ancf_set_error(err, errSize, "ancfDynamicsStep: dynamics is NULL");
         return ANCF_EINVAL;
     }
     ancfMesh *m = d->m;
@@ -254,28 +293,30 @@ ancfStatus ancfDynamicsStep(ancfDynamics *d, const ancfPointLoad *loads, int loa
     size_t nc = 4 * (size_t)m->nNodes;
     int n = m->nFree;
     double h = df->h, t1 = d->t + h;
-    ancfStepReport rp = {0, 0, 0.0, d->tolRes};
+    ancfStepReport rp = {0, 0, 0.0, d->tolRes, 0u};
     if (rep) *rep = rp;
     if (loadCount < 0 || (loadCount > 0 && !loads)) {
-        ancf_err(err, "ancfDynamicsStep: t = %g s: loadCount = %d with loads %s", t1, loadCount,
-                 loads ? "given" : "NULL");
+        ancf_set_error(err, errSize, "ancfDynamicsStep: t = %g s: loadCount = %d with loads %s",
+                       t1, loadCount, loads ? "given" : "NULL");
         return ANCF_EINVAL;
     }
     /* the user may have moved the state since the last step (ancfMeshSetState): restart */
     if (memcmp(d->q0, m->q, nc * sizeof(double)) != 0 ||
         memcmp(d->v0, m->v, nc * sizeof(double)) != 0) {
-        ancfStatus st = restart(d, err);
+        ancfStatus st = restart(d, err, errSize);
         if (st != ANCF_OK) return st;
     }
     memset(d->P, 0, nc * sizeof(double));
     for (int i = 0; i < loadCount; i++) {
         ancfMatPt mp;
-        if (ancf_resolve(m, loads[i].p, &mp, "ancfDynamicsStep: load", err) != ANCF_OK)
-            return ANCF_EINVAL;
-        if (!isfinite(loads[i].fx) || !isfinite(loads[i].fz)) {
-            ancf_err(err, "ancfDynamicsStep: t = %g s: load %d is not finite", t1, i);
-            return ANCF_EINVAL;
-        }
+        char what[96];
+        snprintf(what, sizeof what, "ancfDynamicsStep: t = %g s: loads[%d]", t1, i);
+        ancfStatus ls = ancf_resolve(m, loads[i].p, &mp, what, err, errSize);
+        if (ls == ANCF_OK)
+            ls = ancf_check_range(what, "fx", loads[i].fx, -INFINITY, 1, INFINITY, 1, err, errSize);
+        if (ls == ANCF_OK)
+            ls = ancf_check_range(what, "fz", loads[i].fz, -INFINITY, 1, INFINITY, 1, err, errSize);
+        if (ls != ANCF_OK) return ls;
         ancf_point_add(m, &mp, loads[i].fx, loads[i].fz, d->P);
     }
 
@@ -308,7 +349,7 @@ ancfStatus ancfDynamicsStep(ancfDynamics *d, const ancfPointLoad *loads, int loa
         if (bad >= 0 || !isfinite(res)) {
             char w[128];
             ancf_coord_name(m, m->coordOf[where], w, sizeof w);
-            ancf_err(err,
+            ancf_set_error(err, errSize,
                      "ancfDynamicsStep: t = %.6f s: non-finite force or state (element %d, "
                      "%s) at iteration %d",
                      t1, bad, w, it);
@@ -322,13 +363,15 @@ ancfStatus ancfDynamicsStep(ancfDynamics *d, const ancfPointLoad *loads, int loa
                      step);
             m->log(m->logUser, line);
         }
-        if (res < d->tolRes || step < df->tolStep ||
-            (step < df->tolDisplacement && res < tolScaled))
+        int byResidual = res < d->tolRes, byScaled = step < df->tolDisplacement && res < tolScaled;
+        if (byResidual || byScaled || step < df->tolStep) {
+            if (!byResidual && !byScaled) rp.warnings |= 1u << ANCF_WARN_NEWTON_STAGNATED;
             break;
+        }
         if (it >= df->maxIterations) {
             char w[128];
             ancf_coord_name(m, m->coordOf[where], w, sizeof w);
-            ancf_err(err,
+            ancf_set_error(err, errSize,
                      "ancfDynamicsStep: t = %.6f s: Newton did not converge in %d "
                      "iterations: residual %.3g N at %s, last step %.3g m",
                      t1, df->maxIterations, res, w, step);
@@ -347,14 +390,11 @@ ancfStatus ancfDynamicsStep(ancfDynamics *d, const ancfPointLoad *loads, int loa
                         (sinceFactor >= df->slowIterations || (it > 1 && res > prev)));
         if (refactor) {
             ancf_assemble(m, d->q1, d->v1, cM, cK, cC, d->Ax);
-            st = ancf_factor(m, d->L, d->Ax, "ancfDynamicsStep", err);
+            st = ancf_factor(m, d->L, d->Ax, "ancfDynamicsStep", err, errSize);
             if (st != ANCF_OK) {
-                if (err) { /* prefix the time */
-                    char msg[ANCF_ERR_MAX];
-                    memcpy(msg, err, ANCF_ERR_MAX);
-                    msg[ANCF_ERR_MAX - 1] = '\0';
-                    ancf_err(err, "t = %.6f s: %s", t1, msg);
-                }
+                char pre[48];
+                snprintf(pre, sizeof pre, "t = %.6f s: ", t1);
+                ancf_prefix_error(err, errSize, pre);
                 d->haveFactor = 0;
                 break;
             }
@@ -362,7 +402,7 @@ ancfStatus ancfDynamicsStep(ancfDynamics *d, const ancfPointLoad *loads, int loa
             sinceFactor = 0;
             rp.factorizations++;
         }
-        st = ancf_solve(m, d->L, d->r, d->tmp, err);
+        st = ancf_solve(m, d->L, d->r, d->tmp, err, errSize);
         if (st != ANCF_OK) break;
         /* J dq = -r; a and v follow q through the Newmark relations (local pointers and
          * factors: through d-> the compiler must reload them after every store) */
@@ -383,6 +423,9 @@ ancfStatus ancfDynamicsStep(ancfDynamics *d, const ancfPointLoad *loads, int loa
         rp.iterations++;
     }
     rp.residual = res;
+    if (st == ANCF_OK && rp.iterations > df->slowIterations)
+        rp.warnings |= 1u << ANCF_WARN_NEWTON_SLOW;
+    if (st != ANCF_OK) rp.warnings = 0u; /* warnings belong to accepted steps */
     d->iterations += rp.iterations;
     d->factorizations += rp.factorizations;
     if (rep) *rep = rp;
@@ -405,5 +448,7 @@ ancfStatus ancfDynamicsStep(ancfDynamics *d, const ancfPointLoad *loads, int loa
     memcpy(m->v, d->v0, nc * sizeof(double));
     d->t = t1;
     d->steps++;
+    for (int w = 0; w < ANCF_WARN_COUNT; w++)
+        if (rp.warnings & (1u << w)) d->warnings[w]++;
     return ANCF_OK;
 }

@@ -27,7 +27,6 @@
 #include "catenary_internal.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -37,16 +36,10 @@
 #define HOLD_K 1.0e8
 
 /* Prefixes err (already filled by a callee) with the stage that failed. */
-static void prefixErr(char *err, const char *stage) {
-    if (!err) return;
+static void prefixErr(char *err, size_t errSize, const char *stage) {
     char pre[160];
-    int lp = snprintf(pre, sizeof pre, "form finding, %s: ", stage);
-    if (lp < 0 || lp >= ANCF_ERR_MAX) return;
-    size_t len = strlen(err), room = (size_t)ANCF_ERR_MAX - 1 - (size_t)lp;
-    if (len > room) len = room;
-    memmove(err + lp, err, len); /* the message may be cut at the end, never overflow */
-    memcpy(err, pre, (size_t)lp);
-    err[lp + len] = 0;
+    snprintf(pre, sizeof pre, "form finding, %s: ", stage);
+    ancf_prefix_error(err, errSize, pre);
 }
 
 /* Residual tolerance of the static solves [N].  Far below anything physical (a 10 mg weight
@@ -59,39 +52,38 @@ static void prefixErr(char *err, const char *stage) {
 /* Static solve from the current state; when Newton fails from there, retries from the same
  * start with load stepping. */
 static ancfStatus solveStatic(ancfMesh *m, const ancfPointLoad *loads, int nloads, int *iters,
-                              double *residual, char *err) {
+                              double *residual, unsigned *warnings, char *err, size_t errSize) {
     int nq = 4 * ancfMeshNodeCount(m);
     double *q0 = malloc(sizeof(double) * nq);
     if (!q0) {
-        catSetErr(err, "out of memory");
+        ancf_set_error(err, errSize, "out of memory");
         return ANCF_ENOMEM;
     }
     ancfMeshGetState(m, q0, NULL);
-    ancfStaticOptions opt = ancfDefaultStaticOptions();
+    ancfStaticDef opt = ancfDefaultStaticDef();
     opt.loads = loads;
     opt.loadCount = nloads;
     opt.tolResidual = STATIC_TOL;
     ancfStaticReport rep;
-    memset(&rep, 0, sizeof rep);
-    ancfStatus s = ancfStaticSolve(m, &opt, &rep, err);
+    ancfStatus s = ancfStaticSolve(m, &opt, &rep, err, errSize);
     if (iters) *iters += rep.iterations;
     if (s == ANCF_ENOCONV || s == ANCF_ENAN) {
-        ancfMeshSetState(m, q0, NULL, NULL);
+        ancfMeshSetState(m, q0, NULL, NULL, 0);
         opt.loadSteps = 10;
         opt.maxIterations = 100;
-        memset(&rep, 0, sizeof rep);
-        s = ancfStaticSolve(m, &opt, &rep, err);
+        s = ancfStaticSolve(m, &opt, &rep, err, errSize);
         if (iters) *iters += rep.iterations;
     }
     if (residual) *residual = rep.residual;
+    if (warnings && s == ANCF_OK) *warnings |= rep.warnings;
     free(q0);
     return s;
 }
 
 /* Wire creation from per-node positions and slopes dr/ds. */
 static int addWire(ancfMesh *m, int n, const double *x, const double *z, const double *tx,
-                   const double *tz, const double *lam0, const ancfCatenaryWireDef *w,
-                   const char *name, char *err) {
+                   const double *tz, const double *lam0, const ancfCatenaryWire *w,
+                   const char *name, char *err, size_t errSize) {
     ancfWireDef wd = ancfDefaultWireDef();
     wd.nodeCount = n;
     wd.x = x;
@@ -105,26 +97,29 @@ static int addWire(ancfMesh *m, int n, const double *x, const double *z, const d
     wd.material.beta = w->beta;
     wd.elementLambda0 = lam0;
     wd.name = name;
-    return ancfMeshAddWire(m, &wd, err);
+    int index = -1;
+    ancfMeshAddWire(m, &wd, &index, err, errSize);
+    return index;
 }
 
 /* Fixes the ends of a wire and, for weight tensioning, adds the tension force at the right
  * end.  Returns ANCF_OK or the mesh's error. */
 static ancfStatus fixEnds(ancfMesh *m, int wire, int n, const ancfCatenaryDef *d, double H,
-                          char *err) {
+                          char *err, size_t errSize) {
     int first = ancfWireNode(m, wire, 0), last = ancfWireNode(m, wire, n - 1);
-    ancfStatus s = ancfMeshFixNode(m, first, ANCF_FIX_POSITION, err);
+    ancfStatus s = ancfMeshFixNode(m, first, ANCF_FIX_POSITION, err, errSize);
     if (s != ANCF_OK) return s;
-    if (d->ends == ANCF_CAT_ENDS_FIXED) return ancfMeshFixNode(m, last, ANCF_FIX_POSITION, err);
-    s = ancfMeshFixNode(m, last, ANCF_FIX_Z, err);
+    if (d->ends == ANCF_CAT_ENDS_FIXED)
+        return ancfMeshFixNode(m, last, ANCF_FIX_POSITION, err, errSize);
+    s = ancfMeshFixNode(m, last, ANCF_FIX_Z, err, errSize);
     if (s != ANCF_OK) return s;
     ancfPoint p = {wire, ancfWireLength(m, wire)};
-    return ancfMeshAddPointForce(m, p, H, 0.0, err) < 0 ? ANCF_EINVAL : ANCF_OK;
+    return ancfMeshAddPointForce(m, p, H, 0.0, NULL, err, errSize);
 }
 
 /* Vertical ground spring at node k of a wire. */
 static int addGround(ancfMesh *m, int wire, int k, double ax, double az, double kz, double cz,
-                     double preload, char *err) {
+                     double preload, char *err, size_t errSize) {
     ancfGroundSpringDef g = ancfDefaultGroundSpringDef();
     g.p.wire = wire;
     g.p.s = ancfWireNodeS(m, wire, k);
@@ -136,13 +131,16 @@ static int addGround(ancfMesh *m, int wire, int k, double ax, double az, double 
     g.cz = cz;
     g.preloadX = 0.0;
     g.preloadZ = preload;
-    return ancfMeshAddGroundSpring(m, &g, err);
+    int index = -1;
+    ancfMeshAddGroundSpring(m, &g, &index, err, errSize);
+    return index;
 }
 
-static int addMass(ancfMesh *m, int wire, int k, double mass, char *err) {
+/* A point mass at node k of a wire when mass > 0; returns 0, or -1 with err filled. */
+static int addMass(ancfMesh *m, int wire, int k, double mass, char *err, size_t errSize) {
     if (!(mass > 0)) return 0;
     ancfPoint p = {wire, ancfWireNodeS(m, wire, k)};
-    return ancfMeshAddPointMass(m, p, mass, err);
+    return ancfMeshAddPointMass(m, p, mass, NULL, err, errSize) == ANCF_OK ? 0 : -1;
 }
 
 /* Copies one wire's coordinates out of a mesh state (4 per node). */
@@ -195,7 +193,7 @@ static void freeWork(Work *w) {
 
 /* Unit tangents and pre-stretch from the slope z' of the first guess. */
 static void tangentsAndStretch(Work *w, const double *zpNode, const double *zpMid,
-                               const ancfCatenaryWireDef *wd) {
+                               const ancfCatenaryWire *wd) {
     for (int k = 0; k < w->n; k++) {
         double r = sqrt(1.0 + zpNode[k] * zpNode[k]);
         w->tx[k] = 1.0 / r;
@@ -216,14 +214,15 @@ static void tangentsAndStretch(Work *w, const double *zpNode, const double *zpMi
 #define DRIFT_PASSES 8
 
 static ancfStatus solveWithoutDrift(ancfMesh *m, int wire, int n, const double *xDesign,
-                                    double *lam, int *iters, char *err) {
+                                    double *lam, int *iters, unsigned *warnings, char *err,
+                                    size_t errSize) {
     int nq = 4 * ancfMeshNodeCount(m);
     double *q = malloc(sizeof(double) * nq);
     if (!q) {
-        catSetErr(err, "out of memory");
+        ancf_set_error(err, errSize, "out of memory");
         return ANCF_ENOMEM;
     }
-    ancfStatus s = solveStatic(m, NULL, 0, iters, NULL, err);
+    ancfStatus s = solveStatic(m, NULL, 0, iters, NULL, warnings, err, errSize);
     for (int pass = 0; s == ANCF_OK && pass < DRIFT_PASSES; pass++) {
         ancfMeshGetState(m, q, NULL);
         double drift = 0.0;
@@ -238,9 +237,9 @@ static ancfStatus solveWithoutDrift(ancfMesh *m, int wire, int n, const double *
             double dz = b[1] - a[1];
             double now = hypot(b[0] - a[0], dz), want = hypot(xDesign[j + 1] - xDesign[j], dz);
             lam[j] *= want / now;
-            s = ancfMeshSetElementLambda0(m, wire, j, lam[j], err);
+            s = ancfMeshSetElementLambda0(m, wire, j, lam[j], err, errSize);
         }
-        if (s == ANCF_OK) s = solveStatic(m, NULL, 0, iters, NULL, err);
+        if (s == ANCF_OK) s = solveStatic(m, NULL, 0, iters, NULL, warnings, err, errSize);
     }
     free(q);
     return s;
@@ -249,13 +248,14 @@ static ancfStatus solveWithoutDrift(ancfMesh *m, int wire, int n, const double *
 /* One stage of form finding on a built mesh: finalise it, solve it without along-track
  * drift, and read the wire's state (qw, 4 n) and its elements' free lengths (Lf, n - 1). */
 static ancfStatus solveStage(ancfMesh *m, int wire, int n, const double *xDesign, double *lam,
-                             int *iters, double *qw, double *Lf, char *err) {
-    ancfStatus s = ancfMeshFinalize(m, err);
-    if (s == ANCF_OK) s = solveWithoutDrift(m, wire, n, xDesign, lam, iters, err);
+                             int *iters, unsigned *warnings, double *qw, double *Lf, char *err,
+                             size_t errSize) {
+    ancfStatus s = ancfMeshFinalize(m, err, errSize);
+    if (s == ANCF_OK) s = solveWithoutDrift(m, wire, n, xDesign, lam, iters, warnings, err, errSize);
     if (s != ANCF_OK) return s;
     double *qall = malloc(sizeof(double) * 4 * ancfMeshNodeCount(m));
     if (!qall) {
-        catSetErr(err, "form finding: out of memory");
+        ancf_set_error(err, errSize, "form finding: out of memory");
         return ANCF_ENOMEM;
     }
     ancfMeshGetState(m, qall, NULL);
@@ -267,16 +267,16 @@ static ancfStatus solveStage(ancfMesh *m, int wire, int n, const double *xDesign
 
 /* --- stage 1: the contact wire held at its design heights -------------------------------- */
 
-static ancfStatus stage1(ancfCatenary *c, Work *w, int *iters, char *err) {
+static ancfStatus stage1(ancfCatenary *c, Work *w, int *iters, char *err, size_t errSize) {
     const ancfCatenaryDef *d = &c->def;
-    const ancfCatenaryWireDef *cw = &d->contactWire;
+    const ancfCatenaryWire *cw = &d->contactWire;
     int n = w->n;
     double q = cw->rhoA * d->gravity / (2.0 * cw->tension); /* w/(2H) [1/m] */
     double *zpN = calloc(n, sizeof(double)), *zpM = calloc(n, sizeof(double));
     if (!zpN || !zpM) {
         free(zpN);
         free(zpM);
-        catSetErr(err, "form finding: out of memory");
+        ancf_set_error(err, errSize, "form finding: out of memory");
         return ANCF_ENOMEM;
     }
     /* parabolic segments between consecutive held nodes (node 0 and n-1 are held) */
@@ -284,7 +284,7 @@ static ancfStatus stage1(ancfCatenary *c, Work *w, int *iters, char *err) {
     for (int b = 1; b < n; b++) {
         if (!w->held[b]) continue;
         double xa = c->nodeX[a], xb = c->nodeX[b], L = xb - xa;
-        double za = ancfCat_designHeight(c, xa), zb = ancfCat_designHeight(c, xb);
+        double za = ancf_cat_design_height(c, xa), zb = ancf_cat_design_height(c, xb);
         double chord = (zb - za) / L;
         for (int k = a; k <= b; k++) {
             double x = c->nodeX[k];
@@ -305,30 +305,32 @@ static ancfStatus stage1(ancfCatenary *c, Work *w, int *iters, char *err) {
     free(zpN);
     free(zpM);
 
-    ancfStatus s = ANCF_OK;
-    ancfMesh *m = ancfMeshCreate(err);
-    if (!m) return ANCF_ENOMEM;
+    ancfMesh *m = NULL;
+    ancfStatus s = ancfMeshCreate(&m, err, errSize);
+    if (s != ANCF_OK) return s;
     int nd = c->nDroppers, spans = c->spans;
     int *gs = malloc(sizeof(int) * n);
     if (!gs) {
         ancfMeshDestroy(m);
-        catSetErr(err, "form finding: out of memory");
+        ancf_set_error(err, errSize, "form finding: out of memory");
         return ANCF_ENOMEM;
     }
     for (int k = 0; k < n; k++)
         gs[k] = -1;
     int wire = -1;
-    if ((s = ancfMeshSetGravity(m, d->gravity, err)) != ANCF_OK) goto done;
-    wire = addWire(m, n, w->x, w->z, w->tx, w->tz, w->lam, cw, "contact wire (stage 1)", err);
+    if ((s = ancfMeshSetGravity(m, d->gravity, err, errSize)) != ANCF_OK) goto done;
+    wire = addWire(m, n, w->x, w->z, w->tx, w->tz, w->lam, cw, "contact wire (stage 1)", err,
+                   errSize);
     if (wire < 0) {
         s = ANCF_EINVAL;
         goto done;
     }
-    if ((s = fixEnds(m, wire, n, d, cw->tension, err)) != ANCF_OK) goto done;
+    if ((s = fixEnds(m, wire, n, d, cw->tension, err, errSize)) != ANCF_OK) goto done;
     for (int k = 1; k + 1 < n; k++) {
         if (!w->held[k]) continue;
         gs[k] =
-            addGround(m, wire, k, w->x[k], ancfCat_designHeight(c, w->x[k]), HOLD_K, 0.0, 0.0, err);
+            addGround(m, wire, k, w->x[k], ancf_cat_design_height(c, w->x[k]), HOLD_K, 0.0, 0.0, err,
+                          errSize);
         if (gs[k] < 0) {
             s = ANCF_EINVAL;
             goto done;
@@ -336,24 +338,25 @@ static ancfStatus stage1(ancfCatenary *c, Work *w, int *iters, char *err) {
     }
     /* the masses the contact wire carries in the full model */
     for (int i = 0; i < nd; i++)
-        if (addMass(m, wire, c->dropperNode[i], d->contactClampMass + 0.5 * d->dropperMass, err) <
-            0) {
+        if (addMass(m, wire, c->dropperNode[i], d->contactClampMass + 0.5 * d->dropperMass, err,
+                    errSize) < 0) {
             s = ANCF_EINVAL;
             goto done;
         }
     for (int i = 1; i < spans; i++)
-        if (addMass(m, wire, c->supportNode[i], d->steadyArmMass, err) < 0) {
+        if (addMass(m, wire, c->supportNode[i], d->steadyArmMass, err, errSize) < 0) {
             s = ANCF_EINVAL;
             goto done;
         }
-    if ((s = solveStage(m, wire, n, c->nodeX, w->lam, iters, w->qc, w->Lfc, err)) != ANCF_OK)
+    if ((s = solveStage(m, wire, n, c->nodeX, w->lam, iters, &c->report.warnings, w->qc,
+                        w->Lfc, err, errSize)) != ANCF_OK)
         goto done;
     for (int i = 0; i < nd; i++)
         w->Fd[i] = groundForceZ(m, gs[c->dropperNode[i]]);
     for (int i = 1; i < spans; i++)
         w->Rs[i] = groundForceZ(m, gs[c->supportNode[i]]);
 done:
-    if (s != ANCF_OK) prefixErr(err, "stage 1 (contact wire held at its design heights)");
+    if (s != ANCF_OK) prefixErr(err, errSize, "stage 1 (contact wire held at its design heights)");
     free(gs);
     ancfMeshDestroy(m);
     return s;
@@ -361,9 +364,9 @@ done:
 
 /* --- stage 2: the messenger under the dropper forces ------------------------------------ */
 
-static ancfStatus stage2(ancfCatenary *c, Work *w, int *iters, char *err) {
+static ancfStatus stage2(ancfCatenary *c, Work *w, int *iters, char *err, size_t errSize) {
     const ancfCatenaryDef *d = &c->def;
-    const ancfCatenaryWireDef *mwd = &d->messengerWire;
+    const ancfCatenaryWire *mwd = &d->messengerWire;
     int n = w->n, nd = c->nDroppers, spans = c->spans;
     double g = d->gravity, wq = mwd->rhoA * g, H = mwd->tension;
     double zs = d->contactWireHeight + d->encumbrance;
@@ -379,7 +382,7 @@ static ancfStatus stage2(ancfCatenary *c, Work *w, int *iters, char *err) {
     if (!zpN || !zpM) {
         free(zpN);
         free(zpM);
-        catSetErr(err, "form finding: out of memory");
+        ancf_set_error(err, errSize, "form finding: out of memory");
         return ANCF_ENOMEM;
     }
     /* z = zs - M/H, z' = -V/H per span (supports at equal height): M and V of a simply
@@ -415,26 +418,27 @@ static ancfStatus stage2(ancfCatenary *c, Work *w, int *iters, char *err) {
     free(zpN);
     free(zpM);
 
-    ancfStatus s = ANCF_OK;
-    ancfMesh *m = ancfMeshCreate(err);
-    if (!m) return ANCF_ENOMEM;
+    ancfMesh *m = NULL;
+    ancfStatus s = ancfMeshCreate(&m, err, errSize);
+    if (s != ANCF_OK) return s;
     int *gs = malloc(sizeof(int) * (spans + 1));
     if (!gs) {
         ancfMeshDestroy(m);
-        catSetErr(err, "form finding: out of memory");
+        ancf_set_error(err, errSize, "form finding: out of memory");
         return ANCF_ENOMEM;
     }
     int wire = -1;
-    if ((s = ancfMeshSetGravity(m, g, err)) != ANCF_OK) goto done;
-    wire = addWire(m, n, w->x, w->z, w->tx, w->tz, w->lam, mwd, "messenger (stage 2)", err);
+    if ((s = ancfMeshSetGravity(m, g, err, errSize)) != ANCF_OK) goto done;
+    wire = addWire(m, n, w->x, w->z, w->tx, w->tz, w->lam, mwd, "messenger (stage 2)", err, errSize);
     if (wire < 0) {
         s = ANCF_EINVAL;
         goto done;
     }
-    if ((s = fixEnds(m, wire, n, d, H, err)) != ANCF_OK) goto done;
+    if ((s = fixEnds(m, wire, n, d, H, err, errSize)) != ANCF_OK) goto done;
     for (int i = 1; i < spans; i++) {
         int k = c->supportNode[i];
-        gs[i] = addGround(m, wire, k, w->x[k], zs, HOLD_K, 0.0, 0.0, err);
+        gs[i] = addGround(m, wire, k, w->x[k], zs, HOLD_K, 0.0, 0.0, err,
+                          errSize);
         if (gs[i] < 0) {
             s = ANCF_EINVAL;
             goto done;
@@ -443,21 +447,20 @@ static ancfStatus stage2(ancfCatenary *c, Work *w, int *iters, char *err) {
     for (int i = 0; i < nd; i++) {
         int k = c->dropperNode[i];
         ancfPoint p = {wire, ancfWireNodeS(m, wire, k)};
-        if (ancfMeshAddPointForce(m, p, 0.0, -w->Fd[i], err) < 0) {
-            s = ANCF_EINVAL;
+        if ((s = ancfMeshAddPointForce(m, p, 0.0, -w->Fd[i], NULL, err, errSize)) != ANCF_OK)
             goto done;
-        }
-        if (addMass(m, wire, k, mAttach, err) < 0) {
+        if (addMass(m, wire, k, mAttach, err, errSize) < 0) {
             s = ANCF_EINVAL;
             goto done;
         }
     }
-    if ((s = solveStage(m, wire, n, c->nodeX, w->lam, iters, w->qm, w->Lfm, err)) != ANCF_OK)
+    if ((s = solveStage(m, wire, n, c->nodeX, w->lam, iters, &c->report.warnings, w->qm,
+                        w->Lfm, err, errSize)) != ANCF_OK)
         goto done;
     for (int i = 1; i < spans; i++)
         w->Rm[i] = groundForceZ(m, gs[i]);
 done:
-    if (s != ANCF_OK) prefixErr(err, "stage 2 (messenger under the dropper forces)");
+    if (s != ANCF_OK) prefixErr(err, errSize, "stage 2 (messenger under the dropper forces)");
     free(gs);
     ancfMeshDestroy(m);
     return s;
@@ -467,7 +470,8 @@ done:
 
 /* Contact wire height errors at droppers (errD) and supports (errS), dropper tilt, forces
  * and slackness of the current state, into the report. */
-static ancfStatus measure(ancfCatenary *c, double *errD, double *errS, char *err) {
+static ancfStatus measure(ancfCatenary *c, double *errD, double *errS, char *err,
+                          size_t errSize) {
     ancfMesh *m = c->mesh;
     ancfCatenaryReport *r = &c->report;
     r->maxHeightError = 0.0;
@@ -479,9 +483,9 @@ static ancfStatus measure(ancfCatenary *c, double *errD, double *errS, char *err
         ancfCatenaryDropper *dr = &c->droppers[i];
         double rc[2], rm[2], len, f;
         ancfPoint pc = {c->cw, dr->sContact}, pm = {c->mw, dr->sMessenger};
-        if (ancfWireEval(m, pc, rc, NULL, NULL) != ANCF_OK ||
-            ancfWireEval(m, pm, rm, NULL, NULL) != ANCF_OK) {
-            catSetErr(err, "form finding: cannot evaluate dropper %d", i);
+        if (ancfWireEval(m, pc, rc, NULL, NULL, NULL, 0) != ANCF_OK ||
+            ancfWireEval(m, pm, rm, NULL, NULL, NULL, 0) != ANCF_OK) {
+            ancf_set_error(err, errSize, "form finding: cannot evaluate dropper %d", i);
             return ANCF_EINVAL;
         }
         errD[i] = rc[1] - dr->designHeight;
@@ -495,20 +499,20 @@ static ancfStatus measure(ancfCatenary *c, double *errD, double *errS, char *err
         if (dr->freeLength < r->minDropperLength) r->minDropperLength = dr->freeLength;
         if (dr->freeLength > r->maxDropperLength) r->maxDropperLength = dr->freeLength;
         if (!isfinite(errD[i]) || !isfinite(f)) {
-            catSetErr(err, "form finding: NaN at dropper %d (x = %.3f m)", i, dr->x);
+            ancf_set_error(err, errSize, "form finding: NaN at dropper %d (x = %.3f m)", i, dr->x);
             return ANCF_ENAN;
         }
     }
     for (int i = 0; i <= c->spans; i++) {
         double rc[2];
         ancfPoint pc = {c->cw, c->cwS[c->supportNode[i]]};
-        if (ancfWireEval(m, pc, rc, NULL, NULL) != ANCF_OK) {
-            catSetErr(err, "form finding: cannot evaluate support %d", i);
+        if (ancfWireEval(m, pc, rc, NULL, NULL, NULL, 0) != ANCF_OK) {
+            ancf_set_error(err, errSize, "form finding: cannot evaluate support %d", i);
             return ANCF_EINVAL;
         }
-        errS[i] = rc[1] - ancfCat_designHeight(c, c->supportX[i]);
+        errS[i] = rc[1] - ancf_cat_design_height(c, c->supportX[i]);
         if (!isfinite(errS[i])) {
-            catSetErr(err, "form finding: NaN at support %d (x = %.3f m)", i, c->supportX[i]);
+            ancf_set_error(err, errSize, "form finding: NaN at support %d (x = %.3f m)", i, c->supportX[i]);
             return ANCF_ENAN;
         }
         if (fabs(errS[i]) > r->maxHeightError) r->maxHeightError = fabs(errS[i]);
@@ -519,14 +523,14 @@ static ancfStatus measure(ancfCatenary *c, double *errD, double *errS, char *err
 }
 
 /* Builds the full mesh into c->mesh from the stage results. */
-static ancfStatus buildFull(ancfCatenary *c, Work *w, char *err) {
+static ancfStatus buildFull(ancfCatenary *c, Work *w, char *err, size_t errSize) {
     const ancfCatenaryDef *d = &c->def;
     int n = w->n, nd = c->nDroppers, spans = c->spans;
     double zs = d->contactWireHeight + d->encumbrance;
-    ancfStatus s;
-    ancfMesh *m = c->mesh = ancfMeshCreate(err);
-    if (!m) return ANCF_ENOMEM;
-    if ((s = ancfMeshSetGravity(m, d->gravity, err)) != ANCF_OK) return s;
+    ancfStatus s = ancfMeshCreate(&c->mesh, err, errSize);
+    if (s != ANCF_OK) return s;
+    ancfMesh *m = c->mesh;
+    if ((s = ancfMeshSetGravity(m, d->gravity, err, errSize)) != ANCF_OK) return s;
 
     /* both wires in their stage states (the held messenger supports exactly at zs) */
     for (int k = 0; k < n; k++) {
@@ -535,7 +539,8 @@ static ancfStatus buildFull(ancfCatenary *c, Work *w, char *err) {
         w->tx[k] = w->qc[4 * k + 2];
         w->tz[k] = w->qc[4 * k + 3];
     }
-    c->cw = addWire(m, n, w->x, w->z, w->tx, w->tz, NULL, &d->contactWire, "contact wire", err);
+    c->cw = addWire(m, n, w->x, w->z, w->tx, w->tz, NULL, &d->contactWire, "contact wire", err,
+                    errSize);
     if (c->cw < 0) return ANCF_EINVAL;
     for (int k = 0; k < n; k++) {
         w->x[k] = w->qm[4 * k];
@@ -546,29 +551,34 @@ static ancfStatus buildFull(ancfCatenary *c, Work *w, char *err) {
     if (d->messengerSupport == ANCF_CAT_SUPPORT_FIXED)
         for (int i = 1; i < spans; i++)
             w->z[c->supportNode[i]] = zs;
-    c->mw = addWire(m, n, w->x, w->z, w->tx, w->tz, NULL, &d->messengerWire, "messenger", err);
+    c->mw = addWire(m, n, w->x, w->z, w->tx, w->tz, NULL, &d->messengerWire, "messenger", err,
+                    errSize);
     if (c->mw < 0) return ANCF_EINVAL;
     for (int k = 0; k < n; k++)
         c->cwS[k] = ancfWireNodeS(m, c->cw, k);
 
-    if ((s = fixEnds(m, c->cw, n, d, d->contactWire.tension, err)) != ANCF_OK) return s;
-    if ((s = fixEnds(m, c->mw, n, d, d->messengerWire.tension, err)) != ANCF_OK) return s;
+    if ((s = fixEnds(m, c->cw, n, d, d->contactWire.tension, err, errSize)) != ANCF_OK) return s;
+    if ((s = fixEnds(m, c->mw, n, d, d->messengerWire.tension, err, errSize)) != ANCF_OK)
+        return s;
 
     /* interior supports: steady arm on the contact wire, messenger support */
     for (int i = 1; i < spans; i++) {
         int k = c->supportNode[i];
         c->steadyArmPreload[i] = w->Rs[i];
-        c->steadyArm[i] = addGround(m, c->cw, k, c->nodeX[k], ancfCat_designHeight(c, c->nodeX[k]),
-                                    d->steadyArmStiffness, d->steadyArmDamping, w->Rs[i], err);
+        c->steadyArm[i] = addGround(m, c->cw, k, c->nodeX[k], ancf_cat_design_height(c, c->nodeX[k]),
+                                    d->steadyArmStiffness, d->steadyArmDamping, w->Rs[i], err,
+                                    errSize);
         if (c->steadyArm[i] < 0) return ANCF_EINVAL;
-        if (addMass(m, c->cw, k, d->steadyArmMass, err) < 0) return ANCF_EINVAL;
+        if (addMass(m, c->cw, k, d->steadyArmMass, err, errSize) < 0) return ANCF_EINVAL;
         c->msgSupportPreload[i] = w->Rm[i];
         if (d->messengerSupport == ANCF_CAT_SUPPORT_FIXED) {
-            if ((s = ancfMeshFixNode(m, ancfWireNode(m, c->mw, k), ANCF_FIX_Z, err)) != ANCF_OK)
+            if ((s = ancfMeshFixNode(m, ancfWireNode(m, c->mw, k), ANCF_FIX_Z, err, errSize)) !=
+                ANCF_OK)
                 return s;
         } else {
             c->msgSupport[i] = addGround(m, c->mw, k, c->nodeX[k], zs, d->messengerSupportStiffness,
-                                         d->messengerSupportDamping, w->Rm[i], err);
+                                         d->messengerSupportDamping, w->Rm[i], err,
+                                         errSize);
             if (c->msgSupport[i] < 0) return ANCF_EINVAL;
         }
     }
@@ -579,13 +589,13 @@ static ancfStatus buildFull(ancfCatenary *c, Work *w, char *err) {
         ancfCatenaryDropper *dr = &c->droppers[i];
         dr->span = i / d->droppersPerSpan;
         dr->x = c->nodeX[k];
-        dr->designHeight = ancfCat_designHeight(c, dr->x);
+        dr->designHeight = ancf_cat_design_height(c, dr->x);
         dr->sContact = ancfWireNodeS(m, c->cw, k);
         dr->sMessenger = ancfWireNodeS(m, c->mw, k);
         double dx = w->qm[4 * k] - w->qc[4 * k], dz = w->qm[4 * k + 1] - w->qc[4 * k + 1];
         double len = sqrt(dx * dx + dz * dz);
         if (!(dz > 0.0)) {
-            catSetErr(err,
+            ancf_set_error(err, errSize,
                    "form finding: dropper %d (span %d, x = %.3f m): the messenger sags to "
                    "%.4f m below the contact wire, no free length > 0 exists (encumbrance %g m "
                    "too small for the messenger's sag)",
@@ -593,7 +603,7 @@ static ancfStatus buildFull(ancfCatenary *c, Work *w, char *err) {
             return ANCF_EINVAL;
         }
         if (w->Fd[i] < 0.0 && d->dropperLaw == ANCF_SPRING_TENSION_ONLY) {
-            catSetErr(err,
+            ancf_set_error(err, errSize,
                    "form finding: dropper %d (span %d, x = %.3f m) would have to push with "
                    "%.3g N to hold the contact wire at its design height: check presag and "
                    "dropperX, or use dropperLaw = ANCF_SPRING_LINEAR",
@@ -602,7 +612,7 @@ static ancfStatus buildFull(ancfCatenary *c, Work *w, char *err) {
         }
         dr->freeLength = len - w->Fd[i] / d->dropperStiffness;
         if (!(dr->freeLength > 0.0)) {
-            catSetErr(err,
+            ancf_set_error(err, errSize,
                    "form finding: dropper %d (span %d, x = %.3f m) would need the free length "
                    "%.4g m <= 0: the messenger sags below the contact wire (encumbrance %g m too "
                    "small for the sag)",
@@ -619,19 +629,20 @@ static ancfStatus buildFull(ancfCatenary *c, Work *w, char *err) {
         sd.freeLength = dr->freeLength;
         sd.mass = d->dropperMass;
         sd.law = d->dropperLaw;
-        dr->spring = ancfMeshAddSpring(m, &sd, err);
-        if (dr->spring < 0) return ANCF_EINVAL;
-        if (addMass(m, c->cw, k, d->contactClampMass, err) < 0) return ANCF_EINVAL;
-        if (addMass(m, c->mw, k, d->messengerClampMass, err) < 0) return ANCF_EINVAL;
+        if ((s = ancfMeshAddSpring(m, &sd, &dr->spring, err, errSize)) != ANCF_OK) return s;
+        if (addMass(m, c->cw, k, d->contactClampMass, err, errSize) < 0) return ANCF_EINVAL;
+        if (addMass(m, c->mw, k, d->messengerClampMass, err, errSize) < 0) return ANCF_EINVAL;
     }
-    if ((s = ancfMeshFinalize(m, err)) != ANCF_OK) return s;
+    if ((s = ancfMeshFinalize(m, err, errSize)) != ANCF_OK) return s;
 
     /* the stress-free element lengths of the stages, on the new reference lengths */
     for (int j = 0; j + 1 < n; j++) {
         double lc = c->cwS[j + 1] - c->cwS[j];
         double lm = ancfWireNodeS(m, c->mw, j + 1) - ancfWireNodeS(m, c->mw, j);
-        if ((s = ancfMeshSetElementLambda0(m, c->cw, j, w->Lfc[j] / lc, err)) != ANCF_OK) return s;
-        if ((s = ancfMeshSetElementLambda0(m, c->mw, j, w->Lfm[j] / lm, err)) != ANCF_OK) return s;
+        if ((s = ancfMeshSetElementLambda0(m, c->cw, j, w->Lfc[j] / lc, err, errSize)) != ANCF_OK)
+            return s;
+        if ((s = ancfMeshSetElementLambda0(m, c->mw, j, w->Lfm[j] / lm, err, errSize)) != ANCF_OK)
+            return s;
     }
     return ANCF_OK;
 }
@@ -647,18 +658,19 @@ static void heldNeighbours(const ancfCatenary *c, const Work *w, int k, double *
     *d2 = c->nodeX[b > w->n - 1 ? w->n - 1 : b] - c->nodeX[k];
 }
 
-static ancfStatus stage3(ancfCatenary *c, Work *w, int *iters, char *err) {
+static ancfStatus stage3(ancfCatenary *c, Work *w, int *iters, char *err, size_t errSize) {
     const ancfCatenaryDef *d = &c->def;
-    ancfStatus s = buildFull(c, w, err);
+    ancfStatus s = buildFull(c, w, err, errSize);
     double *errD = malloc(sizeof(double) * (c->nDroppers + 1));
     double *errS = malloc(sizeof(double) * (c->spans + 1));
     if (s == ANCF_OK && (!errD || !errS)) {
-        catSetErr(err, "out of memory");
+        ancf_set_error(err, errSize, "out of memory");
         s = ANCF_ENOMEM;
     }
     double residual = 0.0;
-    if (s == ANCF_OK) s = solveStatic(c->mesh, NULL, 0, iters, &residual, err);
-    if (s == ANCF_OK) s = measure(c, errD, errS, err);
+    if (s == ANCF_OK) s = solveStatic(c->mesh, NULL, 0, iters, &residual, &c->report.warnings, err,
+                                     errSize);
+    if (s == ANCF_OK) s = measure(c, errD, errS, err, errSize);
     c->report.iterations = 0;
     while (s == ANCF_OK && c->report.maxHeightError > d->formTolerance &&
            c->report.iterations < d->formMaxIterations) {
@@ -668,7 +680,7 @@ static ancfStatus stage3(ancfCatenary *c, Work *w, int *iters, char *err) {
         for (int i = 0; i < c->nDroppers; i++) {
             c->droppers[i].freeLength += errD[i];
             if (!(c->droppers[i].freeLength > 0.0)) {
-                catSetErr(err,
+                ancf_set_error(err, errSize,
                        "dropper %d (x = %.3f m): the correction pass needs the free length "
                        "%.4g m <= 0",
                        i, c->droppers[i].x, c->droppers[i].freeLength);
@@ -676,7 +688,7 @@ static ancfStatus stage3(ancfCatenary *c, Work *w, int *iters, char *err) {
                 break;
             }
             s = ancfMeshSetSpringFreeLength(c->mesh, c->droppers[i].spring,
-                                            c->droppers[i].freeLength, err);
+                                            c->droppers[i].freeLength, err, errSize);
             if (s != ANCF_OK) break;
         }
         for (int i = 1; s == ANCF_OK && i < c->spans; i++) {
@@ -686,20 +698,21 @@ static ancfStatus stage3(ancfCatenary *c, Work *w, int *iters, char *err) {
                 d->steadyArmStiffness + 0.25 * d->contactWire.tension * (1.0 / d1 + 1.0 / d2);
             c->steadyArmPreload[i] -= kEst * errS[i];
             s = ancfMeshSetGroundSpringPreload(c->mesh, c->steadyArm[i], 0.0,
-                                               c->steadyArmPreload[i], err);
+                                               c->steadyArmPreload[i], err, errSize);
         }
-        if (s == ANCF_OK) s = solveStatic(c->mesh, NULL, 0, iters, &residual, err);
-        if (s == ANCF_OK) s = measure(c, errD, errS, err);
+        if (s == ANCF_OK) s = solveStatic(c->mesh, NULL, 0, iters, &residual, &c->report.warnings, err,
+                                     errSize);
+        if (s == ANCF_OK) s = measure(c, errD, errS, err, errSize);
         c->report.iterations++;
     }
-    if (s != ANCF_OK) prefixErr(err, "stage 3 (full model)");
+    if (s != ANCF_OK) prefixErr(err, errSize, "stage 3 (full model)");
     c->report.residual = residual;
     free(errD);
     free(errS);
     return s;
 }
 
-ancfStatus ancfCat_formFind(ancfCatenary *c, char *err) {
+ancfStatus ancf_cat_form_find(ancfCatenary *c, char *err, size_t errSize) {
     int n = c->nodes, nd = c->nDroppers, spans = c->spans;
     Work w;
     memset(&w, 0, sizeof w);
@@ -722,7 +735,7 @@ ancfStatus ancfCat_formFind(ancfCatenary *c, char *err) {
     if (!w.x || !w.z || !w.tx || !w.tz || !w.lam || !w.qc || !w.qm || !w.Lfc || !w.Lfm || !w.Fd ||
         !w.Rs || !w.Rm || !w.P || !w.held || !c->cwS) {
         freeWork(&w);
-        catSetErr(err, "form finding: out of memory (%d nodes per wire)", n);
+        ancf_set_error(err, errSize, "form finding: out of memory (%d nodes per wire)", n);
         return ANCF_ENOMEM;
     }
     w.held[0] = w.held[n - 1] = 1;
@@ -732,9 +745,10 @@ ancfStatus ancfCat_formFind(ancfCatenary *c, char *err) {
         w.held[c->dropperNode[i]] = 1;
 
     int iters = 0;
-    ancfStatus s = stage1(c, &w, &iters, err);
-    if (s == ANCF_OK) s = stage2(c, &w, &iters, err);
-    if (s == ANCF_OK) s = stage3(c, &w, &iters, err);
+    c->report.warnings = 0u;
+    ancfStatus s = stage1(c, &w, &iters, err, errSize);
+    if (s == ANCF_OK) s = stage2(c, &w, &iters, err, errSize);
+    if (s == ANCF_OK) s = stage3(c, &w, &iters, err, errSize);
     c->report.staticIterations = iters;
     c->report.converged = c->report.maxHeightError <= c->def.formTolerance;
     c->report.maxSteadyArmPreload = 0.0;
@@ -746,7 +760,7 @@ ancfStatus ancfCat_formFind(ancfCatenary *c, char *err) {
         c->qStatic = malloc(sizeof(double) * c->nq);
         c->vZero = calloc(c->nq, sizeof(double));
         if (!c->qStatic || !c->vZero) {
-            catSetErr(err, "form finding: out of memory");
+            ancf_set_error(err, errSize, "form finding: out of memory");
             s = ANCF_ENOMEM;
         } else {
             ancfMeshGetState(c->mesh, c->qStatic, NULL);
@@ -759,35 +773,34 @@ ancfStatus ancfCat_formFind(ancfCatenary *c, char *err) {
 /* --- static elasticity ----------------------------------------------------------------- */
 
 ancfStatus ancfCatenaryElasticity(ancfCatenary *c, double x, double force, double *elasticity,
-                                  char *err) {
+                                  char *err, size_t errSize) {
     if (!c || !elasticity) {
-        catSetErr(err, "ancfCatenaryElasticity: NULL argument");
+        ancf_set_error(err, errSize, "ancfCatenaryElasticity: NULL argument");
         return ANCF_EINVAL;
     }
-    if (!isfinite(force) || !(force > 0.0)) {
-        catSetErr(err, "ancfCatenaryElasticity: force = %g N: expected > 0", force);
-        return ANCF_EINVAL;
-    }
-    ancfStatus s = ancfCatenaryRestoreStatic(c, err);
+    ancfStatus s = ancf_check_range("ancfCatenaryElasticity", "force", force, 0, 1, INFINITY, 1,
+                                    err, errSize);
+    if (s != ANCF_OK) return s;
+    s = ancfCatenaryRestoreStatic(c, err, errSize);
     if (s != ANCF_OK) return s;
     ancfPointLoad load;
     load.p.wire = c->cw;
-    if ((s = ancfWireLocateX(c->mesh, c->cw, x, &load.p.s)) != ANCF_OK) {
-        catSetErr(err, "ancfCatenaryElasticity: x = %g m is not on the contact wire [0, %g] m", x,
+    if ((s = ancfWireLocateX(c->mesh, c->cw, x, &load.p.s, NULL, 0)) != ANCF_OK) {
+        ancf_set_error(err, errSize, "ancfCatenaryElasticity: x = %g m is not on the contact wire [0, %g] m", x,
                ancfCatenaryLength(c));
         return s;
     }
     load.fx = 0.0;
     load.fz = force;
     double r0[2], r1[2];
-    ancfWireEval(c->mesh, load.p, r0, NULL, NULL);
-    s = solveStatic(c->mesh, &load, 1, NULL, NULL, err);
+    ancfWireEval(c->mesh, load.p, r0, NULL, NULL, NULL, 0);
+    s = solveStatic(c->mesh, &load, 1, NULL, NULL, NULL, err, errSize);
     if (s == ANCF_OK) {
-        ancfWireEval(c->mesh, load.p, r1, NULL, NULL);
+        ancfWireEval(c->mesh, load.p, r1, NULL, NULL, NULL, 0);
         *elasticity = (r1[1] - r0[1]) / force;
     } else {
-        prefixErr(err, "static elasticity");
+        prefixErr(err, errSize, "static elasticity");
     }
-    ancfStatus s2 = ancfCatenaryRestoreStatic(c, s == ANCF_OK ? err : NULL);
+    ancfStatus s2 = ancfCatenaryRestoreStatic(c, s == ANCF_OK ? err : NULL, errSize);
     return s != ANCF_OK ? s : s2;
 }

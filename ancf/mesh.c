@@ -3,28 +3,20 @@
  * Everything a user can get wrong in a definition is checked here and reported with a
  * message that names the item (wire name, node, spring index) and what was expected. */
 #include <math.h>
-#include <stdarg.h>
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "ancf_internal.h"
 
-void ancf_err(char *err, const char *fmt, ...) {
-    if (!err) return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, ANCF_ERR_MAX, fmt, ap);
-    va_end(ap);
-}
-
-ancfStatus ancf_check_ready(const ancfMesh *m, const char *fn, char *err) {
+ancfStatus ancf_check_ready(const ancfMesh *m, const char *fn, char *err, size_t errSize) {
     if (!m) {
-        ancf_err(err, "%s: mesh is NULL", fn);
+        ancf_set_error(err, errSize, "%s: mesh is NULL", fn);
         return ANCF_EINVAL;
     }
     if (!m->finalized) {
-        ancf_err(err, "%s: call ancfMeshFinalize first", fn);
+        ancf_set_error(err, errSize, "%s: call ancfMeshFinalize first", fn);
         return ANCF_ESTATE;
     }
     return ANCF_OK;
@@ -55,6 +47,7 @@ ancfWireDef ancfDefaultWireDef(void) {
     d.material.alpha = 0.0125;
     d.material.beta = 1e-4;
     d.lambda0 = 1.0;
+    d.cookie = ANCF_DEF_COOKIE;
     return d;
 }
 
@@ -64,6 +57,7 @@ ancfSpringDef ancfDefaultSpringDef(void) {
     d.k = 1e5; /* EN 50318 dropper stiffness 100 000 N/m (en50318.md) */
     d.law = ANCF_SPRING_TENSION_ONLY;
     d.a.wire = d.b.wire = -1; /* must be set */
+    d.cookie = ANCF_DEF_COOKIE;
     return d;
 }
 
@@ -71,17 +65,22 @@ ancfGroundSpringDef ancfDefaultGroundSpringDef(void) {
     ancfGroundSpringDef d;
     memset(&d, 0, sizeof d);
     d.p.wire = -1; /* must be set; all stiffnesses zero until set */
+    d.cookie = ANCF_DEF_COOKIE;
     return d;
 }
 
-ancfMesh *ancfMeshCreate(char *err) {
-    ancfMesh *m = calloc(1, sizeof *m);
+ancfStatus ancfMeshCreate(ancfMesh **out, char *err, size_t errSize) {
+    if (!out) {
+        ancf_set_error(err, errSize, "ancfMeshCreate: out is NULL");
+        return ANCF_EINVAL;
+    }
+    ancfMesh *m = *out = calloc(1, sizeof *m);
     if (!m) {
-        ancf_err(err, "ancfMeshCreate: out of memory");
-        return NULL;
+        ancf_set_error(err, errSize, "ancfMeshCreate: out of memory");
+        return ANCF_ENOMEM;
     }
     m->g = 9.81; /* standard gravity rounded as in en50318.md (w = 1.35 * 9.81 N/m) */
-    return m;
+    return ANCF_OK;
 }
 
 void ancfMeshDestroy(ancfMesh *m) {
@@ -120,26 +119,25 @@ void ancfMeshSetLog(ancfMesh *m, ancfLogFn fn, void *user) {
     m->logUser = user;
 }
 
-ancfStatus ancfMeshSetGravity(ancfMesh *m, double g, char *err) {
+ancfStatus ancfMeshSetGravity(ancfMesh *m, double g, char *err, size_t errSize) {
     if (!m) {
-        ancf_err(err, "ancfMeshSetGravity: mesh is NULL");
+        ancf_set_error(err, errSize, "ancfMeshSetGravity: mesh is NULL");
         return ANCF_EINVAL;
     }
-    if (!isfinite(g)) {
-        ancf_err(err, "ancfMeshSetGravity: gravity must be a finite number [m/s^2], got %g", g);
+    if (ancf_check_range("ancfMeshSetGravity", "g", g, -INFINITY, 1, INFINITY, 1, err, errSize) !=
+        ANCF_OK)
         return ANCF_EINVAL;
-    }
     m->g = g;
     return ANCF_OK;
 }
 
-static int checkBuilding(ancfMesh *m, const char *fn, char *err) {
+static int checkBuilding(ancfMesh *m, const char *fn, char *err, size_t errSize) {
     if (!m) {
-        ancf_err(err, "%s: mesh is NULL", fn);
+        ancf_set_error(err, errSize, "%s: mesh is NULL", fn);
         return 0;
     }
     if (m->finalized) {
-        ancf_err(err, "%s: the mesh is finalised; its structure can no longer change", fn);
+        ancf_set_error(err, errSize, "%s: the mesh is finalised; its structure can no longer change", fn);
         return 0;
     }
     return 1;
@@ -149,82 +147,78 @@ static const char *wname(const ancfMesh *m, int w) {
     return (w >= 0 && w < m->nWires && m->wires[w].name[0]) ? m->wires[w].name : "(unnamed)";
 }
 
-int ancfMeshAddWire(ancfMesh *m, const ancfWireDef *def, char *err) {
-    if (!checkBuilding(m, "ancfMeshAddWire", err)) return -1;
-    if (!def) {
-        ancf_err(err, "ancfMeshAddWire: def is NULL");
-        return -1;
-    }
-    const char *nm = def->name ? def->name : "(unnamed)";
+/* Status of an add: EINVAL for a NULL mesh, ESTATE for a finalised one. */
+static ancfStatus buildingStatus(const ancfMesh *m) { return m ? ANCF_ESTATE : ANCF_EINVAL; }
+
+ancfStatus ancfMeshAddWire(ancfMesh *m, const ancfWireDef *def, int *index, char *err,
+                           size_t errSize) {
+    if (index) *index = -1;
+    if (!checkBuilding(m, "ancfMeshAddWire", err, errSize)) return buildingStatus(m);
+    ancfStatus st = ANCF_CHECK_DEF(def, "ancfMeshAddWire", "ancfWireDef", err, errSize);
+    if (st != ANCF_OK) return st;
+    char ctx[128], field[64];
+    snprintf(ctx, sizeof ctx, "ancfMeshAddWire: wire '%s'", def->name ? def->name : "(unnamed)");
     int n = def->nodeCount;
-    if (n < 2) {
-        ancf_err(err,
-                 "ancfMeshAddWire: wire '%s': nodeCount = %d, expected >= 2 (one element "
-                 "at least)",
-                 nm, n);
-        return -1;
-    }
+    if ((st = ancf_check_int(ctx, "ancfWireDef.nodeCount", n, 2, LONG_MAX, err, errSize)) !=
+        ANCF_OK)
+        return st;
     if (!def->x || !def->z) {
-        ancf_err(err, "ancfMeshAddWire: wire '%s': x and z positions must be given", nm);
-        return -1;
+        ancf_set_error(err, errSize, "%s: ancfWireDef.%s is NULL, expected %d positions", ctx,
+                       def->x ? "z" : "x", n);
+        return ANCF_EINVAL;
     }
-    const ancfMaterialDef *mt = &def->material;
-    if (!(mt->EA > 0.0) || !isfinite(mt->EA)) {
-        ancf_err(err, "ancfMeshAddWire: wire '%s': EA = %g N, expected > 0", nm, mt->EA);
-        return -1;
-    }
-    if (!(mt->EI >= 0.0) || !isfinite(mt->EI)) {
-        ancf_err(err, "ancfMeshAddWire: wire '%s': EI = %g N m^2, expected >= 0", nm, mt->EI);
-        return -1;
-    }
-    if (!(mt->rhoA > 0.0) || !isfinite(mt->rhoA)) {
-        ancf_err(err, "ancfMeshAddWire: wire '%s': rhoA = %g kg/m, expected > 0", nm, mt->rhoA);
-        return -1;
-    }
-    if (!(mt->alpha >= 0.0) || !(mt->beta >= 0.0) || !isfinite(mt->alpha) || !isfinite(mt->beta)) {
-        ancf_err(err,
-                 "ancfMeshAddWire: wire '%s': Rayleigh alpha = %g 1/s, beta = %g s, "
-                 "expected >= 0",
-                 nm, mt->alpha, mt->beta);
-        return -1;
-    }
+    const ancfMaterial *mt = &def->material;
+    const double inf = INFINITY;
+    if ((st = ancf_check_range(ctx, "ancfWireDef.material.EA", mt->EA, 0, 1, inf, 1, err,
+                               errSize)) != ANCF_OK ||
+        (st = ancf_check_range(ctx, "ancfWireDef.material.EI", mt->EI, 0, 0, inf, 1, err,
+                               errSize)) != ANCF_OK ||
+        (st = ancf_check_range(ctx, "ancfWireDef.material.rhoA", mt->rhoA, 0, 1, inf, 1, err,
+                               errSize)) != ANCF_OK ||
+        (st = ancf_check_range(ctx, "ancfWireDef.material.alpha", mt->alpha, 0, 0, inf, 1, err,
+                               errSize)) != ANCF_OK ||
+        (st = ancf_check_range(ctx, "ancfWireDef.material.beta", mt->beta, 0, 0, inf, 1, err,
+                               errSize)) != ANCF_OK)
+        return st;
+    const double *arrays[4] = {def->x, def->z, def->slopeX, def->slopeZ};
+    static const char *arrayNames[4] = {"x", "z", "slopeX", "slopeZ"};
     for (int k = 0; k < n; k++) {
-        if (!isfinite(def->x[k]) || !isfinite(def->z[k]) ||
-            (def->slopeX && !isfinite(def->slopeX[k])) ||
-            (def->slopeZ && !isfinite(def->slopeZ[k]))) {
-            ancf_err(err, "ancfMeshAddWire: wire '%s': node %d has a non-finite coordinate", nm, k);
-            return -1;
+        for (int a = 0; a < 4; a++) {
+            if (!arrays[a]) continue;
+            snprintf(field, sizeof field, "ancfWireDef.%s[%d]", arrayNames[a], k);
+            if ((st = ancf_check_range(ctx, field, arrays[a][k], -inf, 1, inf, 1, err, errSize)) !=
+                ANCF_OK)
+                return st;
         }
         if (def->slopeX && def->slopeZ && !(hypot(def->slopeX[k], def->slopeZ[k]) > 1e-6)) {
-            ancf_err(err,
-                     "ancfMeshAddWire: wire '%s': node %d has a zero slope (dx/ds, dz/ds) = "
-                     "(%g, %g); expected a tangent of length ~1",
-                     nm, k, def->slopeX[k], def->slopeZ[k]);
-            return -1;
+            ancf_set_error(err, errSize,
+                           "%s: node %d has a zero slope (dx/ds, dz/ds) = (%g, %g); expected a "
+                           "tangent of length ~1",
+                           ctx, k, def->slopeX[k], def->slopeZ[k]);
+            return ANCF_EINVAL;
         }
     }
     for (int j = 0; j + 1 < n; j++) {
         double l = hypot(def->x[j + 1] - def->x[j], def->z[j + 1] - def->z[j]);
         if (!(l > 1e-9)) {
-            ancf_err(err,
-                     "ancfMeshAddWire: wire '%s': element %d (nodes %d-%d) has length %g m, "
-                     "expected > 0 (coincident nodes)",
-                     nm, j, j, j + 1, l);
-            return -1;
+            ancf_set_error(err, errSize,
+                           "%s: element %d (nodes %d-%d) has length %g m, expected > 0 "
+                           "(coincident nodes)",
+                           ctx, j, j, j + 1, l);
+            return ANCF_EINVAL;
         }
+        if (def->elementLambda0)
+            snprintf(field, sizeof field, "ancfWireDef.elementLambda0[%d]", j);
+        else
+            snprintf(field, sizeof field, "ancfWireDef.lambda0");
         double lam = def->elementLambda0 ? def->elementLambda0[j] : def->lambda0;
-        if (!(lam > 0.0 && lam <= 1.5)) {
-            ancf_err(err,
-                     "ancfMeshAddWire: wire '%s': element %d: lambda0 = %g, expected in "
-                     "(0, 1.5]",
-                     nm, j, lam);
-            return -1;
-        }
+        if ((st = ancf_check_range(ctx, field, lam, 0, 1, 1.5, 0, err, errSize)) != ANCF_OK)
+            return st;
     }
     if (!grow((void **)&m->wires, &m->capWires, m->nWires + 1, sizeof(ancfWire)) ||
         !grow((void **)&m->elems, &m->capElems, m->nElems + n - 1, sizeof(ancfElem))) {
-        ancf_err(err, "ancfMeshAddWire: out of memory");
-        return -1;
+        ancf_set_error(err, errSize, "ancfMeshAddWire: out of memory");
+        return ANCF_ENOMEM;
     }
     /* node arrays share one capacity: fix (1 per node), q and v (4 per node) */
     if (m->nNodes + n > m->capNodes) {
@@ -284,11 +278,12 @@ int ancfMeshAddWire(ancfMesh *m, const ancfWireDef *def, char *err) {
         m->nNodes += n;
         m->nElems += n - 1;
         m->nWires++;
-        return w;
+        if (index) *index = w;
+        return ANCF_OK;
     }
 oom:
-    ancf_err(err, "ancfMeshAddWire: out of memory");
-    return -1;
+    ancf_set_error(err, errSize, "ancfMeshAddWire: out of memory");
+    return ANCF_ENOMEM;
 }
 
 int ancfWireNode(const ancfMesh *m, int wire, int k) {
@@ -297,32 +292,32 @@ int ancfWireNode(const ancfMesh *m, int wire, int k) {
 }
 
 int ancfWireNodeCount(const ancfMesh *m, int wire) {
-    if (!m || wire < 0 || wire >= m->nWires) return 0;
+    if (!m || wire < 0 || wire >= m->nWires) return -1;
     return m->wires[wire].nodeCount;
 }
 
 double ancfWireLength(const ancfMesh *m, int wire) {
-    if (!m || wire < 0 || wire >= m->nWires) return 0.0;
+    if (!m || wire < 0 || wire >= m->nWires) return NAN;
     return m->wires[wire].length;
 }
 
 double ancfWireNodeS(const ancfMesh *m, int wire, int k) {
-    if (!m || wire < 0 || wire >= m->nWires || k < 0 || k >= m->wires[wire].nodeCount) return 0.0;
+    if (!m || wire < 0 || wire >= m->nWires || k < 0 || k >= m->wires[wire].nodeCount) return NAN;
     const ancfWire *w = &m->wires[wire];
     if (k == w->nodeCount - 1) return w->length;
     return m->elems[w->firstElem + k].s0;
 }
 
 ancfStatus ancf_resolve(const ancfMesh *m, ancfPoint p, ancfMatPt *mp, const char *what,
-                        char *err) {
+                        char *err, size_t errSize) {
     if (p.wire < 0 || p.wire >= m->nWires) {
-        ancf_err(err, "%s: unknown wire %d (the mesh has %d wires)", what, p.wire, m->nWires);
+        ancf_set_error(err, errSize, "%s: unknown wire %d (the mesh has %d wires)", what, p.wire, m->nWires);
         return ANCF_EINVAL;
     }
     const ancfWire *w = &m->wires[p.wire];
     double tol = 1e-9 * (1.0 + w->length);
     if (!isfinite(p.s) || p.s < -tol || p.s > w->length + tol) {
-        ancf_err(err, "%s: s = %g m is outside wire '%s' (0 .. %g m)", what, p.s, wname(m, p.wire),
+        ancf_set_error(err, errSize, "%s: s = %g m is outside wire '%s' (0 .. %g m)", what, p.s, wname(m, p.wire),
                  w->length);
         return ANCF_EINVAL;
     }
@@ -345,15 +340,15 @@ ancfStatus ancf_resolve(const ancfMesh *m, ancfPoint p, ancfMatPt *mp, const cha
     return ANCF_OK;
 }
 
-ancfStatus ancfMeshFixNode(ancfMesh *m, int node, int mask, char *err) {
-    if (!checkBuilding(m, "ancfMeshFixNode", err)) return m ? ANCF_ESTATE : ANCF_EINVAL;
+ancfStatus ancfMeshFixNode(ancfMesh *m, int node, int mask, char *err, size_t errSize) {
+    if (!checkBuilding(m, "ancfMeshFixNode", err, errSize)) return buildingStatus(m);
     if (node < 0 || node >= m->nNodes) {
-        ancf_err(err, "ancfMeshFixNode: node %d does not exist (the mesh has %d nodes)", node,
+        ancf_set_error(err, errSize, "ancfMeshFixNode: node %d does not exist (the mesh has %d nodes)", node,
                  m->nNodes);
         return ANCF_EINVAL;
     }
     if (mask & ~ANCF_FIX_ALL) {
-        ancf_err(err, "ancfMeshFixNode: node %d: mask 0x%x has bits outside ANCF_FIX_ALL", node,
+        ancf_set_error(err, errSize, "ancfMeshFixNode: node %d: mask 0x%x has bits outside ANCF_FIX_ALL", node,
                  (unsigned)mask);
         return ANCF_EINVAL;
     }
@@ -361,203 +356,223 @@ ancfStatus ancfMeshFixNode(ancfMesh *m, int node, int mask, char *err) {
     return ANCF_OK;
 }
 
-int ancfMeshAddSpring(ancfMesh *m, const ancfSpringDef *def, char *err) {
-    if (!checkBuilding(m, "ancfMeshAddSpring", err)) return -1;
-    if (!def) {
-        ancf_err(err, "ancfMeshAddSpring: def is NULL");
-        return -1;
-    }
+ancfStatus ancfMeshAddSpring(ancfMesh *m, const ancfSpringDef *def, int *index, char *err,
+                             size_t errSize) {
+    if (index) *index = -1;
+    if (!checkBuilding(m, "ancfMeshAddSpring", err, errSize)) return buildingStatus(m);
+    ancfStatus st = ANCF_CHECK_DEF(def, "ancfMeshAddSpring", "ancfSpringDef", err, errSize);
+    if (st != ANCF_OK) return st;
     int i = m->nSprings;
-    char what[64];
-    snprintf(what, sizeof what, "ancfMeshAddSpring: spring %d end a", i);
+    char ctx[96], what[160];
+    snprintf(ctx, sizeof ctx, "ancfMeshAddSpring: spring %d", i);
     ancfSpring sp;
     memset(&sp, 0, sizeof sp);
-    if (ancf_resolve(m, def->a, &sp.a, what, err) != ANCF_OK) return -1;
-    snprintf(what, sizeof what, "ancfMeshAddSpring: spring %d end b", i);
-    if (ancf_resolve(m, def->b, &sp.b, what, err) != ANCF_OK) return -1;
-    if (!(def->k > 0.0) || !isfinite(def->k)) {
-        ancf_err(err, "ancfMeshAddSpring: spring %d: k = %g N/m, expected > 0", i, def->k);
-        return -1;
-    }
-    if (!(def->c >= 0.0) || !isfinite(def->c) || !(def->mass >= 0.0) || !isfinite(def->mass)) {
-        ancf_err(err,
-                 "ancfMeshAddSpring: spring %d: c = %g N s/m and mass = %g kg, expected "
-                 ">= 0",
-                 i, def->c, def->mass);
-        return -1;
-    }
-    if (!(def->freeLength >= 0.0) || !isfinite(def->freeLength)) {
-        ancf_err(err, "ancfMeshAddSpring: spring %d: freeLength = %g m, expected >= 0", i,
-                 def->freeLength);
-        return -1;
-    }
+    snprintf(what, sizeof what, "%s: ancfSpringDef.a", ctx);
+    if ((st = ancf_resolve(m, def->a, &sp.a, what, err, errSize)) != ANCF_OK) return st;
+    snprintf(what, sizeof what, "%s: ancfSpringDef.b", ctx);
+    if ((st = ancf_resolve(m, def->b, &sp.b, what, err, errSize)) != ANCF_OK) return st;
+    const double inf = INFINITY;
+    if ((st = ancf_check_range(ctx, "ancfSpringDef.k", def->k, 0, 1, inf, 1, err, errSize)) !=
+            ANCF_OK ||
+        (st = ancf_check_range(ctx, "ancfSpringDef.c", def->c, 0, 0, inf, 1, err, errSize)) !=
+            ANCF_OK ||
+        (st = ancf_check_range(ctx, "ancfSpringDef.freeLength", def->freeLength, 0, 0, inf, 1, err,
+                               errSize)) != ANCF_OK ||
+        (st = ancf_check_range(ctx, "ancfSpringDef.mass", def->mass, 0, 0, inf, 1, err,
+                               errSize)) != ANCF_OK)
+        return st;
     if (def->law != ANCF_SPRING_LINEAR && def->law != ANCF_SPRING_TENSION_ONLY) {
-        ancf_err(err, "ancfMeshAddSpring: spring %d: unknown law %d", i, (int)def->law);
-        return -1;
+        ancf_set_error(err, errSize,
+                       "%s: ancfSpringDef.law = %d, expected ANCF_SPRING_LINEAR or "
+                       "ANCF_SPRING_TENSION_ONLY",
+                       ctx, (int)def->law);
+        return ANCF_EINVAL;
     }
     if (!grow((void **)&m->springs, &m->capSprings, i + 1, sizeof(ancfSpring))) {
-        ancf_err(err, "ancfMeshAddSpring: out of memory");
-        return -1;
+        ancf_set_error(err, errSize, "ancfMeshAddSpring: out of memory");
+        return ANCF_ENOMEM;
     }
     sp.def = *def;
     sp.forced = -1;
     m->springs[i] = sp;
     m->nSprings++;
-    return i;
+    if (index) *index = i;
+    return ANCF_OK;
 }
 
-int ancfMeshAddGroundSpring(ancfMesh *m, const ancfGroundSpringDef *def, char *err) {
-    if (!checkBuilding(m, "ancfMeshAddGroundSpring", err)) return -1;
-    if (!def) {
-        ancf_err(err, "ancfMeshAddGroundSpring: def is NULL");
-        return -1;
-    }
+ancfStatus ancfMeshAddGroundSpring(ancfMesh *m, const ancfGroundSpringDef *def, int *index,
+                                   char *err, size_t errSize) {
+    if (index) *index = -1;
+    if (!checkBuilding(m, "ancfMeshAddGroundSpring", err, errSize)) return buildingStatus(m);
+    ancfStatus st =
+        ANCF_CHECK_DEF(def, "ancfMeshAddGroundSpring", "ancfGroundSpringDef", err, errSize);
+    if (st != ANCF_OK) return st;
     int i = m->nGs;
-    char what[64];
-    snprintf(what, sizeof what, "ancfMeshAddGroundSpring: ground spring %d", i);
+    char ctx[96], what[160];
+    snprintf(ctx, sizeof ctx, "ancfMeshAddGroundSpring: ground spring %d", i);
+    snprintf(what, sizeof what, "%s: ancfGroundSpringDef.p", ctx);
     ancfGSpring g;
-    if (ancf_resolve(m, def->p, &g.p, what, err) != ANCF_OK) return -1;
-    double vals[8] = {def->kx,      def->kz,      def->cx,       def->cz,
-                      def->anchorX, def->anchorZ, def->preloadX, def->preloadZ};
-    for (int k = 0; k < 8; k++)
-        if (!isfinite(vals[k])) {
-            ancf_err(err, "%s: a non-finite value in the definition", what);
-            return -1;
-        }
-    if (def->kx < 0 || def->kz < 0 || def->cx < 0 || def->cz < 0) {
-        ancf_err(err, "%s: kx = %g, kz = %g N/m, cx = %g, cz = %g N s/m, expected >= 0", what,
-                 def->kx, def->kz, def->cx, def->cz);
-        return -1;
+    if ((st = ancf_resolve(m, def->p, &g.p, what, err, errSize)) != ANCF_OK) return st;
+    const double inf = INFINITY;
+    const double vals[8] = {def->anchorX, def->anchorZ, def->kx,       def->kz,
+                            def->cx,      def->cz,      def->preloadX, def->preloadZ};
+    static const char *names[8] = {
+        "ancfGroundSpringDef.anchorX", "ancfGroundSpringDef.anchorZ", "ancfGroundSpringDef.kx",
+        "ancfGroundSpringDef.kz",      "ancfGroundSpringDef.cx",      "ancfGroundSpringDef.cz",
+        "ancfGroundSpringDef.preloadX", "ancfGroundSpringDef.preloadZ"};
+    for (int k = 0; k < 8; k++) {
+        int nonNegative = k >= 2 && k < 6; /* stiffnesses and dampers */
+        st = ancf_check_range(ctx, names[k], vals[k], nonNegative ? 0 : -inf, !nonNegative, inf, 1,
+                              err, errSize);
+        if (st != ANCF_OK) return st;
     }
     if (!grow((void **)&m->gs, &m->capGs, i + 1, sizeof(ancfGSpring))) {
-        ancf_err(err, "ancfMeshAddGroundSpring: out of memory");
-        return -1;
+        ancf_set_error(err, errSize, "ancfMeshAddGroundSpring: out of memory");
+        return ANCF_ENOMEM;
     }
     g.def = *def;
     m->gs[i] = g;
     m->nGs++;
-    return i;
+    if (index) *index = i;
+    return ANCF_OK;
 }
 
-int ancfMeshAddPointMass(ancfMesh *m, ancfPoint p, double mass, char *err) {
-    if (!checkBuilding(m, "ancfMeshAddPointMass", err)) return -1;
+ancfStatus ancfMeshAddPointMass(ancfMesh *m, ancfPoint p, double mass, int *index, char *err,
+                                size_t errSize) {
+    if (index) *index = -1;
+    if (!checkBuilding(m, "ancfMeshAddPointMass", err, errSize)) return buildingStatus(m);
     int i = m->nPm;
-    char what[64];
+    char what[96];
     snprintf(what, sizeof what, "ancfMeshAddPointMass: point mass %d", i);
     ancfPMass pm;
-    if (ancf_resolve(m, p, &pm.p, what, err) != ANCF_OK) return -1;
-    if (!(mass >= 0.0) || !isfinite(mass)) {
-        ancf_err(err, "%s: mass = %g kg, expected >= 0", what, mass);
-        return -1;
-    }
+    ancfStatus st = ancf_resolve(m, p, &pm.p, what, err, errSize);
+    if (st != ANCF_OK) return st;
+    if ((st = ancf_check_range(what, "mass", mass, 0, 0, INFINITY, 1, err, errSize)) != ANCF_OK)
+        return st;
     if (!grow((void **)&m->pm, &m->capPm, i + 1, sizeof(ancfPMass))) {
-        ancf_err(err, "ancfMeshAddPointMass: out of memory");
-        return -1;
+        ancf_set_error(err, errSize, "ancfMeshAddPointMass: out of memory");
+        return ANCF_ENOMEM;
     }
     pm.m = mass;
     m->pm[i] = pm;
     m->nPm++;
-    return i;
+    if (index) *index = i;
+    return ANCF_OK;
 }
 
-int ancfMeshAddPointForce(ancfMesh *m, ancfPoint p, double fx, double fz, char *err) {
-    if (!checkBuilding(m, "ancfMeshAddPointForce", err)) return -1;
+/* Both components of a force finite; EINVAL naming ctx and the component. */
+static ancfStatus checkForce(const char *ctx, double fx, double fz, char *err, size_t errSize) {
+    ancfStatus st = ancf_check_range(ctx, "fx", fx, -INFINITY, 1, INFINITY, 1, err, errSize);
+    if (st == ANCF_OK) st = ancf_check_range(ctx, "fz", fz, -INFINITY, 1, INFINITY, 1, err, errSize);
+    return st;
+}
+
+ancfStatus ancfMeshAddPointForce(ancfMesh *m, ancfPoint p, double fx, double fz, int *index,
+                                 char *err, size_t errSize) {
+    if (index) *index = -1;
+    if (!checkBuilding(m, "ancfMeshAddPointForce", err, errSize)) return buildingStatus(m);
     int i = m->nPf;
-    char what[64];
+    char what[96];
     snprintf(what, sizeof what, "ancfMeshAddPointForce: point force %d", i);
     ancfPForce pf;
-    if (ancf_resolve(m, p, &pf.p, what, err) != ANCF_OK) return -1;
-    if (!isfinite(fx) || !isfinite(fz)) {
-        ancf_err(err, "%s: force (%g, %g) N is not finite", what, fx, fz);
-        return -1;
-    }
+    ancfStatus st = ancf_resolve(m, p, &pf.p, what, err, errSize);
+    if (st != ANCF_OK) return st;
+    if ((st = checkForce(what, fx, fz, err, errSize)) != ANCF_OK) return st;
     if (!grow((void **)&m->pf, &m->capPf, i + 1, sizeof(ancfPForce))) {
-        ancf_err(err, "ancfMeshAddPointForce: out of memory");
-        return -1;
+        ancf_set_error(err, errSize, "ancfMeshAddPointForce: out of memory");
+        return ANCF_ENOMEM;
     }
     pf.fx = fx;
     pf.fz = fz;
     m->pf[i] = pf;
     m->nPf++;
-    return i;
+    if (index) *index = i;
+    return ANCF_OK;
 }
 
 /* ---- values that may change after finalising ---- */
 
-ancfStatus ancfMeshSetSpringFreeLength(ancfMesh *m, int spring, double freeLength, char *err) {
+ancfStatus ancfMeshSetSpringFreeLength(ancfMesh *m, int spring, double freeLength, char *err,
+                                       size_t errSize) {
     if (!m || spring < 0 || spring >= m->nSprings) {
-        ancf_err(err, "ancfMeshSetSpringFreeLength: spring %d does not exist", spring);
+        ancf_set_error(err, errSize, "ancfMeshSetSpringFreeLength: spring %d does not exist",
+                       spring);
         return ANCF_EINVAL;
     }
-    if (!(freeLength >= 0.0) || !isfinite(freeLength)) {
-        ancf_err(err, "ancfMeshSetSpringFreeLength: spring %d: freeLength = %g m, expected >= 0",
-                 spring, freeLength);
-        return ANCF_EINVAL;
-    }
+    char ctx[96];
+    snprintf(ctx, sizeof ctx, "ancfMeshSetSpringFreeLength: spring %d", spring);
+    ancfStatus st = ancf_check_range(ctx, "freeLength", freeLength, 0, 0, INFINITY, 1, err, errSize);
+    if (st != ANCF_OK) return st;
     m->springs[spring].def.freeLength = freeLength;
     return ANCF_OK;
 }
 
-static int checkGs(ancfMesh *m, int gs, const char *fn, double a, double b, char *err) {
+/* An existing ground spring and two finite values named na, nb. */
+static ancfStatus checkGs(ancfMesh *m, int gs, const char *fn, double a, const char *na, double b,
+                          const char *nb, char *err, size_t errSize) {
     if (!m || gs < 0 || gs >= m->nGs) {
-        ancf_err(err, "%s: ground spring %d does not exist", fn, gs);
-        return 0;
+        ancf_set_error(err, errSize, "%s: ground spring %d does not exist", fn, gs);
+        return ANCF_EINVAL;
     }
-    if (!isfinite(a) || !isfinite(b)) {
-        ancf_err(err, "%s: ground spring %d: values (%g, %g) are not finite", fn, gs, a, b);
-        return 0;
-    }
-    return 1;
+    char ctx[128];
+    snprintf(ctx, sizeof ctx, "%s: ground spring %d", fn, gs);
+    ancfStatus st = ancf_check_range(ctx, na, a, -INFINITY, 1, INFINITY, 1, err, errSize);
+    if (st == ANCF_OK) st = ancf_check_range(ctx, nb, b, -INFINITY, 1, INFINITY, 1, err, errSize);
+    return st;
 }
 
-ancfStatus ancfMeshSetGroundSpringPreload(ancfMesh *m, int gs, double fx, double fz, char *err) {
-    if (!checkGs(m, gs, "ancfMeshSetGroundSpringPreload", fx, fz, err)) return ANCF_EINVAL;
+ancfStatus ancfMeshSetGroundSpringPreload(ancfMesh *m, int gs, double fx, double fz, char *err,
+                                          size_t errSize) {
+    ancfStatus st =
+        checkGs(m, gs, "ancfMeshSetGroundSpringPreload", fx, "fx", fz, "fz", err, errSize);
+    if (st != ANCF_OK) return st;
     m->gs[gs].def.preloadX = fx;
     m->gs[gs].def.preloadZ = fz;
     return ANCF_OK;
 }
 
-ancfStatus ancfMeshSetGroundSpringAnchor(ancfMesh *m, int gs, double x, double z, char *err) {
-    if (!checkGs(m, gs, "ancfMeshSetGroundSpringAnchor", x, z, err)) return ANCF_EINVAL;
+ancfStatus ancfMeshSetGroundSpringAnchor(ancfMesh *m, int gs, double x, double z, char *err,
+                                         size_t errSize) {
+    ancfStatus st = checkGs(m, gs, "ancfMeshSetGroundSpringAnchor", x, "x", z, "z", err, errSize);
+    if (st != ANCF_OK) return st;
     m->gs[gs].def.anchorX = x;
     m->gs[gs].def.anchorZ = z;
     return ANCF_OK;
 }
 
-ancfStatus ancfMeshSetPointForce(ancfMesh *m, int pf, double fx, double fz, char *err) {
+ancfStatus ancfMeshSetPointForce(ancfMesh *m, int pf, double fx, double fz, char *err,
+                                 size_t errSize) {
     if (!m || pf < 0 || pf >= m->nPf) {
-        ancf_err(err, "ancfMeshSetPointForce: point force %d does not exist", pf);
+        ancf_set_error(err, errSize, "ancfMeshSetPointForce: point force %d does not exist", pf);
         return ANCF_EINVAL;
     }
-    if (!isfinite(fx) || !isfinite(fz)) {
-        ancf_err(err, "ancfMeshSetPointForce: point force %d: (%g, %g) N is not finite", pf, fx,
-                 fz);
-        return ANCF_EINVAL;
-    }
+    char ctx[96];
+    snprintf(ctx, sizeof ctx, "ancfMeshSetPointForce: point force %d", pf);
+    ancfStatus st = checkForce(ctx, fx, fz, err, errSize);
+    if (st != ANCF_OK) return st;
     m->pf[pf].fx = fx;
     m->pf[pf].fz = fz;
     return ANCF_OK;
 }
 
 ancfStatus ancfMeshSetElementLambda0(ancfMesh *m, int wire, int element, double lambda0,
-                                     char *err) {
+                                     char *err, size_t errSize) {
     if (!m || wire < 0 || wire >= m->nWires) {
-        ancf_err(err, "ancfMeshSetElementLambda0: unknown wire %d", wire);
+        ancf_set_error(err, errSize, "ancfMeshSetElementLambda0: unknown wire %d", wire);
         return ANCF_EINVAL;
     }
     const ancfWire *w = &m->wires[wire];
     if (element < 0 || element >= w->nodeCount - 1) {
-        ancf_err(err, "ancfMeshSetElementLambda0: wire '%s' has no element %d (0..%d)",
-                 wname(m, wire), element, w->nodeCount - 2);
+        ancf_set_error(err, errSize,
+                       "ancfMeshSetElementLambda0: wire '%s' has no element %d (0..%d)",
+                       wname(m, wire), element, w->nodeCount - 2);
         return ANCF_EINVAL;
     }
-    if (!(lambda0 > 0.0 && lambda0 <= 1.5)) {
-        ancf_err(err,
-                 "ancfMeshSetElementLambda0: wire '%s' element %d: lambda0 = %g, expected "
-                 "in (0, 1.5]",
-                 wname(m, wire), element, lambda0);
-        return ANCF_EINVAL;
-    }
+    char ctx[128];
+    snprintf(ctx, sizeof ctx, "ancfMeshSetElementLambda0: wire '%s' element %d", wname(m, wire),
+             element);
+    ancfStatus st = ancf_check_range(ctx, "lambda0", lambda0, 0, 1, 1.5, 0, err, errSize);
+    if (st != ANCF_OK) return st;
     m->elems[w->firstElem + element].lambda0 = lambda0;
     return ANCF_OK;
 }
@@ -583,9 +598,10 @@ void ancfMeshGetState(const ancfMesh *m, double *q, double *v) {
     if (v) memcpy(v, m->v, 4 * (size_t)m->nNodes * sizeof(double));
 }
 
-ancfStatus ancfMeshSetState(ancfMesh *m, const double *q, const double *v, char *err) {
+ancfStatus ancfMeshSetState(ancfMesh *m, const double *q, const double *v, char *err,
+                            size_t errSize) {
     if (!m) {
-        ancf_err(err, "ancfMeshSetState: mesh is NULL");
+        ancf_set_error(err, errSize, "ancfMeshSetState: mesh is NULL");
         return ANCF_EINVAL;
     }
     int n = 4 * m->nNodes;
@@ -593,7 +609,7 @@ ancfStatus ancfMeshSetState(ancfMesh *m, const double *q, const double *v, char 
         if ((q && !isfinite(q[i])) || (v && !isfinite(v[i]))) {
             char where[96];
             ancf_coord_name(m, i, where, sizeof where);
-            ancf_err(err, "ancfMeshSetState: non-finite value at %s", where);
+            ancf_set_error(err, errSize, "ancfMeshSetState: non-finite value at %s", where);
             return ANCF_ENAN;
         }
     }

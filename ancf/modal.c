@@ -118,19 +118,17 @@ static int denseGeneralEig(int p, double *Kr, double *Mr, double *lam, double *Z
     return 1;
 }
 
-ancfStatus ancfModalAnalysis(ancfMesh *m, int count, double *freqs, double *modes, char *err) {
-    ancfStatus ready = ancf_check_ready(m, "ancfModalAnalysis", err);
+ancfStatus ancfModalAnalysis(ancfMesh *m, int count, double *freqs, double *modes, char *err,
+                             size_t errSize) {
+    ancfStatus ready = ancf_check_ready(m, "ancfModalAnalysis", err, errSize);
     if (ready != ANCF_OK) return ready;
     if (!freqs) {
-        ancf_err(err, "ancfModalAnalysis: freqs is NULL");
+        ancf_set_error(err, errSize, "ancfModalAnalysis: freqs is NULL");
         return ANCF_EINVAL;
     }
     int n = m->nFree;
-    if (count < 1 || count > n) {
-        ancf_err(err, "ancfModalAnalysis: count = %d, expected 1 .. %d (free coordinates)", count,
-                 n);
-        return ANCF_EINVAL;
-    }
+    ancfStatus cs = ancf_check_int("ancfModalAnalysis", "count", count, 1, n, err, errSize);
+    if (cs != ANCF_OK) return cs;
     int p = 2 * count > count + 8 ? 2 * count : count + 8;
     if (p > n) p = n;
     size_t nnz = ((const int *)m->A->p)[n];
@@ -142,7 +140,7 @@ ancfStatus ancfModalAnalysis(ancfMesh *m, int count, double *freqs, double *mode
     double *lam = malloc((size_t)2 * p * sizeof(double));
     ancfStatus st = ANCF_OK;
     if (!Kx || !X || !Y || !KY || !MY || !dense || !lam) {
-        ancf_err(err, "ancfModalAnalysis: out of memory");
+        ancf_set_error(err, errSize, "ancfModalAnalysis: out of memory");
         st = ANCF_ENOMEM;
         goto done;
     }
@@ -151,7 +149,7 @@ ancfStatus ancfModalAnalysis(ancfMesh *m, int count, double *freqs, double *mode
 
     /* tangent stiffness about the current state (velocities play no part) */
     ancf_assemble(m, m->q, NULL, 0.0, 1.0, 0.0, Kx);
-    st = ancf_factor(m, m->L, Kx, "ancfModalAnalysis", err);
+    st = ancf_factor(m, m->L, Kx, "ancfModalAnalysis", err, errSize);
     if (st != ANCF_OK) goto done;
 
     /* deterministic pseudo-random start block */
@@ -168,7 +166,7 @@ ancfStatus ancfModalAnalysis(ancfMesh *m, int count, double *freqs, double *mode
         for (int j = 0; j < p; j++) {
             double *xj = X + (size_t)j * n, *yj = Y + (size_t)j * n, *myj = MY + (size_t)j * n;
             ancf_symv(m, m->Mx, xj, myj);
-            st = ancf_solve(m, m->L, myj, yj, err);
+            st = ancf_solve(m, m->L, myj, yj, err, errSize);
             if (st != ANCF_OK) goto done;
             ancf_symv(m, m->Mx, yj, myj);
             double s = 0.0;
@@ -194,7 +192,7 @@ ancfStatus ancfModalAnalysis(ancfMesh *m, int count, double *freqs, double *mode
                 Mr[a * p + b] = Mr[b * p + a] = mm;
             }
         if (!denseGeneralEig(p, Kr, Mr, lam, Z, W)) {
-            ancf_err(err, "ancfModalAnalysis: the iteration block lost rank (Mr not positive "
+            ancf_set_error(err, errSize, "ancfModalAnalysis: the iteration block lost rank (Mr not positive "
                           "definite); try a smaller count");
             st = ANCF_ESINGULAR;
             goto done;
@@ -216,7 +214,7 @@ ancfStatus ancfModalAnalysis(ancfMesh *m, int count, double *freqs, double *mode
         memcpy(lamOld, lam, (size_t)p * sizeof(double));
     }
     if (!converged) {
-        ancf_err(err, "ancfModalAnalysis: subspace iteration did not converge in 300 iterations");
+        ancf_set_error(err, errSize, "ancfModalAnalysis: subspace iteration did not converge in 300 iterations");
         st = ANCF_ENOCONV;
         goto done;
     }

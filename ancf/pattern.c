@@ -134,17 +134,17 @@ static void releaseFinal(ancfMesh *m) {
     m->fwork = m->rwork = m->Mx = m->MAx = NULL;
 }
 
-ancfStatus ancfMeshFinalize(ancfMesh *m, char *err) {
+ancfStatus ancfMeshFinalize(ancfMesh *m, char *err, size_t errSize) {
     if (!m) {
-        ancf_err(err, "ancfMeshFinalize: mesh is NULL");
+        ancf_set_error(err, errSize, "ancfMeshFinalize: mesh is NULL");
         return ANCF_EINVAL;
     }
     if (m->finalized) {
-        ancf_err(err, "ancfMeshFinalize: the mesh is already finalised");
+        ancf_set_error(err, errSize, "ancfMeshFinalize: the mesh is already finalised");
         return ANCF_ESTATE;
     }
     if (m->nWires == 0) {
-        ancf_err(err, "ancfMeshFinalize: the mesh has no wire");
+        ancf_set_error(err, errSize, "ancfMeshFinalize: the mesh has no wire");
         return ANCF_EINVAL;
     }
     releaseFinal(m);
@@ -156,7 +156,7 @@ ancfStatus ancfMeshFinalize(ancfMesh *m, char *err) {
     for (int i = 0; i < nc; i++)
         m->dof[i] = (m->fix[i / 4] & (1 << (i % 4))) ? -1 : m->nFree++;
     if (m->nFree == 0) {
-        ancf_err(err, "ancfMeshFinalize: every coordinate is fixed; nothing to solve");
+        ancf_set_error(err, errSize, "ancfMeshFinalize: every coordinate is fixed; nothing to solve");
         return ANCF_EINVAL;
     }
     int n = m->nFree;
@@ -182,7 +182,7 @@ ancfStatus ancfMeshFinalize(ancfMesh *m, char *err) {
     cholmod_factor *L0 = cholmod_analyze(A0, &m->cc);
     cholmod_free_sparse(&A0, &m->cc);
     if (!L0) {
-        ancf_err(err, "ancfMeshFinalize: CHOLMOD analysis failed (status %d)", m->cc.status);
+        ancf_set_error(err, errSize, "ancfMeshFinalize: CHOLMOD analysis failed (status %d)", m->cc.status);
         return m->cc.status == CHOLMOD_OUT_OF_MEMORY ? ANCF_ENOMEM : ANCF_EINVAL;
     }
     {
@@ -269,12 +269,12 @@ ancfStatus ancfMeshFinalize(ancfMesh *m, char *err) {
     m->L = cholmod_analyze(m->A, &m->cc);
     m->B = cholmod_zeros((size_t)n, 1, CHOLMOD_REAL, &m->cc);
     if (!m->L || !m->B) {
-        ancf_err(err, "ancfMeshFinalize: CHOLMOD analysis failed (status %d)", m->cc.status);
+        ancf_set_error(err, errSize, "ancfMeshFinalize: CHOLMOD analysis failed (status %d)", m->cc.status);
         return m->cc.status == CHOLMOD_OUT_OF_MEMORY ? ANCF_ENOMEM : ANCF_EINVAL;
     }
     m->finalized = 1;
     return ANCF_OK;
 oom:
-    ancf_err(err, "ancfMeshFinalize: out of memory");
+    ancf_set_error(err, errSize, "ancfMeshFinalize: out of memory");
     return ANCF_ENOMEM;
 }

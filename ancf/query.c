@@ -5,10 +5,15 @@
 
 #include "ancf_internal.h"
 
-ancfStatus ancfWireEval(const ancfMesh *m, ancfPoint p, double r[2], double t[2], double v[2]) {
-    if (!m) return ANCF_EINVAL;
+ancfStatus ancfWireEval(const ancfMesh *m, ancfPoint p, double r[2], double t[2], double v[2],
+                        char *err, size_t errSize) {
+    if (!m) {
+        ancf_set_error(err, errSize, "ancfWireEval: mesh is NULL");
+        return ANCF_EINVAL;
+    }
     ancfMatPt mp;
-    if (ancf_resolve(m, p, &mp, "ancfWireEval", NULL) != ANCF_OK) return ANCF_EINVAL;
+    ancfStatus st = ancf_resolve(m, p, &mp, "ancfWireEval", err, errSize);
+    if (st != ANCF_OK) return st;
     ancf_point_eval(m, &mp, m->q, m->v, r, v);
     if (t) {
         const ancfElem *el = &m->elems[mp.elem];
@@ -50,8 +55,15 @@ static double solveInElem(const ancfElem *el, const double *e, double x0) {
     return xi;
 }
 
-ancfStatus ancfWireLocateX(const ancfMesh *m, int wire, double x, double *s) {
-    if (!m || wire < 0 || wire >= m->nWires || !isfinite(x)) return ANCF_EINVAL;
+ancfStatus ancfWireLocateX(const ancfMesh *m, int wire, double x, double *s, char *err,
+                           size_t errSize) {
+    if (!m || wire < 0 || wire >= m->nWires) {
+        ancf_set_error(err, errSize, "ancfWireLocateX: unknown wire %d", wire);
+        return ANCF_EINVAL;
+    }
+    ancfStatus st = ancf_check_range("ancfWireLocateX", "x", x, -INFINITY, 1, INFINITY, 1, err,
+                                     errSize);
+    if (st != ANCF_OK) return st;
     const ancfWire *w = &m->wires[wire];
     int ne = w->nodeCount - 1;
     const double *q = m->q;
@@ -77,7 +89,11 @@ ancfStatus ancfWireLocateX(const ancfMesh *m, int wire, double x, double *s) {
         double xa = q[4 * (w->firstNode + j)], xb = q[4 * (w->firstNode + j + 1)];
         if ((x - xa) * (x - xb) <= 0.0) found = j;
     }
-    if (found < 0) return ANCF_EINVAL;
+    if (found < 0) {
+        ancf_set_error(err, errSize, "ancfWireLocateX: x = %g m is outside wire %d (%g .. %g m)", x,
+                       wire, x0 < x1 ? x0 : x1, x0 < x1 ? x1 : x0);
+        return ANCF_EINVAL;
+    }
     const ancfElem *el = &m->elems[w->firstElem + found];
     double xi = solveInElem(el, q + 4 * el->nodeA, x);
     if (s) *s = el->s0 + xi * el->l;

@@ -3,6 +3,7 @@
  * the wires is there from the start) and an active set for the tension-only springs: a
  * Newton solve keeps each spring's state fixed, then springs that went slack or taut are
  * switched and the solve repeated until the set settles. */
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -10,21 +11,52 @@
 
 #include "ancf_internal.h"
 
-ancfStaticOptions ancfDefaultStaticOptions(void) {
-    ancfStaticOptions o;
+/* The residual tolerance: tolResidual is raised to the roundoff floor of the mesh
+ * (ancf_residual_floor: 4 max(EA/l) eps max|r|, positions far from the origin cannot be
+ * resolved finer than their ulp, which the stiff axial springs turn into force). */
+
+ancfStaticDef ancfDefaultStaticDef(void) {
+    ancfStaticDef o;
     memset(&o, 0, sizeof o);
     o.loadSteps = 1;
     o.maxIterations = 50;
     o.tolResidual = 1e-6;
     o.tolStep = 1e-10;
     o.maxActiveSetSweeps = 20;
+    o.cookie = ANCF_DEF_COOKIE;
     return o;
+}
+
+/* Every field of a static definition (the pointer checked by the caller). */
+static ancfStatus checkDef(const ancfStaticDef *o, char *err, size_t errSize) {
+    const char *fn = "ancfStaticSolve";
+    ancfStatus st;
+    if ((st = ancf_check_int(fn, "ancfStaticDef.loadSteps", o->loadSteps, 1, 10000, err,
+                             errSize)) != ANCF_OK ||
+        (st = ancf_check_int(fn, "ancfStaticDef.maxIterations", o->maxIterations, 1, 1000, err,
+                             errSize)) != ANCF_OK ||
+        (st = ancf_check_range(fn, "ancfStaticDef.tolResidual", o->tolResidual, 0, 1, INFINITY, 1,
+                               err, errSize)) != ANCF_OK ||
+        (st = ancf_check_range(fn, "ancfStaticDef.tolStep", o->tolStep, 0, 1, INFINITY, 1, err,
+                               errSize)) != ANCF_OK ||
+        (st = ancf_check_int(fn, "ancfStaticDef.maxActiveSetSweeps", o->maxActiveSetSweeps, 1,
+                             1000, err, errSize)) != ANCF_OK ||
+        (st = ancf_check_int(fn, "ancfStaticDef.loadCount", o->loadCount, 0, LONG_MAX, err,
+                             errSize)) != ANCF_OK)
+        return st;
+    if (o->loadCount > 0 && !o->loads) {
+        ancf_set_error(err, errSize,
+                       "ancfStaticSolve: ancfStaticDef.loads is NULL with loadCount = %d",
+                       o->loadCount);
+        return ANCF_EINVAL;
+    }
+    return ANCF_OK;
 }
 
 /* One Newton solve at a fixed load scale and active set. */
 static ancfStatus newton(ancfMesh *m, double *q, const double *v, double scale,
-                         const ancfPointLoad *loads, int nloads, const ancfStaticOptions *o,
-                         int *iters, double *res, char *err) {
+                         const ancfPointLoad *loads, int nloads, const ancfStaticDef *o,
+                         int *iters, double *res, char *err, size_t errSize) {
     double *f = m->fwork, *r = m->rwork;
     int n = m->nFree;
     double step = INFINITY, floor = ancf_residual_floor(m);
@@ -38,7 +70,7 @@ static ancfStatus newton(ancfMesh *m, double *q, const double *v, double scale,
         if (bad >= 0 || !isfinite(*res)) {
             char where[128];
             ancf_coord_name(m, m->coordOf[im], where, sizeof where);
-            ancf_err(err,
+            ancf_set_error(err, errSize,
                      "ancfStaticSolve: non-finite force at load scale %g, iteration %d "
                      "(element %d, %s)",
                      scale, it, bad, where);
@@ -48,20 +80,20 @@ static ancfStatus newton(ancfMesh *m, double *q, const double *v, double scale,
         if (it >= o->maxIterations) {
             char where[128];
             ancf_coord_name(m, m->coordOf[im], where, sizeof where);
-            ancf_err(err,
+            ancf_set_error(err, errSize,
                      "ancfStaticSolve: Newton did not converge in %d iterations at load "
                      "scale %g: residual %.3g N at %s, last step %.3g m",
                      o->maxIterations, scale, *res, where, step);
             return ANCF_ENOCONV;
         }
         ancf_assemble(m, q, v, 0.0, 1.0, 0.0, m->A->x);
-        ancfStatus st = ancf_factor(m, m->L, m->A->x, "ancfStaticSolve", err);
+        ancfStatus st = ancf_factor(m, m->L, m->A->x, "ancfStaticSolve", err, errSize);
         if (st != ANCF_OK) return st;
-        st = ancf_solve(m, m->L, r, r, err);
+        st = ancf_solve(m, m->L, r, r, err, errSize);
         if (st != ANCF_OK) return st;
         step = fabs(r[ancf_argmax_abs(r, n)]);
         if (!isfinite(step)) {
-            ancf_err(err, "ancfStaticSolve: non-finite Newton step at load scale %g", scale);
+            ancf_set_error(err, errSize, "ancfStaticSolve: non-finite Newton step at load scale %g", scale);
             return ANCF_ENAN;
         }
         for (int i = 0; i < n; i++)
@@ -78,31 +110,25 @@ static ancfStatus newton(ancfMesh *m, double *q, const double *v, double scale,
     }
 }
 
-ancfStatus ancfStaticSolve(ancfMesh *m, const ancfStaticOptions *opt, ancfStaticReport *rep,
-                           char *err) {
-    ancfStatus ready = ancf_check_ready(m, "ancfStaticSolve", err);
+ancfStatus ancfStaticSolve(ancfMesh *m, const ancfStaticDef *def, ancfStaticReport *rep,
+                           char *err, size_t errSize) {
+    if (rep) memset(rep, 0, sizeof *rep);
+    ancfStatus ready = ancf_check_ready(m, "ancfStaticSolve", err, errSize);
     if (ready != ANCF_OK) return ready;
-    ancfStaticOptions o = opt ? *opt : ancfDefaultStaticOptions();
-    if (o.loadSteps < 1 || o.maxIterations < 1 || !(o.tolResidual > 0) || !isfinite(o.tolResidual) ||
-        !(o.tolStep > 0) || !isfinite(o.tolStep) ||
-        o.maxActiveSetSweeps < 1 || o.loadCount < 0 || (o.loadCount > 0 && !o.loads)) {
-        ancf_err(err,
-                 "ancfStaticSolve: invalid options (loadSteps %d >= 1, maxIterations %d "
-                 ">= 1, tolResidual %g finite > 0, tolStep %g finite > 0, maxActiveSetSweeps %d "
-                 ">= 1, loadCount %d >= 0 with a loads array when > 0: %s)",
-                 o.loadSteps, o.maxIterations, o.tolResidual, o.tolStep, o.maxActiveSetSweeps,
-                 o.loadCount, o.loads ? "given" : "NULL");
-        return ANCF_EINVAL;
-    }
+    ancfStatus st = ANCF_CHECK_DEF(def, "ancfStaticSolve", "ancfStaticDef", err, errSize);
+    if (st == ANCF_OK) st = checkDef(def, err, errSize);
+    if (st != ANCF_OK) return st;
+    ancfStaticDef o = *def;
     for (int i = 0; i < o.loadCount; i++) {
         ancfMatPt mp;
-        char what[64];
-        snprintf(what, sizeof what, "ancfStaticSolve: load %d", i);
-        if (ancf_resolve(m, o.loads[i].p, &mp, what, err) != ANCF_OK) return ANCF_EINVAL;
-        if (!isfinite(o.loads[i].fx) || !isfinite(o.loads[i].fz)) {
-            ancf_err(err, "%s: force is not finite", what);
-            return ANCF_EINVAL;
-        }
+        char what[96];
+        snprintf(what, sizeof what, "ancfStaticSolve: ancfStaticDef.loads[%d]", i);
+        if ((st = ancf_resolve(m, o.loads[i].p, &mp, what, err, errSize)) != ANCF_OK) return st;
+        if ((st = ancf_check_range(what, "fx", o.loads[i].fx, -INFINITY, 1, INFINITY, 1, err,
+                                   errSize)) != ANCF_OK ||
+            (st = ancf_check_range(what, "fz", o.loads[i].fz, -INFINITY, 1, INFINITY, 1, err,
+                                   errSize)) != ANCF_OK)
+            return st;
     }
     size_t nc = 4 * (size_t)m->nNodes;
     double *q = malloc(nc * sizeof(double));
@@ -112,7 +138,7 @@ ancfStatus ancfStaticSolve(ancfMesh *m, const ancfStaticOptions *opt, ancfStatic
         free(q);
         free(v);
         free(sl);
-        ancf_err(err, "ancfStaticSolve: out of memory");
+        ancf_set_error(err, errSize, "ancfStaticSolve: out of memory");
         return ANCF_ENOMEM;
     }
     memcpy(q, m->q, nc * sizeof(double));
@@ -128,7 +154,6 @@ ancfStatus ancfStaticSolve(ancfMesh *m, const ancfStaticOptions *opt, ancfStatic
     }
     ancfStaticReport r;
     memset(&r, 0, sizeof r);
-    ancfStatus st = ANCF_OK;
     int settled = 0;
     for (int sweep = 0; sweep < o.maxActiveSetSweeps && st == ANCF_OK; sweep++) {
         int k0 = sweep == 0 ? 1 : o.loadSteps; /* later sweeps at full load */
@@ -139,10 +164,12 @@ ancfStatus ancfStaticSolve(ancfMesh *m, const ancfStaticOptions *opt, ancfStatic
                 sl[i].fx *= scale;
                 sl[i].fz *= scale;
             }
-            st = newton(m, q, v, scale, sl, o.loadCount, &o, &r.iterations, &r.residual, err);
+            st = newton(m, q, v, scale, sl, o.loadCount, &o, &r.iterations, &r.residual, err,
+                        errSize);
             r.loadSteps += st == ANCF_OK;
         }
         r.activeSetSweeps = sweep + 1;
+        if (sweep > 0) r.warnings |= 1u << ANCF_WARN_ACTIVE_SET;
         if (st != ANCF_OK) break;
         int changes = 0;
         for (int i = 0; i < m->nSprings; i++) {
@@ -162,7 +189,7 @@ ancfStatus ancfStaticSolve(ancfMesh *m, const ancfStaticOptions *opt, ancfStatic
         }
     }
     if (st == ANCF_OK && !settled) {
-        ancf_err(err,
+        ancf_set_error(err, errSize,
                  "ancfStaticSolve: the set of slack tension-only springs did not settle in "
                  "%d sweeps",
                  o.maxActiveSetSweeps);

@@ -124,7 +124,7 @@ int main(int argc, char **argv) {
     ancfCatenaryDef def = ancfDefaultCatenaryDef();
     ancfCatenary *cat = NULL;
     double t0 = now();
-    ancfStatus s = ancfCatenaryCreate(&def, &cat, err);
+    ancfStatus s = ancfCatenaryCreate(&def, &cat, err, ANCF_ERR_MAX);
     double tForm = now() - t0;
     if (s != ANCF_OK) {
         fprintf(stderr, "bench_catenary: %s: %s\n", ancfStatusName(s), err);
@@ -133,7 +133,8 @@ int main(int argc, char **argv) {
     ancfMesh *m = ancfCatenaryMesh(cat);
     int cw = ancfCatenaryContactWire(cat);
     t0 = now();
-    ancfDynamics *dyn = ancfDynamicsCreate(m, &dd, err);
+    ancfDynamics *dyn = NULL;
+    ancfDynamicsCreate(m, &dd, &dyn, err, ANCF_ERR_MAX);
     double tCreate = now() - t0;
     double *wall = malloc(sizeof(double) * steps);
     if (!dyn || !wall) {
@@ -150,12 +151,12 @@ int main(int argc, char **argv) {
     for (int k = 0; k < steps; k++) {
         ancfPointLoad load;
         load.p.wire = cw;
-        if (ancfWireLocateX(m, cw, speed * (k + 0.5) * h, &load.p.s) != ANCF_OK) break;
+        if (ancfWireLocateX(m, cw, speed * (k + 0.5) * h, &load.p.s, NULL, 0) != ANCF_OK) break;
         load.fx = 0.0;
         load.fz = force;
         ancfStepReport sr;
         double ts = now();
-        s = ancfDynamicsStep(dyn, &load, 1, &sr, err);
+        s = ancfDynamicsStep(dyn, &load, 1, &sr, err, ANCF_ERR_MAX);
         wall[k] = now() - ts;
         if (s != ANCF_OK) {
             fprintf(stderr, "bench_catenary: step %d: %s: %s\n", k, ancfStatusName(s), err);

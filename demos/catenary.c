@@ -226,7 +226,7 @@ static int writeParams(OutFile *fp, const char *dir, const Options *o, const anc
         "\"contactClampMass_kg\": %.15g, \"messengerClampMass_kg\": %.15g,\n",
         d->dropperStiffness, (int)d->dropperLaw, d->dropperMass, d->contactClampMass,
         d->messengerClampMass);
-    const ancfCatenaryWireDef *w[2] = {&d->contactWire, &d->messengerWire};
+    const ancfCatenaryWire *w[2] = {&d->contactWire, &d->messengerWire};
     const char *wn[2] = {"contactWire", "messengerWire"};
     for (int i = 0; i < 2; i++)
         fprintf(f.f,
@@ -261,7 +261,7 @@ int main(int argc, char **argv) {
     def.elementLength = opt.elementLength;
     ancfCatenary *cat = NULL;
     double t0 = now();
-    ancfStatus s = ancfCatenaryCreate(&def, &cat, err);
+    ancfStatus s = ancfCatenaryCreate(&def, &cat, err, ANCF_ERR_MAX);
     double tForm = now() - t0;
     if (s != ANCF_OK) {
         fprintf(stderr, "catenary: %s: %s\n", ancfStatusName(s), err);
@@ -306,7 +306,7 @@ int main(int argc, char **argv) {
         double x = xe[i];
         if (x <= 0.0) x = 1e-6; /* a one-span line: its supports are the wire ends */
         if (x >= length) x = length - 1e-3;
-        s = ancfCatenaryElasticity(cat, x, 100.0, &elast[i], err);
+        s = ancfCatenaryElasticity(cat, x, 100.0, &elast[i], err, ANCF_ERR_MAX);
         if (s != ANCF_OK) {
             fprintf(stderr, "catenary: %s: %s\n", ancfStatusName(s), err);
             ancfCatenaryDestroy(cat);
@@ -331,11 +331,11 @@ int main(int argc, char **argv) {
                   "free_length_m,force_N\n");
     for (int k = 0; k < ancfCatenaryDropperCount(cat); k++) {
         ancfCatenaryDropper d;
-        ancfCatenaryGetDropper(cat, k, &d);
+        ancfCatenaryGetDropper(cat, k, &d, NULL, 0);
         ancfPoint pc = {cw, d.sContact}, pm = {mw, d.sMessenger};
         double rc[2], rm[2];
-        ancfWireEval(m, pc, rc, NULL, NULL);
-        ancfWireEval(m, pm, rm, NULL, NULL);
+        ancfWireEval(m, pc, rc, NULL, NULL, NULL, 0);
+        ancfWireEval(m, pm, rm, NULL, NULL, NULL, 0);
         fprintf(fd.f, "%d,%d,%.6f,%.6f,%.9f,%.9f,%.3e,%.9f,%.6f\n", k, d.span + 1, d.x,
                 d.designHeight, rc[1], rm[1], rm[0] - rc[0], d.freeLength, d.staticForce);
     }
@@ -367,10 +367,10 @@ int main(int argc, char **argv) {
     double sSup[4], zSup0[4], maxSup[4] = {0, 0, 0, 0};
     for (int i = 0; i < nSup; i++) {
         double x = ancfCatenarySupportX(cat, a0 + i), r2[2];
-        if (ancfWireLocateX(m, cw, x, &sSup[i]) != ANCF_OK)
+        if (ancfWireLocateX(m, cw, x, &sSup[i], NULL, 0) != ANCF_OK)
             sSup[i] = x <= 0 ? 0 : ancfWireLength(m, cw);
         ancfPoint p = {cw, sSup[i]};
-        ancfWireEval(m, p, r2, NULL, NULL);
+        ancfWireEval(m, p, r2, NULL, NULL, NULL, 0);
         zSup0[i] = r2[1];
     }
     ancfDynamicsDef dd = ancfDefaultDynamicsDef();
@@ -381,7 +381,8 @@ int main(int argc, char **argv) {
         ancfCatenaryDestroy(cat);
         return 1;
     }
-    ancfDynamics *dyn = ancfDynamicsCreate(m, &dd, err);
+    ancfDynamics *dyn = NULL;
+    ancfDynamicsCreate(m, &dd, &dyn, err, ANCF_ERR_MAX);
     OutFile fu;
     fu.f = NULL;
     if (!dyn) fprintf(stderr, "catenary: ancfDynamicsCreate: %s\n", err);
@@ -407,11 +408,11 @@ int main(int argc, char **argv) {
         ancfPointLoad load;
         double x = v * (k + 0.5) * opt.dt;
         load.p.wire = cw;
-        if (ancfWireLocateX(m, cw, x, &load.p.s) != ANCF_OK) break; /* past the wire's end */
+        if (ancfWireLocateX(m, cw, x, &load.p.s, NULL, 0) != ANCF_OK) break; /* past the wire's end */
         load.fx = 0.0;
         load.fz = opt.force;
         ancfStepReport sr;
-        s = ancfDynamicsStep(dyn, &load, 1, &sr, err);
+        s = ancfDynamicsStep(dyn, &load, 1, &sr, err, ANCF_ERR_MAX);
         if (s != ANCF_OK) {
             fprintf(stderr, "catenary: step %d (t = %.4f s, load at x = %.2f m): %s: %s\n", k,
                     (k + 1) * opt.dt, x, ancfStatusName(s), err);
@@ -421,15 +422,15 @@ int main(int argc, char **argv) {
         iters += sr.iterations;
         facts += sr.factorizations;
         double r2[2], z0;
-        ancfWireEval(m, load.p, r2, NULL, NULL);
-        ancfCatenaryStaticHeight(cat, x, &z0, NULL);
+        ancfWireEval(m, load.p, r2, NULL, NULL, NULL, 0);
+        ancfCatenaryStaticHeight(cat, x, &z0, NULL, 0);
         double up = r2[1] - z0;
         fprintf(fu.f, "%.6f,%.4f,%.6e", ancfDynamicsTime(dyn), x, up);
         if (x >= xs0 && x <= ancfCatenarySupportX(cat, a1 + 1) && up > maxLoadUplift)
             maxLoadUplift = up;
         for (int i = 0; i < nSup; i++) {
             ancfPoint p = {cw, sSup[i]};
-            ancfWireEval(m, p, r2, NULL, NULL);
+            ancfWireEval(m, p, r2, NULL, NULL, NULL, 0);
             double us = r2[1] - zSup0[i];
             if (us > maxSup[i]) maxSup[i] = us;
             fprintf(fu.f, ",%.6e", us);

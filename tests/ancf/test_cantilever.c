@@ -26,8 +26,9 @@ static ancfStatus solve(int ne, double load, double EA, double tolRel, double u[
         z[k] = 0.0;
     }
     double I = B * B * B * B / 12.0, EI = E * I;
-    ancfMesh *m = ancfMeshCreate(err);
-    ancfMeshSetGravity(m, 0.0, err);
+    ancfMesh *m = NULL;
+    ancfMeshCreate(&m, err, ANCF_ERR_MAX);
+    ancfMeshSetGravity(m, 0.0, err, ANCF_ERR_MAX);
     ancfWireDef wd = ancfDefaultWireDef();
     wd.nodeCount = ne + 1;
     wd.x = x;
@@ -35,22 +36,23 @@ static ancfStatus solve(int ne, double load, double EA, double tolRel, double u[
     wd.material.EA = EA;
     wd.material.EI = EI;
     wd.material.rhoA = 7850.0 * B * B;
-    int w = ancfMeshAddWire(m, &wd, err);
-    ancfMeshFixNode(m, ancfWireNode(m, w, 0), ANCF_FIX_ALL, err);
+    int w = -1;
+    ancfMeshAddWire(m, &wd, &w, err, ANCF_ERR_MAX);
+    ancfMeshFixNode(m, ancfWireNode(m, w, 0), ANCF_FIX_ALL, err, ANCF_ERR_MAX);
     ancfPoint tip = {w, LEN};
     double P = load * EI / (LEN * LEN);
-    ancfMeshAddPointForce(m, tip, 0.0, -P, err);
-    ancfStatus st = ancfMeshFinalize(m, err);
+    ancfMeshAddPointForce(m, tip, 0.0, -P, NULL, err, ANCF_ERR_MAX);
+    ancfStatus st = ancfMeshFinalize(m, err, ANCF_ERR_MAX);
     if (st == ANCF_OK) {
-        ancfStaticOptions o = ancfDefaultStaticOptions();
+        ancfStaticDef o = ancfDefaultStaticDef();
         o.loadSteps = 10;
         o.tolResidual = tolRel * P;
         o.tolStep = 1e-12;
-        st = ancfStaticSolve(m, &o, rep, err);
+        st = ancfStaticSolve(m, &o, rep, err, ANCF_ERR_MAX);
     }
     if (st != ANCF_OK) printf("  %s: %s\n", ancfStatusName(st), err);
     double r[2];
-    ancfWireEval(m, tip, r, NULL, NULL);
+    ancfWireEval(m, tip, r, NULL, NULL, NULL, 0);
     u[0] = r[0] - LEN;
     u[1] = r[1];
     ancfMeshDestroy(m);

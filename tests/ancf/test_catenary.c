@@ -34,7 +34,7 @@ static void test_default_is_en50318(void) {
     RT_NEAR(d.contactWire.EI, 195.0, 0);
     RT_NEAR(d.messengerWire.EI, 131.7, 0);
     RT_NEAR(d.steadyArmStiffness, 300.0, 0);
-    RT_CHECK(ancfCatenaryValidate(&d, err) == ANCF_OK);
+    RT_CHECK(ancfCatenaryDefValidate(&d, err, ANCF_ERR_MAX) == ANCF_OK);
 }
 
 /* Builds the default catenary with 'spans' spans (and elementLength h when h > 0); NULL (and
@@ -42,7 +42,7 @@ static void test_default_is_en50318(void) {
 /* Builds a catenary from d; a failure is a failed check with its message printed. */
 static ancfCatenary *buildDef(const ancfCatenaryDef *d) {
     ancfCatenary *cat = NULL;
-    ancfStatus s = ancfCatenaryCreate(d, &cat, err);
+    ancfStatus s = ancfCatenaryCreate(d, &cat, err, ANCF_ERR_MAX);
     if (s != ANCF_OK) fprintf(stderr, "ancfCatenaryCreate: %s: %s\n", ancfStatusName(s), err);
     RT_CHECK(s == ANCF_OK && cat != NULL);
     return cat;
@@ -66,11 +66,11 @@ static void checkStatic(ancfCatenary *cat) {
     int slack = 0;
     for (int k = 0; k < ancfCatenaryDropperCount(cat); k++) {
         ancfCatenaryDropper d;
-        RT_CHECK(ancfCatenaryGetDropper(cat, k, &d) == ANCF_OK);
+        RT_CHECK(ancfCatenaryGetDropper(cat, k, &d, NULL, 0) == ANCF_OK);
         double rc[2], rm[2], len, f;
         ancfPoint pc = {cw, d.sContact}, pm = {mw, d.sMessenger};
-        ancfWireEval(m, pc, rc, NULL, NULL);
-        ancfWireEval(m, pm, rm, NULL, NULL);
+        ancfWireEval(m, pc, rc, NULL, NULL, NULL, 0);
+        ancfWireEval(m, pm, rm, NULL, NULL, NULL, 0);
         ancfSpringState(m, d.spring, &len, &f);
         if (fabs(rc[1] - d.designHeight) > maxErr) maxErr = fabs(rc[1] - d.designHeight);
         if (fabs(rc[0] - d.x) > maxDrift) maxDrift = fabs(rc[0] - d.x); /* along the track */
@@ -84,9 +84,9 @@ static void checkStatic(ancfCatenary *cat) {
         if (i == spans)
             s = ancfWireLength(m, cw);
         else if (i > 0)
-            RT_CHECK(ancfWireLocateX(m, cw, x, &s) == ANCF_OK);
+            RT_CHECK(ancfWireLocateX(m, cw, x, &s, NULL, 0) == ANCF_OK);
         ancfPoint p = {cw, s};
-        ancfWireEval(m, p, r, NULL, NULL);
+        ancfWireEval(m, p, r, NULL, NULL, NULL, 0);
         double e = fabs(r[1] - ancfCatenaryDesignHeight(cat, x));
         if (e > maxErr) maxErr = e;
     }
@@ -115,7 +115,7 @@ static void checkSpanBalance(ancfCatenary *cat) {
                         ancfCatenarySteadyArmPreload(cat, span + 1));
     for (int j = 0; j < nd; j++) {
         ancfCatenaryDropper d;
-        ancfCatenaryGetDropper(cat, span * nd + j, &d);
+        ancfCatenaryGetDropper(cat, span * nd + j, &d, NULL, 0);
         sum += d.staticForce;
     }
     RT_NEAR(sum, def->contactWire.rhoA * def->gravity * def->spanLength, 0.01);
@@ -149,7 +149,7 @@ static void checkDropperForces(ancfCatenary *cat) {
         double Mi = 0.5 * lam * R[i], Ml = 0.5 * lam * R[i - 1], Mr = 0.5 * lam * R[i + 1];
         double want = R[i] + (Mi - Ml) / (x[i] - x[i - 1]) + (Mi - Mr) / (x[i + 1] - x[i]);
         ancfCatenaryDropper d;
-        ancfCatenaryGetDropper(cat, span * nd + i - 1, &d);
+        ancfCatenaryGetDropper(cat, span * nd + i - 1, &d, NULL, 0);
         RT_NEAR(d.staticForce, want, 0.06);
     }
     double M0 = 0.5 * lam * R[0], M1 = 0.5 * lam * R[1], Mp = 0.5 * lam * R[n - 2];
@@ -175,7 +175,7 @@ static void checkMessengerSag(ancfCatenary *cat) {
     double Va = 0.5 * wm * L, M;
     ancfCatenaryDropper d[ANCF_CAT_MAX_DROPPERS];
     for (int j = 0; j < nd; j++) {
-        ancfCatenaryGetDropper(cat, span * nd + j, &d[j]);
+        ancfCatenaryGetDropper(cat, span * nd + j, &d[j], NULL, 0);
         Va += d[j].staticForce * (L - def->dropperX[j]) / L;
     }
     M = Va * xm - 0.5 * wm * xm * xm;
@@ -202,12 +202,12 @@ static void checkStaticHeight(ancfCatenary *cat) {
     double lam = sqrt(def->contactWire.EI / H), dd = def->dropperX[3] - def->dropperX[2];
     double x = ancfCatenarySupportX(cat, span) + 0.5 * (def->dropperX[2] + def->dropperX[3]);
     double z = 0, R = w * dd; /* both droppers carry w d (equal intervals) */
-    RT_CHECK(ancfCatenaryStaticHeight(cat, x, &z, err) == ANCF_OK);
+    RT_CHECK(ancfCatenaryStaticHeight(cat, x, &z, err, ANCF_ERR_MAX) == ANCF_OK);
     double want = def->contactWireHeight - w * dd * dd / (8.0 * H) + lam * R / (2.0 * H);
     printf("  static height midway between droppers (x = %.4f m): %.5f m (beam-string %.5f m)\n", x,
            z, want);
     RT_NEAR(z, want, 2e-5);
-    RT_CHECK(ancfCatenaryStaticHeight(cat, -1.0, &z, err) == ANCF_EINVAL);
+    RT_CHECK(ancfCatenaryStaticHeight(cat, -1.0, &z, err, ANCF_ERR_MAX) == ANCF_EINVAL);
 }
 
 /* Static elasticity at a support and at mid-span of the middle span.  en50318.md: with a
@@ -218,9 +218,9 @@ static void checkElasticity(ancfCatenary *cat) {
     double xs = ancfCatenarySupportX(cat, span);
     double xm = 0.5 * (xs + ancfCatenarySupportX(cat, span + 1));
     double es = 0, em = 0;
-    ancfStatus s1 = ancfCatenaryElasticity(cat, xs, 100.0, &es, err);
+    ancfStatus s1 = ancfCatenaryElasticity(cat, xs, 100.0, &es, err, ANCF_ERR_MAX);
     if (s1 != ANCF_OK) fprintf(stderr, "elasticity: %s\n", err);
-    ancfStatus s2 = ancfCatenaryElasticity(cat, xm, 100.0, &em, err);
+    ancfStatus s2 = ancfCatenaryElasticity(cat, xm, 100.0, &em, err, ANCF_ERR_MAX);
     if (s2 != ANCF_OK) fprintf(stderr, "elasticity: %s\n", err);
     RT_CHECK(s1 == ANCF_OK && s2 == ANCF_OK);
     printf("  static elasticity (100 N up): support x = %.1f m: %.4f mm/N (%.0f N/m), mid-span "
@@ -316,7 +316,7 @@ static void test_extra_spans(void) {
     d.spanCount = 1;
     d.extraSpans = 1;
     ancfCatenary *a = NULL, *b = build(3, 0.0);
-    RT_CHECK(ancfCatenaryCreate(&d, &a, err) == ANCF_OK);
+    RT_CHECK(ancfCatenaryCreate(&d, &a, err, ANCF_ERR_MAX) == ANCF_OK);
     if (!a || !b) {
         ancfCatenaryDestroy(a);
         ancfCatenaryDestroy(b);
@@ -327,8 +327,8 @@ static void test_extra_spans(void) {
     RT_CHECK(ancfCatenaryDropperCount(a) == 27);
     checkStatic(a);
     double ea = 0, eb = 0;
-    RT_CHECK(ancfCatenaryElasticity(a, 90.0, 100.0, &ea, err) == ANCF_OK);
-    RT_CHECK(ancfCatenaryElasticity(b, 90.0, 100.0, &eb, err) == ANCF_OK);
+    RT_CHECK(ancfCatenaryElasticity(a, 90.0, 100.0, &ea, err, ANCF_ERR_MAX) == ANCF_OK);
+    RT_CHECK(ancfCatenaryElasticity(b, 90.0, 100.0, &eb, err, ANCF_ERR_MAX) == ANCF_OK);
     RT_NEAR(ea, eb, 0.0); /* the same mesh and the same arithmetic */
     ancfCatenaryDestroy(a);
     ancfCatenaryDestroy(b);
@@ -339,7 +339,7 @@ static void test_extra_spans(void) {
 static void expectError(const ancfCatenaryDef *d, const char *field) {
     ancfCatenary *cat = (ancfCatenary *)&err; /* must be reset to NULL */
     err[0] = 0;
-    ancfStatus s = ancfCatenaryCreate(d, &cat, err);
+    ancfStatus s = ancfCatenaryCreate(d, &cat, err, ANCF_ERR_MAX);
     RT_CHECK(s == ANCF_EINVAL);
     RT_CHECK(cat == NULL);
     if (!strstr(err, field)) {

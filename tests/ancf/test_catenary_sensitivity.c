@@ -16,7 +16,7 @@ static ancfCatenary *build(double steadyArmStiffness) {
     def.spanCount = 5; /* support 2 and span 2 are far enough from the ends for this check */
     def.steadyArmStiffness = steadyArmStiffness;
     ancfCatenary *cat = NULL;
-    ancfStatus s = ancfCatenaryCreate(&def, &cat, err);
+    ancfStatus s = ancfCatenaryCreate(&def, &cat, err, ANCF_ERR_MAX);
     RT_CHECK(s == ANCF_OK);
     if (s != ANCF_OK) fprintf(stderr, "  %s\n", err);
     return cat;
@@ -32,8 +32,8 @@ static void test_steady_arm_stiffness(void) {
         ancfCatenary *cat = build(ks[i]);
         if (!cat) return;
         double xs = ancfCatenarySupportX(cat, 2), xm = 0.5 * (xs + ancfCatenarySupportX(cat, 3));
-        RT_CHECK(ancfCatenaryElasticity(cat, xs, 10.0, &eSupport[i], err) == ANCF_OK);
-        RT_CHECK(ancfCatenaryElasticity(cat, xm, 10.0, &eMid[i], err) == ANCF_OK);
+        RT_CHECK(ancfCatenaryElasticity(cat, xs, 10.0, &eSupport[i], err, ANCF_ERR_MAX) == ANCF_OK);
+        RT_CHECK(ancfCatenaryElasticity(cat, xm, 10.0, &eMid[i], err, ANCF_ERR_MAX) == ANCF_OK);
         printf("  %17.0f %16.4f %17.4f\n", ks[i], 1e3 * eSupport[i], 1e3 * eMid[i]);
         ancfCatenaryDestroy(cat);
     }

@@ -27,8 +27,9 @@ static ancfMesh *span(double alpha, double beta, double g, int *w) {
         x[k] = LEN * k / NE;
         z[k] = 0.0;
     }
-    ancfMesh *m = ancfMeshCreate(err);
-    ancfMeshSetGravity(m, g, err);
+    ancfMesh *m = NULL;
+    ancfMeshCreate(&m, err, ANCF_ERR_MAX);
+    ancfMeshSetGravity(m, g, err, ANCF_ERR_MAX);
     ancfWireDef wd = ancfDefaultWireDef();
     wd.nodeCount = NN;
     wd.x = x;
@@ -40,10 +41,10 @@ static ancfMesh *span(double alpha, double beta, double g, int *w) {
     wd.material.beta = beta;
     wd.lambda0 = 1.0 / (1.0 + T / EA);
     wd.name = "contact";
-    *w = ancfMeshAddWire(m, &wd, err);
-    ancfMeshFixNode(m, ancfWireNode(m, *w, 0), ANCF_FIX_POSITION, err);
-    ancfMeshFixNode(m, ancfWireNode(m, *w, NE), ANCF_FIX_POSITION, err);
-    if (ancfMeshFinalize(m, err) != ANCF_OK) printf("  finalize: %s\n", err);
+    ancfMeshAddWire(m, &wd, w, err, ANCF_ERR_MAX);
+    ancfMeshFixNode(m, ancfWireNode(m, *w, 0), ANCF_FIX_POSITION, err, ANCF_ERR_MAX);
+    ancfMeshFixNode(m, ancfWireNode(m, *w, NE), ANCF_FIX_POSITION, err, ANCF_ERR_MAX);
+    if (ancfMeshFinalize(m, err, ANCF_ERR_MAX) != ANCF_OK) printf("  finalize: %s\n", err);
     return m;
 }
 
@@ -57,7 +58,7 @@ static void pluck(ancfMesh *m, double A) {
         q[4 * k + 1] = A * sin(M_PI * x / LEN);
         q[4 * k + 3] = A * M_PI / LEN * cos(M_PI * x / LEN);
     }
-    ancfMeshSetState(m, q, v, err);
+    ancfMeshSetState(m, q, v, err, ANCF_ERR_MAX);
 }
 
 static double totalEnergy(const ancfMesh *m) {
@@ -80,13 +81,14 @@ static void test_energy_conserved(void) {
     ancfDynamicsDef dd = ancfDefaultDynamicsDef();
     dd.rhoInf = 1.0;
     dd.tolResidual = 1e-9;
-    ancfDynamics *d = ancfDynamicsCreate(m, &dd, err);
+    ancfDynamics *d = NULL;
+    ancfDynamicsCreate(m, &dd, &d, err, ANCF_ERR_MAX);
     RT_CHECK(d != NULL);
     double worst = 0.0;
     int fails = 0;
     for (int s = 0; s < 1000 && d; s++) {
         ancfStepReport rep;
-        if (ancfDynamicsStep(d, NULL, 0, &rep, err) != ANCF_OK) {
+        if (ancfDynamicsStep(d, NULL, 0, &rep, err, ANCF_ERR_MAX) != ANCF_OK) {
             printf("  step %d: %s\n", s, err);
             fails++;
             break;
@@ -122,12 +124,13 @@ static void test_energy_decreases(void) {
         ancfDynamicsDef dd = ancfDefaultDynamicsDef();
         dd.rhoInf = cases[c][2];
         dd.tolResidual = 1e-9;
-        ancfDynamics *d = ancfDynamicsCreate(m, &dd, err);
+        ancfDynamics *d = NULL;
+        ancfDynamicsCreate(m, &dd, &d, err, ANCF_ERR_MAX);
         int increases = 0, fails = 0;
         double worstRise = 0.0, Emax = E0;
         for (int s = 0; s < 1000 && d; s++) {
             ancfStepReport rep;
-            if (ancfDynamicsStep(d, NULL, 0, &rep, err) != ANCF_OK) {
+            if (ancfDynamicsStep(d, NULL, 0, &rep, err, ANCF_ERR_MAX) != ANCF_OK) {
                 printf("  %s\n", err);
                 fails++;
                 break;
@@ -160,20 +163,21 @@ static void vibrate(double alpha, double beta, int steps, double *period, double
     ancfDynamicsDef dd = ancfDefaultDynamicsDef();
     dd.rhoInf = 1.0;
     dd.tolResidual = 1e-9;
-    ancfDynamics *d = ancfDynamicsCreate(m, &dd, err);
+    ancfDynamics *d = NULL;
+    ancfDynamicsCreate(m, &dd, &d, err, ANCF_ERR_MAX);
     ancfPoint mid = {w, LEN / 2};
     double z0, z1, z2, r[2], h = dd.h;
-    ancfWireEval(m, mid, r, NULL, NULL);
+    ancfWireEval(m, mid, r, NULL, NULL, NULL, 0);
     z1 = r[1];
     z0 = z1;
     double firstCross = -1, lastCross = -1, firstPeak = 0, lastPeak = 0;
     int crossings = 0, peaks = 0;
     for (int s = 1; s <= steps && d; s++) {
-        if (ancfDynamicsStep(d, NULL, 0, NULL, err) != ANCF_OK) {
+        if (ancfDynamicsStep(d, NULL, 0, NULL, err, ANCF_ERR_MAX) != ANCF_OK) {
             printf("  %s\n", err);
             break;
         }
-        ancfWireEval(m, mid, r, NULL, NULL);
+        ancfWireEval(m, mid, r, NULL, NULL, NULL, 0);
         z2 = r[1];
         if ((z1 > 0) != (z2 > 0)) {
             double tc = (s - 1 + z1 / (z1 - z2)) * h;
@@ -240,19 +244,20 @@ static void test_moving_load_policies(void) {
         char err[ANCF_ERR_MAX];
         int w;
         ancfMesh *m = span(0.0125, 1e-4, 9.81, &w);
-        ancfStaticOptions so = ancfDefaultStaticOptions();
-        RT_CHECK(ancfStaticSolve(m, &so, NULL, err) == ANCF_OK);
+        ancfStaticDef so = ancfDefaultStaticDef();
+        RT_CHECK(ancfStaticSolve(m, &so, NULL, err, ANCF_ERR_MAX) == ANCF_OK);
         ancfDynamicsDef dd = ancfDefaultDynamicsDef();
         dd.refactor = pol < 3 ? (ancfRefactor)pol : ANCF_REFACTOR_EVERY_ITERATION;
         if (pol == 3) dd.tolDisplacement = 0.0;
-        ancfDynamics *d = ancfDynamicsCreate(m, &dd, err);
+        ancfDynamics *d = NULL;
+        ancfDynamicsCreate(m, &dd, &d, err, ANCF_ERR_MAX);
         RT_CHECK(d != NULL);
         double speed = 250.0 / 3.6;
         int steps = (int)(LEN / speed / dd.h), maxIt = 0, fails = 0;
         for (int s = 0; s < steps && d; s++) {
             ancfPointLoad ld = {{w, speed * (s + 0.5) * dd.h}, 0.0, 100.0};
             ancfStepReport rep;
-            if (ancfDynamicsStep(d, &ld, 1, &rep, err) != ANCF_OK) {
+            if (ancfDynamicsStep(d, &ld, 1, &rep, err, ANCF_ERR_MAX) != ANCF_OK) {
                 printf("  %s\n", err);
                 fails++;
                 break;
@@ -263,7 +268,7 @@ static void test_moving_load_policies(void) {
         ancfDynamicsCounters(d, &ns, &ni, &nf);
         ancfPoint mid = {w, LEN / 2};
         double r[2];
-        ancfWireEval(m, mid, r, NULL, NULL);
+        ancfWireEval(m, mid, r, NULL, NULL, NULL, 0);
         zEnd[pol] = r[1];
         printf("  %-16s: %ld steps, %.2f iterations/step (max %d), %.3f factorisations/step\n",
                names[pol], ns, (double)ni / ns, maxIt, (double)nf / ns);

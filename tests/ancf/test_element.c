@@ -6,6 +6,7 @@
 #include <stdlib.h>
 
 #include "ancf.h"
+#include "ancf_element.h"
 #include "rtest.h"
 
 /* A curved, stretched element: nodes at (0.1, 0.2) and (0.55, 0.35), slopes of different
@@ -40,22 +41,24 @@ static void test_mass_total(void) {
     }
     x[N - 1] = 60.0 + 0.3 * sin(0.7 * (N - 1));
     char err[ANCF_ERR_MAX];
-    ancfMesh *m = ancfMeshCreate(err);
+    ancfMesh *m = NULL;
+    ancfMeshCreate(&m, err, ANCF_ERR_MAX);
     ancfWireDef wd = ancfDefaultWireDef();
     wd.nodeCount = N;
     wd.x = x;
     wd.z = z;
-    int w = ancfMeshAddWire(m, &wd, err);
+    int w = -1;
+    ancfMeshAddWire(m, &wd, &w, err, ANCF_ERR_MAX);
     RT_CHECK(w == 0);
     /* a point mass of 2 kg and a spring of 3 kg (lumped half at each end) add 5 kg */
-    RT_CHECK(ancfMeshAddPointMass(m, (ancfPoint){w, 7.3}, 2.0, err) == 0);
+    RT_CHECK(ancfMeshAddPointMass(m, (ancfPoint){w, 7.3}, 2.0, NULL, err, ANCF_ERR_MAX) == ANCF_OK);
     ancfSpringDef sd = ancfDefaultSpringDef();
     sd.a = (ancfPoint){w, 5.0};
     sd.b = (ancfPoint){w, 21.7};
     sd.freeLength = 16.0;
     sd.mass = 3.0;
-    RT_CHECK(ancfMeshAddSpring(m, &sd, err) == 0);
-    RT_CHECK(ancfMeshFinalize(m, err) == ANCF_OK);
+    RT_CHECK(ancfMeshAddSpring(m, &sd, NULL, err, ANCF_ERR_MAX) == ANCF_OK);
+    RT_CHECK(ancfMeshFinalize(m, err, ANCF_ERR_MAX) == ANCF_OK);
     double q[4 * N], v[4 * N];
     ancfMeshGetState(m, q, v);
     /* a rigid translation (1.5, -0.5) m/s: slopes do not change */
@@ -64,7 +67,7 @@ static void test_mass_total(void) {
         v[4 * k + 1] = -0.5;
         v[4 * k + 2] = v[4 * k + 3] = 0.0;
     }
-    RT_CHECK(ancfMeshSetState(m, q, v, err) == ANCF_OK);
+    RT_CHECK(ancfMeshSetState(m, q, v, err, ANCF_ERR_MAX) == ANCF_OK);
     double T;
     ancfMeshEnergy(m, &T, NULL, NULL, NULL);
     double mass = 1.35 * ancfWireLength(m, w) + 5.0;

@@ -30,7 +30,7 @@ static Result run(double elementLength, double dt, double speedKmh) {
     ancfCatenaryDef def = ancfDefaultCatenaryDef();
     def.elementLength = elementLength;
     ancfCatenary *cat = NULL;
-    ancfStatus s = ancfCatenaryCreate(&def, &cat, err);
+    ancfStatus s = ancfCatenaryCreate(&def, &cat, err, ANCF_ERR_MAX);
     if (s != ANCF_OK) {
         fprintf(stderr, "ancfCatenaryCreate: %s\n", err);
         RT_CHECK(s == ANCF_OK);
@@ -39,17 +39,18 @@ static Result run(double elementLength, double dt, double speedKmh) {
     ancfMesh *m = ancfCatenaryMesh(cat);
     int cw = ancfCatenaryContactWire(cat);
     double e;
-    RT_CHECK(ancfCatenaryElasticity(cat, xSup, 100.0, &e, err) == ANCF_OK);
+    RT_CHECK(ancfCatenaryElasticity(cat, xSup, 100.0, &e, err, ANCF_ERR_MAX) == ANCF_OK);
     res.staticUplift = F * e;
     double sSup, r[2], z0;
-    RT_CHECK(ancfWireLocateX(m, cw, xSup, &sSup) == ANCF_OK);
+    RT_CHECK(ancfWireLocateX(m, cw, xSup, &sSup, NULL, 0) == ANCF_OK);
     ancfPoint ps = {cw, sSup};
-    ancfWireEval(m, ps, r, NULL, NULL);
+    ancfWireEval(m, ps, r, NULL, NULL, NULL, 0);
     z0 = r[1];
 
     ancfDynamicsDef dd = ancfDefaultDynamicsDef();
     dd.h = dt;
-    ancfDynamics *dyn = ancfDynamicsCreate(m, &dd, err);
+    ancfDynamics *dyn = NULL;
+    ancfDynamicsCreate(m, &dd, &dyn, err, ANCF_ERR_MAX);
     RT_CHECK(dyn != NULL);
     if (!dyn) {
         ancfCatenaryDestroy(cat);
@@ -60,21 +61,21 @@ static Result run(double elementLength, double dt, double speedKmh) {
     for (int k = 0; k < steps; k++) {
         double x = v * (k + 0.5) * dt, zs;
         ancfPointLoad load = {{cw, 0.0}, 0.0, F};
-        if (ancfWireLocateX(m, cw, x, &load.p.s) != ANCF_OK) {
+        if (ancfWireLocateX(m, cw, x, &load.p.s, NULL, 0) != ANCF_OK) {
             res.ok = 0;
             break;
         }
         ancfStepReport sr;
-        if (ancfDynamicsStep(dyn, &load, 1, &sr, err) != ANCF_OK) {
+        if (ancfDynamicsStep(dyn, &load, 1, &sr, err, ANCF_ERR_MAX) != ANCF_OK) {
             fprintf(stderr, "step %d: %s\n", k, err);
             res.ok = 0;
             break;
         }
-        ancfWireEval(m, ps, r, NULL, NULL);
+        ancfWireEval(m, ps, r, NULL, NULL, NULL, 0);
         if (r[1] - z0 > res.supportUplift) res.supportUplift = r[1] - z0;
         if (x >= 240.0) {
-            ancfWireEval(m, load.p, r, NULL, NULL);
-            ancfCatenaryStaticHeight(cat, x, &zs, NULL);
+            ancfWireEval(m, load.p, r, NULL, NULL, NULL, 0);
+            ancfCatenaryStaticHeight(cat, x, &zs, NULL, 0);
             if (r[1] - zs > res.loadUplift) res.loadUplift = r[1] - zs;
         }
     }

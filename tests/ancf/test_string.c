@@ -21,8 +21,9 @@ static ancfMesh *wire(int ne, double lambda0, double g, int *w, char *err) {
            *z = calloc((size_t)(ne + 1), sizeof(double));
     for (int k = 0; k <= ne; k++)
         x[k] = LEN * k / ne;
-    ancfMesh *m = ancfMeshCreate(err);
-    ancfMeshSetGravity(m, g, err);
+    ancfMesh *m = NULL;
+    ancfMeshCreate(&m, err, ANCF_ERR_MAX);
+    ancfMeshSetGravity(m, g, err, ANCF_ERR_MAX);
     ancfWireDef wd = ancfDefaultWireDef();
     wd.nodeCount = ne + 1;
     wd.x = x;
@@ -32,7 +33,7 @@ static ancfMesh *wire(int ne, double lambda0, double g, int *w, char *err) {
     wd.material.rhoA = RHOA;
     wd.lambda0 = lambda0;
     wd.name = "contact";
-    *w = ancfMeshAddWire(m, &wd, err);
+    ancfMeshAddWire(m, &wd, w, err, ANCF_ERR_MAX);
     free(x);
     free(z);
     return m;
@@ -47,11 +48,11 @@ static void test_string_frequencies(void) {
     char err[ANCF_ERR_MAX];
     int w, ne = 120;
     ancfMesh *m = wire(ne, 1.0 / (1.0 + T / EA), 0.0, &w, err);
-    ancfMeshFixNode(m, ancfWireNode(m, w, 0), ANCF_FIX_POSITION, err);
-    ancfMeshFixNode(m, ancfWireNode(m, w, ne), ANCF_FIX_POSITION, err);
-    RT_CHECK(ancfMeshFinalize(m, err) == ANCF_OK);
+    ancfMeshFixNode(m, ancfWireNode(m, w, 0), ANCF_FIX_POSITION, err, ANCF_ERR_MAX);
+    ancfMeshFixNode(m, ancfWireNode(m, w, ne), ANCF_FIX_POSITION, err, ANCF_ERR_MAX);
+    RT_CHECK(ancfMeshFinalize(m, err, ANCF_ERR_MAX) == ANCF_OK);
     double f[20];
-    ancfStatus st = ancfModalAnalysis(m, 20, f, NULL, err);
+    ancfStatus st = ancfModalAnalysis(m, 20, f, NULL, err, ANCF_ERR_MAX);
     RT_CHECK(st == ANCF_OK);
     if (st != ANCF_OK) printf("  %s\n", err);
     double worst = 0.0;
@@ -87,34 +88,34 @@ static void test_string_sag(void) {
     int w, ne = 120;
     const double g = 9.81;
     ancfMesh *m = wire(ne, 1.0 / (1.0 + T / EA), g, &w, err);
-    ancfMeshFixNode(m, ancfWireNode(m, w, 0), ANCF_FIX_POSITION, err);
-    ancfMeshFixNode(m, ancfWireNode(m, w, ne), ANCF_FIX_Z, err);
+    ancfMeshFixNode(m, ancfWireNode(m, w, 0), ANCF_FIX_POSITION, err, ANCF_ERR_MAX);
+    ancfMeshFixNode(m, ancfWireNode(m, w, ne), ANCF_FIX_Z, err, ANCF_ERR_MAX);
     ancfPoint end = {w, LEN};
-    ancfMeshAddPointForce(m, end, T, 0.0, err);
-    RT_CHECK(ancfMeshFinalize(m, err) == ANCF_OK);
-    ancfStaticOptions o = ancfDefaultStaticOptions();
+    ancfMeshAddPointForce(m, end, T, 0.0, NULL, err, ANCF_ERR_MAX);
+    RT_CHECK(ancfMeshFinalize(m, err, ANCF_ERR_MAX) == ANCF_OK);
+    ancfStaticDef o = ancfDefaultStaticDef();
     o.loadSteps = 2;
     ancfStaticReport rep;
-    ancfStatus st = ancfStaticSolve(m, &o, &rep, err);
+    ancfStatus st = ancfStaticSolve(m, &o, &rep, err, ANCF_ERR_MAX);
     RT_CHECK(st == ANCF_OK);
     if (st != ANCF_OK) printf("  %s\n", err);
     double rEnd[2];
-    ancfWireEval(m, end, rEnd, NULL, NULL);
+    ancfWireEval(m, end, rEnd, NULL, NULL, NULL, 0);
     double span = rEnd[0], a = T / (RHOA * g);
     double sagRef = a * (cosh(span / (2 * a)) - 1.0);
     double worst = 0.0, rMid[2];
     for (int k = 0; k <= ne; k++) {
         ancfPoint p = {w, ancfWireNodeS(m, w, k)};
         double r[2];
-        ancfWireEval(m, p, r, NULL, NULL);
+        ancfWireEval(m, p, r, NULL, NULL, NULL, 0);
         double zc = a * (cosh((r[0] - span / 2) / a) - cosh(span / (2 * a)));
         double d = fabs(r[1] - zc);
         worst = d > worst ? d : worst;
     }
     double sMid;
-    RT_CHECK(ancfWireLocateX(m, w, span / 2, &sMid) == ANCF_OK);
+    RT_CHECK(ancfWireLocateX(m, w, span / 2, &sMid, NULL, 0) == ANCF_OK);
     ancfPoint pm = {w, sMid};
-    ancfWireEval(m, pm, rMid, NULL, NULL);
+    ancfWireEval(m, pm, rMid, NULL, NULL, NULL, 0);
     printf("  span %.5f m, mid-span sag %.5f m, catenary %.5f m (ancf.md: 0.2980 m for 60 m); "
            "largest shape deviation %.2e m; %d Newton iterations, residual %.1e N\n",
            span, -rMid[1], sagRef, worst, rep.iterations, rep.residual);
@@ -141,21 +142,23 @@ static ancfMesh *hungWire(int droppers, int *w, ancfStaticReport *rep, ancfStatu
     md.x = mx;
     md.z = mz;
     md.name = "messenger";
-    int mw = ancfMeshAddWire(m, &md, err);
-    ancfMeshFixNode(m, ancfWireNode(m, *w, 0), ANCF_FIX_POSITION, err);
-    ancfMeshFixNode(m, ancfWireNode(m, *w, ne), ANCF_FIX_POSITION, err);
-    ancfMeshFixNode(m, ancfWireNode(m, mw, 0), ANCF_FIX_ALL, err);
-    ancfMeshFixNode(m, ancfWireNode(m, mw, 1), ANCF_FIX_ALL, err);
+    int mw = -1;
+    ancfMeshAddWire(m, &md, &mw, err, ANCF_ERR_MAX);
+    ancfMeshFixNode(m, ancfWireNode(m, *w, 0), ANCF_FIX_POSITION, err, ANCF_ERR_MAX);
+    ancfMeshFixNode(m, ancfWireNode(m, *w, ne), ANCF_FIX_POSITION, err, ANCF_ERR_MAX);
+    ancfMeshFixNode(m, ancfWireNode(m, mw, 0), ANCF_FIX_ALL, err, ANCF_ERR_MAX);
+    ancfMeshFixNode(m, ancfWireNode(m, mw, 1), ANCF_FIX_ALL, err, ANCF_ERR_MAX);
     const double xs[2] = {30.0, 25.0}, l0[2] = {1.1, 1.18};
     for (int i = 0; i < droppers; i++) {
         ancfSpringDef sd = ancfDefaultSpringDef();
         sd.a = (ancfPoint){mw, xs[i]};
         sd.b = (ancfPoint){*w, xs[i]};
         sd.freeLength = l0[i];
-        ancfMeshAddSpring(m, &sd, err);
+        ancfMeshAddSpring(m, &sd, NULL, err, ANCF_ERR_MAX);
     }
-    *st = ancfMeshFinalize(m, err);
-    if (*st == ANCF_OK) *st = ancfStaticSolve(m, NULL, rep, err);
+    *st = ancfMeshFinalize(m, err, ANCF_ERR_MAX);
+    ancfStaticDef sdef = ancfDefaultStaticDef();
+    if (*st == ANCF_OK) *st = ancfStaticSolve(m, &sdef, rep, err, ANCF_ERR_MAX);
     if (*st != ANCF_OK) printf("  %s\n", err);
     return m;
 }
@@ -184,15 +187,15 @@ static void test_dropper_active_set(void) {
     for (int k = 0; k <= 120; k++) {
         ancfPoint p = {w1, ancfWireNodeS(m1, w1, k)};
         double ra[2], rb[2];
-        ancfWireEval(m1, p, ra, NULL, NULL);
-        ancfWireEval(m2, p, rb, NULL, NULL);
+        ancfWireEval(m1, p, ra, NULL, NULL, NULL, 0);
+        ancfWireEval(m2, p, rb, NULL, NULL, NULL, 0);
         worst = fmax(worst, fabs(ra[1] - rb[1]));
     }
     /* the tension is not 20 kN any more: lifting and sagging stretch the pinned wire.  The
      * horizontal tension H (constant along the span under vertical loads) from the strain
      * eps = |r'|/lambda0 - 1 at s = 5 m */
     double t[2], lam0 = 1.0 / (1.0 + T / EA);
-    ancfWireEval(m1, (ancfPoint){w1, 5.0}, NULL, t, NULL);
+    ancfWireEval(m1, (ancfPoint){w1, 5.0}, NULL, t, NULL, NULL, 0);
     double nt = hypot(t[0], t[1]), H = EA * (nt / lam0 - 1.0) * t[0] / nt;
     double w = RHOA * 9.81, k = 1e5;
     double Fref = k * (0.1 + w * LEN * LEN / (8 * H)) / (1.0 + k * LEN / (4 * H));
@@ -217,22 +220,24 @@ static void test_point_mass_ground_spring(void) {
     int w, ne = 120;
     const double M = 20.0, KZ = 2000.0, F = 100.0;
     ancfMesh *m = wire(ne, 1.0 / (1.0 + T / EA), 0.0, &w, err);
-    ancfMeshFixNode(m, ancfWireNode(m, w, 0), ANCF_FIX_POSITION, err);
-    ancfMeshFixNode(m, ancfWireNode(m, w, ne), ANCF_FIX_POSITION, err);
+    ancfMeshFixNode(m, ancfWireNode(m, w, 0), ANCF_FIX_POSITION, err, ANCF_ERR_MAX);
+    ancfMeshFixNode(m, ancfWireNode(m, w, ne), ANCF_FIX_POSITION, err, ANCF_ERR_MAX);
     ancfPoint mid = {w, LEN / 2};
-    RT_CHECK(ancfMeshAddPointMass(m, mid, M, err) == 0);
+    RT_CHECK(ancfMeshAddPointMass(m, mid, M, NULL, err, ANCF_ERR_MAX) == ANCF_OK);
     ancfGroundSpringDef gd = ancfDefaultGroundSpringDef();
     gd.p = mid;
     gd.anchorX = LEN / 2;
     gd.kz = KZ;
     gd.preloadZ = F;
-    int gs = ancfMeshAddGroundSpring(m, &gd, err);
+    int gs = -1;
+    ancfMeshAddGroundSpring(m, &gd, &gs, err, ANCF_ERR_MAX);
     RT_CHECK(gs == 0);
-    RT_CHECK(ancfMeshFinalize(m, err) == ANCF_OK);
+    RT_CHECK(ancfMeshFinalize(m, err, ANCF_ERR_MAX) == ANCF_OK);
     ancfStaticReport rep;
-    RT_CHECK(ancfStaticSolve(m, NULL, &rep, err) == ANCF_OK);
+    ancfStaticDef sdef = ancfDefaultStaticDef();
+    RT_CHECK(ancfStaticSolve(m, &sdef, &rep, err, ANCF_ERR_MAX) == ANCF_OK);
     double r[2], fg[2];
-    ancfWireEval(m, mid, r, NULL, NULL);
+    ancfWireEval(m, mid, r, NULL, NULL, NULL, 0);
     ancfGroundSpringForce(m, gs, fg);
     double dRef = F / (4 * T / LEN + KZ);
     printf("  preload lift %.6f m (string theory %.6f m), ground spring force %.3f N\n", r[1], dRef,
@@ -241,7 +246,7 @@ static void test_point_mass_ground_spring(void) {
     RT_NEAR(fg[1], F - KZ * r[1], 1e-9);
     /* first frequency with the mass, about the lifted state (same for a linear string) */
     double f[1];
-    RT_CHECK(ancfModalAnalysis(m, 1, f, NULL, err) == ANCF_OK);
+    RT_CHECK(ancfModalAnalysis(m, 1, f, NULL, err, ANCF_ERR_MAX) == ANCF_OK);
     /* g(k) = tan(kL/2) (M w^2 - kz) - 2 T k.  Here M w^2 < kz up to k = 0.082 1/m, so the
      * spring wins and the root lies in (pi/L, 2 pi/L), where g falls from +inf to -2 T k */
     double c = sqrt(T / RHOA), lo = M_PI / LEN * (1 + 1e-12), hi = 2 * M_PI / LEN * (1 - 1e-12);
@@ -284,10 +289,10 @@ static void test_newton_quadratic(void) {
     double *q = malloc((size_t)n * sizeof(double));
     ancfMeshGetState(m, q, NULL);
     for (int k = 1; k < 120; k++) q[4 * k + 1] += 0.005 * sin(0.1 * k); /* contact wire z */
-    ancfMeshSetState(m, q, NULL, err);
+    ancfMeshSetState(m, q, NULL, err, ANCF_ERR_MAX);
     ancfMeshSetLog(m, captureLog, NULL);
-    ancfStaticOptions o = ancfDefaultStaticOptions();
-    RT_CHECK(ancfStaticSolve(m, &o, &rep, err) == ANCF_OK);
+    ancfStaticDef o = ancfDefaultStaticDef();
+    RT_CHECK(ancfStaticSolve(m, &o, &rep, err, ANCF_ERR_MAX) == ANCF_OK);
     int ok = nLogged >= 3;
     printf("  residuals:");
     for (int i = 0; i < nLogged; i++) printf(" %.1e", logged[i]);
