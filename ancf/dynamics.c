@@ -51,7 +51,10 @@
  * renewal keeps a step there), so a step beyond it met something the predictor and the
  * factor did not foresee.  ANCF_WARN_NEWTON_STAGNATED: accepted on tolStep alone, i.e. the
  * correction vanished while the residual stayed above max(tolResidual, floor) and the
- * scaled test: the accepted state is not balanced to the asked tolerance. */
+ * scaled test: the accepted state is not balanced to the asked tolerance.  Measured on the
+ * 60 m span of test_warnings.c under 100 N: with the scaled test off (tolDisplacement = 0)
+ * and the factor kept across steps (WHEN_SLOW), 2 of 20 steps end that way (the stale factor
+ * cannot take the residual down to the roundoff floor); with the defaults, none. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

@@ -49,6 +49,7 @@ static ancfStatus solve(int ne, double load, double EA, double tolRel, double u[
         o.tolResidual = tolRel * P;
         o.tolStep = 1e-12;
         st = ancfStaticSolve(m, &o, rep, err, ANCF_ERR_MAX);
+        RT_CHECK(!rep || rep->warnings == 0u); /* no tension-only springs: no active set */
     }
     if (st != ANCF_OK) printf("  %s: %s\n", ancfStatusName(st), err);
     double r[2];

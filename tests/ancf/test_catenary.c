@@ -103,6 +103,7 @@ static void checkStatic(ancfCatenary *cat) {
     RT_CHECK(slack == 0);
     RT_CHECK(rep->compressedDroppers == 0);
     RT_CHECK(rep->converged);
+    RT_CHECK(rep->warnings == 0u); /* no dropper changed state in any static solve */
 }
 
 /* Vertical balance of the middle span of three (symmetric about it): its droppers and half

@@ -14,6 +14,16 @@
 static const double T = 20e3, RHOA = 1.35, EA = 17.7e6, EI = 195.0, LEN = 60.0;
 enum { NE = 120, NN = NE + 1 };
 
+/* Every scenario of this file runs without numerical trouble: no step may raise a warning
+ * (ancf.h, ancfWarning); the test that provokes them is test_warnings.c. */
+static void expectNoWarnings(const ancfDynamics *d) {
+    for (int w = 0; w < ANCF_WARN_COUNT; w++) {
+        long n = ancfDynamicsWarningCount(d, (ancfWarning)w);
+        if (n != 0) printf("  unexpected %s: %ld steps\n", ancfWarningName((ancfWarning)w), n);
+        RT_CHECK(n == 0);
+    }
+}
+
 static double f1Formula(void) {
     double k = M_PI / LEN;
     return 1.0 / (2.0 * LEN) * sqrt(T / RHOA) * sqrt(1.0 + k * k * EI / T);
@@ -101,6 +111,7 @@ static void test_energy_conserved(void) {
            Evib, E0, worst, worst / Evib);
     RT_CHECK(fails == 0);
     RT_NEAR(worst, 0.0, 1e-6 * Evib);
+    expectNoWarnings(d);
     ancfDynamicsDestroy(d);
     ancfMeshDestroy(m);
 }
@@ -148,6 +159,7 @@ static void test_energy_decreases(void) {
         RT_CHECK(increases == 0);
         RT_CHECK(Emax <= E0 + 5e-12 * fabs(E0));
         RT_CHECK(E0 - Eprev > 0.0);
+        expectNoWarnings(d);
         ancfDynamicsDestroy(d);
         ancfMeshDestroy(m);
     }
@@ -199,6 +211,7 @@ static void vibrate(double alpha, double beta, int steps, double *period, double
     /* peaks: the start (t = 0) is a peak as well; count cycles between the detected ones */
     double delta = peaks > 1 ? log(firstPeak / lastPeak) / (peaks - 1) : 0.0;
     *zeta = delta / sqrt(4 * M_PI * M_PI + delta * delta);
+    expectNoWarnings(d);
     ancfDynamicsDestroy(d);
     ancfMeshDestroy(m);
 }
@@ -245,7 +258,9 @@ static void test_moving_load_policies(void) {
         int w;
         ancfMesh *m = span(0.0125, 1e-4, 9.81, &w);
         ancfStaticDef so = ancfDefaultStaticDef();
-        RT_CHECK(ancfStaticSolve(m, &so, NULL, err, ANCF_ERR_MAX) == ANCF_OK);
+        ancfStaticReport srep;
+        RT_CHECK(ancfStaticSolve(m, &so, &srep, err, ANCF_ERR_MAX) == ANCF_OK);
+        RT_CHECK(srep.warnings == 0u);
         ancfDynamicsDef dd = ancfDefaultDynamicsDef();
         dd.refactor = pol < 3 ? (ancfRefactor)pol : ANCF_REFACTOR_EVERY_ITERATION;
         if (pol == 3) dd.tolDisplacement = 0.0;
@@ -275,6 +290,7 @@ static void test_moving_load_policies(void) {
         RT_CHECK(fails == 0);
         /* reuse must save factorisations against one per step */
         if (pol == ANCF_REFACTOR_WHEN_SLOW) RT_CHECK((double)nf / ns < 0.5);
+        expectNoWarnings(d);
         ancfDynamicsDestroy(d);
         ancfMeshDestroy(m);
     }

@@ -85,6 +85,11 @@ static Result run(double elementLength, double dt, double speedKmh) {
            speedKmh, elementLength, dt, res.supportUplift * 1e3, res.loadUplift * 1e3,
            res.staticUplift * 1e3);
     fflush(stdout);
+    for (int w = 0; w < ANCF_WARN_COUNT; w++) { /* no numerical trouble expected */
+        long n = ancfDynamicsWarningCount(dyn, (ancfWarning)w);
+        if (n != 0) printf("  unexpected %s: %ld steps\n", ancfWarningName((ancfWarning)w), n);
+        RT_CHECK(n == 0);
+    }
     ancfDynamicsDestroy(dyn);
     ancfCatenaryDestroy(cat);
     return res;

@@ -98,6 +98,7 @@ static void test_string_sag(void) {
     ancfStaticReport rep;
     ancfStatus st = ancfStaticSolve(m, &o, &rep, err, ANCF_ERR_MAX);
     RT_CHECK(st == ANCF_OK);
+    RT_CHECK(rep.warnings == 0u);
     if (st != ANCF_OK) printf("  %s\n", err);
     double rEnd[2];
     ancfWireEval(m, end, rEnd, NULL, NULL, NULL, 0);
@@ -179,6 +180,9 @@ static void test_dropper_active_set(void) {
     RT_CHECK(s1 == ANCF_OK && s2 == ANCF_OK);
     RT_CHECK(r2.slackSprings == 1);
     RT_CHECK(r2.activeSetSweeps >= 2);
+    /* the second sweep is what ANCF_WARN_ACTIVE_SET reports; the one-dropper mesh needs none */
+    RT_CHECK(r2.warnings == 1u << ANCF_WARN_ACTIVE_SET);
+    RT_CHECK(r1.warnings == 0u);
     double len, F, F2;
     ancfSpringState(m2, 0, &len, &F);
     ancfSpringState(m2, 1, NULL, &F2);
@@ -236,6 +240,7 @@ static void test_point_mass_ground_spring(void) {
     ancfStaticReport rep;
     ancfStaticDef sdef = ancfDefaultStaticDef();
     RT_CHECK(ancfStaticSolve(m, &sdef, &rep, err, ANCF_ERR_MAX) == ANCF_OK);
+    RT_CHECK(rep.warnings == 0u);
     double r[2], fg[2];
     ancfWireEval(m, mid, r, NULL, NULL, NULL, 0);
     ancfGroundSpringForce(m, gs, fg);
@@ -293,6 +298,7 @@ static void test_newton_quadratic(void) {
     ancfMeshSetLog(m, captureLog, NULL);
     ancfStaticDef o = ancfDefaultStaticDef();
     RT_CHECK(ancfStaticSolve(m, &o, &rep, err, ANCF_ERR_MAX) == ANCF_OK);
+    RT_CHECK(rep.warnings == 0u);
     int ok = nLogged >= 3;
     printf("  residuals:");
     for (int i = 0; i < nLogged; i++) printf(" %.1e", logged[i]);
