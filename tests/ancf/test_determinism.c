@@ -1,0 +1,97 @@
+/* test_determinism.c - a rerun of the catenary dynamics is bit-identical (ARCHITECTURE.md).
+ *
+ * A short catenary (3 spans of the EN 50318 reference, 60 m each) is form-found and run for
+ * 400 steps of 1 ms under a 120 N upward point load moving at 250 km/h from x = 50 m, twice
+ * from scratch in one process (a new catenary and a new dynamics object each time).  Every
+ * byte of the final q and v and every field of every step report are hashed with FNV-1a
+ * (64 bit); the two hashes must be equal.  The check can fail: the same run under 121 N
+ * must give another hash, else the hash would not cover the state it claims to. */
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ancf_catenary.h"
+#include "rtest.h"
+
+#define FNV_OFFSET 0xcbf29ce484222325ULL
+#define FNV_PRIME 0x100000001b3ULL
+
+static uint64_t fnv1a(uint64_t h, const void *data, size_t n) {
+    const unsigned char *p = data;
+    for (size_t i = 0; i < n; i++) {
+        h ^= p[i];
+        h *= FNV_PRIME;
+    }
+    return h;
+}
+
+/* One run from scratch; returns the hash (0 and a failed check when the run fails). */
+static uint64_t runHash(double force, long *steps) {
+    char err[ANCF_ERR_MAX] = "";
+    ancfCatenaryDef def = ancfDefaultCatenaryDef();
+    def.spanCount = 3;
+    ancfCatenary *cat = NULL;
+    ancfStatus s = ancfCatenaryCreate(&def, &cat, err, sizeof err);
+    RT_CHECK(s == ANCF_OK);
+    if (s != ANCF_OK) {
+        printf("  %s\n", err);
+        return 0;
+    }
+    ancfMesh *m = ancfCatenaryMesh(cat);
+    int cw = ancfCatenaryContactWire(cat);
+    ancfDynamicsDef dd = ancfDefaultDynamicsDef();
+    ancfDynamics *d = NULL;
+    s = ancfDynamicsCreate(m, &dd, &d, err, sizeof err);
+    RT_CHECK(s == ANCF_OK);
+    uint64_t h = FNV_OFFSET;
+    const double speed = 250.0 / 3.6;
+    for (int k = 0; s == ANCF_OK && k < 400; k++) {
+        ancfPointLoad load = {{cw, 0.0}, 0.0, force};
+        s = ancfWireLocateX(m, cw, 50.0 + speed * (k + 0.5) * dd.h, &load.p.s, err, sizeof err);
+        ancfStepReport rep;
+        if (s == ANCF_OK) s = ancfDynamicsStep(d, &load, 1, &rep, err, sizeof err);
+        if (s != ANCF_OK) {
+            printf("  step %d: %s\n", k, err);
+            break;
+        }
+        /* field by field: the struct's padding bytes are not part of the result */
+        h = fnv1a(h, &rep.iterations, sizeof rep.iterations);
+        h = fnv1a(h, &rep.factorizations, sizeof rep.factorizations);
+        h = fnv1a(h, &rep.residual, sizeof rep.residual);
+        h = fnv1a(h, &rep.tolerance, sizeof rep.tolerance);
+        h = fnv1a(h, &rep.warnings, sizeof rep.warnings);
+    }
+    RT_CHECK(s == ANCF_OK);
+    int nq = 4 * ancfMeshNodeCount(m);
+    double *q = malloc(sizeof(double) * nq), *v = malloc(sizeof(double) * nq);
+    RT_CHECK(q && v);
+    if (q && v) {
+        ancfMeshGetState(m, q, v);
+        h = fnv1a(h, q, sizeof(double) * nq);
+        h = fnv1a(h, v, sizeof(double) * nq);
+    }
+    ancfDynamicsCounters(d, steps, NULL, NULL);
+    free(q);
+    free(v);
+    ancfDynamicsDestroy(d);
+    ancfCatenaryDestroy(cat);
+    return s == ANCF_OK ? h : 0;
+}
+
+static void test_rerun_bit_identical(void) {
+    long n1 = 0, n2 = 0, n3 = 0;
+    uint64_t h1 = runHash(120.0, &n1);
+    uint64_t h2 = runHash(120.0, &n2);
+    uint64_t h3 = runHash(121.0, &n3);
+    printf("  120 N: %ld steps, hash %016llx and %016llx; 121 N: hash %016llx\n", n1,
+           (unsigned long long)h1, (unsigned long long)h2, (unsigned long long)h3);
+    RT_CHECK(n1 == 400 && n2 == 400 && n3 == 400);
+    RT_CHECK(h1 != 0 && h1 == h2);
+    RT_CHECK(h3 != h1);
+}
+
+int main(int argc, char **argv) {
+    RT_RUN(test_rerun_bit_identical);
+    return rtFinish();
+}
