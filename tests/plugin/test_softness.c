@@ -4,25 +4,50 @@
 #include "rtest.h"
 #include "railode.h"
 
+#include <string.h>
+
 #include <ode/ode.h>
 
 /* Inverse relations: k = ERP / (h CFM), c = (1 - ERP) / CFM. */
 static void test_softness_roundtrip(void) {
     double h = 1e-4, k = 5e4, c = 30.0, erp = 0, cfm = 0;
-    RT_CHECK(roSoftnessFromSpringDamper(h, k, c, &erp, &cfm) == 0);
+    char err[RO_ERR_MAX] = "";
+    RT_CHECK(roSoftnessFromSpringDamper(h, k, c, &erp, &cfm, err, sizeof err) == RO_OK);
     RT_REL(erp / (h * cfm), k, 1e-12);
     RT_REL((1.0 - erp) / cfm, c, 1e-12);
     RT_CHECK(erp > 0 && erp < 1);
 }
 
-static void test_softness_rejects_bad_input(void) {
+/* Expects RO_EINVAL from the arguments and a message containing want. */
+static void expectBad(double h, double k, double c, const char *want) {
     double erp = -7, cfm = -7;
-    RT_CHECK(roSoftnessFromSpringDamper(0.0, 1.0, 1.0, &erp, &cfm) == -1);
-    RT_CHECK(roSoftnessFromSpringDamper(1e-3, -1.0, 1.0, &erp, &cfm) == -1);
-    RT_CHECK(roSoftnessFromSpringDamper(1e-3, 1.0, -1.0, &erp, &cfm) == -1);
-    RT_CHECK(roSoftnessFromSpringDamper(1e-3, 0.0, 0.0, &erp, &cfm) == -1);
-    RT_CHECK(roSoftnessFromSpringDamper(1e-3, NAN, 1.0, &erp, &cfm) == -1);
+    char err[RO_ERR_MAX] = "";
+    RT_CHECK(roSoftnessFromSpringDamper(h, k, c, &erp, &cfm, err, sizeof err) == RO_EINVAL);
+    RT_CHECK(strstr(err, want) != NULL);
     RT_CHECK(erp == -7 && cfm == -7); /* outputs untouched on failure */
+    printf("  %s\n", err);
+}
+
+static void test_softness_rejects_bad_input(void) {
+    expectBad(0.0, 1.0, 1.0,
+              "roSoftnessFromSpringDamper: h = 0 is out of range, expected (0, inf)");
+    expectBad(1e-3, -1.0, 1.0, "roSoftnessFromSpringDamper: k = -1 is out of range");
+    expectBad(1e-3, 1.0, -1.0, "roSoftnessFromSpringDamper: c = -1 is out of range");
+    expectBad(1e-3, 0.0, 0.0, "k = c = 0 is a free joint");
+    expectBad(1e-3, NAN, 1.0, "roSoftnessFromSpringDamper: k = nan is not a finite number");
+    expectBad(INFINITY, 1.0, 1.0, "h = inf is not a finite number");
+    /* a NULL buffer is allowed, the status alone tells */
+    RT_CHECK(roSoftnessFromSpringDamper(0.0, 1.0, 1.0, NULL, NULL, NULL, 0) == RO_EINVAL);
+}
+
+/* The status values of CONTRIBUTING.md, equal to those of ancf and contact. */
+static void test_status_vocabulary(void) {
+    RT_CHECK(RO_OK == 0 && RO_EINVAL == 1 && RO_ESTATE == 2 && RO_ENOMEM == 3 && RO_EIO == 4);
+    RT_CHECK(RO_EFORMAT == 5 && RO_ENOCONV == 6 && RO_ESINGULAR == 7 && RO_ENAN == 8);
+    RT_CHECK(RO_ENOCONTACT == 9);
+    RT_CHECK(strcmp(roStatusName(RO_ENOCONTACT), "RO_ENOCONTACT") == 0);
+    RT_CHECK(strcmp(roStatusName(RO_EINVAL), "RO_EINVAL") == 0);
+    RT_CHECK(strcmp(roStatusName((roStatus)42), "RO_UNKNOWN") == 0);
 }
 
 /* A body of mass m on a vertical slider whose two stops at 0 make its limit row a soft
@@ -51,7 +76,7 @@ static dBodyID softSlider(dWorldID w, double m, double erp, double cfm) {
 static void test_softness_in_ode(void) {
     const double m = 10.0, k = 4000.0, c = 0.0, h = 1e-4;
     double erp, cfm;
-    RT_CHECK(roSoftnessFromSpringDamper(h, k, c, &erp, &cfm) == 0);
+    RT_CHECK(roSoftnessFromSpringDamper(h, k, c, &erp, &cfm, NULL, 0) == RO_OK);
     dInitODE2(0);
     dWorldID w = dWorldCreate();
     dBodyID b = softSlider(w, m, erp, cfm);
@@ -79,7 +104,7 @@ static void test_softness_damper_in_ode(void) {
     const double m = 10.0, k = 4000.0, c = 40.0, h = 1e-4;
     const double zeta = c / (2.0 * sqrt(k * m));
     double erp, cfm;
-    RT_CHECK(roSoftnessFromSpringDamper(h, k, c, &erp, &cfm) == 0);
+    RT_CHECK(roSoftnessFromSpringDamper(h, k, c, &erp, &cfm, NULL, 0) == RO_OK);
     dInitODE2(0);
     dWorldID w = dWorldCreate();
     dBodyID b = softSlider(w, m, erp, cfm);
@@ -103,6 +128,7 @@ static void test_softness_damper_in_ode(void) {
 int main(int argc, char **argv) {
     RT_RUN(test_softness_roundtrip);
     RT_RUN(test_softness_rejects_bad_input);
+    RT_RUN(test_status_vocabulary);
     RT_RUN(test_softness_in_ode);
     RT_RUN(test_softness_damper_in_ode);
     return rtFinish();
