@@ -3,11 +3,14 @@
 #   ancf      (ancf/)    planar ANCF wires, solvers, catenary builder   needs CHOLMOD, libm
 #   wrcontact (contact/) wheel-rail profiles, contact, creep, track      needs GSL, libm
 #   railode   (plugin/)  the ODE glue                                    needs ODE + the two above
+# ODE is looked for only when the plugin is built (RAILODE_BUILD_PLUGIN, default ON): the two
+# libraries and their programs and tests configure without it.
 cmake_minimum_required(VERSION 3.16)
 project(railode VERSION 0.1.0 LANGUAGES C)
 
 option(RAILODE_BUILD_TESTS "Build the CTest suite in tests/" ON)
 option(RAILODE_BUILD_DEMOS "Build the programs in demos/" ON)
+option(RAILODE_BUILD_PLUGIN "Build the ODE glue in plugin/ (needs ODE, double precision)" ON)
 option(RAILODE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RAILODE_WERROR "Treat compiler warnings as errors" OFF)
 
@@ -42,15 +45,20 @@ if(NOT RAILODE_LIBM)
   set(RAILODE_LIBM "")
 endif()
 
-# ODE, double precision only: our API passes doubles straight into dReal.
-pkg_check_modules(ODE IMPORTED_TARGET ode)
-if(NOT ODE_FOUND)
-  message(FATAL_ERROR "ODE not found by pkg-config: install it with  apt-get install libode-dev")
-endif()
-pkg_get_variable(ODE_PRECISION ode precision)
-if(NOT ODE_PRECISION STREQUAL "dDOUBLE")
-  message(FATAL_ERROR "ODE is built with precision '${ODE_PRECISION}', railode needs dDOUBLE "
-                      "(Debian's libode-dev is double precision: apt-get install libode-dev)")
+# ODE, double precision only: our API passes doubles straight into dReal.  Only the plugin
+# needs it.
+if(RAILODE_BUILD_PLUGIN)
+  pkg_check_modules(ODE IMPORTED_TARGET ode)
+  if(NOT ODE_FOUND)
+    message(FATAL_ERROR "ODE not found by pkg-config: install it with  apt-get install libode-dev"
+                        "  (or configure with -DRAILODE_BUILD_PLUGIN=OFF to build ancf and "
+                        "contact only)")
+  endif()
+  pkg_get_variable(ODE_PRECISION ode precision)
+  if(NOT ODE_PRECISION STREQUAL "dDOUBLE")
+    message(FATAL_ERROR "ODE is built with precision '${ODE_PRECISION}', railode needs dDOUBLE "
+                        "(Debian's libode-dev is double precision: apt-get install libode-dev)")
+  endif()
 endif()
 
 # CHOLMOD: Debian ships no pkg-config or CMake file for it.
@@ -71,7 +79,9 @@ endif()
 
 add_subdirectory(ancf)
 add_subdirectory(contact)
-add_subdirectory(plugin)
+if(RAILODE_BUILD_PLUGIN)
+  add_subdirectory(plugin)
+endif()
 if(RAILODE_BUILD_DEMOS)
   add_subdirectory(demos)
 endif()
