@@ -99,32 +99,36 @@ typedef struct ancfMaterial {
 
 /* One wire: a chain of nodeCount nodes.  Defaults: the EN 50318 contact wire (en50318.md). */
 typedef struct ancfWireDef {
-    int nodeCount;          /* number of nodes, [2, inf); elements = nodeCount - 1; 0: must be
-                               set */
-    const double *x;        /* nodeCount initial x positions [m], finite; NULL: must be set */
-    const double *z;        /* nodeCount initial z positions [m], finite; NULL: must be set;
-                               neighbouring nodes at least 1e-9 m apart */
-    const double *slopeX;   /* nodeCount initial slopes dx/ds, finite, or NULL (default):
-                               from the polyline */
-    const double *slopeZ;   /* nodeCount initial slopes dz/ds, or NULL (default): from the
-                               polyline; when both are given each (dx/ds, dz/ds) must be
-                               nonzero */
-    ancfMaterial material;  /* see ancfMaterial */
+    int nodeCount;         /* number of nodes, [2, inf); elements = nodeCount - 1; 0: must be
+                              set */
+    const double *x;       /* nodeCount initial x positions [m], finite; NULL: must be set */
+    const double *z;       /* nodeCount initial z positions [m], finite; NULL: must be set;
+                              neighbouring nodes at least 1e-9 m apart */
+    const double *slopeX;  /* nodeCount initial slopes dx/ds, finite, or NULL (default):
+                              from the polyline */
+    const double *slopeZ;  /* nodeCount initial slopes dz/ds, or NULL (default): from the
+                              polyline; when both are given each (dx/ds, dz/ds) must be
+                              nonzero */
+    ancfMaterial material; /* see ancfMaterial */
     /* Stress-free length of each element as a multiple of its reference length, nodeCount-1
      * entries, each (0, 1.5]; NULL (default) = all equal to lambda0.  Pre-tension T in a
      * straight element: lambda0 = 1 / (1 + T/EA). */
     const double *elementLambda0;
-    double lambda0;         /* used when elementLambda0 is NULL, (0, 1.5]; 1 [choice] */
-    const char *name;       /* for messages (copied), may be NULL (default) */
-    int cookie;             /* set by ancfDefaultWireDef; do not change */
+    double lambda0;   /* used when elementLambda0 is NULL, (0, 1.5]; 1 [choice] */
+    const char *name; /* for messages (copied), may be NULL (default) */
+    int cookie;       /* set by ancfDefaultWireDef; do not change */
 } ancfWireDef;
 
 ancfWireDef ancfDefaultWireDef(void);
 
 /* Which coordinates of a node to fix (bit mask of ANCF_FIX_X .. ANCF_FIX_DZ). */
 enum {
-    ANCF_FIX_X = 1, ANCF_FIX_Z = 2, ANCF_FIX_DX = 4, ANCF_FIX_DZ = 8,
-    ANCF_FIX_POSITION = 3, ANCF_FIX_ALL = 15
+    ANCF_FIX_X = 1,
+    ANCF_FIX_Z = 2,
+    ANCF_FIX_DX = 4,
+    ANCF_FIX_DZ = 8,
+    ANCF_FIX_POSITION = 3,
+    ANCF_FIX_ALL = 15
 };
 
 /* Law of a two-point spring. */
@@ -160,12 +164,12 @@ ancfSpringDef ancfDefaultSpringDef(void);
  * f = preload - K (r - anchor) - C v, with K = diag(kx, kz), C = diag(cx, cz).  Every
  * value finite; defaults zero [choice]. */
 typedef struct ancfGroundSpringDef {
-    ancfPoint p;                /* the point, inside its wire; wire -1: must be set */
-    double anchorX, anchorZ;    /* rest position [m]; 0 */
-    double kx, kz;              /* stiffness [N/m], [0, inf); 0 */
-    double cx, cz;              /* damping [N s/m], [0, inf); 0 */
-    double preloadX, preloadZ;  /* constant force at the rest position [N]; 0 */
-    int cookie;                 /* set by ancfDefaultGroundSpringDef; do not change */
+    ancfPoint p;               /* the point, inside its wire; wire -1: must be set */
+    double anchorX, anchorZ;   /* rest position [m]; 0 */
+    double kx, kz;             /* stiffness [N/m], [0, inf); 0 */
+    double cx, cz;             /* damping [N s/m], [0, inf); 0 */
+    double preloadX, preloadZ; /* constant force at the rest position [N]; 0 */
+    int cookie;                /* set by ancfDefaultGroundSpringDef; do not change */
 } ancfGroundSpringDef;
 
 ancfGroundSpringDef ancfDefaultGroundSpringDef(void);
@@ -190,9 +194,9 @@ ancfStatus ancfMeshAddWire(ancfMesh *m, const ancfWireDef *def, int *index, char
                            size_t errSize);
 /* Accessors by index (-1 / 0 / NaN when the wire or k is out of range). */
 int ancfWireNode(const ancfMesh *m, int wire, int k);     /* global node index of node k */
-int ancfWireNodeCount(const ancfMesh *m, int wire);        /* 0 when out of range */
-double ancfWireLength(const ancfMesh *m, int wire);        /* reference length [m], 0 */
-double ancfWireNodeS(const ancfMesh *m, int wire, int k);  /* arc coordinate of node k [m], 0 */
+int ancfWireNodeCount(const ancfMesh *m, int wire);       /* 0 when out of range */
+double ancfWireLength(const ancfMesh *m, int wire);       /* reference length [m], 0 */
+double ancfWireNodeS(const ancfMesh *m, int wire, int k); /* arc coordinate of node k [m], 0 */
 
 /* Fixes the coordinates mask (ANCF_FIX_*) of a node (global index). */
 ancfStatus ancfMeshFixNode(ancfMesh *m, int node, int mask, char *err, size_t errSize);
@@ -222,13 +226,13 @@ ancfStatus ancfMeshSetGroundSpringAnchor(ancfMesh *m, int gs, double x, double z
 ancfStatus ancfMeshSetPointForce(ancfMesh *m, int pf, double fx, double fz, char *err,
                                  size_t errSize);
 /* Stress-free stretch of one element, (0, 1.5]. */
-ancfStatus ancfMeshSetElementLambda0(ancfMesh *m, int wire, int element, double lambda0,
-                                     char *err, size_t errSize);
+ancfStatus ancfMeshSetElementLambda0(ancfMesh *m, int wire, int element, double lambda0, char *err,
+                                     size_t errSize);
 
 /* Sizes (0 for a NULL mesh). */
 int ancfMeshNodeCount(const ancfMesh *m);
 int ancfMeshElementCount(const ancfMesh *m);
-int ancfMeshDofCount(const ancfMesh *m);    /* free (unfixed) coordinates */
+int ancfMeshDofCount(const ancfMesh *m); /* free (unfixed) coordinates */
 int ancfMeshSpringCount(const ancfMesh *m);
 
 /* State: q and v are 4*nodeCount entries (all coordinates, fixed ones included; node k's
@@ -267,36 +271,36 @@ typedef struct ancfPointLoad {
  * Static solver: Newton-Raphson with load stepping on gravity and constant loads, and an
  * active set for the tension-only springs. */
 typedef struct ancfStaticDef {
-    int loadSteps;          /* equal load increments, [1, 10000]; 1 [choice] */
-    int maxIterations;      /* Newton iterations per load step, [1, 1000]; 50 [choice] */
-    double tolResidual;     /* converged when |residual|_inf < tolResidual [N], (0, inf); 1e-6
-                               [choice]; the roundoff floor is used when larger (static.c) */
-    double tolStep;         /* ... and |dq|_inf < tolStep [m], (0, inf); 1e-10 [choice] */
-    int maxActiveSetSweeps; /* solves while the set of slack springs changes, [1, 1000]; 20
-                               [choice] */
+    int loadSteps;              /* equal load increments, [1, 10000]; 1 [choice] */
+    int maxIterations;          /* Newton iterations per load step, [1, 1000]; 50 [choice] */
+    double tolResidual;         /* converged when |residual|_inf < tolResidual [N], (0, inf); 1e-6
+                                   [choice]; the roundoff floor is used when larger (static.c) */
+    double tolStep;             /* ... and |dq|_inf < tolStep [m], (0, inf); 1e-10 [choice] */
+    int maxActiveSetSweeps;     /* solves while the set of slack springs changes, [1, 1000]; 20
+                                   [choice] */
     const ancfPointLoad *loads; /* extra point loads during the solve (read during the call
                                    only), NULL (default) when loadCount is 0 */
-    int loadCount;          /* entries of loads, [0, inf); 0 */
-    int cookie;             /* set by ancfDefaultStaticDef; do not change */
+    int loadCount;              /* entries of loads, [0, inf); 0 */
+    int cookie;                 /* set by ancfDefaultStaticDef; do not change */
 } ancfStaticDef;
 
 ancfStaticDef ancfDefaultStaticDef(void);
 
 typedef struct ancfStaticReport {
-    int iterations;       /* total Newton iterations */
-    int loadSteps;        /* load steps used */
+    int iterations; /* total Newton iterations */
+    int loadSteps;  /* load steps used */
     int activeSetSweeps;
-    double residual;      /* final |residual|_inf [N] */
-    int slackSprings;     /* tension-only springs slack at the solution */
-    unsigned warnings;    /* bit mask (1u << ancfWarning) raised by this solve */
+    double residual;   /* final |residual|_inf [N] */
+    int slackSprings;  /* tension-only springs slack at the solution */
+    unsigned warnings; /* bit mask (1u << ancfWarning) raised by this solve */
 } ancfStaticReport;
 
 /* Solves for the static equilibrium from the mesh's current q (gravity, point forces,
  * preloads, def->loads); on success the mesh holds the solution with v = 0, on failure it
  * keeps its state.  rep (may be NULL) is filled in both cases.  ESTATE before
  * ancfMeshFinalize; ENOCONV, ESINGULAR, ENAN name the load scale and the coordinate. */
-ancfStatus ancfStaticSolve(ancfMesh *m, const ancfStaticDef *def, ancfStaticReport *rep,
-                           char *err, size_t errSize);
+ancfStatus ancfStaticSolve(ancfMesh *m, const ancfStaticDef *def, ancfStaticReport *rep, char *err,
+                           size_t errSize);
 
 /* ---------------------------------------------------------------------------------------
  * Modal analysis about the current state: the lowest natural frequencies of the linearised
@@ -318,35 +322,35 @@ typedef enum ancfRefactor {
 } ancfRefactor;
 
 typedef struct ancfDynamicsDef {
-    double h;             /* time step [s], (0, 1]; 1e-3 [choice] (0.1-1 ms in the literature) */
-    double rhoInf;        /* spectral radius at infinite frequency, [0, 1]; 0.9 [choice] */
-    int maxIterations;    /* Newton iterations per step, [1, 1000]; 20 [choice] */
-    double tolResidual;   /* converged when |residual|_inf < tolResidual [N], (0, inf); 1e-6
-                             [choice]; the roundoff floor is used when larger */
-    double tolStep;       /* ... or the last correction |dq|_inf < tolStep [m], (0, inf);
-                             1e-10 [choice] */
-    ancfRefactor refactor;/* factorisation reuse; ANCF_REFACTOR_WHEN_SLOW [choice] */
-    int slowIterations;   /* WHEN_SLOW renews the factor when a step needed this many
-                             corrections, or when a correction other than the step's first
-                             made the residual grow; [1, 1000]; 4 [choice]; a step with more
-                             raises ANCF_WARN_NEWTON_SLOW (every policy) */
+    double h;              /* time step [s], (0, 1]; 1e-3 [choice] (0.1-1 ms in the literature) */
+    double rhoInf;         /* spectral radius at infinite frequency, [0, 1]; 0.9 [choice] */
+    int maxIterations;     /* Newton iterations per step, [1, 1000]; 20 [choice] */
+    double tolResidual;    /* converged when |residual|_inf < tolResidual [N], (0, inf); 1e-6
+                              [choice]; the roundoff floor is used when larger */
+    double tolStep;        /* ... or the last correction |dq|_inf < tolStep [m], (0, inf);
+                              1e-10 [choice] */
+    ancfRefactor refactor; /* factorisation reuse; ANCF_REFACTOR_WHEN_SLOW [choice] */
+    int slowIterations;    /* WHEN_SLOW renews the factor when a step needed this many
+                              corrections, or when a correction other than the step's first
+                              made the residual grow; [1, 1000]; 4 [choice]; a step with more
+                              raises ANCF_WARN_NEWTON_SLOW (every policy) */
     /* The scaled test: a step is also converged when the last correction is below
      * tolDisplacement AND the residual below tolLoadFraction times the step's largest nodal
      * load (0 switches the test off).  Defaults from a convergence study on EN 50318
      * (dynamics.c) [choice]. */
     double tolDisplacement; /* [m], [0, inf); 2e-6 */
     double tolLoadFraction; /* [-], (0, 1]; 1e-3 */
-    int cookie;           /* set by ancfDefaultDynamicsDef; do not change */
+    int cookie;             /* set by ancfDefaultDynamicsDef; do not change */
 } ancfDynamicsDef;
 
 ancfDynamicsDef ancfDefaultDynamicsDef(void);
 
 typedef struct ancfStepReport {
-    int iterations;       /* Newton corrections of this step */
-    int factorizations;   /* numeric factorisations done in this step */
-    double residual;      /* final |residual|_inf [N] */
-    double tolerance;     /* residual tolerance applied [N]: max(tolResidual, roundoff floor) */
-    unsigned warnings;    /* bit mask (1u << ancfWarning) raised by this step */
+    int iterations;     /* Newton corrections of this step */
+    int factorizations; /* numeric factorisations done in this step */
+    double residual;    /* final |residual|_inf [N] */
+    double tolerance;   /* residual tolerance applied [N]: max(tolResidual, roundoff floor) */
+    unsigned warnings;  /* bit mask (1u << ancfWarning) raised by this step */
 } ancfStepReport;
 
 /* Creates an integrator that starts from the mesh's current state (q, v; accelerations

@@ -72,22 +72,22 @@ typedef enum ancfCatenaryPresagLaw {
 
 typedef struct ancfCatenaryDef {
     /* Layout.  Defaults (EN 50318:2002, en50318.md) and their marks in brackets. */
-    int spanCount;              /* spans of the modelled line, 1..1000; 10 [2] */
-    int extraSpans;             /* further spans added at EACH end, 0..100, copies of the
-                                   first / last span; they move the wire ends (and their
-                                   wave reflections) away from the spans of interest; 0
-                                   [choice] */
-    double spanLength;          /* length of every span [m], (0, 500]; 60 [2] */
-    const double *spanLengths;  /* spanCount lengths [m] overriding spanLength, or NULL */
-    double encumbrance;         /* messenger height above the contact wire at a support [m],
-                                   (0, 10]; 1.2 [1] */
-    double contactWireHeight;   /* contact wire height at the supports [m], [0, 20]; 5.3 [1] */
+    int spanCount;                   /* spans of the modelled line, 1..1000; 10 [2] */
+    int extraSpans;                  /* further spans added at EACH end, 0..100, copies of the
+                                        first / last span; they move the wire ends (and their
+                                        wave reflections) away from the spans of interest; 0
+                                        [choice] */
+    double spanLength;               /* length of every span [m], (0, 500]; 60 [2] */
+    const double *spanLengths;       /* spanCount lengths [m] overriding spanLength, or NULL */
+    double encumbrance;              /* messenger height above the contact wire at a support [m],
+                                        (0, 10]; 1.2 [1] */
+    double contactWireHeight;        /* contact wire height at the supports [m], [0, 20]; 5.3 [1] */
     ancfCatenaryPresagLaw presagLaw; /* ANCF_CAT_PRESAG_PARABOLIC, the only law [choice] */
-    double presag;              /* contact wire pre-sag at mid-span [m], [0, encumbrance);
-                                   0 [1] (the 2015 benchmark: up to 0.055) */
+    double presag;                   /* contact wire pre-sag at mid-span [m], [0, encumbrance);
+                                        0 [1] (the 2015 benchmark: up to 0.055) */
 
     /* Droppers */
-    int droppersPerSpan;        /* 0..ANCF_CAT_MAX_DROPPERS; 9 [1] */
+    int droppersPerSpan;                    /* 0..ANCF_CAT_MAX_DROPPERS; 9 [1] */
     double dropperX[ANCF_CAT_MAX_DROPPERS]; /* positions from the span's left support [m],
                                    strictly increasing, inside (0, span length), at least
                                    1 mm apart; 4.5 + k 6.375, k = 0..8 [choice] */
@@ -111,28 +111,28 @@ typedef struct ancfCatenaryDef {
 
     /* Supports */
     ancfCatenarySupport messengerSupport; /* ANCF_CAT_SUPPORT_FIXED [1] */
-    double messengerSupportStiffness; /* SPRING: vertical stiffness [N/m], (0, 1e10]; 5e4 [1] */
-    double messengerSupportDamping;   /* SPRING: vertical damping [N s/m], [0, 1e6]; 0 [choice] */
-    double steadyArmStiffness;  /* vertical stiffness of a steady arm [N/m], [0, 1e10]; 300
-                                   [choice]: a hinged arm is weak vertically (en50318.md) */
-    double steadyArmDamping;    /* vertical damping of a steady arm [N s/m], [0, 1e6]; 0 [choice] */
-    double steadyArmMass;       /* mass lumped on the contact wire at a support [kg], [0, 100];
-                                   0 [choice] */
-    ancfCatenaryEnds ends;      /* ANCF_CAT_ENDS_WEIGHT [choice] */
+    double messengerSupportStiffness;     /* SPRING: vertical stiffness [N/m], (0, 1e10]; 5e4 [1] */
+    double messengerSupportDamping; /* SPRING: vertical damping [N s/m], [0, 1e6]; 0 [choice] */
+    double steadyArmStiffness;      /* vertical stiffness of a steady arm [N/m], [0, 1e10]; 300
+                                       [choice]: a hinged arm is weak vertically (en50318.md) */
+    double steadyArmDamping; /* vertical damping of a steady arm [N s/m], [0, 1e6]; 0 [choice] */
+    double steadyArmMass;    /* mass lumped on the contact wire at a support [kg], [0, 100];
+                                0 [choice] */
+    ancfCatenaryEnds ends;   /* ANCF_CAT_ENDS_WEIGHT [choice] */
 
     /* Mesh */
-    double elementLength;       /* target element length [m], (0, 10]; nodes sit at every
-                                   support and dropper, intervals split into equal elements
-                                   no longer than this; 0.5 [choice, en50318.md lessons] */
-    double gravity;             /* [m/s^2], [0, 100]; 9.81 [choice] */
+    double elementLength; /* target element length [m], (0, 10]; nodes sit at every
+                             support and dropper, intervals split into equal elements
+                             no longer than this; 0.5 [choice, en50318.md lessons] */
+    double gravity;       /* [m/s^2], [0, 100]; 9.81 [choice] */
 
     /* Form finding */
-    double formTolerance;       /* target |height error| of the contact wire [m], (0, 1];
-                                   1e-5 [choice] */
-    int formMaxIterations;      /* correction passes of the full model, [0, 1000]; 20
-                                   [choice] */
+    double formTolerance;  /* target |height error| of the contact wire [m], (0, 1];
+                              1e-5 [choice] */
+    int formMaxIterations; /* correction passes of the full model, [0, 1000]; 20
+                              [choice] */
 
-    int cookie;                 /* set by ancfDefaultCatenaryDef; do not change */
+    int cookie; /* set by ancfDefaultCatenaryDef; do not change */
 } ancfCatenaryDef;
 
 /* The EN 50318:2002 reference catenary (10 spans of 60 m, 9 droppers, 20 kN / 16 kN,
@@ -147,34 +147,34 @@ typedef struct ancfCatenary ancfCatenary;
 
 /* What form finding did and how well the static state meets the design. */
 typedef struct ancfCatenaryReport {
-    int iterations;            /* correction passes of the full model (0: first guess was
-                                  within formTolerance) */
-    int staticIterations;      /* Newton iterations of all static solves */
-    int converged;             /* 1 when maxHeightError <= formTolerance */
-    double maxHeightError;     /* max |z - design| of the contact wire over droppers and
-                                  supports [m] */
-    double maxDropperTilt;     /* max |x_top - x_bottom| of a dropper [m] */
-    int compressedDroppers;    /* droppers shorter than their free length (slack) */
-    double minDropperForce;    /* [N] */
-    double maxDropperForce;    /* [N] */
-    double minDropperLength;   /* free length [m] */
-    double maxDropperLength;   /* free length [m] */
-    double maxSteadyArmPreload;/* [N], upward */
-    double residual;           /* |residual|_inf of the final static solve [N] */
-    unsigned warnings;         /* bit mask (1u << ancfWarning) of the static solves of form
-                                  finding (ANCF_WARN_ACTIVE_SET) */
+    int iterations;             /* correction passes of the full model (0: first guess was
+                                   within formTolerance) */
+    int staticIterations;       /* Newton iterations of all static solves */
+    int converged;              /* 1 when maxHeightError <= formTolerance */
+    double maxHeightError;      /* max |z - design| of the contact wire over droppers and
+                                   supports [m] */
+    double maxDropperTilt;      /* max |x_top - x_bottom| of a dropper [m] */
+    int compressedDroppers;     /* droppers shorter than their free length (slack) */
+    double minDropperForce;     /* [N] */
+    double maxDropperForce;     /* [N] */
+    double minDropperLength;    /* free length [m] */
+    double maxDropperLength;    /* free length [m] */
+    double maxSteadyArmPreload; /* [N], upward */
+    double residual;            /* |residual|_inf of the final static solve [N] */
+    unsigned warnings;          /* bit mask (1u << ancfWarning) of the static solves of form
+                                   finding (ANCF_WARN_ACTIVE_SET) */
 } ancfCatenaryReport;
 
 /* One dropper. */
 typedef struct ancfCatenaryDropper {
-    int spring;                /* spring index in the mesh */
-    int span;                  /* span index, 0-based */
-    double x;                  /* design position [m] */
-    double sContact;           /* material point on the contact wire [m] */
-    double sMessenger;         /* material point on the messenger [m] */
-    double designHeight;       /* design height of the contact wire here [m] */
-    double freeLength;         /* form-found free length [m] */
-    double staticForce;        /* tension in the static state [N] */
+    int spring;          /* spring index in the mesh */
+    int span;            /* span index, 0-based */
+    double x;            /* design position [m] */
+    double sContact;     /* material point on the contact wire [m] */
+    double sMessenger;   /* material point on the messenger [m] */
+    double designHeight; /* design height of the contact wire here [m] */
+    double freeLength;   /* form-found free length [m] */
+    double staticForce;  /* tension in the static state [N] */
 } ancfCatenaryDropper;
 
 /* Validates def, builds the mesh and form-finds it.  On success *out owns a catenary whose
@@ -198,18 +198,18 @@ const ancfCatenaryDef *ancfCatenaryGetDef(const ancfCatenary *cat);
 const ancfCatenaryReport *ancfCatenaryGetReport(const ancfCatenary *cat);
 int ancfCatenaryContactWire(const ancfCatenary *cat);
 int ancfCatenaryMessengerWire(const ancfCatenary *cat);
-int ancfCatenarySpanCount(const ancfCatenary *cat);              /* N, extra spans included */
-int ancfCatenaryExtraSpans(const ancfCatenary *cat);             /* per end */
-double ancfCatenaryLength(const ancfCatenary *cat);             /* whole line [m] */
-double ancfCatenarySupportX(const ancfCatenary *cat, int i);   /* support i, 0..spanCount */
+int ancfCatenarySpanCount(const ancfCatenary *cat);          /* N, extra spans included */
+int ancfCatenaryExtraSpans(const ancfCatenary *cat);         /* per end */
+double ancfCatenaryLength(const ancfCatenary *cat);          /* whole line [m] */
+double ancfCatenarySupportX(const ancfCatenary *cat, int i); /* support i, 0..spanCount */
 /* Ground spring of the steady arm at support i (-1 at the two end supports). */
 int ancfCatenarySteadyArm(const ancfCatenary *cat, int i);
 /* Static upward force of the steady arm at support i [N] (0 at the ends). */
 double ancfCatenarySteadyArmPreload(const ancfCatenary *cat, int i);
 int ancfCatenaryDropperCount(const ancfCatenary *cat);
 /* Copies dropper k (0 .. count-1, left to right) into *d; EINVAL when out of range. */
-ancfStatus ancfCatenaryGetDropper(const ancfCatenary *cat, int k, ancfCatenaryDropper *d,
-                                  char *err, size_t errSize);
+ancfStatus ancfCatenaryGetDropper(const ancfCatenary *cat, int k, ancfCatenaryDropper *d, char *err,
+                                  size_t errSize);
 /* Design height of the contact wire at x [m] (contact wire height minus pre-sag). */
 double ancfCatenaryDesignHeight(const ancfCatenary *cat, double x);
 

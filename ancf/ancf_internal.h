@@ -42,7 +42,7 @@ ancfStatus ancf_check_int(const char *ctx, const char *field, long v, long lo, l
  * EINVAL naming the function fn, the type and its Default function.  Use ANCF_CHECK_DEF. */
 ancfStatus ancf_check_def(const void *def, int cookie, const char *fn, const char *type, char *err,
                           size_t errSize);
-#define ANCF_CHECK_DEF(def, fn, type, err, errSize)                                               \
+#define ANCF_CHECK_DEF(def, fn, type, err, errSize)                                                \
     ancf_check_def((def), (def) ? (def)->cookie : 0, (fn), (type), (err), (errSize))
 
 typedef struct ancfWire {
@@ -168,8 +168,8 @@ double ancf_residual_floor(const ancfMesh *m);
 void ancf_symv(const ancfMesh *m, const double *Ax, const double *x, double *y);
 /* Numeric factorisation of the values Ax into L, with a relative pivot test; on failure
  * ESINGULAR and a message naming the coordinate. */
-ancfStatus ancf_factor(ancfMesh *m, cholmod_factor *L, const double *Ax, const char *who,
-                       char *err, size_t errSize);
+ancfStatus ancf_factor(ancfMesh *m, cholmod_factor *L, const double *Ax, const char *who, char *err,
+                       size_t errSize);
 /* Solves A x = b with the factor L of A (nFree entries) using the mesh's workspace; x may
  * alias b. */
 ancfStatus ancf_solve(ancfMesh *m, cholmod_factor *L, const double *b, double *x, char *err,

@@ -291,8 +291,8 @@ int ancf_argmax_abs(const double *x, int n) {
  * elements has ~(1/1000)^3/4 in bending), rigid-body modes come out at roundoff level. */
 #define ANCF_PIVOT_TOL 1e-13
 
-ancfStatus ancf_factor(ancfMesh *m, cholmod_factor *L, const double *Ax, const char *who,
-                       char *err, size_t errSize) {
+ancfStatus ancf_factor(ancfMesh *m, cholmod_factor *L, const double *Ax, const char *who, char *err,
+                       size_t errSize) {
     size_t nnz = ((const int *)m->A->p)[m->nFree];
     double *x = m->A->x;
     if (Ax != x) memcpy(x, Ax, nnz * sizeof(double));
@@ -305,7 +305,8 @@ ancfStatus ancf_factor(ancfMesh *m, cholmod_factor *L, const double *Ax, const c
     int bad = -1;
     double piv = 0.0, diag = 0.0;
     if (!ok || m->cc.status == CHOLMOD_OUT_OF_MEMORY) {
-        ancf_set_error(err, errSize, "%s: CHOLMOD factorisation failed (status %d)", who, m->cc.status);
+        ancf_set_error(err, errSize, "%s: CHOLMOD factorisation failed (status %d)", who,
+                       m->cc.status);
         return ANCF_ENOMEM;
     }
     const int *Ap = m->A->p, *Ai = m->A->i, *Lp = L->p, *perm = L->Perm;
@@ -331,9 +332,9 @@ ancfStatus ancf_factor(ancfMesh *m, cholmod_factor *L, const double *Ax, const c
         if (m->cc.status != CHOLMOD_NOT_POSDEF)
             snprintf(size, sizeof size, " (pivot %.3g, diagonal %.3g)", piv, diag);
         ancf_set_error(err, errSize,
-                 "%s: the matrix is singular or not positive definite at %s%s: is the "
-                 "wire supported (fixed coordinates, springs)?",
-                 who, where, size);
+                       "%s: the matrix is singular or not positive definite at %s%s: is the "
+                       "wire supported (fixed coordinates, springs)?",
+                       who, where, size);
         return ANCF_ESINGULAR;
     }
     return ANCF_OK;

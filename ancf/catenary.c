@@ -80,7 +80,7 @@ ancfCatenaryDef ancfDefaultCatenaryDef(void) {
 #define CTX "ancfCatenaryDefValidate"
 
 /* field of def in a closed/open range; returns from the calling function on failure */
-#define CHECK_RANGE(field, lo, loOpen, hi, hiOpen)                                                \
+#define CHECK_RANGE(field, lo, loOpen, hi, hiOpen)                                                 \
     do {                                                                                           \
         ancfStatus st_ = ancf_check_range(CTX, "ancfCatenaryDef." #field, def->field, lo, loOpen,  \
                                           hi, hiOpen, err, errSize);                               \
@@ -168,8 +168,8 @@ ancfStatus ancfCatenaryDefValidate(const ancfCatenaryDef *def, char *err, size_t
                 snprintf(f, sizeof f, "ancfCatenaryDef.spanDropperX[%d] (span %d, dropper %d)",
                          i * def->droppersPerSpan + k, i, k);
             else
-                snprintf(f, sizeof f, "ancfCatenaryDef.dropperX[%d] (span %d of length %g m)", k,
-                         i, L);
+                snprintf(f, sizeof f, "ancfCatenaryDef.dropperX[%d] (span %d of length %g m)", k, i,
+                         L);
             /* increasing, inside the span, CAT_MIN_GAP from the neighbours and the supports */
             st = ancf_check_range(CTX, f, x, prev + CAT_MIN_GAP, 0, L - CAT_MIN_GAP, 0, err,
                                   errSize);
@@ -449,8 +449,9 @@ ancfStatus ancfCatenaryStaticHeight(const ancfCatenary *c, double x, double *z, 
     const double *q = c->qStatic;
 #define QN(k) (q + 4 * ancfWireNode(m, c->cw, (k)))
     if (!(x >= QN(0)[0] && x <= QN(n - 1)[0])) {
-        ancf_set_error(err, errSize, "ancfCatenaryStaticHeight: x = %g m is outside the contact wire [%g, %g] m", x,
-               QN(0)[0], QN(n - 1)[0]);
+        ancf_set_error(err, errSize,
+                       "ancfCatenaryStaticHeight: x = %g m is outside the contact wire [%g, %g] m",
+                       x, QN(0)[0], QN(n - 1)[0]);
         return ANCF_EINVAL;
     }
     int lo = 0, hi = n - 1;

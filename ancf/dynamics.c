@@ -74,8 +74,8 @@ struct ancfDynamics {
     double *Ax;                /* effective matrix values */
     cholmod_factor *L;
     int haveFactor;
-    double tolRes; /* max(tolResidual, roundoff floor) [N] */
-    double wScale; /* largest nodal weight (elements, point masses) [N] ... */
+    double tolRes;  /* max(tolResidual, roundoff floor) [N] */
+    double wScale;  /* largest nodal weight (elements, point masses) [N] ... */
     double wScaleG; /* ... for this gravity [m/s^2] (recomputed when the mesh's changes) */
     long steps, iterations, factorizations;
     long warnings[ANCF_WARN_COUNT]; /* accepted steps that raised each warning */
@@ -184,12 +184,12 @@ static ancfStatus checkDef(const ancfDynamicsDef *df, char *err, size_t errSize)
         (st = ancf_check_int(fn, "ancfDynamicsDef.refactor", (long)df->refactor,
                              ANCF_REFACTOR_EVERY_ITERATION, ANCF_REFACTOR_WHEN_SLOW, err,
                              errSize)) != ANCF_OK ||
-        (st = ancf_check_int(fn, "ancfDynamicsDef.slowIterations", df->slowIterations, 1, 1000,
-                             err, errSize)) != ANCF_OK ||
+        (st = ancf_check_int(fn, "ancfDynamicsDef.slowIterations", df->slowIterations, 1, 1000, err,
+                             errSize)) != ANCF_OK ||
         (st = ancf_check_range(fn, "ancfDynamicsDef.tolDisplacement", df->tolDisplacement, 0, 0,
                                inf, 1, err, errSize)) != ANCF_OK ||
-        (st = ancf_check_range(fn, "ancfDynamicsDef.tolLoadFraction", df->tolLoadFraction, 0, 1,
-                               1, 0, err, errSize)) != ANCF_OK)
+        (st = ancf_check_range(fn, "ancfDynamicsDef.tolLoadFraction", df->tolLoadFraction, 0, 1, 1,
+                               0, err, errSize)) != ANCF_OK)
         return st;
     return ANCF_OK;
 }
@@ -299,8 +299,8 @@ ancfStatus ancfDynamicsStep(ancfDynamics *d, const ancfPointLoad *loads, int loa
     ancfStepReport rp = {0, 0, 0.0, d->tolRes, 0u};
     if (rep) *rep = rp;
     if (loadCount < 0 || (loadCount > 0 && !loads)) {
-        ancf_set_error(err, errSize, "ancfDynamicsStep: t = %g s: loadCount = %d with loads %s",
-                       t1, loadCount, loads ? "given" : "NULL");
+        ancf_set_error(err, errSize, "ancfDynamicsStep: t = %g s: loadCount = %d with loads %s", t1,
+                       loadCount, loads ? "given" : "NULL");
         return ANCF_EINVAL;
     }
     /* the user may have moved the state since the last step (ancfMeshSetState): restart */
@@ -353,9 +353,9 @@ ancfStatus ancfDynamicsStep(ancfDynamics *d, const ancfPointLoad *loads, int loa
             char w[128];
             ancf_coord_name(m, m->coordOf[where], w, sizeof w);
             ancf_set_error(err, errSize,
-                     "ancfDynamicsStep: t = %.6f s: non-finite force or state (element %d, "
-                     "%s) at iteration %d",
-                     t1, bad, w, it);
+                           "ancfDynamicsStep: t = %.6f s: non-finite force or state (element %d, "
+                           "%s) at iteration %d",
+                           t1, bad, w, it);
             st = ANCF_ENAN;
             break;
         }
@@ -375,9 +375,9 @@ ancfStatus ancfDynamicsStep(ancfDynamics *d, const ancfPointLoad *loads, int loa
             char w[128];
             ancf_coord_name(m, m->coordOf[where], w, sizeof w);
             ancf_set_error(err, errSize,
-                     "ancfDynamicsStep: t = %.6f s: Newton did not converge in %d "
-                     "iterations: residual %.3g N at %s, last step %.3g m",
-                     t1, df->maxIterations, res, w, step);
+                           "ancfDynamicsStep: t = %.6f s: Newton did not converge in %d "
+                           "iterations: residual %.3g N at %s, last step %.3g m",
+                           t1, df->maxIterations, res, w, step);
             st = ANCF_ENOCONV;
             break;
         }

@@ -251,7 +251,8 @@ static ancfStatus solveStage(ancfMesh *m, int wire, int n, const double *xDesign
                              int *iters, unsigned *warnings, double *qw, double *Lf, char *err,
                              size_t errSize) {
     ancfStatus s = ancfMeshFinalize(m, err, errSize);
-    if (s == ANCF_OK) s = solveWithoutDrift(m, wire, n, xDesign, lam, iters, warnings, err, errSize);
+    if (s == ANCF_OK)
+        s = solveWithoutDrift(m, wire, n, xDesign, lam, iters, warnings, err, errSize);
     if (s != ANCF_OK) return s;
     double *qall = malloc(sizeof(double) * 4 * ancfMeshNodeCount(m));
     if (!qall) {
@@ -319,8 +320,8 @@ static ancfStatus stage1(ancfCatenary *c, Work *w, int *iters, char *err, size_t
         gs[k] = -1;
     int wire = -1;
     if ((s = ancfMeshSetGravity(m, d->gravity, err, errSize)) != ANCF_OK) goto done;
-    wire = addWire(m, n, w->x, w->z, w->tx, w->tz, w->lam, cw, "contact wire (stage 1)", err,
-                   errSize);
+    wire =
+        addWire(m, n, w->x, w->z, w->tx, w->tz, w->lam, cw, "contact wire (stage 1)", err, errSize);
     if (wire < 0) {
         s = ANCF_EINVAL;
         goto done;
@@ -328,9 +329,8 @@ static ancfStatus stage1(ancfCatenary *c, Work *w, int *iters, char *err, size_t
     if ((s = fixEnds(m, wire, n, d, cw->tension, err, errSize)) != ANCF_OK) goto done;
     for (int k = 1; k + 1 < n; k++) {
         if (!w->held[k]) continue;
-        gs[k] =
-            addGround(m, wire, k, w->x[k], ancf_cat_design_height(c, w->x[k]), HOLD_K, 0.0, 0.0, err,
-                          errSize);
+        gs[k] = addGround(m, wire, k, w->x[k], ancf_cat_design_height(c, w->x[k]), HOLD_K, 0.0, 0.0,
+                          err, errSize);
         if (gs[k] < 0) {
             s = ANCF_EINVAL;
             goto done;
@@ -348,8 +348,8 @@ static ancfStatus stage1(ancfCatenary *c, Work *w, int *iters, char *err, size_t
             s = ANCF_EINVAL;
             goto done;
         }
-    if ((s = solveStage(m, wire, n, c->nodeX, w->lam, iters, &c->report.warnings, w->qc,
-                        w->Lfc, err, errSize)) != ANCF_OK)
+    if ((s = solveStage(m, wire, n, c->nodeX, w->lam, iters, &c->report.warnings, w->qc, w->Lfc,
+                        err, errSize)) != ANCF_OK)
         goto done;
     for (int i = 0; i < nd; i++)
         w->Fd[i] = groundForceZ(m, gs[c->dropperNode[i]]);
@@ -429,7 +429,8 @@ static ancfStatus stage2(ancfCatenary *c, Work *w, int *iters, char *err, size_t
     }
     int wire = -1;
     if ((s = ancfMeshSetGravity(m, g, err, errSize)) != ANCF_OK) goto done;
-    wire = addWire(m, n, w->x, w->z, w->tx, w->tz, w->lam, mwd, "messenger (stage 2)", err, errSize);
+    wire =
+        addWire(m, n, w->x, w->z, w->tx, w->tz, w->lam, mwd, "messenger (stage 2)", err, errSize);
     if (wire < 0) {
         s = ANCF_EINVAL;
         goto done;
@@ -437,8 +438,7 @@ static ancfStatus stage2(ancfCatenary *c, Work *w, int *iters, char *err, size_t
     if ((s = fixEnds(m, wire, n, d, H, err, errSize)) != ANCF_OK) goto done;
     for (int i = 1; i < spans; i++) {
         int k = c->supportNode[i];
-        gs[i] = addGround(m, wire, k, w->x[k], zs, HOLD_K, 0.0, 0.0, err,
-                          errSize);
+        gs[i] = addGround(m, wire, k, w->x[k], zs, HOLD_K, 0.0, 0.0, err, errSize);
         if (gs[i] < 0) {
             s = ANCF_EINVAL;
             goto done;
@@ -454,8 +454,8 @@ static ancfStatus stage2(ancfCatenary *c, Work *w, int *iters, char *err, size_t
             goto done;
         }
     }
-    if ((s = solveStage(m, wire, n, c->nodeX, w->lam, iters, &c->report.warnings, w->qm,
-                        w->Lfm, err, errSize)) != ANCF_OK)
+    if ((s = solveStage(m, wire, n, c->nodeX, w->lam, iters, &c->report.warnings, w->qm, w->Lfm,
+                        err, errSize)) != ANCF_OK)
         goto done;
     for (int i = 1; i < spans; i++)
         w->Rm[i] = groundForceZ(m, gs[i]);
@@ -470,8 +470,7 @@ done:
 
 /* Contact wire height errors at droppers (errD) and supports (errS), dropper tilt, forces
  * and slackness of the current state, into the report. */
-static ancfStatus measure(ancfCatenary *c, double *errD, double *errS, char *err,
-                          size_t errSize) {
+static ancfStatus measure(ancfCatenary *c, double *errD, double *errS, char *err, size_t errSize) {
     ancfMesh *m = c->mesh;
     ancfCatenaryReport *r = &c->report;
     r->maxHeightError = 0.0;
@@ -512,7 +511,8 @@ static ancfStatus measure(ancfCatenary *c, double *errD, double *errS, char *err
         }
         errS[i] = rc[1] - ancf_cat_design_height(c, c->supportX[i]);
         if (!isfinite(errS[i])) {
-            ancf_set_error(err, errSize, "form finding: NaN at support %d (x = %.3f m)", i, c->supportX[i]);
+            ancf_set_error(err, errSize, "form finding: NaN at support %d (x = %.3f m)", i,
+                           c->supportX[i]);
             return ANCF_ENAN;
         }
         if (fabs(errS[i]) > r->maxHeightError) r->maxHeightError = fabs(errS[i]);
@@ -551,23 +551,22 @@ static ancfStatus buildFull(ancfCatenary *c, Work *w, char *err, size_t errSize)
     if (d->messengerSupport == ANCF_CAT_SUPPORT_FIXED)
         for (int i = 1; i < spans; i++)
             w->z[c->supportNode[i]] = zs;
-    c->mw = addWire(m, n, w->x, w->z, w->tx, w->tz, NULL, &d->messengerWire, "messenger", err,
-                    errSize);
+    c->mw =
+        addWire(m, n, w->x, w->z, w->tx, w->tz, NULL, &d->messengerWire, "messenger", err, errSize);
     if (c->mw < 0) return ANCF_EINVAL;
     for (int k = 0; k < n; k++)
         c->cwS[k] = ancfWireNodeS(m, c->cw, k);
 
     if ((s = fixEnds(m, c->cw, n, d, d->contactWire.tension, err, errSize)) != ANCF_OK) return s;
-    if ((s = fixEnds(m, c->mw, n, d, d->messengerWire.tension, err, errSize)) != ANCF_OK)
-        return s;
+    if ((s = fixEnds(m, c->mw, n, d, d->messengerWire.tension, err, errSize)) != ANCF_OK) return s;
 
     /* interior supports: steady arm on the contact wire, messenger support */
     for (int i = 1; i < spans; i++) {
         int k = c->supportNode[i];
         c->steadyArmPreload[i] = w->Rs[i];
-        c->steadyArm[i] = addGround(m, c->cw, k, c->nodeX[k], ancf_cat_design_height(c, c->nodeX[k]),
-                                    d->steadyArmStiffness, d->steadyArmDamping, w->Rs[i], err,
-                                    errSize);
+        c->steadyArm[i] =
+            addGround(m, c->cw, k, c->nodeX[k], ancf_cat_design_height(c, c->nodeX[k]),
+                      d->steadyArmStiffness, d->steadyArmDamping, w->Rs[i], err, errSize);
         if (c->steadyArm[i] < 0) return ANCF_EINVAL;
         if (addMass(m, c->cw, k, d->steadyArmMass, err, errSize) < 0) return ANCF_EINVAL;
         c->msgSupportPreload[i] = w->Rm[i];
@@ -577,8 +576,7 @@ static ancfStatus buildFull(ancfCatenary *c, Work *w, char *err, size_t errSize)
                 return s;
         } else {
             c->msgSupport[i] = addGround(m, c->mw, k, c->nodeX[k], zs, d->messengerSupportStiffness,
-                                         d->messengerSupportDamping, w->Rm[i], err,
-                                         errSize);
+                                         d->messengerSupportDamping, w->Rm[i], err, errSize);
             if (c->msgSupport[i] < 0) return ANCF_EINVAL;
         }
     }
@@ -595,28 +593,30 @@ static ancfStatus buildFull(ancfCatenary *c, Work *w, char *err, size_t errSize)
         double dx = w->qm[4 * k] - w->qc[4 * k], dz = w->qm[4 * k + 1] - w->qc[4 * k + 1];
         double len = sqrt(dx * dx + dz * dz);
         if (!(dz > 0.0)) {
-            ancf_set_error(err, errSize,
-                   "form finding: dropper %d (span %d, x = %.3f m): the messenger sags to "
-                   "%.4f m below the contact wire, no free length > 0 exists (encumbrance %g m "
-                   "too small for the messenger's sag)",
-                   i, dr->span, dr->x, -dz, d->encumbrance);
+            ancf_set_error(
+                err, errSize,
+                "form finding: dropper %d (span %d, x = %.3f m): the messenger sags to "
+                "%.4f m below the contact wire, no free length > 0 exists (encumbrance %g m "
+                "too small for the messenger's sag)",
+                i, dr->span, dr->x, -dz, d->encumbrance);
             return ANCF_EINVAL;
         }
         if (w->Fd[i] < 0.0 && d->dropperLaw == ANCF_SPRING_TENSION_ONLY) {
             ancf_set_error(err, errSize,
-                   "form finding: dropper %d (span %d, x = %.3f m) would have to push with "
-                   "%.3g N to hold the contact wire at its design height: check presag and "
-                   "dropperX, or use dropperLaw = ANCF_SPRING_LINEAR",
-                   i, dr->span, dr->x, -w->Fd[i]);
+                           "form finding: dropper %d (span %d, x = %.3f m) would have to push with "
+                           "%.3g N to hold the contact wire at its design height: check presag and "
+                           "dropperX, or use dropperLaw = ANCF_SPRING_LINEAR",
+                           i, dr->span, dr->x, -w->Fd[i]);
             return ANCF_EINVAL;
         }
         dr->freeLength = len - w->Fd[i] / d->dropperStiffness;
         if (!(dr->freeLength > 0.0)) {
-            ancf_set_error(err, errSize,
-                   "form finding: dropper %d (span %d, x = %.3f m) would need the free length "
-                   "%.4g m <= 0: the messenger sags below the contact wire (encumbrance %g m too "
-                   "small for the sag)",
-                   i, dr->span, dr->x, dr->freeLength, d->encumbrance);
+            ancf_set_error(
+                err, errSize,
+                "form finding: dropper %d (span %d, x = %.3f m) would need the free length "
+                "%.4g m <= 0: the messenger sags below the contact wire (encumbrance %g m too "
+                "small for the sag)",
+                i, dr->span, dr->x, dr->freeLength, d->encumbrance);
             return ANCF_EINVAL;
         }
         ancfSpringDef sd = ancfDefaultSpringDef();
@@ -668,8 +668,8 @@ static ancfStatus stage3(ancfCatenary *c, Work *w, int *iters, char *err, size_t
         s = ANCF_ENOMEM;
     }
     double residual = 0.0;
-    if (s == ANCF_OK) s = solveStatic(c->mesh, NULL, 0, iters, &residual, &c->report.warnings, err,
-                                     errSize);
+    if (s == ANCF_OK)
+        s = solveStatic(c->mesh, NULL, 0, iters, &residual, &c->report.warnings, err, errSize);
     if (s == ANCF_OK) s = measure(c, errD, errS, err, errSize);
     c->report.iterations = 0;
     while (s == ANCF_OK && c->report.maxHeightError > d->formTolerance &&
@@ -681,9 +681,9 @@ static ancfStatus stage3(ancfCatenary *c, Work *w, int *iters, char *err, size_t
             c->droppers[i].freeLength += errD[i];
             if (!(c->droppers[i].freeLength > 0.0)) {
                 ancf_set_error(err, errSize,
-                       "dropper %d (x = %.3f m): the correction pass needs the free length "
-                       "%.4g m <= 0",
-                       i, c->droppers[i].x, c->droppers[i].freeLength);
+                               "dropper %d (x = %.3f m): the correction pass needs the free length "
+                               "%.4g m <= 0",
+                               i, c->droppers[i].x, c->droppers[i].freeLength);
                 s = ANCF_EINVAL;
                 break;
             }
@@ -700,8 +700,8 @@ static ancfStatus stage3(ancfCatenary *c, Work *w, int *iters, char *err, size_t
             s = ancfMeshSetGroundSpringPreload(c->mesh, c->steadyArm[i], 0.0,
                                                c->steadyArmPreload[i], err, errSize);
         }
-        if (s == ANCF_OK) s = solveStatic(c->mesh, NULL, 0, iters, &residual, &c->report.warnings, err,
-                                     errSize);
+        if (s == ANCF_OK)
+            s = solveStatic(c->mesh, NULL, 0, iters, &residual, &c->report.warnings, err, errSize);
         if (s == ANCF_OK) s = measure(c, errD, errS, err, errSize);
         c->report.iterations++;
     }
@@ -778,16 +778,17 @@ ancfStatus ancfCatenaryElasticity(ancfCatenary *c, double x, double force, doubl
         ancf_set_error(err, errSize, "ancfCatenaryElasticity: NULL argument");
         return ANCF_EINVAL;
     }
-    ancfStatus s = ancf_check_range("ancfCatenaryElasticity", "force", force, 0, 1, INFINITY, 1,
-                                    err, errSize);
+    ancfStatus s =
+        ancf_check_range("ancfCatenaryElasticity", "force", force, 0, 1, INFINITY, 1, err, errSize);
     if (s != ANCF_OK) return s;
     s = ancfCatenaryRestoreStatic(c, err, errSize);
     if (s != ANCF_OK) return s;
     ancfPointLoad load;
     load.p.wire = c->cw;
     if ((s = ancfWireLocateX(c->mesh, c->cw, x, &load.p.s, NULL, 0)) != ANCF_OK) {
-        ancf_set_error(err, errSize, "ancfCatenaryElasticity: x = %g m is not on the contact wire [0, %g] m", x,
-               ancfCatenaryLength(c));
+        ancf_set_error(err, errSize,
+                       "ancfCatenaryElasticity: x = %g m is not on the contact wire [0, %g] m", x,
+                       ancfCatenaryLength(c));
         return s;
     }
     load.fx = 0.0;

@@ -2,8 +2,8 @@
  *
  * Everything a user can get wrong in a definition is checked here and reported with a
  * message that names the item (wire name, node, spring index) and what was expected. */
-#include <math.h>
 #include <limits.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -137,7 +137,8 @@ static int checkBuilding(ancfMesh *m, const char *fn, char *err, size_t errSize)
         return 0;
     }
     if (m->finalized) {
-        ancf_set_error(err, errSize, "%s: the mesh is finalised; its structure can no longer change", fn);
+        ancf_set_error(err, errSize,
+                       "%s: the mesh is finalised; its structure can no longer change", fn);
         return 0;
     }
     return 1;
@@ -308,17 +309,18 @@ double ancfWireNodeS(const ancfMesh *m, int wire, int k) {
     return m->elems[w->firstElem + k].s0;
 }
 
-ancfStatus ancf_resolve(const ancfMesh *m, ancfPoint p, ancfMatPt *mp, const char *what,
-                        char *err, size_t errSize) {
+ancfStatus ancf_resolve(const ancfMesh *m, ancfPoint p, ancfMatPt *mp, const char *what, char *err,
+                        size_t errSize) {
     if (p.wire < 0 || p.wire >= m->nWires) {
-        ancf_set_error(err, errSize, "%s: unknown wire %d (the mesh has %d wires)", what, p.wire, m->nWires);
+        ancf_set_error(err, errSize, "%s: unknown wire %d (the mesh has %d wires)", what, p.wire,
+                       m->nWires);
         return ANCF_EINVAL;
     }
     const ancfWire *w = &m->wires[p.wire];
     double tol = 1e-9 * (1.0 + w->length);
     if (!isfinite(p.s) || p.s < -tol || p.s > w->length + tol) {
-        ancf_set_error(err, errSize, "%s: s = %g m is outside wire '%s' (0 .. %g m)", what, p.s, wname(m, p.wire),
-                 w->length);
+        ancf_set_error(err, errSize, "%s: s = %g m is outside wire '%s' (0 .. %g m)", what, p.s,
+                       wname(m, p.wire), w->length);
         return ANCF_EINVAL;
     }
     /* binary search for the element with s0 <= s */
@@ -343,13 +345,15 @@ ancfStatus ancf_resolve(const ancfMesh *m, ancfPoint p, ancfMatPt *mp, const cha
 ancfStatus ancfMeshFixNode(ancfMesh *m, int node, int mask, char *err, size_t errSize) {
     if (!checkBuilding(m, "ancfMeshFixNode", err, errSize)) return buildingStatus(m);
     if (node < 0 || node >= m->nNodes) {
-        ancf_set_error(err, errSize, "ancfMeshFixNode: node %d does not exist (the mesh has %d nodes)", node,
-                 m->nNodes);
+        ancf_set_error(err, errSize,
+                       "ancfMeshFixNode: node %d does not exist (the mesh has %d nodes)", node,
+                       m->nNodes);
         return ANCF_EINVAL;
     }
     if (mask & ~ANCF_FIX_ALL) {
-        ancf_set_error(err, errSize, "ancfMeshFixNode: node %d: mask 0x%x has bits outside ANCF_FIX_ALL", node,
-                 (unsigned)mask);
+        ancf_set_error(err, errSize,
+                       "ancfMeshFixNode: node %d: mask 0x%x has bits outside ANCF_FIX_ALL", node,
+                       (unsigned)mask);
         return ANCF_EINVAL;
     }
     m->fix[node] |= mask;
@@ -378,8 +382,8 @@ ancfStatus ancfMeshAddSpring(ancfMesh *m, const ancfSpringDef *def, int *index, 
             ANCF_OK ||
         (st = ancf_check_range(ctx, "ancfSpringDef.freeLength", def->freeLength, 0, 0, inf, 1, err,
                                errSize)) != ANCF_OK ||
-        (st = ancf_check_range(ctx, "ancfSpringDef.mass", def->mass, 0, 0, inf, 1, err,
-                               errSize)) != ANCF_OK)
+        (st = ancf_check_range(ctx, "ancfSpringDef.mass", def->mass, 0, 0, inf, 1, err, errSize)) !=
+            ANCF_OK)
         return st;
     if (def->law != ANCF_SPRING_LINEAR && def->law != ANCF_SPRING_TENSION_ONLY) {
         ancf_set_error(err, errSize,
@@ -416,10 +420,10 @@ ancfStatus ancfMeshAddGroundSpring(ancfMesh *m, const ancfGroundSpringDef *def, 
     const double inf = INFINITY;
     const double vals[8] = {def->anchorX, def->anchorZ, def->kx,       def->kz,
                             def->cx,      def->cz,      def->preloadX, def->preloadZ};
-    static const char *names[8] = {
-        "ancfGroundSpringDef.anchorX", "ancfGroundSpringDef.anchorZ", "ancfGroundSpringDef.kx",
-        "ancfGroundSpringDef.kz",      "ancfGroundSpringDef.cx",      "ancfGroundSpringDef.cz",
-        "ancfGroundSpringDef.preloadX", "ancfGroundSpringDef.preloadZ"};
+    static const char *names[8] = {"ancfGroundSpringDef.anchorX",  "ancfGroundSpringDef.anchorZ",
+                                   "ancfGroundSpringDef.kx",       "ancfGroundSpringDef.kz",
+                                   "ancfGroundSpringDef.cx",       "ancfGroundSpringDef.cz",
+                                   "ancfGroundSpringDef.preloadX", "ancfGroundSpringDef.preloadZ"};
     for (int k = 0; k < 8; k++) {
         int nonNegative = k >= 2 && k < 6; /* stiffnesses and dampers */
         st = ancf_check_range(ctx, names[k], vals[k], nonNegative ? 0 : -inf, !nonNegative, inf, 1,
@@ -463,7 +467,8 @@ ancfStatus ancfMeshAddPointMass(ancfMesh *m, ancfPoint p, double mass, int *inde
 /* Both components of a force finite; EINVAL naming ctx and the component. */
 static ancfStatus checkForce(const char *ctx, double fx, double fz, char *err, size_t errSize) {
     ancfStatus st = ancf_check_range(ctx, "fx", fx, -INFINITY, 1, INFINITY, 1, err, errSize);
-    if (st == ANCF_OK) st = ancf_check_range(ctx, "fz", fz, -INFINITY, 1, INFINITY, 1, err, errSize);
+    if (st == ANCF_OK)
+        st = ancf_check_range(ctx, "fz", fz, -INFINITY, 1, INFINITY, 1, err, errSize);
     return st;
 }
 
@@ -501,7 +506,8 @@ ancfStatus ancfMeshSetSpringFreeLength(ancfMesh *m, int spring, double freeLengt
     }
     char ctx[96];
     snprintf(ctx, sizeof ctx, "ancfMeshSetSpringFreeLength: spring %d", spring);
-    ancfStatus st = ancf_check_range(ctx, "freeLength", freeLength, 0, 0, INFINITY, 1, err, errSize);
+    ancfStatus st =
+        ancf_check_range(ctx, "freeLength", freeLength, 0, 0, INFINITY, 1, err, errSize);
     if (st != ANCF_OK) return st;
     m->springs[spring].def.freeLength = freeLength;
     return ANCF_OK;
@@ -555,8 +561,8 @@ ancfStatus ancfMeshSetPointForce(ancfMesh *m, int pf, double fx, double fz, char
     return ANCF_OK;
 }
 
-ancfStatus ancfMeshSetElementLambda0(ancfMesh *m, int wire, int element, double lambda0,
-                                     char *err, size_t errSize) {
+ancfStatus ancfMeshSetElementLambda0(ancfMesh *m, int wire, int element, double lambda0, char *err,
+                                     size_t errSize) {
     if (!m || wire < 0 || wire >= m->nWires) {
         ancf_set_error(err, errSize, "ancfMeshSetElementLambda0: unknown wire %d", wire);
         return ANCF_EINVAL;

@@ -192,8 +192,9 @@ ancfStatus ancfModalAnalysis(ancfMesh *m, int count, double *freqs, double *mode
                 Mr[a * p + b] = Mr[b * p + a] = mm;
             }
         if (!denseGeneralEig(p, Kr, Mr, lam, Z, W)) {
-            ancf_set_error(err, errSize, "ancfModalAnalysis: the iteration block lost rank (Mr not positive "
-                          "definite); try a smaller count");
+            ancf_set_error(err, errSize,
+                           "ancfModalAnalysis: the iteration block lost rank (Mr not positive "
+                           "definite); try a smaller count");
             st = ANCF_ESINGULAR;
             goto done;
         }
@@ -214,7 +215,8 @@ ancfStatus ancfModalAnalysis(ancfMesh *m, int count, double *freqs, double *mode
         memcpy(lamOld, lam, (size_t)p * sizeof(double));
     }
     if (!converged) {
-        ancf_set_error(err, errSize, "ancfModalAnalysis: subspace iteration did not converge in 300 iterations");
+        ancf_set_error(err, errSize,
+                       "ancfModalAnalysis: subspace iteration did not converge in 300 iterations");
         st = ANCF_ENOCONV;
         goto done;
     }

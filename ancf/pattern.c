@@ -156,7 +156,8 @@ ancfStatus ancfMeshFinalize(ancfMesh *m, char *err, size_t errSize) {
     for (int i = 0; i < nc; i++)
         m->dof[i] = (m->fix[i / 4] & (1 << (i % 4))) ? -1 : m->nFree++;
     if (m->nFree == 0) {
-        ancf_set_error(err, errSize, "ancfMeshFinalize: every coordinate is fixed; nothing to solve");
+        ancf_set_error(err, errSize,
+                       "ancfMeshFinalize: every coordinate is fixed; nothing to solve");
         return ANCF_EINVAL;
     }
     int n = m->nFree;
@@ -182,7 +183,8 @@ ancfStatus ancfMeshFinalize(ancfMesh *m, char *err, size_t errSize) {
     cholmod_factor *L0 = cholmod_analyze(A0, &m->cc);
     cholmod_free_sparse(&A0, &m->cc);
     if (!L0) {
-        ancf_set_error(err, errSize, "ancfMeshFinalize: CHOLMOD analysis failed (status %d)", m->cc.status);
+        ancf_set_error(err, errSize, "ancfMeshFinalize: CHOLMOD analysis failed (status %d)",
+                       m->cc.status);
         return m->cc.status == CHOLMOD_OUT_OF_MEMORY ? ANCF_ENOMEM : ANCF_EINVAL;
     }
     {
@@ -269,7 +271,8 @@ ancfStatus ancfMeshFinalize(ancfMesh *m, char *err, size_t errSize) {
     m->L = cholmod_analyze(m->A, &m->cc);
     m->B = cholmod_zeros((size_t)n, 1, CHOLMOD_REAL, &m->cc);
     if (!m->L || !m->B) {
-        ancf_set_error(err, errSize, "ancfMeshFinalize: CHOLMOD analysis failed (status %d)", m->cc.status);
+        ancf_set_error(err, errSize, "ancfMeshFinalize: CHOLMOD analysis failed (status %d)",
+                       m->cc.status);
         return m->cc.status == CHOLMOD_OUT_OF_MEMORY ? ANCF_ENOMEM : ANCF_EINVAL;
     }
     m->finalized = 1;

@@ -61,8 +61,8 @@ ancfStatus ancfWireLocateX(const ancfMesh *m, int wire, double x, double *s, cha
         ancf_set_error(err, errSize, "ancfWireLocateX: unknown wire %d", wire);
         return ANCF_EINVAL;
     }
-    ancfStatus st = ancf_check_range("ancfWireLocateX", "x", x, -INFINITY, 1, INFINITY, 1, err,
-                                     errSize);
+    ancfStatus st =
+        ancf_check_range("ancfWireLocateX", "x", x, -INFINITY, 1, INFINITY, 1, err, errSize);
     if (st != ANCF_OK) return st;
     const ancfWire *w = &m->wires[wire];
     int ne = w->nodeCount - 1;

@@ -39,8 +39,8 @@ static ancfStatus checkDef(const ancfStaticDef *o, char *err, size_t errSize) {
                                err, errSize)) != ANCF_OK ||
         (st = ancf_check_range(fn, "ancfStaticDef.tolStep", o->tolStep, 0, 1, INFINITY, 1, err,
                                errSize)) != ANCF_OK ||
-        (st = ancf_check_int(fn, "ancfStaticDef.maxActiveSetSweeps", o->maxActiveSetSweeps, 1,
-                             1000, err, errSize)) != ANCF_OK ||
+        (st = ancf_check_int(fn, "ancfStaticDef.maxActiveSetSweeps", o->maxActiveSetSweeps, 1, 1000,
+                             err, errSize)) != ANCF_OK ||
         (st = ancf_check_int(fn, "ancfStaticDef.loadCount", o->loadCount, 0, LONG_MAX, err,
                              errSize)) != ANCF_OK)
         return st;
@@ -55,8 +55,8 @@ static ancfStatus checkDef(const ancfStaticDef *o, char *err, size_t errSize) {
 
 /* One Newton solve at a fixed load scale and active set. */
 static ancfStatus newton(ancfMesh *m, double *q, const double *v, double scale,
-                         const ancfPointLoad *loads, int nloads, const ancfStaticDef *o,
-                         int *iters, double *res, char *err, size_t errSize) {
+                         const ancfPointLoad *loads, int nloads, const ancfStaticDef *o, int *iters,
+                         double *res, char *err, size_t errSize) {
     double *f = m->fwork, *r = m->rwork;
     int n = m->nFree;
     double step = INFINITY, floor = ancf_residual_floor(m);
@@ -71,9 +71,9 @@ static ancfStatus newton(ancfMesh *m, double *q, const double *v, double scale,
             char where[128];
             ancf_coord_name(m, m->coordOf[im], where, sizeof where);
             ancf_set_error(err, errSize,
-                     "ancfStaticSolve: non-finite force at load scale %g, iteration %d "
-                     "(element %d, %s)",
-                     scale, it, bad, where);
+                           "ancfStaticSolve: non-finite force at load scale %g, iteration %d "
+                           "(element %d, %s)",
+                           scale, it, bad, where);
             return ANCF_ENAN;
         }
         if (*res < tolRes && step < o->tolStep) return ANCF_OK;
@@ -81,9 +81,9 @@ static ancfStatus newton(ancfMesh *m, double *q, const double *v, double scale,
             char where[128];
             ancf_coord_name(m, m->coordOf[im], where, sizeof where);
             ancf_set_error(err, errSize,
-                     "ancfStaticSolve: Newton did not converge in %d iterations at load "
-                     "scale %g: residual %.3g N at %s, last step %.3g m",
-                     o->maxIterations, scale, *res, where, step);
+                           "ancfStaticSolve: Newton did not converge in %d iterations at load "
+                           "scale %g: residual %.3g N at %s, last step %.3g m",
+                           o->maxIterations, scale, *res, where, step);
             return ANCF_ENOCONV;
         }
         ancf_assemble(m, q, v, 0.0, 1.0, 0.0, m->A->x);
@@ -93,7 +93,8 @@ static ancfStatus newton(ancfMesh *m, double *q, const double *v, double scale,
         if (st != ANCF_OK) return st;
         step = fabs(r[ancf_argmax_abs(r, n)]);
         if (!isfinite(step)) {
-            ancf_set_error(err, errSize, "ancfStaticSolve: non-finite Newton step at load scale %g", scale);
+            ancf_set_error(err, errSize, "ancfStaticSolve: non-finite Newton step at load scale %g",
+                           scale);
             return ANCF_ENAN;
         }
         for (int i = 0; i < n; i++)
@@ -110,8 +111,8 @@ static ancfStatus newton(ancfMesh *m, double *q, const double *v, double scale,
     }
 }
 
-ancfStatus ancfStaticSolve(ancfMesh *m, const ancfStaticDef *def, ancfStaticReport *rep,
-                           char *err, size_t errSize) {
+ancfStatus ancfStaticSolve(ancfMesh *m, const ancfStaticDef *def, ancfStaticReport *rep, char *err,
+                           size_t errSize) {
     if (rep) memset(rep, 0, sizeof *rep);
     ancfStatus ready = ancf_check_ready(m, "ancfStaticSolve", err, errSize);
     if (ready != ANCF_OK) return ready;
@@ -190,9 +191,9 @@ ancfStatus ancfStaticSolve(ancfMesh *m, const ancfStaticDef *def, ancfStaticRepo
     }
     if (st == ANCF_OK && !settled) {
         ancf_set_error(err, errSize,
-                 "ancfStaticSolve: the set of slack tension-only springs did not settle in "
-                 "%d sweeps",
-                 o.maxActiveSetSweeps);
+                       "ancfStaticSolve: the set of slack tension-only springs did not settle in "
+                       "%d sweeps",
+                       o.maxActiveSetSweeps);
         st = ANCF_ENOCONV;
     }
     for (int i = 0; i < m->nSprings; i++) {

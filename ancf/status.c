@@ -10,23 +10,34 @@
 
 const char *ancfStatusName(ancfStatus s) {
     switch (s) {
-    case ANCF_OK: return "ANCF_OK";
-    case ANCF_EINVAL: return "ANCF_EINVAL";
-    case ANCF_ESTATE: return "ANCF_ESTATE";
-    case ANCF_ENOMEM: return "ANCF_ENOMEM";
-    case ANCF_ENOCONV: return "ANCF_ENOCONV";
-    case ANCF_ESINGULAR: return "ANCF_ESINGULAR";
-    case ANCF_ENAN: return "ANCF_ENAN";
+    case ANCF_OK:
+        return "ANCF_OK";
+    case ANCF_EINVAL:
+        return "ANCF_EINVAL";
+    case ANCF_ESTATE:
+        return "ANCF_ESTATE";
+    case ANCF_ENOMEM:
+        return "ANCF_ENOMEM";
+    case ANCF_ENOCONV:
+        return "ANCF_ENOCONV";
+    case ANCF_ESINGULAR:
+        return "ANCF_ESINGULAR";
+    case ANCF_ENAN:
+        return "ANCF_ENAN";
     }
     return "ANCF_UNKNOWN";
 }
 
 const char *ancfWarningName(ancfWarning w) {
     switch (w) {
-    case ANCF_WARN_NEWTON_SLOW: return "ANCF_WARN_NEWTON_SLOW";
-    case ANCF_WARN_NEWTON_STAGNATED: return "ANCF_WARN_NEWTON_STAGNATED";
-    case ANCF_WARN_ACTIVE_SET: return "ANCF_WARN_ACTIVE_SET";
-    case ANCF_WARN_COUNT: break;
+    case ANCF_WARN_NEWTON_SLOW:
+        return "ANCF_WARN_NEWTON_SLOW";
+    case ANCF_WARN_NEWTON_STAGNATED:
+        return "ANCF_WARN_NEWTON_STAGNATED";
+    case ANCF_WARN_ACTIVE_SET:
+        return "ANCF_WARN_ACTIVE_SET";
+    case ANCF_WARN_COUNT:
+        break;
     }
     return "ANCF_WARN_UNKNOWN";
 }

@@ -7,16 +7,26 @@
 
 const char *roStatusName(roStatus s) {
     switch (s) {
-    case RO_OK: return "RO_OK";
-    case RO_EINVAL: return "RO_EINVAL";
-    case RO_ESTATE: return "RO_ESTATE";
-    case RO_ENOMEM: return "RO_ENOMEM";
-    case RO_EIO: return "RO_EIO";
-    case RO_EFORMAT: return "RO_EFORMAT";
-    case RO_ENOCONV: return "RO_ENOCONV";
-    case RO_ESINGULAR: return "RO_ESINGULAR";
-    case RO_ENAN: return "RO_ENAN";
-    case RO_ENOCONTACT: return "RO_ENOCONTACT";
+    case RO_OK:
+        return "RO_OK";
+    case RO_EINVAL:
+        return "RO_EINVAL";
+    case RO_ESTATE:
+        return "RO_ESTATE";
+    case RO_ENOMEM:
+        return "RO_ENOMEM";
+    case RO_EIO:
+        return "RO_EIO";
+    case RO_EFORMAT:
+        return "RO_EFORMAT";
+    case RO_ENOCONV:
+        return "RO_ENOCONV";
+    case RO_ESINGULAR:
+        return "RO_ESINGULAR";
+    case RO_ENAN:
+        return "RO_ENAN";
+    case RO_ENOCONTACT:
+        return "RO_ENOCONTACT";
     }
     return "RO_UNKNOWN";
 }

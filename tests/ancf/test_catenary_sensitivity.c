@@ -7,8 +7,8 @@
  * 1/e(k) - 1/e(0) = k at a support (e = elasticity, m/N).  The test force is small (10 N)
  * so that the catenary stays in its linear range (no dropper goes slack); the remaining
  * nonlinearity of the wires bounds the tolerance (1 %). */
-#include "rtest.h"
 #include "ancf_catenary.h"
+#include "rtest.h"
 
 static ancfCatenary *build(double steadyArmStiffness) {
     char err[ANCF_ERR_MAX] = "";

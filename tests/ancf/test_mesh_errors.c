@@ -64,7 +64,8 @@ static void test_zero_slope(void) {
 static void test_bad_material(void) {
     ancfWireDef wd = goodWire();
     wd.material.EA = 0.0;
-    expectWireError(&wd, "wire 'cw': ancfWireDef.material.EA = 0 is out of range, expected (0, inf)");
+    expectWireError(&wd,
+                    "wire 'cw': ancfWireDef.material.EA = 0 is out of range, expected (0, inf)");
     wd = goodWire();
     wd.material.EA = -5.0;
     expectWireError(&wd, "ancfWireDef.material.EA = -5");

@@ -293,7 +293,8 @@ static void test_newton_quadratic(void) {
     int n = 4 * ancfMeshNodeCount(m);
     double *q = malloc((size_t)n * sizeof(double));
     ancfMeshGetState(m, q, NULL);
-    for (int k = 1; k < 120; k++) q[4 * k + 1] += 0.005 * sin(0.1 * k); /* contact wire z */
+    for (int k = 1; k < 120; k++)
+        q[4 * k + 1] += 0.005 * sin(0.1 * k); /* contact wire z */
     ancfMeshSetState(m, q, NULL, err, ANCF_ERR_MAX);
     ancfMeshSetLog(m, captureLog, NULL);
     ancfStaticDef o = ancfDefaultStaticDef();
@@ -301,7 +302,8 @@ static void test_newton_quadratic(void) {
     RT_CHECK(rep.warnings == 0u);
     int ok = nLogged >= 3;
     printf("  residuals:");
-    for (int i = 0; i < nLogged; i++) printf(" %.1e", logged[i]);
+    for (int i = 0; i < nLogged; i++)
+        printf(" %.1e", logged[i]);
     printf(" N\n");
     for (int i = 0; i + 1 < nLogged; i++)
         if (logged[i] < 10.0 && logged[i + 1] > o.tolResidual && logged[i + 1] > 1e-2 * logged[i])

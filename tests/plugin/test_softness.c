@@ -1,8 +1,8 @@
 /* test_softness.c - the ERP/CFM mapping of a spring-damper, checked against a simulation:
  * one ODE body on a soft contact-free ball joint row must move like the damped oscillator
  * integrated by ODE's own semi-implicit step, and the algebra against its inverse. */
-#include "rtest.h"
 #include "railode.h"
+#include "rtest.h"
 
 #include <string.h>
 
@@ -119,8 +119,7 @@ static void test_softness_damper_in_ode(void) {
         zPrev = z;
     }
     RT_CHECK(peaks == 2);
-    if (peaks == 2)
-        RT_REL(log(peak[0] / peak[1]), 2 * M_PI * zeta / sqrt(1 - zeta * zeta), 0.02);
+    if (peaks == 2) RT_REL(log(peak[0] / peak[1]), 2 * M_PI * zeta / sqrt(1 - zeta * zeta), 0.02);
     dWorldDestroy(w);
     dCloseODE();
 }
