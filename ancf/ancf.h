@@ -183,24 +183,27 @@ ancfGroundSpringDef ancfDefaultGroundSpringDef(void);
 ancfStatus ancfMeshCreate(ancfMesh **out, char *err, size_t errSize);
 /* Frees the mesh; NULL is a no-op.  Destroy every ancfDynamics made on it first. */
 void ancfMeshDestroy(ancfMesh *m);
-/* Sets the progress-line sink of the solvers (fn NULL: silent). */
+/* Sets the progress-line sink of the solvers (fn NULL: silent).  Borrowed: user must stay
+ * valid while the mesh may call fn (until it is reset or the mesh destroyed). */
 void ancfMeshSetLog(ancfMesh *m, ancfLogFn fn, void *user);
 /* Gravity [m/s^2] along -z, finite; default 9.81. */
 ancfStatus ancfMeshSetGravity(ancfMesh *m, double g, char *err, size_t errSize);
 
-/* Adds a wire; *index (may be NULL) receives its index.  EINVAL names the wire and the
- * field (ancfWireDef.x, ancfMaterial.EA, ...) or node/element. */
+/* Adds a wire; *index (may be NULL) receives its index (-1 on failure).  The def and its
+ * arrays are read during the call only (copied).  EINVAL names the wire and the field
+ * (ancfWireDef.x[k], ancfWireDef.material.EA, ...) or the element. */
 ancfStatus ancfMeshAddWire(ancfMesh *m, const ancfWireDef *def, int *index, char *err,
                            size_t errSize);
-/* Accessors by index (-1 / 0 / NaN when the wire or k is out of range). */
+/* Accessors by index: -1 (int) or NaN (double) when the wire or k is out of range. */
 int ancfWireNode(const ancfMesh *m, int wire, int k);     /* global node index of node k */
-int ancfWireNodeCount(const ancfMesh *m, int wire);       /* 0 when out of range */
-double ancfWireLength(const ancfMesh *m, int wire);       /* reference length [m], 0 */
-double ancfWireNodeS(const ancfMesh *m, int wire, int k); /* arc coordinate of node k [m], 0 */
+int ancfWireNodeCount(const ancfMesh *m, int wire);       /* nodes of the wire */
+double ancfWireLength(const ancfMesh *m, int wire);       /* reference length [m] */
+double ancfWireNodeS(const ancfMesh *m, int wire, int k); /* arc coordinate of node k [m] */
 
 /* Fixes the coordinates mask (ANCF_FIX_*) of a node (global index). */
 ancfStatus ancfMeshFixNode(ancfMesh *m, int node, int mask, char *err, size_t errSize);
-/* Discrete elements; *index (may be NULL) receives the new element's index. */
+/* Discrete elements; *index (may be NULL) receives the new element's index (-1 on
+ * failure).  EINVAL names the element and the field (ancfSpringDef.k, ...). */
 ancfStatus ancfMeshAddSpring(ancfMesh *m, const ancfSpringDef *def, int *index, char *err,
                              size_t errSize);
 ancfStatus ancfMeshAddGroundSpring(ancfMesh *m, const ancfGroundSpringDef *def, int *index,

@@ -72,13 +72,14 @@ typedef enum ancfCatenaryPresagLaw {
 
 typedef struct ancfCatenaryDef {
     /* Layout.  Defaults (EN 50318:2002, en50318.md) and their marks in brackets. */
-    int spanCount;                   /* spans of the modelled line, 1..1000; 10 [2] */
-    int extraSpans;                  /* further spans added at EACH end, 0..100, copies of the
+    int spanCount;                   /* spans of the modelled line, [1, 1000]; 10 [2] */
+    int extraSpans;                  /* further spans added at EACH end, [0, 100], copies of the
                                         first / last span; they move the wire ends (and their
                                         wave reflections) away from the spans of interest; 0
                                         [choice] */
     double spanLength;               /* length of every span [m], (0, 500]; 60 [2] */
-    const double *spanLengths;       /* spanCount lengths [m] overriding spanLength, or NULL */
+    const double *spanLengths;       /* spanCount lengths [m], each (0, 500], overriding
+                                        spanLength, or NULL (default); copied at creation */
     double encumbrance;              /* messenger height above the contact wire at a support [m],
                                         (0, 10]; 1.2 [1] */
     double contactWireHeight;        /* contact wire height at the supports [m], [0, 20]; 5.3 [1] */
@@ -87,21 +88,23 @@ typedef struct ancfCatenaryDef {
                                         0 [1] (the 2015 benchmark: up to 0.055) */
 
     /* Droppers */
-    int droppersPerSpan;                    /* 0..ANCF_CAT_MAX_DROPPERS; 9 [1] */
-    double dropperX[ANCF_CAT_MAX_DROPPERS]; /* positions from the span's left support [m],
-                                   strictly increasing, inside (0, span length), at least
-                                   1 mm apart; 4.5 + k 6.375, k = 0..8 [choice] */
-    const double *spanDropperX; /* spanCount*droppersPerSpan positions (span-major) overriding
-                                   dropperX per span, or NULL */
-    double dropperStiffness;    /* axial stiffness [N/m], (0, 1e10]; 1e5 [2] */
-    double dropperDamping;      /* axial damping [N s/m], [0, 1e6]; 0 [choice] */
-    ancfSpringLaw dropperLaw;   /* ANCF_SPRING_TENSION_ONLY (a dropper buckles, [2]) or LINEAR */
-    double dropperMass;         /* mass of one dropper [kg], [0, 100], half lumped at each
-                                   end; 0 [choice] */
-    double contactClampMass;    /* dropper clamp on the contact wire [kg], [0, 100]; 0 [1]
-                                   (the 2015 benchmark: 0.195) */
-    double messengerClampMass;  /* dropper clamp on the messenger [kg], [0, 100]; 0 [1]
-                                   (the 2015 benchmark: 0.165) */
+    int droppersPerSpan; /* [0, ANCF_CAT_MAX_DROPPERS]; 9 [1] */
+    /* Dropper positions from the span's left support [m], strictly increasing, inside the
+     * span, at least 1 mm from each other and from the supports; 4.5 + k 6.375, k = 0..8
+     * [choice]. */
+    double dropperX[ANCF_CAT_MAX_DROPPERS];
+    /* spanCount * droppersPerSpan positions [m] (span-major), with the rules of dropperX,
+     * overriding dropperX per span, or NULL (default); copied at creation. */
+    const double *spanDropperX;
+    double dropperStiffness;   /* axial stiffness [N/m], (0, 1e10]; 1e5 [2] */
+    double dropperDamping;     /* axial damping [N s/m], [0, 1e6]; 0 [choice] */
+    ancfSpringLaw dropperLaw;  /* ANCF_SPRING_TENSION_ONLY (a dropper buckles, [2]) or LINEAR */
+    double dropperMass;        /* mass of one dropper [kg], [0, 100], half lumped at each
+                                  end; 0 [choice] */
+    double contactClampMass;   /* dropper clamp on the contact wire [kg], [0, 100]; 0 [1]
+                                  (the 2015 benchmark: 0.195) */
+    double messengerClampMass; /* dropper clamp on the messenger [kg], [0, 100]; 0 [1]
+                                  (the 2015 benchmark: 0.165) */
 
     /* Wires.  Contact wire: 20 kN, 1.35 kg/m, EA = 118 GPa * 150 mm^2 = 17.7 MN [2], EI =
      * 195 N m^2 [1].  Messenger: 16 kN, 1.07 kg/m, EA = 110 GPa * 65.49 mm^2 = 7.2039 MN,
