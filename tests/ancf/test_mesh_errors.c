@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "ancf.h"
+#include "ancf_catenary.h"
 #include "rtest.h"
 
 static double X3[3] = {0.0, 1.0, 2.0}, Z3[3] = {0.0, 0.0, 0.0};
@@ -384,6 +385,7 @@ static void test_error_buffer(void) {
     /* every Destroy accepts NULL */
     ancfMeshDestroy(NULL);
     ancfDynamicsDestroy(NULL);
+    ancfCatenaryDestroy(NULL);
 }
 
 /* The status values are those of CONTRIBUTING.md, the same in every module. */
