@@ -24,4 +24,6 @@ endfunction()
 
 railode_tests(ancf ancf)
 railode_tests(contact wrcontact)
-railode_tests(plugin railode)
+if(TARGET railode)
+  railode_tests(plugin railode)
+endif()
