@@ -26,6 +26,7 @@ wrCreepDef wrDefaultCreepDef(void) {
     d.bound = WR_BOUND_PARABOLIC;
     d.polachKA = 1.0;
     d.polachKS = 1.0;
+    d.cookie = WR_CREEP_DEF_MAGIC;
     return d;
 }
 
@@ -43,69 +44,93 @@ const char *wrCreepMethodName(wrCreepMethod m) {
     return "unknown";
 }
 
-static wrStatus bad(char *err, const char *what, double got) {
-    if (err) snprintf(err, WR_ERR_MAX, "creep: %s (got %g)", what, got);
-    return WR_EINVAL;
-}
-
-wrStatus wrCreepCheck(const wrCreepDef *d, const wrCreepage *c, char *err) {
-    if (!d || !c) return bad(err, "NULL argument def or creepage", 0.0);
-    if ((int)d->method < (int)WR_CREEP_LINEAR || (int)d->method > (int)WR_CREEP_SHE)
-        return bad(err, "method must be WR_CREEP_LINEAR, _FASTSIM, _POLACH or _SHE",
-                   (double)d->method);
-    if (!isfinite(d->a) || d->a <= 0.0)
-        return bad(err, "semi-axis a must be finite and > 0 m", d->a);
-    if (!isfinite(d->b) || d->b <= 0.0)
-        return bad(err, "semi-axis b must be finite and > 0 m", d->b);
-    /* WR_CREEP_SEMI_AXIS_MIN: wr_creep.h */
-    if (d->a < WR_CREEP_SEMI_AXIS_MIN)
-        return bad(err, "semi-axis a must be >= 1e-6 m (a contact patch, not a point)", d->a);
-    if (d->b < WR_CREEP_SEMI_AXIS_MIN)
-        return bad(err, "semi-axis b must be >= 1e-6 m (a contact patch, not a point)", d->b);
-    if (!(d->a / d->b >= 0.1 && d->a / d->b <= 10.0))
-        return bad(err, "ellipse ratio a/b must be in [0.1, 10] (Kalker's table)", d->a / d->b);
-    if (!isfinite(d->N) || d->N < 0.0)
-        return bad(err, "normal force N must be finite and >= 0 N", d->N);
-    if (!isfinite(d->G) || d->G <= 0.0)
-        return bad(err, "shear modulus G must be finite and > 0 Pa", d->G);
-    if (!(d->nu >= 0.0 && d->nu <= 0.5))
-        return bad(err, "Poisson's ratio nu must be in [0, 0.5]", d->nu);
-    if (!isfinite(d->mu) || d->mu < 0.0)
-        return bad(err, "friction coefficient mu must be finite and >= 0", d->mu);
+wrStatus wrCreepDefValidate(const wrCreepDef *d, char *err, size_t errSize) {
+    if (!wr_check_cookie(d ? &d->cookie : NULL, WR_CREEP_DEF_MAGIC, "wrCreepDef",
+                         "wrDefaultCreepDef", err, errSize))
+        return WR_EINVAL;
+    if ((int)d->method < (int)WR_CREEP_LINEAR || (int)d->method > (int)WR_CREEP_SHE) {
+        wr_set_error(err, errSize,
+                     "wrCreepDef.method = %d is not a wrCreepMethod, expected WR_CREEP_LINEAR, "
+                     "_FASTSIM, _POLACH or _SHE",
+                     (int)d->method);
+        return WR_EINVAL;
+    }
+    /* WR_CREEP_SEMI_AXIS_MIN: wr_creep.h (a contact patch, not a point) */
+    if (!wr_check_range("wrCreepDef.a", d->a, WR_CREEP_SEMI_AXIS_MIN, WR_CLOSED, INFINITY,
+                        WR_OPEN, err, errSize) ||
+        !wr_check_range("wrCreepDef.b", d->b, WR_CREEP_SEMI_AXIS_MIN, WR_CLOSED, INFINITY,
+                        WR_OPEN, err, errSize) ||
+        !wr_check_range("wrCreepDef.a/b (Kalker's table)", d->a / d->b, 0.1, WR_CLOSED, 10.0,
+                        WR_CLOSED, err, errSize) ||
+        !wr_check_range("wrCreepDef.N", d->N, 0.0, WR_CLOSED, INFINITY, WR_OPEN, err, errSize) ||
+        !wr_check_range("wrCreepDef.G", d->G, 0.0, WR_OPEN, INFINITY, WR_OPEN, err, errSize) ||
+        !wr_check_range("wrCreepDef.nu", d->nu, 0.0, WR_CLOSED, 0.5, WR_CLOSED, err, errSize) ||
+        !wr_check_range("wrCreepDef.mu", d->mu, 0.0, WR_CLOSED, INFINITY, WR_OPEN, err, errSize))
+        return WR_EINVAL;
     if (d->method == WR_CREEP_FASTSIM) {
-        if (d->nx < 1 || d->nx > 1000)
-            return bad(err, "FASTSIM grid nx must be in [1, 1000]", (double)d->nx);
-        if (d->ny < 1 || d->ny > 1000)
-            return bad(err, "FASTSIM grid ny must be in [1, 1000]", (double)d->ny);
-        if ((int)d->bound != (int)WR_BOUND_PARABOLIC && (int)d->bound != (int)WR_BOUND_ELLIPTIC)
-            return bad(err, "traction bound must be WR_BOUND_PARABOLIC or WR_BOUND_ELLIPTIC",
-                       (double)d->bound);
+        if (!wr_check_int("wrCreepDef.nx", d->nx, 1, 1000, err, errSize) ||
+            !wr_check_int("wrCreepDef.ny", d->ny, 1, 1000, err, errSize))
+            return WR_EINVAL;
+        if ((int)d->bound != (int)WR_BOUND_PARABOLIC && (int)d->bound != (int)WR_BOUND_ELLIPTIC) {
+            wr_set_error(err, errSize,
+                         "wrCreepDef.bound = %d is not a wrTractionBound, expected "
+                         "WR_BOUND_PARABOLIC or WR_BOUND_ELLIPTIC",
+                         (int)d->bound);
+            return WR_EINVAL;
+        }
     }
     if (d->method == WR_CREEP_POLACH) {
-        if (!(d->polachKA > 0.0 && d->polachKA <= 1.0))
-            return bad(err, "polachKA must be in (0, 1]", d->polachKA);
-        if (!(d->polachKS > 0.0 && d->polachKS <= 1.0))
-            return bad(err, "polachKS must be in (0, 1]", d->polachKS);
+        if (!wr_check_range("wrCreepDef.polachKA", d->polachKA, 0.0, WR_OPEN, 1.0, WR_CLOSED, err,
+                            errSize) ||
+            !wr_check_range("wrCreepDef.polachKS", d->polachKS, 0.0, WR_OPEN, 1.0, WR_CLOSED, err,
+                            errSize))
+            return WR_EINVAL;
     }
-    if (!isfinite(c->xi)) return bad(err, "longitudinal creepage xi must be finite", c->xi);
-    if (!isfinite(c->eta)) return bad(err, "lateral creepage eta must be finite", c->eta);
-    if (!isfinite(c->phi)) return bad(err, "spin creepage phi must be finite (1/m)", c->phi);
-    if (c->direction != 1 && c->direction != -1)
-        return bad(err, "creepage direction must be +1 or -1", (double)c->direction);
     return WR_OK;
+}
+
+wrStatus wrCreepageValidate(const wrCreepage *c, char *err, size_t errSize) {
+    if (!c) {
+        wr_set_error(err, errSize, "wrCreepageValidate: the creepage is NULL");
+        return WR_EINVAL;
+    }
+    if (!wr_check_range("wrCreepage.xi", c->xi, -INFINITY, WR_OPEN, INFINITY, WR_OPEN, err,
+                        errSize) ||
+        !wr_check_range("wrCreepage.eta", c->eta, -INFINITY, WR_OPEN, INFINITY, WR_OPEN, err,
+                        errSize) ||
+        !wr_check_range("wrCreepage.phi", c->phi, -INFINITY, WR_OPEN, INFINITY, WR_OPEN, err,
+                        errSize))
+        return WR_EINVAL;
+    if (c->direction != 1 && c->direction != -1) {
+        wr_set_error(err, errSize, "wrCreepage.direction = %d, expected +1 or -1", c->direction);
+        return WR_EINVAL;
+    }
+    return WR_OK;
+}
+
+/* def (with def->method's fields), then the creepage. */
+static wrStatus checkInputs(const wrCreepDef *d, const wrCreepage *c, char *err,
+                            size_t errSize) {
+    wrStatus st = wrCreepDefValidate(d, err, errSize);
+    return st != WR_OK ? st : wrCreepageValidate(c, err, errSize);
+}
+
+static wrStatus nullResult(const char *fn, char *err, size_t errSize) {
+    wr_set_error(err, errSize, "%s: the result pointer is NULL", fn);
+    return WR_EINVAL;
 }
 
 /* The checks every public call starts with: def and c (with def->method's fields), r, and
  * the single table look-up. */
-static wrStatus prepare(const wrCreepDef *d, const wrCreepage *c, wrCreepResult *r,
-                        wrKalkerCoeffs *k, char *err) {
-    wrStatus st = wrCreepCheck(d, c, err);
+static wrStatus prepare(const char *fn, const wrCreepDef *d, const wrCreepage *c,
+                        wrCreepResult *r, wrKalkerCoeffs *k, char *err, size_t errSize) {
+    wrStatus st = checkInputs(d, c, err, errSize);
     if (st != WR_OK) return st;
-    if (!r) return bad(err, "NULL argument result", 0.0);
-    return wrKalkerCoefficients(d->a / d->b, d->nu, k, err);
+    if (!r) return nullResult(fn, err, errSize);
+    return wrKalkerCoefficients(d->a / d->b, d->nu, k, err, errSize);
 }
 
-void wrCreepLinearKernel_(const wrCreepDef *d, const wrCreepage *c, const wrKalkerCoeffs *k,
+void wr_creep_linear_kernel(const wrCreepDef *d, const wrCreepage *c, const wrKalkerCoeffs *k,
                           wrCreepResult *r) {
     double ab = d->a * d->b, sab = sqrt(ab);
     /* Kalker's linear theory (wheel_rail.md) */
@@ -116,17 +141,18 @@ void wrCreepLinearKernel_(const wrCreepDef *d, const wrCreepage *c, const wrKalk
     r->slipFraction = muN > 0.0 ? hypot(r->Fx, r->Fy) / muN : 0.0;
 }
 
-wrStatus wrCreepLinear(const wrCreepDef *d, const wrCreepage *c, wrCreepResult *r, char *err) {
+wrStatus wrCreepLinear(const wrCreepDef *d, const wrCreepage *c, wrCreepResult *r, char *err,
+                       size_t errSize) {
     wrKalkerCoeffs k;
-    wrStatus st = prepare(d, c, r, &k, err);
+    wrStatus st = prepare("wrCreepLinear", d, c, r, &k, err, errSize);
     if (st != WR_OK) return st;
-    wrCreepLinearKernel_(d, c, &k, r);
+    wr_creep_linear_kernel(d, c, &k, r);
     return WR_OK;
 }
 
-void wrCreepSheKernel_(const wrCreepDef *d, const wrCreepage *c, const wrKalkerCoeffs *k,
+void wr_creep_she_kernel(const wrCreepDef *d, const wrCreepage *c, const wrKalkerCoeffs *k,
                        wrCreepResult *r) {
-    wrCreepLinearKernel_(d, c, k, r);
+    wr_creep_linear_kernel(d, c, k, r);
     /* Shen, Hedrick & Elkins (1983): saturate the resultant linear force with the cubic
      * F' = mu N (t - t^2/3 + t^3/27), t = F_lin/(mu N) <= 3, else F' = mu N */
     double muN = d->mu * d->N;
@@ -146,39 +172,40 @@ void wrCreepSheKernel_(const wrCreepDef *d, const wrCreepage *c, const wrKalkerC
     r->slipFraction = fsat / muN;
 }
 
-wrStatus wrCreepShe(const wrCreepDef *d, const wrCreepage *c, wrCreepResult *r, char *err) {
+wrStatus wrCreepShe(const wrCreepDef *d, const wrCreepage *c, wrCreepResult *r, char *err,
+                    size_t errSize) {
     wrKalkerCoeffs k;
-    wrStatus st = prepare(d, c, r, &k, err);
+    wrStatus st = prepare("wrCreepShe", d, c, r, &k, err, errSize);
     if (st != WR_OK) return st;
-    wrCreepSheKernel_(d, c, &k, r);
+    wr_creep_she_kernel(d, c, &k, r);
     return WR_OK;
 }
 
 wrStatus wrCreepForces(const wrCreepDef *d, const wrCreepage *c, wrCreepResult *r,
-                       unsigned char *slipMap, size_t slipMapSize, char *err) {
+                       unsigned char *slipMap, size_t slipMapSize, char *err, size_t errSize) {
     /* one check (with def->method's fields), one table look-up, then the kernel */
-    wrStatus st = wrCreepCheck(d, c, err);
+    wrStatus st = checkInputs(d, c, err, errSize);
     if (st != WR_OK) return st;
-    if (!r) return bad(err, "NULL argument result", 0.0);
+    if (!r) return nullResult("wrCreepForces", err, errSize);
     if (d->method == WR_CREEP_FASTSIM && slipMap) {
-        st = wrFastsimCheckMap_(d, slipMapSize, err);
+        st = wr_fastsim_check_map(d, slipMapSize, err, errSize);
         if (st != WR_OK) return st;
     }
     wrKalkerCoeffs k;
-    st = wrKalkerCoefficients(d->a / d->b, d->nu, &k, err);
+    st = wrKalkerCoefficients(d->a / d->b, d->nu, &k, err, errSize);
     if (st != WR_OK) return st;
     switch (d->method) {
     case WR_CREEP_LINEAR:
-        wrCreepLinearKernel_(d, c, &k, r);
+        wr_creep_linear_kernel(d, c, &k, r);
         break;
     case WR_CREEP_FASTSIM:
-        st = wrCreepFastsimKernel_(d, c, &k, r, slipMap, err);
+        st = wr_creep_fastsim_kernel(d, c, &k, r, slipMap, err, errSize);
         break;
     case WR_CREEP_POLACH:
-        st = wrCreepPolachKernel_(d, c, &k, r, err);
+        st = wr_creep_polach_kernel(d, c, &k, r, err, errSize);
         break;
     case WR_CREEP_SHE:
-        wrCreepSheKernel_(d, c, &k, r);
+        wr_creep_she_kernel(d, c, &k, r);
         break;
     }
     if (st != WR_OK) return st;
@@ -187,10 +214,9 @@ wrStatus wrCreepForces(const wrCreepDef *d, const wrCreepage *c, wrCreepResult *
         r->Fy = -r->Fy;
     }
     if (!isfinite(r->Fx) || !isfinite(r->Fy) || !isfinite(r->Mz)) {
-        if (err)
-            snprintf(err, WR_ERR_MAX, "creep: %s produced a non-finite force",
+        wr_set_error(err, errSize, "wrCreepForces: %s produced a non-finite force",
                      wrCreepMethodName(d->method));
-        return WR_ENUMERIC;
+        return WR_ENAN;
     }
     return WR_OK;
 }

@@ -1,6 +1,7 @@
 /* creepage.c - creepages of a contact point from wheel and rail kinematics (seed eq. 10-11),
  * in the rolling frame of wr_creep.h. */
 #include "wr_creep.h"
+#include "wr_internal.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -16,23 +17,23 @@ static double dot3(const double *u, const double *v) {
 
 static int finite3(const double *v) { return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]); }
 
-wrStatus wrCreepages(const wrCreepKinematics *k, wrCreepage *c, char *err) {
+wrStatus wrCreepages(const wrCreepKinematics *k, wrCreepage *c, char *err, size_t errSize) {
     if (!k || !c) {
-        if (err) snprintf(err, WR_ERR_MAX, "creepage: NULL argument");
+        wr_set_error(err, errSize, "wrCreepages: the kinematics or creepage pointer is NULL");
         return WR_EINVAL;
     }
     const double *vecs[7] = {k->vWheel, k->vRail, k->wWheel, k->wRail, k->t1, k->t2, k->n};
     const char *names[7] = {"vWheel", "vRail", "wWheel", "wRail", "t1", "t2", "n"};
     for (int i = 0; i < 7; i++) {
         if (!finite3(vecs[i])) {
-            if (err) snprintf(err, WR_ERR_MAX, "creepage: %s must be a finite vector", names[i]);
+            wr_set_error(err, errSize, "wrCreepKinematics.%s is not a finite vector", names[i]);
             return WR_EINVAL;
         }
     }
     if (!isfinite(k->V) || fabs(k->V) < 1e-3) {
-        if (err)
-            snprintf(err, WR_ERR_MAX,
-                     "creepage: rolling speed V must be finite with |V| >= 1e-3 m/s (got %g)",
+        wr_set_error(err, errSize,
+                     "wrCreepKinematics.V = %g is out of range, expected |V| >= 1e-3 (the rolling "
+                     "speed, m/s)",
                      k->V);
         return WR_EINVAL;
     }
@@ -44,10 +45,9 @@ wrStatus wrCreepages(const wrCreepKinematics *k, wrCreepage *c, char *err) {
                  fabs(dot3(k->t1, k->t2)) + fabs(cr[0] - k->n[0]) + fabs(cr[1] - k->n[1]) +
                  fabs(cr[2] - k->n[2]);
     if (!(dev <= 1e-6)) {
-        if (err)
-            snprintf(
-                err, WR_ERR_MAX,
-                "creepage: t1, t2, n must be orthonormal with t1 x t2 = n (deviation %g > 1e-6)",
+        wr_set_error(err, errSize,
+                     "wrCreepKinematics.t1, t2, n are not orthonormal with t1 x t2 = n "
+                     "(deviation %g, expected <= 1e-6)",
                 dev);
         return WR_EINVAL;
     }

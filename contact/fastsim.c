@@ -77,50 +77,51 @@ static void fsStrip(const fsCtx *k, double y, unsigned char *map, double out[4])
     out[3] = nslip * dx;
 }
 
-wrStatus wrFastsimCheckMap_(const wrCreepDef *d, size_t slipMapSize, char *err) {
+wrStatus wr_fastsim_check_map(const wrCreepDef *d, size_t slipMapSize, char *err, size_t errSize) {
     if (slipMapSize < (size_t)d->nx * (size_t)d->ny) {
-        if (err)
-            snprintf(err, WR_ERR_MAX, "fastsim: slipMapSize must be >= nx*ny = %d (got %zu)",
-                     d->nx * d->ny, slipMapSize);
+        wr_set_error(err, errSize,
+                     "wrCreepForces: slipMapSize = %zu is out of range, expected [nx*ny = %d, "
+                     "inf)",
+                     slipMapSize, d->nx * d->ny);
         return WR_EINVAL;
     }
     return WR_OK;
 }
 
 wrStatus wrCreepFastsim(const wrCreepDef *d, const wrCreepage *c, wrCreepResult *r,
-                        unsigned char *slipMap, size_t slipMapSize, char *err) {
-    if (!d) {
-        if (err) snprintf(err, WR_ERR_MAX, "fastsim: NULL argument def");
+                        unsigned char *slipMap, size_t slipMapSize, char *err, size_t errSize) {
+    if (!wr_check_cookie(d ? &d->cookie : NULL, WR_CREEP_DEF_MAGIC, "wrCreepDef",
+                         "wrDefaultCreepDef", err, errSize))
         return WR_EINVAL;
-    }
     wrCreepDef dd = *d;
     dd.method = WR_CREEP_FASTSIM; /* check the grid and bound whatever def->method says */
-    wrStatus st = wrCreepCheck(&dd, c, err);
+    wrStatus st = wrCreepDefValidate(&dd, err, errSize);
+    if (st == WR_OK) st = wrCreepageValidate(c, err, errSize);
     if (st != WR_OK) return st;
     if (!r) {
-        if (err) snprintf(err, WR_ERR_MAX, "fastsim: NULL argument result");
+        wr_set_error(err, errSize, "wrCreepFastsim: the result pointer is NULL");
         return WR_EINVAL;
     }
     if (slipMap) {
-        st = wrFastsimCheckMap_(d, slipMapSize, err);
+        st = wr_fastsim_check_map(d, slipMapSize, err, errSize);
         if (st != WR_OK) return st;
     }
     wrKalkerCoeffs kc;
-    st = wrKalkerCoefficients(d->a / d->b, d->nu, &kc, err);
+    st = wrKalkerCoefficients(d->a / d->b, d->nu, &kc, err, errSize);
     if (st != WR_OK) return st;
-    return wrCreepFastsimKernel_(d, c, &kc, r, slipMap, err);
+    return wr_creep_fastsim_kernel(d, c, &kc, r, slipMap, err, errSize);
 }
 
-/* Unchecked: the caller ran wrCreepCheck with the FASTSIM fields, checked slipMap's size
+/* Unchecked: the caller ran wrCreepDefValidate with the FASTSIM fields, checked slipMap's size
  * and looked kc up. */
-wrStatus wrCreepFastsimKernel_(const wrCreepDef *d, const wrCreepage *c,
+wrStatus wr_creep_fastsim_kernel(const wrCreepDef *d, const wrCreepage *c,
                                const wrKalkerCoeffs *kc, wrCreepResult *r,
-                               unsigned char *slipMap, char *err) {
+                               unsigned char *slipMap, char *err, size_t errSize) {
     int nx = d->nx, ny = d->ny;
     /* the flexibilities' own range checks are four comparisons, already implied by the
-     * caller's wrCreepCheck; the call keeps their formula in one place (kalker.c) */
+     * caller's wrCreepDefValidate; the call keeps their formula in one place (kalker.c) */
     double L[3];
-    wrStatus st = wrFastsimFlexibilities(d->a, d->b, d->G, kc, L, err);
+    wrStatus st = wrFastsimFlexibilities(d->a, d->b, d->G, kc, L, err, errSize);
     if (st != WR_OK) return st;
 
     fsCtx k = {c->xi,      c->eta, c->phi, 1.0 / L[0], 1.0 / L[1],

@@ -1,10 +1,72 @@
 /* geometry.c - contact search of a wheel on a rail, the rigid wheelset on its track, the
- * contact geometry functions and the equivalent conicity.  Method and frames: wr_geometry.h. */
+ * contact geometry functions and the equivalent conicity.  Frames and the API: wr_geometry.h.
+ *
+ *
+ * Contact search (wrWheelRailContact), per wheel:
+ *  1. The vertical gap g(s) = z_wheel_surface(s) - z_rail(y(s)) is sampled on a uniform
+ *     grid of step searchStep along the wheel profile (both in the rail frame: the wheel
+ *     point is turned by roll and yaw, the rail height is a cubic spline of the inclined
+ *     rail resampled at railSampleStep).  Points whose wheel slope exceeds maxWheelSlope
+ *     (the vertical flange back) or that lie beyond the rail profile are not candidates.
+ *     The grid is filled coarse-to-fine (coarseFactor, coarseMargin): only where the gap
+ *     can come near its minimum is it evaluated at every grid point; the result is that
+ *     of the full grid.
+ *  2. g* = the smallest grid gap, refined by golden-section search on the true g(s) around
+ *     its grid point.  The band level is T = max(g*, 0) + contactBand.
+ *  3. Every contiguous run of the grid where g < T is one contact zone, hence one contact
+ *     point (tread and flange give two zones, two points).  The point's s is the centroid
+ *     of the area between T and the piecewise-linear grid gap (weight T - g).  Its gap is
+ *     the zone's minimum of g, refined like g*.
+ *  Why: where the S1002/UIC60 gap is flat to ~10 um over +-8 mm (wheel_rail.md), the true
+ *  minimum jumps across the flat part with tiny changes of the pose; the centroid of the
+ *  region within contactBand of the minimum moves continuously with the pose (its weights
+ *  are continuous and vanish at the zone's edges), needs no history, and is close to the
+ *  minimum where the gap is curved (for a parabolic gap it IS the minimum).  With overlap
+ *  (g* < 0, dynamics) the weights are the interpenetration depth plus the band, so each
+ *  point is the centroid of its overlap region.  The number of points changes (and a point
+ *  jumps) only where two zones merge or split, i.e. where a hump of the gap crosses T.
+ *  Yaw psi is taken to second order (valid for |psi| <= WR_YAW_SECOND_ORDER_MAX = 0.02 rad;
+ *  beyond, the search warns).  The wheel circle at s
+ *  (radius R = r0 + z(s), z' the profile slope, sigma = +1 left, -1 right), yawed by psi and
+ *  cut by the section plane Y = const, has its lowest point at the angle theta* =
+ *  -sigma z' psi from the bottom; that point lies ahead of the axle by x = -sigma s psi -
+ *  sigma R z' psi, at the lateral offset Y = sigma (s cos(psi) - R z' psi^2) and at the depth
+ *  Z = -R (1 - z'^2 psi^2 / 2) below the axle (so wheelS and rollingRadius are those of the
+ *  true touching circle).  The neglected terms are O(R z'^4 psi^4): 0.2 um in the gap at
+ *  flange contact (z' = 2) with psi = 0.02, tested against a brute-force minimum over the
+ *  3-D surface of revolution.  (Writing the curve as Y = sigma s' cos(psi), Z = -R(s')
+ *  (1 + z'^2 psi^2 / 2) with s' = s - R z' psi^2 agrees only formally: its remainder
+ *  z'' (R z' psi^2)^2 / 2 is ~60 um on the flange, where z'' is large.)
+ *
+ * Cost: the search evaluates the wheel profile and the rail spline once per coarse grid
+ * point (0.13 m / (coarseFactor searchStep) of them), once per grid point of the cells near
+ * the minimum, plus ~50 golden-section steps per zone.  No allocation: the
+ * grid is sized at create time.  A wrWheelRail holds that workspace and so must not be
+ * searched from two threads at once.
+ *
+ * Rail: the inclined rail, its top and gauge point come from wr_rail_section (track.c), the
+ * one computation that wrRailGaugeOffset uses too.
+ *
+ * Rigid wheelset (wrWheelsetEquilibrium): Newton's method on the two smallest gaps in
+ * (z, roll), dg/dz = 1 exactly, dg/droll by a central difference of 1e-7 rad, with step
+ * halving until the residual decreases, to 1e-11 m in at most 60 iterations.
+ *
+ * Equivalent conicity (wrEquivalentConicity): the wavelength of the nonlinear Klingel
+ * equation, EN 15302's "integration" idea in its kinematic form.  The kinematic wheelset
+ * obeys y'' = -dr(y) / (2 r0 e0) along the track; with V(y) = integral_0^y dr / (2 r0 e0),
+ * the motion of peak amplitude A (reached on the +y side) turns at A and at the y- < 0 with
+ * V(y-) = V(A), and its wavelength is
+ *     L = 2 integral_{y-}^{A} dy / sqrt(2 (V(A) - V(y))),
+ * evaluated with the substitutions y = A - t^2 and y = y- + t^2 that remove the turning
+ * point singularities, dr interpolated linearly between the table points.  The equivalent
+ * conicity is the cone's that has the same wavelength, L = 2 pi sqrt(r0 e0 / lambda):
+ *     lambda_e = 4 pi^2 r0 e0 / L^2. */
 #include "wr_geometry.h"
 #include "wr_internal.h"
 
 #include <math.h>
 #include <stdarg.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,9 +82,6 @@
 wrGeometryDef wrDefaultGeometryDef(void) {
     wrGeometryDef d;
     memset(&d, 0, sizeof d);
-    d.gauge = 1.435;
-    d.gaugeDepth = 0.014;
-    d.railInclination = atan(1.0 / 40.0);
     d.flangeBackSpacing = 1.360;
     d.tapingOffset = 0.070;
     d.wheelRadius = 0.46;
@@ -33,51 +92,49 @@ wrGeometryDef wrDefaultGeometryDef(void) {
     d.flangeAngle = M_PI / 4.0;
     d.coarseFactor = 8;
     d.coarseMargin = 2e-4;
-    d.internal_ = WR_GEOMETRY_DEF_MAGIC;
+    d.cookie = WR_GEOMETRY_DEF_MAGIC;
     return d;
 }
 
-static int checkRange(const char *name, double v, double lo, double hi, const char *unit,
-                      char *err) {
-    if (v >= lo && v <= hi) return 1;
-    wrSetError(err, "wrGeometryDef.%s = %g %s is out of range, expected %g .. %g %s", name, v, unit, lo,
-           hi, unit);
-    return 0;
+wrStatus wrGeometryDefValidate(const wrGeometryDef *d, char *err, size_t errSize) {
+    if (!wr_check_cookie(d ? &d->cookie : NULL, WR_GEOMETRY_DEF_MAGIC, "wrGeometryDef",
+                         "wrDefaultGeometryDef", err, errSize))
+        return WR_EINVAL;
+    static const struct {
+        const char *name;
+        size_t offset;
+        double lo, hi;
+    } range[] = {
+        {"wrGeometryDef.flangeBackSpacing", offsetof(wrGeometryDef, flangeBackSpacing), 0.9, 1.7},
+        {"wrGeometryDef.tapingOffset", offsetof(wrGeometryDef, tapingOffset), 0.03, 0.1},
+        {"wrGeometryDef.wheelRadius", offsetof(wrGeometryDef, wheelRadius), 0.2, 0.8},
+        {"wrGeometryDef.searchStep", offsetof(wrGeometryDef, searchStep), 1e-5, 2e-3},
+        {"wrGeometryDef.contactBand", offsetof(wrGeometryDef, contactBand), 1e-7, 1e-3},
+        {"wrGeometryDef.railSampleStep", offsetof(wrGeometryDef, railSampleStep), 1e-6, 1e-3},
+        {"wrGeometryDef.maxWheelSlope", offsetof(wrGeometryDef, maxWheelSlope), 1.0, 100.0},
+        {"wrGeometryDef.flangeAngle", offsetof(wrGeometryDef, flangeAngle), 0.1, 1.5},
+        {"wrGeometryDef.coarseMargin", offsetof(wrGeometryDef, coarseMargin), 0.0, 0.01},
+    };
+    for (size_t i = 0; i < sizeof range / sizeof range[0]; i++) {
+        double v;
+        memcpy(&v, (const char *)d + range[i].offset, sizeof v);
+        if (!wr_check_range(range[i].name, v, range[i].lo, WR_CLOSED, range[i].hi, WR_CLOSED, err,
+                            errSize))
+            return WR_EINVAL;
+    }
+    if (!wr_check_int("wrGeometryDef.coarseFactor", d->coarseFactor, 1, 64, err, errSize))
+        return WR_EINVAL;
+    return WR_OK;
 }
 
-wrStatus wrGeometryDefCheck(const wrGeometryDef *d, char *err) {
-    if (!d) {
-        wrSetError(err, "wrGeometryDef is NULL");
-        return WR_EINVAL;
-    }
-    if (d->internal_ != WR_GEOMETRY_DEF_MAGIC) {
-        wrSetError(err, "wrGeometryDef was not made by wrDefaultGeometryDef()");
-        return WR_EINVAL;
-    }
-    if (!checkRange("gauge", d->gauge, 1.0, 1.7, "m", err) ||
-        !checkRange("gaugeDepth", d->gaugeDepth, 0.005, 0.03, "m", err) ||
-        !checkRange("railInclination", d->railInclination, 0.0, 0.1, "rad", err) ||
-        !checkRange("flangeBackSpacing", d->flangeBackSpacing, 0.9, 1.7, "m", err) ||
-        !checkRange("tapingOffset", d->tapingOffset, 0.03, 0.1, "m", err) ||
-        !checkRange("wheelRadius", d->wheelRadius, 0.2, 0.8, "m", err) ||
-        !checkRange("searchStep", d->searchStep, 1e-5, 2e-3, "m", err) ||
-        !checkRange("contactBand", d->contactBand, 1e-7, 1e-3, "m", err) ||
-        !checkRange("railSampleStep", d->railSampleStep, 1e-6, 1e-3, "m", err) ||
-        !checkRange("maxWheelSlope", d->maxWheelSlope, 1.0, 100.0, "-", err) ||
-        !checkRange("flangeAngle", d->flangeAngle, 0.1, 1.5, "rad", err) ||
-        !checkRange("coarseMargin", d->coarseMargin, 0.0, 0.01, "m", err))
-        return WR_EINVAL;
-    if (d->coarseFactor < 1 || d->coarseFactor > 64) {
-        wrSetError(err, "wrGeometryDef.coarseFactor = %d is out of range, expected 1 .. 64",
-               d->coarseFactor);
-        return WR_EINVAL;
-    }
-    if (d->flangeBackSpacing + 2.0 * d->tapingOffset < d->gauge - 0.1 ||
-        d->flangeBackSpacing > d->gauge) {
-        wrSetError(err,
-               "wrGeometryDef.flangeBackSpacing = %g m does not fit gauge = %g m: expected "
-               "gauge - 2 tapingOffset - 0.1 <= flangeBackSpacing <= gauge",
-               d->flangeBackSpacing, d->gauge);
+/* The wheelset's flange backs must fit the track's gauge. */
+static wrStatus checkFitsGauge(const wrGeometryDef *d, double gauge, char *err, size_t errSize) {
+    if (d->flangeBackSpacing + 2.0 * d->tapingOffset < gauge - 0.1 ||
+        d->flangeBackSpacing > gauge) {
+        wr_set_error(err, errSize,
+                     "wrGeometryDef.flangeBackSpacing = %g does not fit the track's gauge = %g: "
+                     "expected [gauge - 2 tapingOffset - 0.1, gauge]",
+                     d->flangeBackSpacing, gauge);
         return WR_EINVAL;
     }
     return WR_OK;
@@ -89,8 +146,9 @@ wrStatus wrGeometryDefCheck(const wrGeometryDef *d, char *err) {
 
 struct wrWheelRail {
     wrGeometryDef def;
+    double gauge; /* the track's, m */
     const wrProfile *wheel, *rail;
-    int side;      /* sigma: +1 left, -1 right */
+    wrSide side;   /* sigma */
     double beta;   /* signed inclination sigma * railInclination */
     double Yo, Zo; /* rail profile origin in the rail frame */
     size_t nr;     /* inclined rail samples, ascending y */
@@ -100,16 +158,8 @@ struct wrWheelRail {
     size_t ng; /* wheel grid */
     double sMin, step;
     double *gg; /* gap at each grid point (HUGE_VAL: not a candidate) */
+    long warnings[WR_WARN_COUNT]; /* counts since creation */
 };
-
-/* Inclined rail point of profile coordinate u (before the origin shift). */
-static void railMap(const wrProfile *rail, double sigma, double beta, double u, double *Y,
-                    double *Z) {
-    double w = wrProfileZ(rail, u);
-    double up = sigma * u, wp = -w;
-    *Y = up * cos(beta) - wp * sin(beta);
-    *Z = up * sin(beta) + wp * cos(beta);
-}
 
 void wrWheelRailDestroy(wrWheelRail *wr) {
     if (!wr) return;
@@ -121,157 +171,88 @@ void wrWheelRailDestroy(wrWheelRail *wr) {
     free(wr);
 }
 
-wrStatus wrWheelRailCreate(const wrGeometryDef *def, const wrProfile *wheel, const wrProfile *rail,
-                           int side, wrWheelRail **out, char *err) {
+wrStatus wrWheelRailCreate(const wrGeometryDef *def, const wrTrack *track, const wrProfile *wheel,
+                           const wrProfile *rail, wrSide side, wrWheelRail **out, char *err,
+                           size_t errSize) {
+    const char *fn = "wrWheelRailCreate";
     if (!out) {
-        wrSetError(err, "wrWheelRailCreate: out is NULL");
+        wr_set_error(err, errSize, "%s: out is NULL", fn);
         return WR_EINVAL;
     }
     *out = NULL;
-    wrStatus st = wrGeometryDefCheck(def, err);
+    wrStatus st = wrGeometryDefValidate(def, err, errSize);
+    if (st != WR_OK) return st;
+    if (!track) {
+        wr_set_error(err, errSize, "%s: the track is NULL", fn);
+        return WR_EINVAL;
+    }
+    st = checkFitsGauge(def, wrTrackGauge(track), err, errSize);
     if (st != WR_OK) return st;
     if (!wheel || wrProfileGetKind(wheel) != WR_PROFILE_WHEEL) {
-        wrSetError(err, "wrWheelRailCreate: the wheel profile is %s, expected a wheel profile",
-               wheel ? "a rail profile" : "NULL");
+        wr_set_error(err, errSize, "%s: the wheel profile is %s, expected a wheel profile", fn,
+                     wheel ? "a rail profile" : "NULL");
         return WR_EINVAL;
     }
     if (!rail || wrProfileGetKind(rail) != WR_PROFILE_RAIL) {
-        wrSetError(err, "wrWheelRailCreate: the rail profile is %s, expected a rail profile",
-               rail ? "a wheel profile" : "NULL");
+        wr_set_error(err, errSize, "%s: the rail profile is %s, expected a rail profile", fn,
+                     rail ? "a wheel profile" : "NULL");
         return WR_EINVAL;
     }
-    if (side != 1 && side != -1) {
-        wrSetError(err, "wrWheelRailCreate: side = %d, expected +1 (left) or -1 (right)", side);
+    if (side != WR_SIDE_LEFT && side != WR_SIDE_RIGHT) {
+        wr_set_error(err, errSize, "%s: side = %d, expected WR_SIDE_LEFT (+1) or WR_SIDE_RIGHT (-1)",
+                     fn, (int)side);
         return WR_EINVAL;
     }
     wrWheelRail *wr = calloc(1, sizeof *wr);
     if (!wr) {
-        wrSetError(err, "wrWheelRailCreate: out of memory");
+        wr_set_error(err, errSize, "%s: out of memory", fn);
         return WR_ENOMEM;
     }
     wr->def = *def;
+    wr->gauge = wrTrackGauge(track);
     wr->wheel = wheel;
     wr->rail = rail;
     wr->side = side;
     double sigma = side;
-    wr->beta = sigma * def->railInclination;
+    wr->beta = sigma * wrTrackRailInclination(track);
 
-    /* sample the inclined rail, ascending in Y */
-    double u0, u1;
-    wrProfileGetRange(rail, &u0, &u1);
-    size_t n = (size_t)ceil((u1 - u0) / def->railSampleStep) + 1;
-    if (!(u1 > u0) || n < 8) {
-        wrSetError(err,
-               "wrWheelRailCreate: the rail profile '%s' spans only %g m (at least 8 samples of "
-               "railSampleStep = %g m are needed)",
-               wrProfileGetName(rail), u1 - u0, def->railSampleStep);
+    /* the inclined rail, its top and gauge point (one computation with wrRailGaugeOffset) */
+    wrRailSection sec;
+    st = wr_rail_section(fn, rail, side, wrTrackRailInclination(track), def->railSampleStep,
+                         wrTrackGaugeDepth(track), &sec, err, errSize);
+    if (st != WR_OK) {
         free(wr);
-        return WR_EINVAL;
+        return st;
     }
-    double *us = malloc(n * sizeof *us);
-    wr->ry = malloc(n * sizeof *wr->ry);
-    wr->rz = malloc(n * sizeof *wr->rz);
+    wr->ry = sec.y;
+    wr->rz = sec.z;
+    free(sec.u);
     double w0, w1;
     wrProfileGetRange(wheel, &w0, &w1);
     size_t ng = (size_t)floor((w1 - w0) / def->searchStep) + 1;
     wr->gg = malloc(ng * sizeof *wr->gg);
-    if (!us || !wr->ry || !wr->rz || !wr->gg) {
-        free(us);
+    if (!wr->gg) {
         wrWheelRailDestroy(wr);
-        wrSetError(err, "wrWheelRailCreate: out of memory");
+        wr_set_error(err, errSize, "%s: out of memory", fn);
         return WR_ENOMEM;
     }
     wr->ng = ng;
     wr->sMin = w0;
     wr->step = def->searchStep;
-    /* the same u samples on both sides, so that the right rail is the left one's exact
-       mirror; the right rail's u runs toward -Y, hence its samples are stored reversed */
-    for (size_t k = 0; k < n; k++) {
-        size_t j = side > 0 ? k : n - 1 - k;
-        double u = k == n - 1 ? u1 : u0 + (double)k * def->railSampleStep;
-        us[j] = u;
-        railMap(rail, sigma, wr->beta, u, &wr->ry[j], &wr->rz[j]);
-    }
-    /* the top, refined by golden section on the exact inclined profile */
-    size_t top = 0;
-    for (size_t k = 1; k < n; k++)
-        if (wr->rz[k] > wr->rz[top]) top = k;
-    double a = us[top > 0 ? top - 1 : top], b = us[top + 1 < n ? top + 1 : top];
-    if (a > b) {
-        double t = a;
-        a = b;
-        b = t;
-    }
-    for (int it = 0; it < GOLDEN_ITERS; it++) {
-        double c = b - INVPHI * (b - a), d = a + INVPHI * (b - a), Y, Zc, Zd;
-        railMap(rail, sigma, wr->beta, c, &Y, &Zc);
-        railMap(rail, sigma, wr->beta, d, &Y, &Zd);
-        if (Zc > Zd)
-            b = d;
-        else
-            a = c;
-    }
-    double Ytop, Ztop;
-    railMap(rail, sigma, wr->beta, 0.5 * (a + b), &Ytop, &Ztop);
-    /* the longest run with strictly increasing Y through the top (steep ends may fold) */
-    size_t lo = top, hi = top;
-    while (lo > 0 && wr->ry[lo - 1] < wr->ry[lo])
-        lo--;
-    while (hi + 1 < n && wr->ry[hi + 1] > wr->ry[hi])
-        hi++;
-    /* gauge point: from the top toward the track centre (-Y on the left rail, +Y on the
-       right) to the first crossing of the depth gaugeDepth */
-    double zg = Ztop - def->gaugeDepth;
-    long kg = -1;
-    if (side > 0) {
-        for (size_t k = top; k > lo; k--)
-            if (wr->rz[k - 1] <= zg) {
-                kg = (long)k - 1;
-                break;
-            }
-    } else {
-        for (size_t k = top; k < hi; k++)
-            if (wr->rz[k + 1] <= zg) {
-                kg = (long)k + 1;
-                break;
-            }
-    }
-    if (kg < 0) {
-        free(us);
-        wrWheelRailDestroy(wr);
-        wrSetError(err,
-               "wrWheelRailCreate: the rail profile '%s' does not reach %g m below its top on the "
-               "gauge side (gaugeDepth)",
-               wrProfileGetName(rail), def->gaugeDepth);
-        return WR_ENUMERIC;
-    }
-    /* bisection on the exact profile between the bracketing samples */
-    double ua = us[kg], ub = us[side > 0 ? kg + 1 : kg - 1];
-    for (int it = 0; it < 60; it++) {
-        double um = 0.5 * (ua + ub), Y, Z;
-        railMap(rail, sigma, wr->beta, um, &Y, &Z);
-        if (Z <= zg)
-            ua = um;
-        else
-            ub = um;
-    }
-    double Yg, Zg;
-    railMap(rail, sigma, wr->beta, 0.5 * (ua + ub), &Yg, &Zg);
-    free(us);
-    wr->Yo = -Yg;
-    wr->Zo = -Ztop;
+    wr->Yo = -sec.yGauge;
+    wr->Zo = -sec.zTop;
     /* keep the monotonic run, shifted into the rail frame */
-    wr->nr = hi - lo + 1;
+    wr->nr = sec.hi - sec.lo + 1;
     for (size_t k = 0; k < wr->nr; k++) {
-        wr->ry[k] = wr->ry[lo + k] + wr->Yo;
-        wr->rz[k] = wr->rz[lo + k] + wr->Zo;
+        wr->ry[k] = wr->ry[sec.lo + k] + wr->Yo;
+        wr->rz[k] = wr->rz[sec.lo + k] + wr->Zo;
     }
     if (wr->nr < 4) {
         wrWheelRailDestroy(wr);
-        wrSetError(err,
-               "wrWheelRailCreate: the inclined rail profile '%s' has fewer than 4 usable samples",
-               wrProfileGetName(rail));
-        return WR_ENUMERIC;
+        wr_set_error(err, errSize,
+                     "%s: the inclined rail profile '%s' has fewer than 4 usable samples", fn,
+                     wrProfileGetName(rail));
+        return WR_EINVAL;
     }
     gsl_error_handler_t *old = gsl_set_error_handler_off();
     wr->rinterp = gsl_interp_alloc(gsl_interp_cspline, wr->nr);
@@ -281,11 +262,17 @@ wrStatus wrWheelRailCreate(const wrGeometryDef *def, const wrProfile *wheel, con
     gsl_set_error_handler(old);
     if (rc != GSL_SUCCESS) {
         wrWheelRailDestroy(wr);
-        wrSetError(err, "wrWheelRailCreate: spline of the inclined rail failed (%s)", gsl_strerror(rc));
-        return WR_ENUMERIC;
+        wr_set_error(err, errSize, "%s: the spline of the inclined rail cannot be built (%s)", fn,
+                     gsl_strerror(rc));
+        return rc == GSL_ENOMEM ? WR_ENOMEM : WR_EINVAL;
     }
     *out = wr;
     return WR_OK;
+}
+
+long wrWheelRailWarningCount(const wrWheelRail *wr, wrWarning w) {
+    if (!wr || (int)w < 0 || (int)w >= (int)WR_WARN_COUNT) return 0;
+    return wr->warnings[w];
 }
 
 void wrWheelRailRailPlacement(const wrWheelRail *wr, double *y0, double *z0, double *angle) {
@@ -294,13 +281,15 @@ void wrWheelRailRailPlacement(const wrWheelRail *wr, double *y0, double *z0, dou
     if (angle) *angle = wr->beta;
 }
 
-int wrWheelRailRailHeight(const wrWheelRail *wr, double y, double *z, double *dzdy) {
-    if (!(y >= wr->ry[0] && y <= wr->ry[wr->nr - 1])) return 0;
+wrRailHeight wrWheelRailRailHeight(const wrWheelRail *wr, double railY) {
+    wrRailHeight h = {0.0, 0.0, 0};
+    if (!(railY >= wr->ry[0] && railY <= wr->ry[wr->nr - 1])) return h;
     /* no accelerator (NULL: a binary search): the shared one would be written through a
        const pointer, a data race when threads query one wrWheelRail */
-    if (z) *z = gsl_interp_eval(wr->rinterp, wr->ry, wr->rz, y, NULL);
-    if (dzdy) *dzdy = gsl_interp_eval_deriv(wr->rinterp, wr->ry, wr->rz, y, NULL);
-    return 1;
+    h.railZ = gsl_interp_eval(wr->rinterp, wr->ry, wr->rz, railY, NULL);
+    h.slope = gsl_interp_eval_deriv(wr->rinterp, wr->ry, wr->rz, railY, NULL);
+    h.inside = 1;
+    return h;
 }
 
 /* The pose's trigonometry, computed once per search. */
@@ -443,24 +432,18 @@ static double refineAround(wrWheelRail *wr, const poseCache *c, long k, double *
     return g;
 }
 
-static int checkPose(const wrWheelPose *p, char *err) {
-    if (!p || !isfinite(p->y) || !isfinite(p->z) || !isfinite(p->roll) || !isfinite(p->yaw)) {
-        wrSetError(err, "wheel pose is NULL or not finite");
+static int checkPose(const wrWheelPose *p, char *err, size_t errSize) {
+    if (!p) {
+        wr_set_error(err, errSize, "wrWheelRailContact: the pose is NULL");
         return 0;
     }
-    if (fabs(p->roll) > 0.1 || fabs(p->yaw) > 0.1) {
-        wrSetError(err, "wheel pose: roll = %g rad, yaw = %g rad, expected |roll|, |yaw| <= 0.1 rad",
-               p->roll, p->yaw);
-        return 0;
-    }
-    if (fabs(p->y) > 0.2 || p->z < 0.1 || p->z > 1.0) {
-        wrSetError(err,
-               "wheel pose: y = %g m, z = %g m, expected |y| <= 0.2 m and 0.1 <= z <= 1 m "
-               "(z is the axle height above the rail origin)",
-               p->y, p->z);
-        return 0;
-    }
-    return 1;
+    return wr_check_range("wrWheelPose.y", p->y, -0.2, WR_CLOSED, 0.2, WR_CLOSED, err, errSize) &&
+           wr_check_range("wrWheelPose.z (the axle height above the rail origin)", p->z, 0.1,
+                          WR_CLOSED, 1.0, WR_CLOSED, err, errSize) &&
+           wr_check_range("wrWheelPose.roll", p->roll, -0.1, WR_CLOSED, 0.1, WR_CLOSED, err,
+                          errSize) &&
+           wr_check_range("wrWheelPose.yaw", p->yaw, -0.1, WR_CLOSED, 0.1, WR_CLOSED, err,
+                          errSize);
 }
 
 /* The smallest gap of the wheel (refined) and where; HUGE_VAL when no candidate. */
@@ -505,17 +488,20 @@ static void makePoint(wrWheelRail *wr, const poseCache *c, double s, double g, d
     wrProfilePoint wp, rp;
     double Y, Z, dY, dZ;
     wheelPoint(wr, c, sMin, &wp, &Y, &Z, NULL, NULL);
-    p->wheelCurvature = wp.curvature;
+    p->wheelProfileCurvature = wp.curvature;
     wrProfileEval(wr->rail, railCoordinate(wr, Y, Z), &rp);
-    p->railCurvature = rp.curvature;
+    p->railProfileCurvature = rp.curvature;
     wheelPoint(wr, c, s, &wp, &Y, &Z, &dY, &dZ);
     double m = dZ / dY; /* wheel surface slope in the section plane; dY ~ sigma, never 0 here */
     double q = sqrt(1.0 + m * m);
     p->side = wr->side;
     p->wheelS = s;
-    p->y = Y;
-    p->z = Z;
-    p->x = 0.0; /* the yaw lead is set by the caller, which knows the yaw's sign */
+    p->railY = Y;
+    p->railZ = Z;
+    /* the ideal track section: the rail frame shifted by the rail's design position */
+    p->trackY = Y + c->sigma * 0.5 * wr->gauge;
+    p->trackZ = Z;
+    p->railX = p->trackX = 0.0; /* the yaw lead is set by the caller */
     p->ny = -m / q;
     p->nz = 1.0 / q;
     p->contactAngle = atan(c->sigma * m);
@@ -526,19 +512,20 @@ static void makePoint(wrWheelRail *wr, const poseCache *c, double s, double g, d
 }
 
 wrStatus wrWheelRailContact(wrWheelRail *wr, const wrWheelPose *pose, wrContactSet *out,
-                            char *err) {
+                            char *err, size_t errSize) {
     if (!wr || !out) {
-        wrSetError(err, "wrWheelRailContact: NULL argument");
+        wr_set_error(err, errSize, "wrWheelRailContact: wr or out is NULL");
         return WR_EINVAL;
     }
     out->n = 0;
     out->main = 0;
     out->minGap = HUGE_VAL;
-    if (!checkPose(pose, err)) return WR_EINVAL;
+    out->warnings = 0;
+    if (!checkPose(pose, err, errSize)) return WR_EINVAL;
     poseCache c = makePose(wr, pose);
     long kmin = fillGrid(wr, &c);
     if (kmin < 0) {
-        wrSetError(err,
+        wr_set_error(err, errSize,
                "wrWheelRailContact: no point of the %s wheel lies above the rail (pose y = %g m)",
                wr->side > 0 ? "left" : "right", pose->y);
         return WR_ENOCONTACT;
@@ -551,7 +538,7 @@ wrStatus wrWheelRailContact(wrWheelRail *wr, const wrWheelPose *pose, wrContactS
     struct zoneRec {
         double s, g, sMin, area;
     } zone[ZONE_MAX];
-    int nz = 0;
+    int nz = 0, nzones = 0; /* zones held, zones found */
     size_t i = 0;
     while (i < wr->ng) {
         if (!(wr->gg[i] < T)) {
@@ -578,6 +565,7 @@ wrStatus wrWheelRailContact(wrWheelRail *wr, const wrWheelPose *pose, wrContactS
         double g = (long)kmin >= (long)i0 && (long)kmin <= (long)i1
                        ? gstar
                        : refineAround(wr, &c, kbest, &sAt);
+        nzones++;
         /* the table full, the new zone replaces the highest-gap one if it is lower, so that
            the lowest gaps (and always the global minimum's zone) are kept */
         int slot = nz;
@@ -621,13 +609,20 @@ wrStatus wrWheelRailContact(wrWheelRail *wr, const wrWheelPose *pose, wrContactS
         /* yaw lead: x = -sigma s psi - R sigma z'(s) psi (first order in psi, wr_geometry.h) */
         wrProfilePoint wp;
         wrProfileEval(wr->wheel, p->wheelS, &wp);
-        p->x = -c.sigma * p->wheelS * pose->yaw - p->rollingRadius * c.sigma * wp.dz * pose->yaw;
+        p->railX = -c.sigma * p->wheelS * pose->yaw - p->rollingRadius * c.sigma * wp.dz * pose->yaw;
+        p->trackX = p->railX;
         if (p->gap < best) {
             best = p->gap;
             out->main = k;
         }
     }
     out->n = nk;
+    /* warnings: zones beyond WR_MAX_CONTACTS dropped; a yaw beyond the second-order form */
+    if (nzones > nk) out->warnings |= 1u << WR_WARN_ZONES_DROPPED;
+    if (fabs(pose->yaw) > WR_YAW_SECOND_ORDER_MAX)
+        out->warnings |= 1u << WR_WARN_YAW_BEYOND_SECOND_ORDER;
+    for (int w = 0; w < WR_WARN_COUNT; w++)
+        if (out->warnings & (1u << w)) wr->warnings[w]++;
     return WR_OK;
 }
 
@@ -637,29 +632,39 @@ wrStatus wrWheelRailContact(wrWheelRail *wr, const wrWheelPose *pose, wrContactS
 
 struct wrWheelset {
     wrGeometryDef def;
+    double gauge;       /* the track's, m */
     wrWheelRail *wr[2]; /* [0] left, [1] right */
     double e0;
 };
 
-wrStatus wrWheelsetCreate(const wrGeometryDef *def, const wrProfile *wheelLeft,
-                          const wrProfile *wheelRight, const wrProfile *railLeft,
-                          const wrProfile *railRight, wrWheelset **out, char *err) {
+wrStatus wrWheelsetCreate(const wrGeometryDef *def, const wrTrack *track,
+                          const wrProfile *wheelLeft, const wrProfile *wheelRight,
+                          const wrProfile *railLeft, const wrProfile *railRight, wrWheelset **out,
+                          char *err, size_t errSize) {
     if (!out) {
-        wrSetError(err, "wrWheelsetCreate: out is NULL");
+        wr_set_error(err, errSize, "wrWheelsetCreate: out is NULL");
         return WR_EINVAL;
     }
     *out = NULL;
-    wrStatus st = wrGeometryDefCheck(def, err);
+    wrStatus st = wrGeometryDefValidate(def, err, errSize);
     if (st != WR_OK) return st;
+    if (!track) {
+        wr_set_error(err, errSize, "wrWheelsetCreate: the track is NULL");
+        return WR_EINVAL;
+    }
     wrWheelset *ws = calloc(1, sizeof *ws);
     if (!ws) {
-        wrSetError(err, "wrWheelsetCreate: out of memory");
+        wr_set_error(err, errSize, "wrWheelsetCreate: out of memory");
         return WR_ENOMEM;
     }
     ws->def = *def;
+    ws->gauge = wrTrackGauge(track);
     ws->e0 = 0.5 * def->flangeBackSpacing + def->tapingOffset;
-    st = wrWheelRailCreate(def, wheelLeft, railLeft, 1, &ws->wr[0], err);
-    if (st == WR_OK) st = wrWheelRailCreate(def, wheelRight, railRight, -1, &ws->wr[1], err);
+    st = wrWheelRailCreate(def, track, wheelLeft, railLeft, WR_SIDE_LEFT, &ws->wr[0], err,
+                           errSize);
+    if (st == WR_OK)
+        st = wrWheelRailCreate(def, track, wheelRight, railRight, WR_SIDE_RIGHT, &ws->wr[1], err,
+                               errSize);
     if (st != WR_OK) {
         wrWheelsetDestroy(ws);
         return st;
@@ -677,51 +682,54 @@ void wrWheelsetDestroy(wrWheelset *ws) {
 
 double wrWheelsetHalfTapingDistance(const wrWheelset *ws) { return ws->e0; }
 
+long wrWheelsetWarningCount(const wrWheelset *ws, wrWarning w) {
+    return ws ? wrWheelRailWarningCount(ws->wr[0], w) + wrWheelRailWarningCount(ws->wr[1], w) : 0;
+}
+
 /* Pose of wheel k (0 left, 1 right) in its rail frame. */
 static wrWheelPose wheelPoseOf(const wrWheelset *ws, const wrWheelsetPose *p, int k) {
     double sigma = k == 0 ? 1.0 : -1.0;
     double a = sigma * ws->e0 * cos(p->yaw);
     wrWheelPose w;
-    w.y = p->y + cos(p->roll) * a - sigma * 0.5 * ws->def.gauge;
+    w.y = p->y + cos(p->roll) * a - sigma * 0.5 * ws->gauge;
     w.z = ws->def.wheelRadius + p->z + sin(p->roll) * a;
     w.roll = p->roll;
     w.yaw = p->yaw;
     return w;
 }
 
-static int checkWheelsetPose(const wrWheelsetPose *p, char *err) {
-    if (!p || !isfinite(p->y) || !isfinite(p->z) || !isfinite(p->roll) || !isfinite(p->yaw)) {
-        wrSetError(err, "wheelset pose is NULL or not finite");
+static int checkWheelsetPose(const char *fn, const wrWheelsetPose *p, char *err,
+                             size_t errSize) {
+    if (!p) {
+        wr_set_error(err, errSize, "%s: the pose is NULL", fn);
         return 0;
     }
-    if (fabs(p->y) > 0.05 || fabs(p->z) > 0.05 || fabs(p->roll) > 0.1 || fabs(p->yaw) > 0.1) {
-        wrSetError(err,
-               "wheelset pose (y = %g m, z = %g m, roll = %g rad, yaw = %g rad) out of range: "
-               "expected |y|, |z| <= 0.05 m and |roll|, |yaw| <= 0.1 rad",
-               p->y, p->z, p->roll, p->yaw);
-        return 0;
-    }
-    return 1;
+    return wr_check_range("wrWheelsetPose.y", p->y, -0.05, WR_CLOSED, 0.05, WR_CLOSED, err,
+                          errSize) &&
+           wr_check_range("wrWheelsetPose.z", p->z, -0.05, WR_CLOSED, 0.05, WR_CLOSED, err,
+                          errSize) &&
+           wr_check_range("wrWheelsetPose.roll", p->roll, -0.1, WR_CLOSED, 0.1, WR_CLOSED, err,
+                          errSize) &&
+           wr_check_range("wrWheelsetPose.yaw", p->yaw, -0.1, WR_CLOSED, 0.1, WR_CLOSED, err,
+                          errSize);
 }
 
 wrStatus wrWheelsetContact(wrWheelset *ws, const wrWheelsetPose *pose, wrContactSet *left,
-                           wrContactSet *right, char *err) {
+                           wrContactSet *right, char *err, size_t errSize) {
     if (!ws || !left || !right) {
-        wrSetError(err, "wrWheelsetContact: NULL argument");
+        wr_set_error(err, errSize, "wrWheelsetContact: ws, left or right is NULL");
         return WR_EINVAL;
     }
-    if (!checkWheelsetPose(pose, err)) return WR_EINVAL;
+    if (!checkWheelsetPose("wrWheelsetContact", pose, err, errSize)) return WR_EINVAL;
     wrContactSet *set[2] = {left, right};
     for (int k = 0; k < 2; k++) {
         double sigma = k == 0 ? 1.0 : -1.0;
         wrWheelPose wp = wheelPoseOf(ws, pose, k);
-        wrStatus st = wrWheelRailContact(ws->wr[k], &wp, set[k], err);
+        wrStatus st = wrWheelRailContact(ws->wr[k], &wp, set[k], err, errSize);
         if (st != WR_OK) return st;
-        /* rail frame -> track frame: shift by the rail origin; x relative to the centre */
-        for (int j = 0; j < set[k]->n; j++) {
-            set[k]->pt[j].y += sigma * 0.5 * ws->def.gauge;
-            set[k]->pt[j].x += -sigma * ws->e0 * sin(pose->yaw);
-        }
+        /* track frame x: relative to the wheelset centre (trackY is set by the search) */
+        for (int j = 0; j < set[k]->n; j++)
+            set[k]->pt[j].trackX += -sigma * ws->e0 * sin(pose->yaw);
     }
     return WR_OK;
 }
@@ -738,16 +746,16 @@ static int bothGaps(wrWheelset *ws, const wrWheelsetPose *p, double g[2]) {
 }
 
 wrStatus wrWheelsetEquilibrium(wrWheelset *ws, wrWheelsetPose *pose, wrContactSet *left,
-                               wrContactSet *right, char *err) {
+                               wrContactSet *right, char *err, size_t errSize) {
     if (!ws) {
-        wrSetError(err, "wrWheelsetEquilibrium: NULL wheelset");
+        wr_set_error(err, errSize, "wrWheelsetEquilibrium: the wheelset is NULL");
         return WR_EINVAL;
     }
-    if (!checkWheelsetPose(pose, err)) return WR_EINVAL;
+    if (!checkWheelsetPose("wrWheelsetEquilibrium", pose, err, errSize)) return WR_EINVAL;
     wrWheelsetPose p = *pose;
     double g[2];
     if (!bothGaps(ws, &p, g)) {
-        wrSetError(err, "wrWheelsetEquilibrium: a wheel has no point above its rail at y = %g m", p.y);
+        wr_set_error(err, errSize, "wrWheelsetEquilibrium: a wheel has no point above its rail at y = %g m", p.y);
         return WR_ENOCONTACT;
     }
     const double tol = 1e-11, h = 1e-7;
@@ -784,43 +792,42 @@ wrStatus wrWheelsetEquilibrium(wrWheelset *ws, wrWheelsetPose *pose, wrContactSe
         if (!ok) break;
     }
     if (!(fmax(fabs(g[0]), fabs(g[1])) < tol)) {
-        wrSetError(err,
+        wr_set_error(err, errSize,
                "wrWheelsetEquilibrium: no rigid-wheelset contact found at y = %g m after %d "
                "iterations (gaps %g, %g m)",
                pose->y, it, g[0], g[1]);
-        return WR_ENUMERIC;
+        return WR_ENOCONV;
     }
     *pose = p;
-    if (left && right) return wrWheelsetContact(ws, pose, left, right, err);
+    if (left && right) return wrWheelsetContact(ws, pose, left, right, err, errSize);
     if (left || right) {
         wrContactSet tmp;
-        return wrWheelsetContact(ws, pose, left ? left : &tmp, right ? right : &tmp, err);
+        return wrWheelsetContact(ws, pose, left ? left : &tmp, right ? right : &tmp, err, errSize);
     }
     return WR_OK;
 }
 
 wrStatus wrWheelsetGeometryFunctions(wrWheelset *ws, const double *y, size_t n, wrGeometryRow *rows,
-                                     char *err) {
+                                     char *err, size_t errSize) {
     if (!ws || !y || !rows) {
-        wrSetError(err, "wrWheelsetGeometryFunctions: NULL argument");
+        wr_set_error(err, errSize, "wrWheelsetGeometryFunctions: ws, y or rows is NULL");
         return WR_EINVAL;
     }
     wrWheelsetPose p = {0, 0, 0, 0};
     for (size_t i = 0; i < n; i++) {
-        if (!isfinite(y[i]) || fabs(y[i]) > 0.05) {
-            wrSetError(err, "wrWheelsetGeometryFunctions: y[%zu] = %g m, expected |y| <= 0.05 m", i,
-                   y[i]);
+        char name[64];
+        snprintf(name, sizeof name, "wrWheelsetGeometryFunctions: y[%zu]", i);
+        if (!wr_check_range(name, y[i], -0.05, WR_CLOSED, 0.05, WR_CLOSED, err, errSize))
             return WR_EINVAL;
-        }
         p.y = y[i];
         p.yaw = 0;
         wrContactSet L, R;
-        wrStatus st = wrWheelsetEquilibrium(ws, &p, &L, &R, err);
+        wrStatus st = wrWheelsetEquilibrium(ws, &p, &L, &R, err, errSize);
         if (st != WR_OK) {
             /* a bad start (far from the previous shift) can fail: retry from rest */
             p.z = 0;
             p.roll = 0;
-            st = wrWheelsetEquilibrium(ws, &p, &L, &R, err);
+            st = wrWheelsetEquilibrium(ws, &p, &L, &R, err, errSize);
             if (st != WR_OK) return st;
         }
         wrGeometryRow *r = &rows[i];
@@ -828,17 +835,17 @@ wrStatus wrWheelsetGeometryFunctions(wrWheelset *ws, const double *y, size_t n, 
         r->y = p.y;
         r->z = p.z;
         r->roll = p.roll;
-        r->rL = a->rollingRadius;
-        r->rR = b->rollingRadius;
-        r->dr = r->rL - r->rR;
-        r->gammaL = a->contactAngle;
-        r->gammaR = b->contactAngle;
-        r->yL = a->y;
-        r->yR = b->y;
-        r->sL = a->wheelS;
-        r->sR = b->wheelS;
-        r->uL = a->railU;
-        r->uR = b->railU;
+        r->rollingRadiusL = a->rollingRadius;
+        r->rollingRadiusR = b->rollingRadius;
+        r->dr = r->rollingRadiusL - r->rollingRadiusR;
+        r->contactAngleL = a->contactAngle;
+        r->contactAngleR = b->contactAngle;
+        r->trackYL = a->trackY;
+        r->trackYR = b->trackY;
+        r->wheelSL = a->wheelS;
+        r->wheelSR = b->wheelS;
+        r->railUL = a->railU;
+        r->railUR = b->railU;
         r->nL = L.n;
         r->nR = R.n;
         r->flangeL = r->flangeR = 0;
@@ -886,31 +893,31 @@ static double Vat(const potential *P, double x) {
 
 wrStatus wrEquivalentConicity(const double *y, const double *dr, size_t n, double amplitude,
                               double r0, double e0, double *conicity, double *wavelength,
-                              char *err) {
+                              char *err, size_t errSize) {
     if (!y || !dr || !conicity) {
-        wrSetError(err, "wrEquivalentConicity: NULL argument");
+        wr_set_error(err, errSize, "wrEquivalentConicity: NULL argument");
         return WR_EINVAL;
     }
     if (n < 3) {
-        wrSetError(err, "wrEquivalentConicity: n = %zu table points, expected >= 3", n);
+        wr_set_error(err, errSize, "wrEquivalentConicity: n = %zu table points, expected >= 3", n);
         return WR_EINVAL;
     }
     if (!(r0 > 0 && isfinite(r0)) || !(e0 > 0 && isfinite(e0))) {
-        wrSetError(err, "wrEquivalentConicity: r0 = %g m, e0 = %g m, expected > 0", r0, e0);
+        wr_set_error(err, errSize, "wrEquivalentConicity: r0 = %g m, e0 = %g m, expected > 0", r0, e0);
         return WR_EINVAL;
     }
     for (size_t i = 0; i < n; i++) {
         if (!isfinite(y[i]) || !isfinite(dr[i])) {
-            wrSetError(err, "wrEquivalentConicity: table point %zu is not finite", i);
+            wr_set_error(err, errSize, "wrEquivalentConicity: table point %zu is not finite", i);
             return WR_EINVAL;
         }
         if (i > 0 && !(y[i] > y[i - 1])) {
-            wrSetError(err, "wrEquivalentConicity: y is not strictly increasing at point %zu", i);
+            wr_set_error(err, errSize, "wrEquivalentConicity: y is not strictly increasing at point %zu", i);
             return WR_EINVAL;
         }
     }
     if (!(amplitude > 0 && amplitude <= y[n - 1] && y[0] < 0)) {
-        wrSetError(err,
+        wr_set_error(err, errSize,
                "wrEquivalentConicity: amplitude = %g m, expected 0 < amplitude <= %g m (the "
                "table's end) with a table starting below 0",
                amplitude, y[n - 1]);
@@ -918,7 +925,7 @@ wrStatus wrEquivalentConicity(const double *y, const double *dr, size_t n, doubl
     }
     double *V = malloc(n * sizeof *V);
     if (!V) {
-        wrSetError(err, "wrEquivalentConicity: out of memory");
+        wr_set_error(err, errSize, "wrEquivalentConicity: out of memory");
         return WR_ENOMEM;
     }
     potential P = {y, dr, V, n, 1.0 / (2.0 * r0 * e0)};
@@ -931,7 +938,7 @@ wrStatus wrEquivalentConicity(const double *y, const double *dr, size_t n, doubl
     wrStatus st = WR_OK;
     double VA = Vat(&P, amplitude);
     if (!(drAt(&P, amplitude) > 0) || !(VA > 0)) {
-        wrSetError(err,
+        wr_set_error(err, errSize,
                "wrEquivalentConicity: dr(%g m) = %g m is not restoring (expected dr > 0 at "
                "+amplitude)",
                amplitude, drAt(&P, amplitude));
@@ -940,7 +947,7 @@ wrStatus wrEquivalentConicity(const double *y, const double *dr, size_t n, doubl
     }
     /* the other turning point y- < 0 with V(y-) = V(A) */
     if (!(Vat(&P, y[0]) >= VA)) {
-        wrSetError(err,
+        wr_set_error(err, errSize,
                "wrEquivalentConicity: the table starts at %g m, before the motion of amplitude "
                "%g m turns on the negative side: extend it",
                y[0], amplitude);
@@ -957,8 +964,7 @@ wrStatus wrEquivalentConicity(const double *y, const double *dr, size_t n, doubl
     }
     double ym = 0.5 * (lo + hi);
     if (!(drAt(&P, ym) < 0)) {
-        wrSetError(
-            err,
+        wr_set_error(err, errSize,
             "wrEquivalentConicity: dr(%g m) = %g m is not restoring at the negative turning point",
             ym, drAt(&P, ym));
         st = WR_EINVAL;
@@ -974,7 +980,7 @@ wrStatus wrEquivalentConicity(const double *y, const double *dr, size_t n, doubl
             double x = side == 0 ? end - t * t : end + t * t;
             double q = 2.0 * (VA - Vat(&P, x));
             if (!(q > 0)) {
-                wrSetError(err,
+                wr_set_error(err, errSize,
                        "wrEquivalentConicity: dr is not restoring near y = %g m (V(y) >= V(A))", x);
                 st = WR_EINVAL;
                 goto done;

@@ -1,7 +1,21 @@
-/* hertz.c - Hertz normal contact: curvatures, eccentricity solve, force-approach law,
- * Hunt-Crossley damping.  Equations: Johnson, Contact Mechanics (1985) sec. 4.2 and
- * wheel_rail.md "Hertz normal contact"; see wr_hertz.h. */
+/* hertz.c - Hertz normal contact: curvatures, eccentricity solve, force-penetration law,
+ * Hunt-Crossley damping.
+ *
+ * Theory (Johnson, Contact Mechanics, 1985, sec. 4.2; wheel_rail.md "Hertz normal contact"):
+ * with A the relative curvature along x and B along y (both > 0), the ellipse of
+ * eccentricity e (modulus of the complete elliptic integrals K(e), E(e)) satisfies
+ *     B/A = [E/(1 - e^2) - K] / (K - E)          (when B >= A, so that a >= b)
+ *     a^3 = 3 N (K - E) / (2 pi E* e^2 A),  b = a sqrt(1 - e^2),
+ *     penetration = 3 N K / (2 pi a E*),  E* = [(1 - nu1^2)/E1 + (1 - nu2^2)/E2]^-1
+ * (Hertz's "approach" is the penetration of this library).  When A > B the roles of x and y
+ * swap (b >= a).  Because a ~ N^(1/3) and penetration ~ N^(2/3), the whole solution is fixed
+ * by A, B, E* once: a = a1 N^(1/3), b = b1 N^(1/3), N = C penetration^1.5.
+ * wrHertzShapeCompute does the transcendental solve once per geometry: it solves for
+ * k' = b/a (or a/b) on a log scale by safeguarded (Illinois) regula falsi to a relative
+ * accuracy of 1e-13 in B/A, using D(e) = (K - E)/e^2 so that no cancellation occurs near the
+ * circle.  wrHertzAtForce and wrHertzAtPenetration are then closed-form and cheap. */
 #include "wr_hertz.h"
+#include "wr_internal.h"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_sf_ellint.h>
@@ -11,8 +25,8 @@
 #define HERTZ_RATIO_MIN 1e-8
 #define HERTZ_RATIO_MAX 1e8
 
-static wrStatus fail(char *err, const char *msg, double value) {
-    if (err) snprintf(err, WR_ERR_MAX, "hertz: %s (got %g)", msg, value);
+static wrStatus nullArgument(const char *fn, const char *what, char *err, size_t errSize) {
+    wr_set_error(err, errSize, "%s: %s is NULL", fn, what);
     return WR_EINVAL;
 }
 
@@ -21,43 +35,43 @@ wrContactCurvatures wrDefaultContactCurvatures(void) {
     return g;
 }
 
-wrStatus wrHertzCurvatures(const wrContactCurvatures *geo, double *A, double *B, char *err) {
-    if (!geo || !A || !B) return fail(err, "NULL argument", 0.0);
-    if (!isfinite(geo->rollingRadius) || geo->rollingRadius <= 0.0)
-        return fail(err, "rollingRadius must be finite and > 0 m", geo->rollingRadius);
-    if (!isfinite(geo->contactAngle) || fabs(geo->contactAngle) >= 0.5 * M_PI)
-        return fail(err, "contactAngle must be finite with |gamma| < pi/2 rad", geo->contactAngle);
-    if (!isfinite(geo->wheelProfileCurvature))
-        return fail(err, "wheelProfileCurvature must be finite (1/m)", geo->wheelProfileCurvature);
-    if (!isfinite(geo->railProfileCurvature))
-        return fail(err, "railProfileCurvature must be finite (1/m)", geo->railProfileCurvature);
-    if (!isfinite(geo->railLongCurvature))
-        return fail(err, "railLongCurvature must be finite (1/m)", geo->railLongCurvature);
+wrStatus wrHertzCurvatures(const wrContactCurvatures *geo, double *A, double *B, char *err, size_t errSize) {
+    if (!geo || !A || !B) return nullArgument("wrHertzCurvatures", "geo, A or B", err, errSize);
+    if (!wr_check_range("wrContactCurvatures.rollingRadius", geo->rollingRadius, 0.0, WR_OPEN,
+                        INFINITY, WR_OPEN, err, errSize) ||
+        !wr_check_range("wrContactCurvatures.contactAngle", geo->contactAngle, -0.5 * M_PI,
+                        WR_OPEN, 0.5 * M_PI, WR_OPEN, err, errSize) ||
+        !wr_check_range("wrContactCurvatures.wheelProfileCurvature", geo->wheelProfileCurvature,
+                        -INFINITY, WR_OPEN, INFINITY, WR_OPEN, err, errSize) ||
+        !wr_check_range("wrContactCurvatures.railProfileCurvature", geo->railProfileCurvature,
+                        -INFINITY, WR_OPEN, INFINITY, WR_OPEN, err, errSize) ||
+        !wr_check_range("wrContactCurvatures.railLongCurvature", geo->railLongCurvature,
+                        -INFINITY, WR_OPEN, INFINITY, WR_OPEN, err, errSize))
+        return WR_EINVAL;
     /* Meusnier: the wheel circle of radius r seen in the tangent plane tilted by gamma */
     double a = 0.5 * (cos(geo->contactAngle) / geo->rollingRadius + geo->railLongCurvature);
     double b = 0.5 * (geo->wheelProfileCurvature + geo->railProfileCurvature);
-    if (!(a > 0.0))
-        return fail(err,
-                    "longitudinal relative curvature A = (cos(gamma)/r + railLongCurvature)/2 "
-                    "must be > 0 1/m (conformal contact is not Hertzian)",
-                    a);
-    if (!(b > 0.0))
-        return fail(
-            err,
-            "lateral relative curvature B = (wheelProfileCurvature + railProfileCurvature)/2 "
-            "must be > 0 1/m (conformal contact is not Hertzian)",
-            b);
+    if (!wr_check_range("wrHertzCurvatures: the longitudinal relative curvature A = "
+                        "(cos(contactAngle)/rollingRadius + railLongCurvature)/2 (conformal "
+                        "contact is not Hertzian)",
+                        a, 0.0, WR_OPEN, INFINITY, WR_OPEN, err, errSize) ||
+        !wr_check_range("wrHertzCurvatures: the lateral relative curvature B = "
+                        "(wheelProfileCurvature + railProfileCurvature)/2 (conformal contact is "
+                        "not Hertzian)",
+                        b, 0.0, WR_OPEN, INFINITY, WR_OPEN, err, errSize))
+        return WR_EINVAL;
     *A = a;
     *B = b;
     return WR_OK;
 }
 
-wrStatus wrHertzModulus(double E1, double nu1, double E2, double nu2, double *Estar, char *err) {
-    if (!Estar) return fail(err, "NULL argument Estar", 0.0);
-    if (!isfinite(E1) || E1 <= 0.0) return fail(err, "E1 must be finite and > 0 Pa", E1);
-    if (!isfinite(E2) || E2 <= 0.0) return fail(err, "E2 must be finite and > 0 Pa", E2);
-    if (!(nu1 >= 0.0 && nu1 < 0.5)) return fail(err, "nu1 must be in [0, 0.5)", nu1);
-    if (!(nu2 >= 0.0 && nu2 < 0.5)) return fail(err, "nu2 must be in [0, 0.5)", nu2);
+wrStatus wrHertzModulus(double E1, double nu1, double E2, double nu2, double *Estar, char *err, size_t errSize) {
+    if (!Estar) return nullArgument("wrHertzModulus", "Estar", err, errSize);
+    if (!wr_check_range("wrHertzModulus: E1", E1, 0.0, WR_OPEN, INFINITY, WR_OPEN, err, errSize) ||
+        !wr_check_range("wrHertzModulus: E2", E2, 0.0, WR_OPEN, INFINITY, WR_OPEN, err, errSize) ||
+        !wr_check_range("wrHertzModulus: nu1", nu1, 0.0, WR_CLOSED, 0.5, WR_OPEN, err, errSize) ||
+        !wr_check_range("wrHertzModulus: nu2", nu2, 0.0, WR_CLOSED, 0.5, WR_OPEN, err, errSize))
+        return WR_EINVAL;
     *Estar = 1.0 / ((1.0 - nu1 * nu1) / E1 + (1.0 - nu2 * nu2) / E2);
     return WR_OK;
 }
@@ -85,18 +99,20 @@ static int logRatioOf(double t, double *out) {
     return isfinite(*out);
 }
 
-wrStatus wrHertzShapeCompute(double A, double B, double Estar, wrHertzShape *s, char *err) {
-    if (!s) return fail(err, "NULL argument shape", 0.0);
-    if (!isfinite(A) || A <= 0.0) return fail(err, "curvature A must be finite and > 0 1/m", A);
-    if (!isfinite(B) || B <= 0.0) return fail(err, "curvature B must be finite and > 0 1/m", B);
-    if (!isfinite(Estar) || Estar <= 0.0)
-        return fail(err, "contact modulus Estar must be finite and > 0 Pa", Estar);
-    if (Estar < WR_HERTZ_ESTAR_MIN || Estar > WR_HERTZ_ESTAR_MAX)
-        return fail(err, "contact modulus Estar must be in [1e6, 1e13] Pa (steel: 1.14e11)",
-                    Estar);
+wrStatus wrHertzShapeCompute(double A, double B, double Estar, wrHertzShape *s, char *err, size_t errSize) {
+    if (!s) return nullArgument("wrHertzShapeCompute", "shape", err, errSize);
+    if (!wr_check_range("wrHertzShapeCompute: A", A, 0.0, WR_OPEN, INFINITY, WR_OPEN, err,
+                        errSize) ||
+        !wr_check_range("wrHertzShapeCompute: B", B, 0.0, WR_OPEN, INFINITY, WR_OPEN, err,
+                        errSize) ||
+        !wr_check_range("wrHertzShapeCompute: Estar", Estar,
+                        WR_HERTZ_ESTAR_MIN, WR_CLOSED, WR_HERTZ_ESTAR_MAX, WR_CLOSED, err,
+                        errSize))
+        return WR_EINVAL;
     double r = B >= A ? B / A : A / B; /* large over small curvature, >= 1 */
-    if (!(B / A >= HERTZ_RATIO_MIN && B / A <= HERTZ_RATIO_MAX))
-        return fail(err, "curvature ratio B/A must be in [1e-8, 1e8]", B / A);
+    if (!wr_check_range("wrHertzShapeCompute: B/A", B / A, HERTZ_RATIO_MIN, WR_CLOSED,
+                        HERTZ_RATIO_MAX, WR_CLOSED, err, errSize))
+        return WR_EINVAL;
     double target = log(r);
     double kp = 1.0, K = 0.5 * M_PI, D = 0.25 * M_PI;
     if (target > 1e-15) {
@@ -108,7 +124,8 @@ wrStatus wrHertzShapeCompute(double A, double B, double Estar, wrHertzShape *s, 
             hi = lo;
             ghi = glo - target;
             lo -= 2.0;
-            if (lo < -40.0 || !logRatioOf(lo, &glo)) goto numeric;
+            if (lo < -40.0) goto noBracket;
+            if (!logRatioOf(lo, &glo)) goto numeric;
         }
         glo -= target;
         /* Illinois regula falsi: near-linear in t, converges superlinearly */
@@ -149,109 +166,157 @@ wrStatus wrHertzShapeCompute(double A, double B, double Estar, wrHertzShape *s, 
         s->a1 = kp * major;
     }
     s->ratio = s->a1 / s->b1;
-    s->delta1 = 3.0 * K / (2.0 * M_PI * major * Estar);
-    s->C = pow(s->delta1, -1.5);
+    s->penetration1 = 3.0 * K / (2.0 * M_PI * major * Estar);
+    s->C = pow(s->penetration1, -1.5);
     double ref = cbrt(3.0 / (4.0 * Estar * (A + B)));
     s->m = s->a1 / ref;
     s->n = s->b1 / ref;
-    if (!(isfinite(s->a1) && isfinite(s->b1) && isfinite(s->delta1) && isfinite(s->C) &&
+    if (!(isfinite(s->a1) && isfinite(s->b1) && isfinite(s->penetration1) && isfinite(s->C) &&
           isfinite(s->m) && isfinite(s->n) && s->C > 0.0))
         goto numeric;
     return WR_OK;
 numeric:
-    if (err) snprintf(err, WR_ERR_MAX, "hertz: eccentricity solve failed for B/A = %g", B / A);
-    return WR_ENUMERIC;
+    wr_set_error(err, errSize,
+                 "wrHertzShapeCompute: the eccentricity solve gave a non-finite value for B/A = "
+                 "%g",
+                 B / A);
+    return WR_ENAN;
+noBracket:
+    wr_set_error(err, errSize,
+                 "wrHertzShapeCompute: the eccentricity equation has no bracketed root for B/A = "
+                 "%g (ln(b/a) below -40)",
+                 B / A);
+    return WR_ENOCONV;
 }
 
-/* WR_ENUMERIC unless every output of a loaded contact is a finite number. */
-static wrStatus checkContact(const wrHertzContact *c, char *err) {
+/* WR_ENAN unless every output of a loaded contact is a finite number. */
+static wrStatus checkContact(const char *fn, const wrHertzContact *c, char *err,
+                             size_t errSize) {
     if (isfinite(c->N) && isfinite(c->Nelastic) && isfinite(c->a) && isfinite(c->b) &&
-        isfinite(c->delta) && isfinite(c->p0) && isfinite(c->dNdDelta) && isfinite(c->dNdRate))
+        isfinite(c->penetration) && isfinite(c->p0) && isfinite(c->dNdPenetration) &&
+        isfinite(c->dNdPenetrationRate))
         return WR_OK;
-    if (err)
-        snprintf(err, WR_ERR_MAX,
-                 "hertz: result not finite (N = %g N, delta = %g m, p0 = %g Pa, dN/ddelta = %g "
-                 "N/m): load or approach out of range",
-                 c->N, c->delta, c->p0, c->dNdDelta);
-    return WR_ENUMERIC;
+    wr_set_error(err, errSize,
+                 "%s: a result is not finite (N = %g N, penetration = %g m, p0 = %g Pa, "
+                 "dN/dpenetration = %g N/m): load or penetration out of range",
+                 fn, c->N, c->penetration, c->p0, c->dNdPenetration);
+    return WR_ENAN;
 }
 
-static wrStatus checkShape(const wrHertzShape *s, char *err) {
-    if (!s) return fail(err, "NULL argument shape", 0.0);
-    if (!(isfinite(s->C) && s->C > 0.0 && s->a1 > 0.0 && s->b1 > 0.0 && s->delta1 > 0.0))
-        return fail(err, "shape not computed by wrHertzShapeCompute (C must be > 0)", s->C);
+static wrStatus checkShape(const char *fn, const wrHertzShape *s, char *err, size_t errSize) {
+    if (!s) return nullArgument(fn, "shape", err, errSize);
+    if (!(isfinite(s->C) && s->C > 0.0 && s->a1 > 0.0 && s->b1 > 0.0 && s->penetration1 > 0.0)) {
+        wr_set_error(err, errSize,
+                     "%s: wrHertzShape.C = %g: the shape was not computed by wrHertzShapeCompute",
+                     fn, s->C);
+        return WR_EINVAL;
+    }
     return WR_OK;
 }
 
-wrStatus wrHertzAtForce(const wrHertzShape *s, double N, wrHertzContact *c, char *err) {
-    wrStatus st = checkShape(s, err);
-    if (st != WR_OK) return st;
-    if (!c) return fail(err, "NULL argument contact", 0.0);
-    if (!isfinite(N) || N < 0.0) return fail(err, "normal force N must be finite and >= 0 N", N);
+/* The elastic contact at N, unchecked (the callers check shape, c and N). */
+static void atForce(const wrHertzShape *s, double N, wrHertzContact *c) {
     double n13 = cbrt(N);
     c->N = N;
     c->Nelastic = N;
     c->a = s->a1 * n13;
     c->b = s->b1 * n13;
-    c->delta = s->delta1 * n13 * n13;
+    c->penetration = s->penetration1 * n13 * n13;
     c->p0 = N > 0.0 ? 3.0 * N / (2.0 * M_PI * c->a * c->b) : 0.0;
-    c->dNdDelta = 1.5 * s->C * sqrt(c->delta); /* d(C delta^1.5)/d delta */
-    c->dNdRate = 0.0;
-    return checkContact(c, err);
+    c->dNdPenetration = 1.5 * s->C * sqrt(c->penetration); /* d(C pen^1.5)/d pen */
+    c->dNdPenetrationRate = 0.0;
 }
 
+wrStatus wrHertzAtForce(const wrHertzShape *s, double N, wrHertzContact *c, char *err,
+                        size_t errSize) {
+    wrStatus st = checkShape("wrHertzAtForce", s, err, errSize);
+    if (st != WR_OK) return st;
+    if (!c) return nullArgument("wrHertzAtForce", "contact", err, errSize);
+    if (!wr_check_range("wrHertzAtForce: N", N, 0.0, WR_CLOSED, INFINITY, WR_OPEN, err, errSize))
+        return WR_EINVAL;
+    atForce(s, N, c);
+    return checkContact("wrHertzAtForce", c, err, errSize);
+}
+
+#define WR_HERTZ_DAMPING_DEF_MAGIC 0x48444d50 /* "HDMP" */
+
 wrHertzDampingDef wrDefaultHertzDampingDef(void) {
-    wrHertzDampingDef d = {0.0};
+    wrHertzDampingDef d;
+    d.alpha = 0.0;
+    d.cookie = WR_HERTZ_DAMPING_DEF_MAGIC;
     return d;
 }
 
-wrStatus wrHuntCrossleyAlpha(double restitution, double impactSpeed, double *alpha, char *err) {
-    if (!alpha) return fail(err, "NULL argument alpha", 0.0);
-    if (!(restitution >= 0.0 && restitution <= 1.0))
-        return fail(err, "restitution must be in [0, 1]", restitution);
-    if (!isfinite(impactSpeed) || impactSpeed <= 0.0)
-        return fail(err, "impactSpeed must be finite and > 0 m/s", impactSpeed);
+wrStatus wrHuntCrossleyAlpha(double restitution, double impactSpeed, double *alpha, char *err,
+                             size_t errSize) {
+    if (!alpha) return nullArgument("wrHuntCrossleyAlpha", "alpha", err, errSize);
+    if (!wr_check_range("wrHuntCrossleyAlpha: restitution", restitution, 0.0, WR_CLOSED, 1.0,
+                        WR_CLOSED, err, errSize) ||
+        !wr_check_range("wrHuntCrossleyAlpha: impactSpeed", impactSpeed, 0.0, WR_OPEN, INFINITY,
+                        WR_OPEN, err, errSize))
+        return WR_EINVAL;
     *alpha = 1.5 * (1.0 - restitution) / impactSpeed; /* Hunt & Crossley 1975 */
     return WR_OK;
 }
 
-wrStatus wrHertzAtApproach(const wrHertzShape *s, double delta, double deltaRate,
-                           const wrHertzDampingDef *def, wrHertzContact *c, char *err) {
-    wrStatus st = checkShape(s, err);
+wrStatus wrHertzAtPenetration(const wrHertzShape *s, double penetration, double penetrationRate,
+                              const wrHertzDampingDef *def, wrHertzContact *c, char *err,
+                              size_t errSize) {
+    const char *fn = "wrHertzAtPenetration";
+    wrStatus st = checkShape(fn, s, err, errSize);
     if (st != WR_OK) return st;
-    if (!c) return fail(err, "NULL argument contact", 0.0);
-    if (!isfinite(delta)) return fail(err, "approach delta must be finite (m)", delta);
-    if (!isfinite(deltaRate)) return fail(err, "approach rate must be finite (m/s)", deltaRate);
-    double alpha = def ? def->alpha : 0.0;
-    if (!isfinite(alpha) || alpha < 0.0 || alpha > 10.0)
-        return fail(err, "damping alpha must be in [0, 10] s/m", alpha);
-    if (delta <= 0.0) {
+    if (!c) return nullArgument(fn, "contact", err, errSize);
+    if (!wr_check_cookie(def ? &def->cookie : NULL, WR_HERTZ_DAMPING_DEF_MAGIC,
+                         "wrHertzDampingDef", "wrDefaultHertzDampingDef", err, errSize))
+        return WR_EINVAL;
+    if (!wr_check_range("wrHertzAtPenetration: penetration", penetration, -INFINITY, WR_OPEN,
+                        INFINITY, WR_OPEN, err, errSize) ||
+        !wr_check_range("wrHertzAtPenetration: penetrationRate", penetrationRate, -INFINITY,
+                        WR_OPEN, INFINITY, WR_OPEN, err, errSize) ||
+        !wr_check_range("wrHertzDampingDef.alpha", def->alpha, 0.0, WR_CLOSED, 10.0, WR_CLOSED,
+                        err, errSize))
+        return WR_EINVAL;
+    double alpha = def->alpha;
+    if (penetration <= 0.0) {
         wrHertzContact z = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
         *c = z;
         return WR_OK;
     }
-    double sq = sqrt(delta);
-    double nel = s->C * delta * sq;
+    double sq = sqrt(penetration);
+    double nel = s->C * penetration * sq;
     if (!isfinite(nel)) {
-        if (err)
-            snprintf(err, WR_ERR_MAX,
-                     "hertz: result not finite (elastic force C delta^1.5 overflows at delta = "
-                     "%g m)",
-                     delta);
-        return WR_ENUMERIC;
+        wr_set_error(err, errSize,
+                     "%s: the elastic force C penetration^1.5 overflows at penetration = %g m", fn,
+                     penetration);
+        return WR_ENAN;
     }
-    st = wrHertzAtForce(s, nel, c, err);
+    atForce(s, nel, c);
+    st = checkContact(fn, c, err, errSize);
     if (st != WR_OK) return st;
-    c->delta = delta; /* exact input rather than the round trip through N */
-    double factor = 1.0 + alpha * deltaRate;
+    c->penetration = penetration; /* exact input rather than the round trip through N */
+    double factor = 1.0 + alpha * penetrationRate;
     if (factor > 0.0) {
         c->N = nel * factor;
-        c->dNdDelta = 1.5 * s->C * sq * factor;
-        c->dNdRate = nel * alpha;
+        c->dNdPenetration = 1.5 * s->C * sq * factor;
+        c->dNdPenetrationRate = nel * alpha;
     } else { /* separating faster than the damper allows: no tensile force */
         c->N = 0.0;
-        c->dNdDelta = 0.0;
-        c->dNdRate = 0.0;
+        c->dNdPenetration = 0.0;
+        c->dNdPenetrationRate = 0.0;
     }
-    return checkContact(c, err);
+    return checkContact(fn, c, err, errSize);
+}
+
+wrStatus wrHertzShapeAtContact(const wrContactPoint *p, double railLongCurvature, double Estar,
+                               wrHertzShape *shape, char *err, size_t errSize) {
+    if (!p) return nullArgument("wrHertzShapeAtContact", "the contact point", err, errSize);
+    wrContactCurvatures cv = wrDefaultContactCurvatures();
+    cv.rollingRadius = p->rollingRadius;
+    cv.contactAngle = p->contactAngle;
+    cv.wheelProfileCurvature = p->wheelProfileCurvature;
+    cv.railProfileCurvature = p->railProfileCurvature;
+    cv.railLongCurvature = railLongCurvature;
+    double A, B;
+    wrStatus st = wrHertzCurvatures(&cv, &A, &B, err, errSize);
+    return st != WR_OK ? st : wrHertzShapeCompute(A, B, Estar, shape, err, errSize);
 }

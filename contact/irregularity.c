@@ -65,7 +65,7 @@ static uint64_t splitmix64(uint64_t *state) {
     return z ^ (z >> 31);
 }
 
-uint64_t wrIrregularityRandom(uint64_t *state) { return state ? splitmix64(state) : 0; }
+uint64_t wr_irregularity_random(uint64_t *state) { return state ? splitmix64(state) : 0; }
 
 /* Uniform in [0, 1) with 53 random bits. */
 static double uniform01(uint64_t *state) {
@@ -130,14 +130,14 @@ wrIrregularityDef wrDefaultIrregularityDef(void) {
     d.length = 1000.0; /* modelling choice: longer than any run of the demos' scenarios */
     d.dx = 0.1;        /* lambdaMin/10: spline amplitude error < 0.2 % at 1 m */
     d.seed = 1;
-    d.internal_ = IRR_DEF_MAGIC;
+    d.cookie = IRR_DEF_MAGIC;
     return d;
 }
 
 wrIrregularityLoadDef wrDefaultIrregularityLoadDef(void) {
     wrIrregularityLoadDef d;
     d.unitScale = 0.0;
-    d.internal_ = IRR_LOAD_MAGIC;
+    d.cookie = IRR_LOAD_MAGIC;
     return d;
 }
 
@@ -167,7 +167,7 @@ static wrIrregularity *irrAlloc(int n) {
 }
 
 /* Builds the splines once the columns are filled and checked (GSL would abort on bad x). */
-static wrStatus irrFinish(wrIrregularity *irr, int periodic, char *err) {
+static wrStatus irrFinish(wrIrregularity *irr, int periodic, char *err, size_t errSize) {
     const gsl_interp_type *type = periodic ? gsl_interp_cspline_periodic : gsl_interp_cspline;
     irr->periodic = periodic;
     irr->s0 = irr->col[0][0];
@@ -175,12 +175,13 @@ static wrStatus irrFinish(wrIrregularity *irr, int periodic, char *err) {
     for (int i = 0; i < 4; i++) {
         irr->spline[i] = gsl_spline_alloc(type, (size_t)irr->n);
         if (!irr->spline[i]) {
-            wrSetError(err, "irregularity: cannot allocate a spline of %d points", irr->n);
+            wr_set_error(err, errSize, "irregularity: cannot allocate a spline of %d points", irr->n);
             return WR_ENOMEM;
         }
         if (gsl_spline_init(irr->spline[i], irr->col[0], irr->col[i + 1], (size_t)irr->n)) {
-            wrSetError(err, "irregularity: spline construction failed (%d points)", irr->n);
-            return WR_ENUMERIC;
+            wr_set_error(err, errSize, "irregularity: the spline of %d points cannot be built",
+                         irr->n);
+            return WR_EINVAL;
         }
     }
     return WR_OK;
@@ -197,13 +198,13 @@ const double *wrIrregularitySamples(const wrIrregularity *irr, int column) {
 }
 
 wrStatus wrIrregularityEval(const wrIrregularity *irr, double s, wrRailIrregularity *out,
-                            char *err) {
+                            char *err, size_t errSize) {
     if (!irr || !out) {
-        wrSetError(err, "wrIrregularityEval: irr and out must not be NULL");
+        wr_set_error(err, errSize, "wrIrregularityEval: irr and out must not be NULL");
         return WR_EINVAL;
     }
     if (!isfinite(s)) {
-        wrSetError(err, "wrIrregularityEval: distance s = %g is not finite", s);
+        wr_set_error(err, errSize, "wrIrregularityEval: distance s = %g is not finite", s);
         return WR_EINVAL;
     }
     double x = s, xEnd = irr->col[0][irr->n - 1];
@@ -213,7 +214,7 @@ wrStatus wrIrregularityEval(const wrIrregularity *irr, double s, wrRailIrregular
         /* s0 + t may round past the last knot; GSL aborts outside its range, so clamp */
         x = fmin(irr->s0 + t, xEnd);
     } else if (s < irr->s0 || s > xEnd) {
-        wrSetError(err,
+        wr_set_error(err, errSize,
                "wrIrregularityEval: s = %.6g m is outside the irregularity record "
                "[%.6g, %.6g] m",
                s, irr->s0, xEnd);
@@ -225,8 +226,9 @@ wrStatus wrIrregularityEval(const wrIrregularity *irr, double s, wrRailIrregular
         if (gsl_spline_eval_e(irr->spline[i], x, NULL, &v[i]) ||
             gsl_spline_eval_deriv_e(irr->spline[i], x, NULL, &d[i]) ||
             gsl_spline_eval_deriv2_e(irr->spline[i], x, NULL, &d2[i])) {
-            wrSetError(err, "wrIrregularityEval: spline evaluation failed at s = %.6g m", s);
-            return WR_ENUMERIC;
+            wr_set_error(err, errSize,
+                         "wrIrregularityEval: s = %.6g m is outside the spline's range", s);
+            return WR_EINVAL;
         }
     }
     out->yL = v[0];
@@ -243,11 +245,11 @@ wrStatus wrIrregularityEval(const wrIrregularity *irr, double s, wrRailIrregular
     out->d2zR = d2[3];
     for (int i = 0; i < 4; i++) {
         if (!(isfinite(v[i]) && isfinite(d[i]) && isfinite(d2[i]))) {
-            wrSetError(err,
+            wr_set_error(err, errSize,
                        "wrIrregularityEval: interpolated value not finite at s = %.6g m "
                        "(channel %d: %g, slope %g, curvature %g)",
                        s, i, v[i], d[i], d2[i]);
-            return WR_ENUMERIC;
+            return WR_ENAN;
         }
     }
     return WR_OK;
@@ -255,18 +257,18 @@ wrStatus wrIrregularityEval(const wrIrregularity *irr, double s, wrRailIrregular
 
 /* Checks caller or file columns: s strictly increasing, all finite.  `where` prefixes the
  * message (a file name or the function). */
-static wrStatus checkColumns(const wrIrregularity *irr, const char *where, char *err) {
+static wrStatus checkColumns(const wrIrregularity *irr, const char *where, char *err, size_t errSize) {
     const char *name[5] = {"s", "yL", "zL", "yR", "zR"};
     for (int j = 0; j < irr->n; j++) {
         for (int c = 0; c < 5; c++) {
             if (!isfinite(irr->col[c][j])) {
-                wrSetError(err, "%s: sample %d: %s = %g is not a finite number", where, j, name[c],
+                wr_set_error(err, errSize, "%s: sample %d: %s = %g is not a finite number", where, j, name[c],
                        irr->col[c][j]);
                 return WR_EINVAL;
             }
         }
         if (j > 0 && !(irr->col[0][j] > irr->col[0][j - 1])) {
-            wrSetError(err,
+            wr_set_error(err, errSize,
                    "%s: sample %d: s = %.9g is not greater than the previous %.9g "
                    "(distance must increase strictly)",
                    where, j, irr->col[0][j], irr->col[0][j - 1]);
@@ -278,29 +280,29 @@ static wrStatus checkColumns(const wrIrregularity *irr, const char *where, char 
 
 wrStatus wrIrregularityFromSamples(int n, const double *s, const double *yL, const double *zL,
                                    const double *yR, const double *zR, int periodic,
-                                   wrIrregularity **out, char *err) {
+                                   wrIrregularity **out, char *err, size_t errSize) {
     if (!out || !s || !yL || !zL || !yR || !zR) {
-        wrSetError(err, "wrIrregularityFromSamples: NULL array or output");
+        wr_set_error(err, errSize, "wrIrregularityFromSamples: NULL array or output");
         return WR_EINVAL;
     }
     *out = NULL;
     if (n < 3) {
-        wrSetError(err, "wrIrregularityFromSamples: n = %d, need at least 3 samples", n);
+        wr_set_error(err, errSize, "wrIrregularityFromSamples: n = %d, need at least 3 samples", n);
         return WR_EINVAL;
     }
     wrIrregularity *irr = irrAlloc(n);
     if (!irr) {
-        wrSetError(err, "wrIrregularityFromSamples: out of memory for %d samples", n);
+        wr_set_error(err, errSize, "wrIrregularityFromSamples: out of memory for %d samples", n);
         return WR_ENOMEM;
     }
     const double *src[5] = {s, yL, zL, yR, zR};
     for (int c = 0; c < 5; c++)
         memcpy(irr->col[c], src[c], sizeof(double) * (size_t)n);
-    wrStatus st = checkColumns(irr, "wrIrregularityFromSamples", err);
+    wrStatus st = checkColumns(irr, "wrIrregularityFromSamples", err, errSize);
     if (st == WR_OK && periodic) {
         for (int c = 1; c < 5; c++) {
             if (irr->col[c][n - 1] != irr->col[c][0]) {
-                wrSetError(err,
+                wr_set_error(err, errSize,
                        "wrIrregularityFromSamples: periodic record, but column %d's last "
                        "sample %g differs from its first %g",
                        c, irr->col[c][n - 1], irr->col[c][0]);
@@ -309,7 +311,7 @@ wrStatus wrIrregularityFromSamples(int n, const double *s, const double *yL, con
             }
         }
     }
-    if (st == WR_OK) st = irrFinish(irr, periodic ? 1 : 0, err);
+    if (st == WR_OK) st = irrFinish(irr, periodic ? 1 : 0, err, errSize);
     if (st != WR_OK) {
         wrIrregularityDestroy(irr);
         return st;
@@ -334,54 +336,44 @@ static long smooth235(long n) {
     }
 }
 
-static wrStatus checkDef(const wrIrregularityDef *d, char *err) {
-    if (d->internal_ != IRR_DEF_MAGIC) {
-        wrSetError(err, "wrIrregularityGenerate: def not initialised by wrDefaultIrregularityDef()");
+static wrStatus checkDef(const wrIrregularityDef *d, char *err, size_t errSize) {
+    if (!wr_check_cookie(d ? &d->cookie : NULL, IRR_DEF_MAGIC, "wrIrregularityDef",
+                         "wrDefaultIrregularityDef", err, errSize))
         return WR_EINVAL;
-    }
     if (d->spectrum < WR_SPECTRUM_GERMAN_LOW || d->spectrum > WR_SPECTRUM_CUSTOM) {
-        wrSetError(err, "wrIrregularityGenerate: spectrum = %d is not a wrSpectrum", (int)d->spectrum);
+        wr_set_error(err, errSize, "wrIrregularityDef.spectrum = %d is not a wrSpectrum",
+                     (int)d->spectrum);
         return WR_EINVAL;
     }
-#define NEED(cond, ...)                                                                            \
-    do {                                                                                           \
-        if (!(cond)) {                                                                             \
-            wrSetError(err, __VA_ARGS__);                                                              \
-            return WR_EINVAL;                                                                      \
-        }                                                                                          \
-    } while (0)
-    NEED(isfinite(d->dx) && d->dx > 0.0, "wrIrregularityGenerate: dx = %g m, expected > 0", d->dx);
-    NEED(isfinite(d->length) && d->length > 0.0,
-         "wrIrregularityGenerate: length = %g m, expected > 0", d->length);
-    NEED(isfinite(d->lambdaMin) && d->lambdaMin >= 2.0 * d->dx,
-         "wrIrregularityGenerate: lambdaMin = %g m, expected >= 2*dx = %g m (Nyquist)",
-         d->lambdaMin, 2.0 * d->dx);
-    NEED(isfinite(d->lambdaMax) && d->lambdaMax > d->lambdaMin,
-         "wrIrregularityGenerate: lambdaMax = %g m, expected > lambdaMin = %g m", d->lambdaMax,
-         d->lambdaMin);
-    NEED(d->length / d->dx < (double)IRR_MAX_SAMPLES,
-         "wrIrregularityGenerate: length/dx = %g samples, expected < %d", d->length / d->dx,
-         IRR_MAX_SAMPLES);
-    NEED(d->lambdaMax <= d->length,
-         "wrIrregularityGenerate: lambdaMax = %g m exceeds length = %g m", d->lambdaMax, d->length);
-    NEED(isfinite(d->halfRailDistance) && d->halfRailDistance >= 0.5 && d->halfRailDistance <= 1.0,
-         "wrIrregularityGenerate: halfRailDistance = %g m, expected 0.5..1.0", d->halfRailDistance);
+    if (!wr_check_range("wrIrregularityDef.dx", d->dx, 0.0, WR_OPEN, INFINITY, WR_OPEN, err,
+                        errSize) ||
+        !wr_check_range("wrIrregularityDef.length", d->length, 0.0, WR_OPEN, INFINITY, WR_OPEN,
+                        err, errSize) ||
+        !wr_check_range("wrIrregularityDef.lambdaMin (2 dx: Nyquist)", d->lambdaMin, 2.0 * d->dx,
+                        WR_CLOSED, INFINITY, WR_OPEN, err, errSize) ||
+        !wr_check_range("wrIrregularityDef.length/dx (samples)", d->length / d->dx, 0.0, WR_OPEN,
+                        (double)IRR_MAX_SAMPLES, WR_OPEN, err, errSize) ||
+        !wr_check_range("wrIrregularityDef.lambdaMax", d->lambdaMax,
+                        d->lambdaMin, WR_OPEN, d->length, WR_CLOSED, err, errSize) ||
+        !wr_check_range("wrIrregularityDef.halfRailDistance", d->halfRailDistance, 0.5, WR_CLOSED,
+                        1.0, WR_CLOSED, err, errSize))
+        return WR_EINVAL;
     if (d->spectrum == WR_SPECTRUM_CUSTOM) {
         /* upper bound WR_IRR_A_MAX: see wr_track.h */
-        NEED(isfinite(d->Av) && d->Av >= 0.0 && d->Av <= WR_IRR_A_MAX,
-             "wrIrregularityGenerate: Av = %g m rad, expected 0..%g", d->Av, WR_IRR_A_MAX);
-        NEED(isfinite(d->Aa) && d->Aa >= 0.0 && d->Aa <= WR_IRR_A_MAX,
-             "wrIrregularityGenerate: Aa = %g m rad, expected 0..%g", d->Aa, WR_IRR_A_MAX);
-        NEED(isfinite(d->Ag) && d->Ag >= 0.0 && d->Ag <= WR_IRR_A_MAX,
-             "wrIrregularityGenerate: Ag = %g m rad, expected 0..%g", d->Ag, WR_IRR_A_MAX);
-        NEED(isfinite(d->omegaC) && d->omegaC > 0.0,
-             "wrIrregularityGenerate: omegaC = %g rad/m, expected > 0", d->omegaC);
-        NEED(isfinite(d->omegaR) && d->omegaR > 0.0,
-             "wrIrregularityGenerate: omegaR = %g rad/m, expected > 0", d->omegaR);
-        NEED(isfinite(d->omegaS) && d->omegaS > 0.0,
-             "wrIrregularityGenerate: omegaS = %g rad/m, expected > 0", d->omegaS);
+        if (!wr_check_range("wrIrregularityDef.Av", d->Av, 0.0, WR_CLOSED, WR_IRR_A_MAX,
+                            WR_CLOSED, err, errSize) ||
+            !wr_check_range("wrIrregularityDef.Aa", d->Aa, 0.0, WR_CLOSED, WR_IRR_A_MAX,
+                            WR_CLOSED, err, errSize) ||
+            !wr_check_range("wrIrregularityDef.Ag", d->Ag, 0.0, WR_CLOSED, WR_IRR_A_MAX,
+                            WR_CLOSED, err, errSize) ||
+            !wr_check_range("wrIrregularityDef.omegaC", d->omegaC, 0.0, WR_OPEN, INFINITY,
+                            WR_OPEN, err, errSize) ||
+            !wr_check_range("wrIrregularityDef.omegaR", d->omegaR, 0.0, WR_OPEN, INFINITY,
+                            WR_OPEN, err, errSize) ||
+            !wr_check_range("wrIrregularityDef.omegaS", d->omegaS, 0.0, WR_OPEN, INFINITY,
+                            WR_OPEN, err, errSize))
+            return WR_EINVAL;
     }
-#undef NEED
     return WR_OK;
 }
 
@@ -404,13 +396,13 @@ static void synthChannel(const spectrumConst *c, double b, wrIrrChannel ch, long
     gsl_fft_halfcomplex_backward(data, 1, (size_t)N, wt, ws);
 }
 
-wrStatus wrIrregularityGenerate(const wrIrregularityDef *def, wrIrregularity **out, char *err) {
-    if (!def || !out) {
-        wrSetError(err, "wrIrregularityGenerate: def and out must not be NULL");
+wrStatus wrIrregularityGenerate(const wrIrregularityDef *def, wrIrregularity **out, char *err, size_t errSize) {
+    if (!out) {
+        wr_set_error(err, errSize, "wrIrregularityGenerate: out is NULL");
         return WR_EINVAL;
     }
     *out = NULL;
-    wrStatus st = checkDef(def, err);
+    wrStatus st = checkDef(def, err, errSize);
     if (st != WR_OK) return st;
 
     long N = smooth235((long)ceil(def->length / def->dx - 1e-9));
@@ -422,7 +414,7 @@ wrStatus wrIrregularityGenerate(const wrIrregularityDef *def, wrIrregularity **o
     if (kmin < 1) kmin = 1;
     if (2 * kmax >= N) kmax = (N - 1) / 2;
     if (kmin > kmax) {
-        wrSetError(err,
+        wr_set_error(err, errSize,
                "wrIrregularityGenerate: no harmonic of the %g m record lies in the band "
                "%g..%g m: lengthen the track or widen the band",
                L, def->lambdaMin, def->lambdaMax);
@@ -439,7 +431,7 @@ wrStatus wrIrregularityGenerate(const wrIrregularityDef *def, wrIrregularity **o
         ok = ch[c] != NULL;
     }
     if (!ok) {
-        wrSetError(err, "wrIrregularityGenerate: out of memory for %ld samples", N);
+        wr_set_error(err, errSize, "wrIrregularityGenerate: out of memory for %ld samples", N);
         st = WR_ENOMEM;
         goto done;
     }
@@ -461,7 +453,7 @@ wrStatus wrIrregularityGenerate(const wrIrregularityDef *def, wrIrregularity **o
         irr->col[3][j] = ya - 0.5 * g;
         irr->col[4][j] = zv - b * th;
     }
-    st = irrFinish(irr, 1, err);
+    st = irrFinish(irr, 1, err, errSize);
 
 done:
     for (int c = 0; c < WR_IRR_CHANNELS; c++)
@@ -532,26 +524,20 @@ static int growPush(growBuf *g, const double row[ROW_W]) {
 }
 
 wrStatus wrIrregularityLoad(const char *path, const wrIrregularityLoadDef *def,
-                            wrIrregularity **out, char *err) {
+                            wrIrregularity **out, char *err, size_t errSize) {
     if (!path || !out) {
-        wrSetError(err, "wrIrregularityLoad: path and out must not be NULL");
+        wr_set_error(err, errSize, "wrIrregularityLoad: path and out must not be NULL");
         return WR_EINVAL;
     }
     *out = NULL;
-    wrIrregularityLoadDef dflt = wrDefaultIrregularityLoadDef();
-    if (!def) def = &dflt;
-    if (def->internal_ != IRR_LOAD_MAGIC) {
-        wrSetError(err, "wrIrregularityLoad: def not initialised by wrDefaultIrregularityLoadDef()");
+    if (!wr_check_cookie(def ? &def->cookie : NULL, IRR_LOAD_MAGIC, "wrIrregularityLoadDef",
+                         "wrDefaultIrregularityLoadDef", err, errSize) ||
+        !wr_check_range("wrIrregularityLoadDef.unitScale (0: from the file)", def->unitScale, 0.0,
+                        WR_CLOSED, INFINITY, WR_OPEN, err, errSize))
         return WR_EINVAL;
-    }
-    if (!isfinite(def->unitScale) || def->unitScale < 0.0) {
-        wrSetError(err, "wrIrregularityLoad: unitScale = %g, expected 0 (from file) or > 0 m per unit",
-               def->unitScale);
-        return WR_EINVAL;
-    }
     FILE *f = fopen(path, "r");
     if (!f) {
-        wrSetError(err, "%s: cannot open: %s", path, strerror(errno));
+        wr_set_error(err, errSize, "%s: cannot open: %s", path, strerror(errno));
         return WR_EIO;
     }
     static const char *colName[5] = {"s", "yL", "zL", "yR", "zR"};
@@ -564,7 +550,7 @@ wrStatus wrIrregularityLoad(const char *path, const wrIrregularityLoadDef *def,
         lineNo++;
         size_t len = strlen(line);
         if (len == sizeof line - 1 && line[len - 1] != '\n' && !feof(f)) {
-            wrSetError(err, "%s:%d: line longer than %d characters", path, lineNo, IRR_LINE_MAX - 2);
+            wr_set_error(err, errSize, "%s:%d: line longer than %d characters", path, lineNo, IRR_LINE_MAX - 2);
             st = WR_EFORMAT;
             break;
         }
@@ -576,14 +562,14 @@ wrStatus wrIrregularityLoad(const char *path, const wrIrregularityLoadDef *def,
             double sc = 0.0;
             int h = unitsHeader(p, &sc);
             if (h < 0) {
-                wrSetError(err, "%s:%d: units header names an unknown unit (expected 'm' or 'mm')",
+                wr_set_error(err, errSize, "%s:%d: units header names an unknown unit (expected 'm' or 'mm')",
                        path, lineNo);
                 st = WR_EFORMAT;
                 break;
             }
             if (h > 0) {
                 if (fileScale != 0.0 && fileScale != sc) {
-                    wrSetError(err, "%s:%d: a second units header contradicts the first", path, lineNo);
+                    wr_set_error(err, errSize, "%s:%d: a second units header contradicts the first", path, lineNo);
                     st = WR_EFORMAT;
                     break;
                 }
@@ -604,7 +590,7 @@ wrStatus wrIrregularityLoad(const char *path, const wrIrregularityLoadDef *def,
                 q++;
         }
         if (ntok != 5) {
-            wrSetError(err, "%s:%d: %d columns, expected 5 (s yL zL yR zR)", path, lineNo, ntok);
+            wr_set_error(err, errSize, "%s:%d: %d columns, expected 5 (s yL zL yR zR)", path, lineNo, ntok);
             st = WR_EFORMAT;
             break;
         }
@@ -617,18 +603,18 @@ wrStatus wrIrregularityLoad(const char *path, const wrIrregularityLoadDef *def,
                 int w = 0;
                 while (tok[c][w] && !isSep((unsigned char)tok[c][w]) && w < 24)
                     w++;
-                wrSetError(err, "%s:%d: column %d (%s): '%.*s' is not a number", path, lineNo, c + 1,
+                wr_set_error(err, errSize, "%s:%d: column %d (%s): '%.*s' is not a number", path, lineNo, c + 1,
                        colName[c], w, tok[c]);
                 st = WR_EFORMAT;
             } else if (!isfinite(row[c])) {
-                wrSetError(err, "%s:%d: column %d (%s): %g is not a finite number", path, lineNo, c + 1,
+                wr_set_error(err, errSize, "%s:%d: column %d (%s): %g is not a finite number", path, lineNo, c + 1,
                        colName[c], row[c]);
                 st = WR_EFORMAT;
             }
         }
         if (st != WR_OK) break;
         if (g.n > 0 && !(row[0] > g.v[g.n - ROW_W])) {
-            wrSetError(err,
+            wr_set_error(err, errSize,
                    "%s:%d: distance %.9g m is not greater than %.9g m on line %d "
                    "(distance must increase strictly)",
                    path, lineNo, row[0], g.v[g.n - ROW_W], prevLine);
@@ -636,33 +622,33 @@ wrStatus wrIrregularityLoad(const char *path, const wrIrregularityLoadDef *def,
             break;
         }
         if (!growPush(&g, row)) {
-            wrSetError(err, "%s:%d: out of memory", path, lineNo);
+            wr_set_error(err, errSize, "%s:%d: out of memory", path, lineNo);
             st = WR_ENOMEM;
             break;
         }
         prevLine = lineNo;
     }
     if (st == WR_OK && ferror(f)) {
-        wrSetError(err, "%s: read error after line %d", path, lineNo);
+        wr_set_error(err, errSize, "%s: read error after line %d", path, lineNo);
         st = WR_EIO;
     }
     fclose(f);
     size_t n = g.n / ROW_W;
     if (st == WR_OK && n == 0) {
-        wrSetError(err, "%s: no data lines (the file is empty or holds only comments)", path);
+        wr_set_error(err, errSize, "%s: no data lines (the file is empty or holds only comments)", path);
         st = WR_EFORMAT;
     } else if (st == WR_OK && n < 3) {
-        wrSetError(err, "%s: %zu data lines, need at least 3 for the spline", path, n);
+        wr_set_error(err, errSize, "%s: %zu data lines, need at least 3 for the spline", path, n);
         st = WR_EFORMAT;
     } else if (st == WR_OK && n > (size_t)IRR_MAX_SAMPLES) {
-        wrSetError(err, "%s: %zu data lines, at most %d supported", path, n, IRR_MAX_SAMPLES);
+        wr_set_error(err, errSize, "%s: %zu data lines, at most %d supported", path, n, IRR_MAX_SAMPLES);
         st = WR_EFORMAT;
     }
     wrIrregularity *irr = NULL;
     if (st == WR_OK) {
         irr = irrAlloc((int)n);
         if (!irr) {
-            wrSetError(err, "%s: out of memory for %zu samples", path, n);
+            wr_set_error(err, errSize, "%s: out of memory for %zu samples", path, n);
             st = WR_ENOMEM;
         }
     }
@@ -679,7 +665,7 @@ wrStatus wrIrregularityLoad(const char *path, const wrIrregularityLoadDef *def,
                 double v = divide ? row[c] / perInt : row[c] * scale;
                 irr->col[c][j] = v;
                 if (fabs(v) > WR_IRR_MAX_DEVIATION) { /* wr_track.h: a unit mistake */
-                    wrSetError(err,
+                    wr_set_error(err, errSize,
                                "%s:%d: column %d (%s): deviation %g m exceeds the plausible "
                                "%g m (track irregularities are millimetres): if the file is "
                                "in mm, add a line '# units: mm'",
@@ -689,7 +675,7 @@ wrStatus wrIrregularityLoad(const char *path, const wrIrregularityLoadDef *def,
                 }
             }
         }
-        if (st == WR_OK) st = irrFinish(irr, 0, err);
+        if (st == WR_OK) st = irrFinish(irr, 0, err, errSize);
     }
     free(g.v);
     if (st != WR_OK) {

@@ -1,6 +1,7 @@
 /* kalker.c - Kalker's linear creep coefficients (table + interpolation) and the FASTSIM
  * flexibilities derived from them. */
 #include "wr_creep.h"
+#include "wr_internal.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -32,28 +33,22 @@ static const double kTable[KALKER_ROWS][14] = {
     {0.1, 10.0, 10.7, 11.7, 12.9, 10.7, 12.8, 16.0, 12.2, 14.6, 18.0, 0.795, 0.526, 0.228},
 };
 
-const double *wrKalkerTable(int *rows) {
+const double *wr_kalker_table(int *rows) {
     if (rows) *rows = KALKER_ROWS;
     return &kTable[0][0];
 }
 
-wrStatus wrKalkerCoefficients(double aOverB, double nu, wrKalkerCoeffs *c, char *err) {
+wrStatus wrKalkerCoefficients(double aOverB, double nu, wrKalkerCoeffs *c, char *err,
+                              size_t errSize) {
     if (!c) {
-        if (err) snprintf(err, WR_ERR_MAX, "kalker: NULL argument coefficients");
+        wr_set_error(err, errSize, "wrKalkerCoefficients: the coefficients pointer is NULL");
         return WR_EINVAL;
     }
-    if (!(aOverB >= 0.1 && aOverB <= 10.0)) {
-        if (err)
-            snprintf(err, WR_ERR_MAX, "kalker: ellipse ratio a/b must be in [0.1, 10] (got %g)",
-                     aOverB);
+    if (!wr_check_range("wrKalkerCoefficients: a/b", aOverB, 0.1, WR_CLOSED, 10.0, WR_CLOSED, err,
+                        errSize) ||
+        !wr_check_range("wrKalkerCoefficients: nu", nu, 0.0, WR_CLOSED, 0.5, WR_CLOSED, err,
+                        errSize))
         return WR_EINVAL;
-    }
-    if (!(nu >= 0.0 && nu <= 0.5)) {
-        if (err)
-            snprintf(err, WR_ERR_MAX, "kalker: Poisson's ratio nu must be in [0, 0.5] (got %g)",
-                     nu);
-        return WR_EINVAL;
-    }
     /* one coordinate over both halves of the table: s = g on the a <= b side, s = 2 - g on the
      * a > b side, so that the rows sit at s = 0.1, 0.2, ..., 1.9 and linear in s is linear in g */
     double s = aOverB <= 1.0 ? aOverB : 2.0 - 1.0 / aOverB;
@@ -84,29 +79,23 @@ wrStatus wrKalkerCoefficients(double aOverB, double nu, wrKalkerCoeffs *c, char 
 }
 
 wrStatus wrFastsimFlexibilities(double a, double b, double G, const wrKalkerCoeffs *c, double L[3],
-                                char *err) {
+                                char *err, size_t errSize) {
     if (!c || !L) {
-        if (err) snprintf(err, WR_ERR_MAX, "fastsim: NULL argument");
+        wr_set_error(err, errSize, "wrFastsimFlexibilities: c or L is NULL");
         return WR_EINVAL;
     }
-    if (!isfinite(a) || a <= 0.0) {
-        if (err)
-            snprintf(err, WR_ERR_MAX, "fastsim: semi-axis a must be finite and > 0 m (got %g)", a);
+    if (!wr_check_range("wrFastsimFlexibilities: a", a, 0.0, WR_OPEN, INFINITY, WR_OPEN, err,
+                        errSize) ||
+        !wr_check_range("wrFastsimFlexibilities: b", b, 0.0, WR_OPEN, INFINITY, WR_OPEN, err,
+                        errSize) ||
+        !wr_check_range("wrFastsimFlexibilities: G", G, 0.0, WR_OPEN, INFINITY, WR_OPEN, err,
+                        errSize))
         return WR_EINVAL;
-    }
-    if (!isfinite(b) || b <= 0.0) {
-        if (err)
-            snprintf(err, WR_ERR_MAX, "fastsim: semi-axis b must be finite and > 0 m (got %g)", b);
-        return WR_EINVAL;
-    }
-    if (!isfinite(G) || G <= 0.0) {
-        if (err)
-            snprintf(err, WR_ERR_MAX, "fastsim: shear modulus G must be finite and > 0 Pa (got %g)",
-                     G);
-        return WR_EINVAL;
-    }
     if (!(c->c11 > 0.0 && c->c22 > 0.0 && c->c23 > 0.0)) {
-        if (err) snprintf(err, WR_ERR_MAX, "fastsim: Kalker coefficients must be > 0");
+        wr_set_error(err, errSize,
+                     "wrFastsimFlexibilities: the Kalker coefficients c11, c22, c23 = %g, %g, %g, "
+                     "expected > 0",
+                     c->c11, c->c22, c->c23);
         return WR_EINVAL;
     }
     /* Kalker 1982: flexibilities that make the simplified theory exact in the linear limit */

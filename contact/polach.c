@@ -55,18 +55,18 @@
 /* x/(1 + x^2) for x >= 0 without overflow of x^2 (x may be +inf when mu N is tiny) */
 static double ratioSat(double x) { return x > 1.0 ? 1.0 / (x + 1.0 / x) : x / (1.0 + x * x); }
 
-/* Unchecked: the caller ran wrCreepCheck with the Polach fields and looked k up. */
-wrStatus wrCreepPolachKernel_(const wrCreepDef *d, const wrCreepage *c, const wrKalkerCoeffs *kc,
-                              wrCreepResult *r, char *err) {
-    wrCreepLinearKernel_(d, c, kc, r);
+/* Unchecked: the caller ran wrCreepDefValidate with the Polach fields and looked k up. */
+wrStatus wr_creep_polach_kernel(const wrCreepDef *d, const wrCreepage *c, const wrKalkerCoeffs *kc,
+                              wrCreepResult *r, char *err, size_t errSize) {
+    wr_creep_linear_kernel(d, c, kc, r);
     double fxl = r->Fx, fyl = r->Fy, mzl = r->Mz;
     r->Fx = r->Fy = r->Mz = r->slipFraction = 0.0;
     if (!isfinite(fxl) || !isfinite(fyl) || !isfinite(mzl)) {
-        if (err)
-            snprintf(err, WR_ERR_MAX,
-                     "polach: linear-theory force overflows for creepage (%g, %g, %g 1/m)", c->xi,
-                     c->eta, c->phi);
-        return WR_ENUMERIC;
+        wr_set_error(err, errSize,
+                     "polach: the linear-theory force overflows for the creepage (%g, %g, "
+                     "%g 1/m)",
+                     c->xi, c->eta, c->phi);
+        return WR_ENAN;
     }
     double muN = d->mu * d->N;
     double a = d->a, b = d->b;
@@ -99,21 +99,21 @@ wrStatus wrCreepPolachKernel_(const wrCreepDef *d, const wrCreepage *c, const wr
     return WR_OK;
 }
 
-wrStatus wrCreepPolach(const wrCreepDef *d, const wrCreepage *c, wrCreepResult *r, char *err) {
-    if (!d) {
-        if (err) snprintf(err, WR_ERR_MAX, "polach: NULL argument def");
+wrStatus wrCreepPolach(const wrCreepDef *d, const wrCreepage *c, wrCreepResult *r, char *err, size_t errSize) {
+    if (!wr_check_cookie(d ? &d->cookie : NULL, WR_CREEP_DEF_MAGIC, "wrCreepDef",
+                         "wrDefaultCreepDef", err, errSize))
         return WR_EINVAL;
-    }
     wrCreepDef dd = *d;
     dd.method = WR_CREEP_POLACH; /* check kA, kS whatever def->method says */
-    wrStatus st = wrCreepCheck(&dd, c, err);
+    wrStatus st = wrCreepDefValidate(&dd, err, errSize);
+    if (st == WR_OK) st = wrCreepageValidate(c, err, errSize);
     if (st != WR_OK) return st;
     if (!r) {
-        if (err) snprintf(err, WR_ERR_MAX, "creep: NULL argument result (got 0)");
+        wr_set_error(err, errSize, "wrCreepPolach: the result pointer is NULL");
         return WR_EINVAL;
     }
     wrKalkerCoeffs k;
-    st = wrKalkerCoefficients(d->a / d->b, d->nu, &k, err);
+    st = wrKalkerCoefficients(d->a / d->b, d->nu, &k, err, errSize);
     if (st != WR_OK) return st;
-    return wrCreepPolachKernel_(d, c, &k, r, err);
+    return wr_creep_polach_kernel(d, c, &k, r, err, errSize);
 }

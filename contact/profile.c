@@ -47,9 +47,7 @@ static wrProfile *newProfile(wrProfileKind kind, shapeKind shape, const char *na
     return p;
 }
 
-/* Not in the public header: profile_io.c names a loaded profile after its file. */
-void wrProfileSetName_(wrProfile *p, const char *name);
-void wrProfileSetName_(wrProfile *p, const char *name) {
+void wr_profile_set_name(wrProfile *p, const char *name) {
     if (p && name) snprintf(p->name, sizeof p->name, "%s", name);
 }
 
@@ -180,18 +178,18 @@ wrProfileSplineDef wrDefaultProfileSplineDef(void) {
     wrProfileSplineDef d;
     memset(&d, 0, sizeof d);
     d.minSpacing = 1e-5;
-    d.internal_ = WR_PROFILE_DEF_MAGIC;
+    d.cookie = WR_PROFILE_DEF_MAGIC;
     return d;
 }
 
-wrStatus wrProfileCreateS1002(wrProfile **out, char *err) {
+wrStatus wrProfileCreateS1002(wrProfile **out, char *err, size_t errSize) {
     if (!out) {
-        wrSetError(err, "wrProfileCreateS1002: out is NULL");
+        wr_set_error(err, errSize, "wrProfileCreateS1002: out is NULL");
         return WR_EINVAL;
     }
     *out = newProfile(WR_PROFILE_WHEEL, SHAPE_S1002, "S1002");
     if (!*out) {
-        wrSetError(err, "wrProfileCreateS1002: out of memory");
+        wr_set_error(err, errSize, "wrProfileCreateS1002: out of memory");
         return WR_ENOMEM;
     }
     (*out)->yMin = -0.070;
@@ -199,14 +197,14 @@ wrStatus wrProfileCreateS1002(wrProfile **out, char *err) {
     return WR_OK;
 }
 
-wrStatus wrProfileCreate60E1(wrProfile **out, char *err) {
+wrStatus wrProfileCreate60E1(wrProfile **out, char *err, size_t errSize) {
     if (!out) {
-        wrSetError(err, "wrProfileCreate60E1: out is NULL");
+        wr_set_error(err, errSize, "wrProfileCreate60E1: out is NULL");
         return WR_EINVAL;
     }
     *out = newProfile(WR_PROFILE_RAIL, SHAPE_60E1, "60E1");
     if (!*out) {
-        wrSetError(err, "wrProfileCreate60E1: out of memory");
+        wr_set_error(err, errSize, "wrProfileCreate60E1: out of memory");
         return WR_ENOMEM;
     }
     init60e1(&(*out)->r);
@@ -216,36 +214,32 @@ wrStatus wrProfileCreate60E1(wrProfile **out, char *err) {
 }
 
 wrStatus wrProfileCreateFromPoints(wrProfileKind kind, const double *y, const double *z, size_t n,
-                                   const wrProfileSplineDef *def, wrProfile **out, char *err) {
-    wrProfileSplineDef d = def ? *def : wrDefaultProfileSplineDef();
+                                   const wrProfileSplineDef *def, wrProfile **out, char *err, size_t errSize) {
     if (!out || !y || !z) {
-        wrSetError(err, "wrProfileCreateFromPoints: NULL argument");
+        wr_set_error(err, errSize, "wrProfileCreateFromPoints: y, z or out is NULL");
         return WR_EINVAL;
     }
     *out = NULL;
-    if (d.internal_ != WR_PROFILE_DEF_MAGIC) {
-        wrSetError(err, "wrProfileCreateFromPoints: the spline def was not made by "
-                    "wrDefaultProfileSplineDef()");
+    if (!wr_check_cookie(def ? &def->cookie : NULL, WR_PROFILE_DEF_MAGIC, "wrProfileSplineDef",
+                         "wrDefaultProfileSplineDef", err, errSize))
         return WR_EINVAL;
-    }
-    if (!(d.minSpacing >= 0.0 && d.minSpacing <= 1e-3)) {
-        wrSetError(err, "wrProfileCreateFromPoints: minSpacing = %g m, expected 0 .. 1e-3 m",
-               d.minSpacing);
+    wrProfileSplineDef d = *def;
+    if (!wr_check_range("wrProfileSplineDef.minSpacing", d.minSpacing, 0.0, WR_CLOSED, 1e-3,
+                        WR_CLOSED, err, errSize))
         return WR_EINVAL;
-    }
     if (kind != WR_PROFILE_WHEEL && kind != WR_PROFILE_RAIL) {
-        wrSetError(err,
+        wr_set_error(err, errSize,
                "wrProfileCreateFromPoints: kind = %d, expected WR_PROFILE_WHEEL or WR_PROFILE_RAIL",
                (int)kind);
         return WR_EINVAL;
     }
     if (n < 4) {
-        wrSetError(err, "wrProfileCreateFromPoints: %zu points, expected at least 4", n);
+        wr_set_error(err, errSize, "wrProfileCreateFromPoints: %zu points, expected at least 4", n);
         return WR_EINVAL;
     }
     for (size_t i = 0; i < n; i++) {
         if (!isfinite(y[i]) || !isfinite(z[i])) {
-            wrSetError(err, "wrProfileCreateFromPoints: point %zu is not finite (y = %g, z = %g)", i,
+            wr_set_error(err, errSize, "wrProfileCreateFromPoints: point %zu is not finite (y = %g, z = %g)", i,
                    y[i], z[i]);
             return WR_EINVAL;
         }
@@ -253,7 +247,7 @@ wrStatus wrProfileCreateFromPoints(wrProfileKind kind, const double *y, const do
     int dir = y[n - 1] > y[0] ? 1 : -1;
     for (size_t i = 1; i < n; i++) {
         if (!((y[i] - y[i - 1]) * dir > 0.0)) {
-            wrSetError(err,
+            wr_set_error(err, errSize,
                    "wrProfileCreateFromPoints: y is not strictly monotonic at point %zu "
                    "(y = %.9g after %.9g)",
                    i, y[i], y[i - 1]);
@@ -262,14 +256,14 @@ wrStatus wrProfileCreateFromPoints(wrProfileKind kind, const double *y, const do
     }
     wrProfile *p = newProfile(kind, SHAPE_SPLINE, "points");
     if (!p) {
-        wrSetError(err, "wrProfileCreateFromPoints: out of memory");
+        wr_set_error(err, errSize, "wrProfileCreateFromPoints: out of memory");
         return WR_ENOMEM;
     }
     p->y = malloc(n * sizeof *p->y);
     p->z = malloc(n * sizeof *p->z);
     if (!p->y || !p->z) {
         wrProfileDestroy(p);
-        wrSetError(err, "wrProfileCreateFromPoints: out of memory");
+        wr_set_error(err, errSize, "wrProfileCreateFromPoints: out of memory");
         return WR_ENOMEM;
     }
     /* ascending copy, thinned: a kept point is at least minSpacing from the previous one;
@@ -290,7 +284,7 @@ wrStatus wrProfileCreateFromPoints(wrProfileKind kind, const double *y, const do
     }
     if (m < 4) {
         wrProfileDestroy(p);
-        wrSetError(err,
+        wr_set_error(err, errSize,
                "wrProfileCreateFromPoints: only %zu points left after removing points closer "
                "than minSpacing = %g m, expected at least 4",
                m, d.minSpacing);
@@ -305,8 +299,9 @@ wrStatus wrProfileCreateFromPoints(wrProfileKind kind, const double *y, const do
     gsl_set_error_handler(old);
     if (rc != GSL_SUCCESS) {
         wrProfileDestroy(p);
-        wrSetError(err, "wrProfileCreateFromPoints: spline construction failed (%s)", gsl_strerror(rc));
-        return WR_ENUMERIC;
+        wr_set_error(err, errSize, "wrProfileCreateFromPoints: the spline cannot be built (%s)",
+                     gsl_strerror(rc));
+        return rc == GSL_ENOMEM ? WR_ENOMEM : WR_EINVAL;
     }
     *out = p;
     return WR_OK;
@@ -363,7 +358,7 @@ static void evalInside(const wrProfile *p, double y, double *z, double *dz, doub
     }
 }
 
-int wrProfileEval(const wrProfile *p, double y, wrProfilePoint *out) {
+void wrProfileEval(const wrProfile *p, double y, wrProfilePoint *out) {
     int inside = 1;
     double z, dz, d2z;
     if (y < p->yMin || y > p->yMax || !(y == y)) {
@@ -380,7 +375,7 @@ int wrProfileEval(const wrProfile *p, double y, wrProfilePoint *out) {
     out->d2z = d2z;
     double k = d2z / pow(1.0 + dz * dz, 1.5);
     out->curvature = p->kind == WR_PROFILE_WHEEL ? -k : k;
-    return inside;
+    out->inside = inside;
 }
 
 double wrProfileZ(const wrProfile *p, double y) {

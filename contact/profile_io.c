@@ -14,15 +14,13 @@
 #define WR_PROFILE_FILE_DEF_MAGIC 0x50524649 /* "PRFI" */
 #define LINE_MAX_ 1024
 
-void wrProfileSetName_(wrProfile *p, const char *name); /* profile.c */
-
 wrProfileFileDef wrDefaultProfileFileDef(void) {
     wrProfileFileDef d;
     memset(&d, 0, sizeof d);
     d.kind = WR_PROFILE_KIND_FROM_FILE;
     d.lengthScale = 1e-3;
     d.spline = wrDefaultProfileSplineDef();
-    d.internal_ = WR_PROFILE_FILE_DEF_MAGIC;
+    d.cookie = WR_PROFILE_FILE_DEF_MAGIC;
     return d;
 }
 
@@ -124,30 +122,30 @@ static const char *baseName(const char *path) {
     return b ? b + 1 : path;
 }
 
-wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile **out, char *err) {
+wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile **out, char *err, size_t errSize) {
     if (!path || !out) {
-        wrSetError(err, "wrProfileLoad: NULL argument");
+        wr_set_error(err, errSize, "wrProfileLoad: NULL argument");
         return WR_EINVAL;
     }
     *out = NULL;
-    wrProfileFileDef d = def ? *def : wrDefaultProfileFileDef();
-    if (d.internal_ != WR_PROFILE_FILE_DEF_MAGIC) {
-        wrSetError(err, "wrProfileLoad: the def was not made by wrDefaultProfileFileDef()");
+    if (!wr_check_cookie(def ? &def->cookie : NULL, WR_PROFILE_FILE_DEF_MAGIC, "wrProfileFileDef",
+                         "wrDefaultProfileFileDef", err, errSize))
         return WR_EINVAL;
-    }
-    if (!(d.lengthScale > 0.0 && isfinite(d.lengthScale))) {
-        wrSetError(err, "wrProfileLoad: lengthScale = %g m per file unit, expected > 0", d.lengthScale);
+    wrProfileFileDef d = *def;
+    if (!wr_check_range("wrProfileFileDef.lengthScale", d.lengthScale, 0.0, WR_OPEN, INFINITY,
+                        WR_OPEN, err, errSize))
         return WR_EINVAL;
-    }
     if (d.kind != WR_PROFILE_WHEEL && d.kind != WR_PROFILE_RAIL &&
         d.kind != WR_PROFILE_KIND_FROM_FILE) {
-        wrSetError(err, "wrProfileLoad: kind = %d, expected WHEEL, RAIL or KIND_FROM_FILE",
-               (int)d.kind);
+        wr_set_error(err, errSize,
+                     "wrProfileFileDef.kind = %d, expected WR_PROFILE_WHEEL, WR_PROFILE_RAIL or "
+                     "WR_PROFILE_KIND_FROM_FILE",
+                     (int)d.kind);
         return WR_EINVAL;
     }
     FILE *f = fopen(path, "r");
     if (!f) {
-        wrSetError(err, "%s: cannot open (%s)", path, strerror(errno));
+        wr_set_error(err, errSize, "%s: cannot open (%s)", path, strerror(errno));
         return WR_EIO;
     }
 
@@ -161,7 +159,7 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
     while (fgets(buf, sizeof buf, f)) {
         lineNo++;
         if (!strchr(buf, '\n') && !feof(f)) {
-            wrSetError(err, "%s:%d: line longer than %d characters", path, lineNo, LINE_MAX_ - 2);
+            wr_set_error(err, errSize, "%s:%d: line longer than %d characters", path, lineNo, LINE_MAX_ - 2);
             st = WR_EFORMAT;
             goto done;
         }
@@ -179,7 +177,7 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
                 if (strncmp(t, "units:", 6) == 0) {
                     char name[32] = "";
                     if (sscanf(t + 6, "%31s", name) != 1 || !unitFactor(name, &plainUnit)) {
-                        wrSetError(err,
+                        wr_set_error(err, errSize,
                                "%s:%d: unknown length unit '%s' (expected mm, cm, dm, m or in)",
                                path, lineNo, name);
                         st = WR_EFORMAT;
@@ -220,7 +218,7 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
             char *eq = strchr(s, '=');
             if (!eq) {
                 if (pointsEnded) continue;
-                wrSetError(err, "%s:%d: expected 'key = value' in the SIMPACK header, got '%s'", path,
+                wr_set_error(err, errSize, "%s:%d: expected 'key = value' in the SIMPACK header, got '%s'", path,
                        lineNo, s);
                 st = WR_EFORMAT;
                 goto done;
@@ -251,7 +249,7 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
                 if (strcmp(key, dk[i].k) != 0) continue;
                 known = 1;
                 if (!isNum || !isfinite(v)) {
-                    wrSetError(err, "%s:%d: %s = '%s' is not a finite number", path, lineNo, key, val);
+                    wr_set_error(err, errSize, "%s:%d: %s = '%s' is not a finite number", path, lineNo, key, val);
                     st = WR_EFORMAT;
                     goto done;
                 }
@@ -266,7 +264,7 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
                 }
                 known = 1;
                 if (!isNum || (v != 0.0 && v != 1.0)) {
-                    wrSetError(err, "%s:%d: %s = '%s', expected 0 or 1", path, lineNo, key, val);
+                    wr_set_error(err, errSize, "%s:%d: %s = '%s', expected 0 or 1", path, lineNo, key, val);
                     st = WR_EFORMAT;
                     goto done;
                 }
@@ -277,7 +275,7 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
                 sscanf(val, " '%31[^']'", name);
                 double fct;
                 if (!unitFactor(name, &fct)) {
-                    wrSetError(err,
+                    wr_set_error(err, errSize,
                            "%s:%d: unknown length unit %s (expected 'mm', 'cm', 'dm', 'm' or 'in')",
                            path, lineNo, val);
                     st = WR_EFORMAT;
@@ -286,7 +284,7 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
                 if (h.lenF == 0.0) h.lenF = fct;
             }
             if (strcmp(key, "units.len.f") == 0 && !(v > 0.0)) {
-                wrSetError(err,
+                wr_set_error(err, errSize,
                        "%s:%d: units.len.f = %s, expected a positive factor (file units per metre)",
                        path, lineNo, val);
                 st = WR_EFORMAT;
@@ -298,28 +296,28 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
         double y, z;
         int rc = parsePointLine(s, &y, &z);
         if (rc == 0) {
-            wrSetError(err, "%s:%d: expected two numbers 'y z', got '%s'", path, lineNo, s);
+            wr_set_error(err, errSize, "%s:%d: expected two numbers 'y z', got '%s'", path, lineNo, s);
             st = WR_EFORMAT;
             goto done;
         }
         if (rc < 0) {
-            wrSetError(err, "%s:%d: the point is not finite (NaN or infinity)", path, lineNo);
+            wr_set_error(err, errSize, "%s:%d: the point is not finite (NaN or infinity)", path, lineNo);
             st = WR_EFORMAT;
             goto done;
         }
         if (!pushPoint(&pts, y, z, lineNo)) {
-            wrSetError(err, "%s: out of memory", path);
+            wr_set_error(err, errSize, "%s: out of memory", path);
             st = WR_ENOMEM;
             goto done;
         }
     }
     if (ferror(f)) {
-        wrSetError(err, "%s: read error", path);
+        wr_set_error(err, errSize, "%s: read error", path);
         st = WR_EIO;
         goto done;
     }
     if (pts.n == 0) {
-        wrSetError(err, "%s:%d: no profile points in the file", path, lineNo);
+        wr_set_error(err, errSize, "%s:%d: no profile points in the file", path, lineNo);
         st = WR_EFORMAT;
         goto done;
     }
@@ -328,7 +326,7 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
     wrProfileKind kind = d.kind;
     if (kind == WR_PROFILE_KIND_FROM_FILE) {
         if (!simpack || h.type < 0) {
-            wrSetError(err,
+            wr_set_error(err, errSize,
                    "%s: the file does not say whether it is a wheel or a rail (no SIMPACK "
                    "'type'): set wrProfileFileDef.kind",
                    path);
@@ -337,20 +335,20 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
         }
         kind = h.type == 1 ? WR_PROFILE_WHEEL : WR_PROFILE_RAIL;
     } else if (simpack && h.type >= 0 && (h.type == 1) != (kind == WR_PROFILE_WHEEL)) {
-        wrSetError(err, "%s: the header says type = %d (%s profile), but a %s profile was asked for",
+        wr_set_error(err, errSize, "%s: the header says type = %d (%s profile), but a %s profile was asked for",
                path, h.type, h.type == 1 ? "a wheel" : "a rail",
                kind == WR_PROFILE_WHEEL ? "wheel" : "rail");
         st = WR_EFORMAT;
         goto done;
     }
     if (h.smooth != 0.0) {
-        wrSetError(err, "%s: approx.smooth = %g: smoothing splines are not implemented, expected 0",
+        wr_set_error(err, errSize, "%s: approx.smooth = %g: smoothing splines are not implemented, expected 0",
                path, h.smooth);
         st = WR_EFORMAT;
         goto done;
     }
     if (!(h.angF > 0.0)) {
-        wrSetError(err, "%s: units.ang.f = %g, expected a positive factor", path, h.angF);
+        wr_set_error(err, errSize, "%s: units.ang.f = %g, expected a positive factor", path, h.angF);
         st = WR_EFORMAT;
         goto done;
     }
@@ -383,7 +381,7 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
     /* the inversion flag only reverses the order; wrProfileCreateFromPoints accepts
        either direction, so only the monotonicity check below depends on it */
     if (pts.n < 4) {
-        wrSetError(err, "%s: %zu points inside the bounds, expected at least 4", path, pts.n);
+        wr_set_error(err, errSize, "%s: %zu points inside the bounds, expected at least 4", path, pts.n);
         st = WR_EFORMAT;
         goto done;
     }
@@ -408,14 +406,14 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
         pts.n = k;
     }
     if (pts.n < 4) {
-        wrSetError(err, "%s: fewer than 4 distinct lateral positions", path);
+        wr_set_error(err, errSize, "%s: fewer than 4 distinct lateral positions", path);
         st = WR_EFORMAT;
         goto done;
     }
     int dir = pts.y[1] > pts.y[0] ? 1 : -1;
     for (size_t i = 2; i < pts.n; i++) {
         if ((pts.y[i] - pts.y[i - 1]) * dir < 0.0) {
-            wrSetError(err,
+            wr_set_error(err, errSize,
                    "%s:%d: the profile is not monotonic in y: y = %.6g after %.6g (file units) "
                    "reverses the direction of the previous points",
                    path, pts.line[i], pts.y[i] / toM, pts.y[i - 1] / toM);
@@ -426,12 +424,12 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
     wrProfileSplineDef sd = d.spline;
     if (h.distMin * toM > sd.minSpacing) sd.minSpacing = h.distMin * toM;
     char sub[WR_ERR_MAX];
-    st = wrProfileCreateFromPoints(kind, pts.y, pts.z, pts.n, &sd, out, sub);
+    st = wrProfileCreateFromPoints(kind, pts.y, pts.z, pts.n, &sd, out, sub, sizeof sub);
     if (st != WR_OK) {
-        wrSetError(err, "%s: %s", path, sub);
+        wr_set_error(err, errSize, "%s: %s", path, sub);
         goto done;
     }
-    wrProfileSetName_(*out, baseName(path));
+    wr_profile_set_name(*out, baseName(path));
 
 done:
     fclose(f);

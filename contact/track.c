@@ -21,6 +21,8 @@
 #include "wr_track.h"
 
 #define TRACK_DEF_MAGIC 0x54524b31 /* "TRK1" */
+#define WR_GAUGE_OFFSET_STEP 5e-5  /* sampling of wrRailGaugeOffset, m (the default
+                                      wrGeometryDef.railSampleStep) */
 
 struct wrTrack {
     wrTrackDef def;
@@ -33,45 +35,43 @@ wrTrackDef wrDefaultTrackDef(void) {
     d.alignment = WR_ALIGNMENT_STRAIGHT;
     d.gauge = 1.435;                      /* standard gauge */
     d.railInclination = atan(1.0 / 40.0); /* 1:40 (wheel_rail.md, European track) */
+    d.gaugeDepth = 0.014;                 /* EN 13848-1 */
     d.irregularity = NULL;
-    d.internal_ = TRACK_DEF_MAGIC;
+    d.cookie = TRACK_DEF_MAGIC;
     return d;
 }
 
-wrStatus wrTrackCreate(const wrTrackDef *def, wrTrack **out, char *err) {
-    if (!def || !out) {
-        wrSetError(err, "wrTrackCreate: def and out must not be NULL");
+wrStatus wrTrackCreate(const wrTrackDef *def, wrTrack **out, char *err, size_t errSize) {
+    if (!out) {
+        wr_set_error(err, errSize, "wrTrackCreate: out is NULL");
         return WR_EINVAL;
     }
     *out = NULL;
-    if (def->internal_ != TRACK_DEF_MAGIC) {
-        wrSetError(err, "wrTrackCreate: def not initialised by wrDefaultTrackDef()");
+    if (!wr_check_cookie(def ? &def->cookie : NULL, TRACK_DEF_MAGIC, "wrTrackDef",
+                         "wrDefaultTrackDef", err, errSize))
         return WR_EINVAL;
-    }
     if (def->alignment != WR_ALIGNMENT_STRAIGHT) {
-        wrSetError(err, "wrTrackCreate: alignment = %d, only WR_ALIGNMENT_STRAIGHT (0) exists",
-               (int)def->alignment);
+        wr_set_error(err, errSize,
+                     "wrTrackDef.alignment = %d, expected WR_ALIGNMENT_STRAIGHT (0), the only one",
+                     (int)def->alignment);
         return WR_EINVAL;
     }
-    for (int i = 0; i < 3; i++) {
-        if (!isfinite(def->origin[i])) {
-            wrSetError(err, "wrTrackCreate: origin[%d] = %g is not finite", i, def->origin[i]);
+    const char *originName[3] = {"wrTrackDef.origin[0]", "wrTrackDef.origin[1]",
+                                 "wrTrackDef.origin[2]"};
+    for (int i = 0; i < 3; i++)
+        if (!wr_check_range(originName[i], def->origin[i], -INFINITY, WR_OPEN, INFINITY, WR_OPEN,
+                            err, errSize))
             return WR_EINVAL;
-        }
-    }
-    if (!isfinite(def->gauge) || def->gauge < 1.0 || def->gauge > 1.7) {
-        wrSetError(err, "wrTrackCreate: gauge = %g m, expected 1.0..1.7 m", def->gauge);
+    if (!wr_check_range("wrTrackDef.gauge", def->gauge, 1.0, WR_CLOSED, 1.7, WR_CLOSED, err,
+                        errSize) ||
+        !wr_check_range("wrTrackDef.railInclination", def->railInclination, 0.0, WR_CLOSED, 0.1,
+                        WR_CLOSED, err, errSize) ||
+        !wr_check_range("wrTrackDef.gaugeDepth", def->gaugeDepth, 0.005, WR_CLOSED, 0.03,
+                        WR_CLOSED, err, errSize))
         return WR_EINVAL;
-    }
-    if (!isfinite(def->railInclination) || def->railInclination < 0.0 ||
-        def->railInclination > 0.1) {
-        wrSetError(err, "wrTrackCreate: railInclination = %g rad, expected 0..0.1 rad (1:40 = %.6f)",
-               def->railInclination, atan(1.0 / 40.0));
-        return WR_EINVAL;
-    }
     wrTrack *t = calloc(1, sizeof *t);
     if (!t) {
-        wrSetError(err, "wrTrackCreate: out of memory");
+        wr_set_error(err, errSize, "wrTrackCreate: out of memory");
         return WR_ENOMEM;
     }
     t->def = *def;
@@ -83,6 +83,10 @@ wrStatus wrTrackCreate(const wrTrackDef *def, wrTrack **out, char *err) {
 
 void wrTrackDestroy(wrTrack *track) { free(track); }
 
+double wrTrackGauge(const wrTrack *track) { return track->def.gauge; }
+double wrTrackRailInclination(const wrTrack *track) { return track->def.railInclination; }
+double wrTrackGaugeDepth(const wrTrack *track) { return track->def.gaugeDepth; }
+
 static double dot3(const double a[3], const double b[3]) {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
@@ -93,9 +97,8 @@ static void cross3(const double a[3], const double b[3], double c[3]) {
     c[2] = a[0] * b[1] - a[1] * b[0];
 }
 
-/* Fills one rail's frame from its origin, slopes and the sleeper direction d (unit);
- * side = +1 left, -1 right. */
-static void buildFrame(const wrTrack *t, double side, double s, const double p[3], double dy,
+/* Fills one rail's frame from its origin, slopes and the sleeper direction d (unit). */
+static void buildFrame(const wrTrack *t, wrSide side, double s, const double p[3], double dy,
                        double dz, double d2z, const double d[3], wrRailFrame *f) {
     double inclination = side * t->def.railInclination, sinI = side * t->sinI;
     f->s = s;
@@ -123,18 +126,17 @@ static void buildFrame(const wrTrack *t, double side, double s, const double p[3
 }
 
 wrStatus wrTrackRailFrames(const wrTrack *track, double s, wrRailFrame *left, wrRailFrame *right,
-                           char *err) {
+                           char *err, size_t errSize) {
     if (!track) {
-        wrSetError(err, "wrTrackRailFrames: track must not be NULL");
+        wr_set_error(err, errSize, "wrTrackRailFrames: track must not be NULL");
         return WR_EINVAL;
     }
-    if (!isfinite(s)) {
-        wrSetError(err, "wrTrackRailFrames: distance s = %g is not finite", s);
+    if (!wr_check_range("wrTrackRailFrames: s", s, -INFINITY, WR_OPEN, INFINITY, WR_OPEN, err,
+                        errSize))
         return WR_EINVAL;
-    }
     wrRailIrregularity ir = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
     if (track->def.irregularity) {
-        wrStatus st = wrIrregularityEval(track->def.irregularity, s, &ir, err);
+        wrStatus st = wrIrregularityEval(track->def.irregularity, s, &ir, err, errSize);
         if (st != WR_OK) return st;
     }
     const double *o = track->def.origin;
@@ -144,16 +146,16 @@ wrStatus wrTrackRailFrames(const wrTrack *track, double s, wrRailFrame *left, wr
     double d[3] = {pL[0] - pR[0], pL[1] - pR[1], pL[2] - pR[2]};
     double dl = sqrt(dot3(d, d));
     if (!(d[1] > 0.5 * track->def.gauge) || !isfinite(dl)) {
-        wrSetError(err,
+        wr_set_error(err, errSize,
                "wrTrackRailFrames: at s = %.6g m the rails are %.6g m apart laterally "
                "(irregularity yL = %g, yR = %g m is not small against the gauge)",
                s, d[1], ir.yL, ir.yR);
-        return WR_ENUMERIC;
+        return WR_EINVAL;
     }
     for (int i = 0; i < 3; i++)
         d[i] /= dl;
-    if (left) buildFrame(track, 1.0, s, pL, ir.dyL, ir.dzL, ir.d2zL, d, left);
-    if (right) buildFrame(track, -1.0, s, pR, ir.dyR, ir.dzR, ir.d2zR, d, right);
+    if (left) buildFrame(track, WR_SIDE_LEFT, s, pL, ir.dyL, ir.dzL, ir.d2zL, d, left);
+    if (right) buildFrame(track, WR_SIDE_RIGHT, s, pR, ir.dyR, ir.dzR, ir.d2zR, d, right);
     return WR_OK;
 }
 
@@ -171,78 +173,164 @@ void wrRailFrameProfileToWorld(const wrRailFrame *f, double yOrigin, double zOri
     }
 }
 
-/* Height above the profile origin, in the track plane, of the tilted profile's point at
- * yp: the field axis is tilted up by the inclination a, so u = yp sin a - z cos a; the
- * lateral coordinate toward the field side is yp cos a + z sin a. */
-static double tiltedUp(const wrProfile *r, double ca, double sa, double yp) {
-    return yp * sa - wrProfileZ(r, yp) * ca;
+/* ---------------------------------------------------------------------------------- */
+/* The tilted rail's section: top and gauge point (one computation for the library)     */
+/* ---------------------------------------------------------------------------------- */
+
+#define GOLDEN_ITERS 48
+#define INVPHI 0.6180339887498949
+
+/* Inclined rail point of profile coordinate u: sigma the side, beta the signed inclination. */
+static void railMap(const wrProfile *rail, double sigma, double beta, double u, double *Y,
+                    double *Z) {
+    double w = wrProfileZ(rail, u);
+    double up = sigma * u, wp = -w;
+    *Y = up * cos(beta) - wp * sin(beta);
+    *Z = up * sin(beta) + wp * cos(beta);
 }
 
-wrStatus wrRailGaugeOffset(const struct wrProfile *rail, double inclination, double depth,
-                           double *yOrigin, double *zOrigin, char *err) {
+void wr_rail_section_free(wrRailSection *sec) {
+    if (!sec) return;
+    free(sec->u);
+    free(sec->y);
+    free(sec->z);
+    sec->u = sec->y = sec->z = NULL;
+}
+
+wrStatus wr_rail_section(const char *fn, const wrProfile *rail, wrSide side, double inclination,
+                         double step, double gaugeDepth, wrRailSection *sec, char *err,
+                         size_t errSize) {
+    memset(sec, 0, sizeof *sec);
+    double sigma = side, beta = sigma * inclination;
+    /* sample the inclined rail, ascending in Y */
+    double u0, u1;
+    wrProfileGetRange(rail, &u0, &u1);
+    size_t n = (size_t)ceil((u1 - u0) / step) + 1;
+    if (!(u1 > u0) || n < 8) {
+        wr_set_error(err, errSize,
+                     "%s: the rail profile '%s' spans only %g m (at least 8 samples of %g m are "
+                     "needed)",
+                     fn, wrProfileGetName(rail), u1 - u0, step);
+        return WR_EINVAL;
+    }
+    double *us = malloc(n * sizeof *us), *ry = malloc(n * sizeof *ry),
+           *rz = malloc(n * sizeof *rz);
+    if (!us || !ry || !rz) {
+        free(us);
+        free(ry);
+        free(rz);
+        wr_set_error(err, errSize, "%s: out of memory", fn);
+        return WR_ENOMEM;
+    }
+    sec->n = n;
+    sec->u = us;
+    sec->y = ry;
+    sec->z = rz;
+    /* the same u samples on both sides, so that the right rail is the left one's exact
+       mirror; the right rail's u runs toward -Y, hence its samples are stored reversed */
+    for (size_t k = 0; k < n; k++) {
+        size_t j = side > 0 ? k : n - 1 - k;
+        double u = k == n - 1 ? u1 : u0 + (double)k * step;
+        us[j] = u;
+        railMap(rail, sigma, beta, u, &ry[j], &rz[j]);
+    }
+    /* the top, refined by golden section on the exact inclined profile */
+    size_t top = 0;
+    for (size_t k = 1; k < n; k++)
+        if (rz[k] > rz[top]) top = k;
+    double a = us[top > 0 ? top - 1 : top], b = us[top + 1 < n ? top + 1 : top];
+    if (a > b) {
+        double t = a;
+        a = b;
+        b = t;
+    }
+    for (int it = 0; it < GOLDEN_ITERS; it++) {
+        double c = b - INVPHI * (b - a), d = a + INVPHI * (b - a), Y, Zc, Zd;
+        railMap(rail, sigma, beta, c, &Y, &Zc);
+        railMap(rail, sigma, beta, d, &Y, &Zd);
+        if (Zc > Zd)
+            b = d;
+        else
+            a = c;
+    }
+    railMap(rail, sigma, beta, 0.5 * (a + b), &sec->yTop, &sec->zTop);
+    /* the longest run with strictly increasing Y through the top (steep ends may fold) */
+    size_t lo = top, hi = top;
+    while (lo > 0 && ry[lo - 1] < ry[lo])
+        lo--;
+    while (hi + 1 < n && ry[hi + 1] > ry[hi])
+        hi++;
+    sec->top = top;
+    sec->lo = lo;
+    sec->hi = hi;
+    /* gauge point: from the top toward the track centre (-Y on the left rail, +Y on the
+       right) to the first crossing of the depth gaugeDepth */
+    double zg = sec->zTop - gaugeDepth;
+    long kg = -1;
+    if (side > 0) {
+        for (size_t k = top; k > lo; k--)
+            if (rz[k - 1] <= zg) {
+                kg = (long)k - 1;
+                break;
+            }
+    } else {
+        for (size_t k = top; k < hi; k++)
+            if (rz[k + 1] <= zg) {
+                kg = (long)k + 1;
+                break;
+            }
+    }
+    if (kg < 0) {
+        wr_set_error(err, errSize,
+                     "%s: the rail profile '%s' does not reach gaugeDepth = %g m below its top "
+                     "on the gauge side",
+                     fn, wrProfileGetName(rail), gaugeDepth);
+        wr_rail_section_free(sec);
+        return WR_EINVAL;
+    }
+    /* bisection on the exact profile between the bracketing samples */
+    double ua = us[kg], ub = us[side > 0 ? kg + 1 : kg - 1];
+    for (int it = 0; it < 60; it++) {
+        double um = 0.5 * (ua + ub), Y, Z;
+        railMap(rail, sigma, beta, um, &Y, &Z);
+        if (Z <= zg)
+            ua = um;
+        else
+            ub = um;
+    }
+    double Zg;
+    railMap(rail, sigma, beta, 0.5 * (ua + ub), &sec->yGauge, &Zg);
+    return WR_OK;
+}
+
+wrStatus wrRailGaugeOffset(const struct wrProfile *rail, double inclination, double gaugeDepth,
+                           double *yOrigin, double *zOrigin, char *err, size_t errSize) {
+    const char *fn = "wrRailGaugeOffset";
     if (!rail || !yOrigin || !zOrigin) {
-        wrSetError(err, "wrRailGaugeOffset: rail, yOrigin and zOrigin must not be NULL");
+        wr_set_error(err, errSize, "%s: rail, yOrigin or zOrigin is NULL", fn);
         return WR_EINVAL;
     }
     if (wrProfileGetKind(rail) != WR_PROFILE_RAIL) {
-        wrSetError(err, "wrRailGaugeOffset: profile '%s' is not a rail profile",
-               wrProfileGetName(rail));
+        wr_set_error(err, errSize, "%s: profile '%s' is not a rail profile", fn,
+                     wrProfileGetName(rail));
         return WR_EINVAL;
     }
-    if (!isfinite(inclination) || inclination < 0.0 || inclination > 0.1) {
-        wrSetError(err, "wrRailGaugeOffset: inclination = %g rad, expected 0..0.1", inclination);
+    if (!wr_check_range("wrRailGaugeOffset: inclination", inclination, 0.0, WR_CLOSED, 0.1,
+                        WR_CLOSED, err, errSize) ||
+        !wr_check_range("wrRailGaugeOffset: gaugeDepth (EN 13848-1: 0.014)", gaugeDepth, 0.005,
+                        WR_CLOSED, 0.03, WR_CLOSED, err, errSize))
         return WR_EINVAL;
-    }
-    if (!isfinite(depth) || depth < 0.005 || depth > 0.03) {
-        wrSetError(err, "wrRailGaugeOffset: depth = %g m, expected 0.005..0.03 (EN 13848-1: 0.014)",
-               depth);
-        return WR_EINVAL;
-    }
-    double ca = cos(inclination), sa = sin(inclination), y0, y1;
-    wrProfileGetRange(rail, &y0, &y1);
-    /* the top: scan, then golden-section search in the best scan interval */
-    double h = 5e-5, best = y0, up = -INFINITY;
-    for (double y = y0; y <= y1; y += h) {
-        double u = tiltedUp(rail, ca, sa, y);
-        if (u > up) {
-            up = u;
-            best = y;
-        }
-    }
-    double lo = fmax(y0, best - h), hi = fmin(y1, best + h), g = 0.5 * (sqrt(5.0) - 1.0);
-    for (int it = 0; it < 80 && hi - lo > 1e-12; it++) {
-        double m1 = hi - g * (hi - lo), m2 = lo + g * (hi - lo);
-        if (tiltedUp(rail, ca, sa, m1) > tiltedUp(rail, ca, sa, m2))
-            hi = m2;
-        else
-            lo = m1;
-    }
-    double yTop = 0.5 * (lo + hi), uTop = tiltedUp(rail, ca, sa, yTop);
-    /* the gauge point: on the gauge side (y < yTop) where the tilted height is uTop - depth */
-    double target = uTop - depth;
-    lo = y0;
-    hi = yTop;
-    if (!(tiltedUp(rail, ca, sa, lo) < target)) {
-        wrSetError(err,
-               "wrRailGaugeOffset: the gauge side of '%s' ends %.3g mm below the top, "
-               "less than depth = %.3g mm",
-               wrProfileGetName(rail), 1e3 * (uTop - tiltedUp(rail, ca, sa, lo)), 1e3 * depth);
-        return WR_ENUMERIC;
-    }
-    for (int it = 0; it < 200 && hi - lo > 1e-12; it++) {
-        double m = 0.5 * (lo + hi);
-        if (tiltedUp(rail, ca, sa, m) < target)
-            lo = m;
-        else
-            hi = m;
-    }
-    double yg = 0.5 * (lo + hi);
-    double field = yg * ca + wrProfileZ(rail, yg) * sa; /* < 0: toward the centre */
-    *yOrigin = -field;
-    *zOrigin = uTop;
+    /* the left rail's section: its Y is the distance toward the field side */
+    wrRailSection sec;
+    wrStatus st = wr_rail_section(fn, rail, WR_SIDE_LEFT, inclination, WR_GAUGE_OFFSET_STEP,
+                                  gaugeDepth, &sec, err, errSize);
+    if (st != WR_OK) return st;
+    *yOrigin = -sec.yGauge;
+    *zOrigin = sec.zTop;
+    wr_rail_section_free(&sec);
     if (!isfinite(*yOrigin) || !isfinite(*zOrigin)) {
-        wrSetError(err, "wrRailGaugeOffset: non-finite result for '%s'", wrProfileGetName(rail));
-        return WR_ENUMERIC;
+        wr_set_error(err, errSize, "%s: non-finite result for '%s'", fn, wrProfileGetName(rail));
+        return WR_ENAN;
     }
     return WR_OK;
 }

@@ -1,7 +1,9 @@
-/* wr_common.c - status names and the error-message helper of the wheel-rail library. */
+/* wr_common.c - status and warning names, the error-message and range-check helpers and
+ * the cookie check of the wheel-rail library (wr_internal.h). */
 #include "wr_common.h"
 #include "wr_internal.h"
 
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 
@@ -9,19 +11,60 @@ const char *wrStatusName(wrStatus s) {
     switch (s) {
     case WR_OK: return "WR_OK";
     case WR_EINVAL: return "WR_EINVAL";
+    case WR_ENOMEM: return "WR_ENOMEM";
     case WR_EIO: return "WR_EIO";
     case WR_EFORMAT: return "WR_EFORMAT";
-    case WR_ENOMEM: return "WR_ENOMEM";
+    case WR_ENOCONV: return "WR_ENOCONV";
+    case WR_ENAN: return "WR_ENAN";
     case WR_ENOCONTACT: return "WR_ENOCONTACT";
-    case WR_ENUMERIC: return "WR_ENUMERIC";
     }
     return "WR_UNKNOWN";
 }
 
-void wrSetError(char *err, const char *fmt, ...) {
-    if (!err) return;
+const char *wrWarningName(wrWarning w) {
+    switch (w) {
+    case WR_WARN_ZONES_DROPPED: return "WR_WARN_ZONES_DROPPED";
+    case WR_WARN_YAW_BEYOND_SECOND_ORDER: return "WR_WARN_YAW_BEYOND_SECOND_ORDER";
+    case WR_WARN_CREEP_BEYOND_FRICTION: return "WR_WARN_CREEP_BEYOND_FRICTION";
+    case WR_WARN_COUNT: break;
+    }
+    return "WR_WARN_UNKNOWN";
+}
+
+void wr_set_error(char *err, size_t errSize, const char *fmt, ...) {
+    if (!err || errSize == 0) return;
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(err, WR_ERR_MAX, fmt, ap);
+    vsnprintf(err, errSize, fmt, ap);
     va_end(ap);
+}
+
+int wr_check_range(const char *name, double v, double lo, int loEnd, double hi, int hiEnd,
+                   char *err, size_t errSize) {
+    if (!isfinite(v)) {
+        wr_set_error(err, errSize, "%s = %g is not a finite number", name, v);
+        return 0;
+    }
+    int okLo = loEnd == WR_OPEN ? v > lo : v >= lo;
+    int okHi = hiEnd == WR_OPEN ? v < hi : v <= hi;
+    if (okLo && okHi) return 1;
+    wr_set_error(err, errSize, "%s = %g is out of range, expected %s%g, %g%s", name, v,
+                 loEnd == WR_OPEN ? "(" : "[", lo, hi, hiEnd == WR_OPEN ? ")" : "]");
+    return 0;
+}
+
+int wr_check_int(const char *name, int v, int lo, int hi, char *err, size_t errSize) {
+    if (v >= lo && v <= hi) return 1;
+    wr_set_error(err, errSize, "%s = %d is out of range, expected [%d, %d]", name, v, lo, hi);
+    return 0;
+}
+
+int wr_check_cookie(const int *cookie, int magic, const char *typeName,
+                    const char *defaultName, char *err, size_t errSize) {
+    if (cookie && *cookie == magic) return 1;
+    if (!cookie)
+        wr_set_error(err, errSize, "%s is NULL, expected one made by %s()", typeName, defaultName);
+    else
+        wr_set_error(err, errSize, "%s was not made by %s()", typeName, defaultName);
+    return 0;
 }

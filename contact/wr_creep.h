@@ -65,7 +65,7 @@ typedef struct wrCreepKinematics {
 /* Creepages per seed eq. 10-11 in the rolling frame; direction = sign(V).  WR_EINVAL when a
  * vector is not finite, the frame is not right-handed orthonormal, or |V| < 1e-3 m/s (creepage
  * is undefined at standstill). */
-wrStatus wrCreepages(const wrCreepKinematics *k, wrCreepage *c, char *err);
+wrStatus wrCreepages(const wrCreepKinematics *k, wrCreepage *c, char *err, size_t errSize);
 
 /* ---- Kalker's coefficients ------------------------------------------------------------ */
 
@@ -77,18 +77,13 @@ typedef struct wrKalkerCoeffs {
  * ratio nu in [0, 0.5].  Kalker (1990) table E.3, embedded.  Interpolation: linear in the
  * table's parameter g (g = a/b for a <= b, g = b/a for a > b) within each half, and 1/C
  * quadratic in nu through the columns nu = 0, 1/4, 1/2 (wheel_rail.md). */
-wrStatus wrKalkerCoefficients(double aOverB, double nu, wrKalkerCoeffs *c, char *err);
-
-/* Read-only view of the embedded table: *rows = 19, each row of 14 doubles in the column order
- * of kalker_coefficients.csv without the case column: g, a/b, C11 (nu = 0, 0.25, 0.5), C22 (..),
- * C23 (..), C33 (..).  Rows run from a/b = 0.1 to 10. */
-const double *wrKalkerTable(int *rows);
+wrStatus wrKalkerCoefficients(double aOverB, double nu, wrKalkerCoeffs *c, char *err, size_t errSize);
 
 /* FASTSIM flexibilities L1 = 8a/(3 C11 G), L2 = 8a/(3 C22 G), L3 = pi a sqrt(a/b)/(4 G C23)
  * (Kalker 1982; m^3/N in SI), so that FASTSIM reproduces the linear theory's Fx(xi), Fy(eta),
  * Fy(phi) exactly.  a, b > 0 m, G > 0 Pa. */
 wrStatus wrFastsimFlexibilities(double a, double b, double G, const wrKalkerCoeffs *c, double L[3],
-                                char *err);
+                                char *err, size_t errSize);
 
 /* ---- creep forces --------------------------------------------------------------------- */
 
@@ -107,7 +102,7 @@ typedef enum wrTractionBound {
     WR_BOUND_ELLIPTIC
 } wrTractionBound;
 
-/* Smallest semi-axis a, b accepted by wrCreepCheck, m.  1 um: a wheel-rail contact carrying
+/* Smallest semi-axis a, b accepted by wrCreepDefValidate, m.  1 um: a wheel-rail contact carrying
  * even 1 N has semi-axes of ~0.15 mm (Hertz, steel, r = 0.46 m); a patch below 1 um is
  * smaller than the surface roughness, where the continuum theory of Kalker does not apply,
  * and tiny values overflow xi_c = mu N/(a b G C11) (a modelling choice). */
@@ -136,6 +131,7 @@ typedef struct wrCreepDef {
                         default 1 = the original theory of Polach 1999 (no reduction) */
     double polachKS; /* Polach (2005) reduction in the slip area, (0, 1];
                         default 1 = the original theory */
+    int cookie;      /* set by wrDefaultCreepDef; do not change */
 } wrCreepDef;
 
 /* The defaults documented field by field above. */
@@ -148,6 +144,8 @@ typedef struct wrCreepResult {
     double Mz;           /* spin moment about the contact normal, N m */
     double slipFraction; /* FASTSIM: fraction of the contact area that slips, 0 .. 1; the other
                             methods: |F|/(mu N) as a measure of saturation (0 when mu N = 0) */
+    unsigned warnings;   /* bit mask 1u << wrWarning of what the call raised (wr_common.h):
+                            WR_WARN_CREEP_BEYOND_FRICTION for the linear theory beyond mu N */
 } wrCreepResult;
 
 /* Creep forces by def->method for creepage c.  slipMap (FASTSIM only; NULL when not wanted)
@@ -158,21 +156,25 @@ typedef struct wrCreepResult {
  * moment is scaled by the same saturation factor |F|/|F_linear| as the force (a documented
  * modelling choice).  Validates every input: WR_EINVAL names the parameter and its range. */
 wrStatus wrCreepForces(const wrCreepDef *def, const wrCreepage *c, wrCreepResult *r,
-                       unsigned char *slipMap, size_t slipMapSize, char *err);
+                       unsigned char *slipMap, size_t slipMapSize, char *err, size_t errSize);
 
 /* The methods one by one, each with the full checks of wrCreepForces (which itself checks
  * once and calls the same internal kernels, so results are bit-identical).  Each returns
  * forces in the rolling frame (direction is ignored).  wrCreepFastsim and wrCreepPolach
  * check their own method's fields whatever def->method says; wrCreepLinear and wrCreepShe
  * check the fields of def->method. */
-wrStatus wrCreepLinear(const wrCreepDef *def, const wrCreepage *c, wrCreepResult *r, char *err);
+wrStatus wrCreepLinear(const wrCreepDef *def, const wrCreepage *c, wrCreepResult *r, char *err, size_t errSize);
 wrStatus wrCreepFastsim(const wrCreepDef *def, const wrCreepage *c, wrCreepResult *r,
-                        unsigned char *slipMap, size_t slipMapSize, char *err);
-wrStatus wrCreepPolach(const wrCreepDef *def, const wrCreepage *c, wrCreepResult *r, char *err);
-wrStatus wrCreepShe(const wrCreepDef *def, const wrCreepage *c, wrCreepResult *r, char *err);
+                        unsigned char *slipMap, size_t slipMapSize, char *err, size_t errSize);
+wrStatus wrCreepPolach(const wrCreepDef *def, const wrCreepage *c, wrCreepResult *r, char *err, size_t errSize);
+wrStatus wrCreepShe(const wrCreepDef *def, const wrCreepage *c, wrCreepResult *r, char *err, size_t errSize);
 
-/* Checks def (method-specific fields only for def->method) and c; WR_OK or WR_EINVAL. */
-wrStatus wrCreepCheck(const wrCreepDef *def, const wrCreepage *c, char *err);
+/* Checks every field of def (the method-specific ones only for def->method); WR_EINVAL
+ * names the first bad field as wrCreepDef.field, or a def not made by wrDefaultCreepDef. */
+wrStatus wrCreepDefValidate(const wrCreepDef *def, char *err, size_t errSize);
+
+/* Checks a creepage: finite xi, eta, phi and direction +-1; WR_EINVAL names the field. */
+wrStatus wrCreepageValidate(const wrCreepage *c, char *err, size_t errSize);
 
 /* Name of a method ("linear", "fastsim", "polach", "she"), or "unknown". */
 const char *wrCreepMethodName(wrCreepMethod m);

@@ -4,29 +4,95 @@
 
 #include "wr_common.h"
 #include "wr_creep.h"
+#include "wr_profile.h"
 
 #include <stddef.h>
+#include <stdint.h>
 
-/* Writes a printf-style message of at most WR_ERR_MAX bytes into err (nothing when NULL). */
-void wrSetError(char *err, const char *fmt, ...)
+/* Writes a printf-style message of at most errSize - 1 characters into err (nothing when
+ * err is NULL or errSize is 0). */
+void wr_set_error(char *err, size_t errSize, const char *fmt, ...)
 #if defined(__GNUC__)
-    __attribute__((format(printf, 2, 3)))
+    __attribute__((format(printf, 3, 4)))
 #endif
     ;
 
+/* Ends of a range for wr_check_range. */
+#define WR_CLOSED 0
+#define WR_OPEN 1
+
+/* 1 when v is finite and inside the range; else 0 and one of the messages
+ *   "NAME = V is out of range, expected [LO, HI]"   (brackets: closed/open ends)
+ *   "NAME = nan is not a finite number".
+ * name is `TypeName.field` or `function: argument`. */
+int wr_check_range(const char *name, double v, double lo, int loEnd, double hi, int hiEnd,
+                   char *err, size_t errSize);
+/* The same for an int, closed ends. */
+int wr_check_int(const char *name, int v, int lo, int hi, char *err, size_t errSize);
+
+/* 1 when the def's cookie (NULL: the def pointer is NULL) equals magic; else 0 and
+ * "TypeName was not made by DefaultName()" (or "TypeName is NULL, ..."). */
+int wr_check_cookie(const int *cookie, int magic, const char *typeName,
+                    const char *defaultName, char *err, size_t errSize);
+
+/* The cookie of wrCreepDef (creep.c, fastsim.c, polach.c). */
+#define WR_CREEP_DEF_MAGIC 0x43524550 /* "CREP" */
+
 /* Creep kernels shared by creep.c, polach.c and fastsim.c.  Unchecked: the caller has run
- * wrCreepCheck on def and c with the kernel's method, checked r (and slipMap's size), and
- * looked up k = wrKalkerCoefficients(a/b, nu) once.  Forces in the rolling frame. */
-void wrCreepLinearKernel_(const wrCreepDef *def, const wrCreepage *c, const wrKalkerCoeffs *k,
-                          wrCreepResult *r);
-void wrCreepSheKernel_(const wrCreepDef *def, const wrCreepage *c, const wrKalkerCoeffs *k,
-                       wrCreepResult *r);
-wrStatus wrCreepPolachKernel_(const wrCreepDef *def, const wrCreepage *c,
-                              const wrKalkerCoeffs *k, wrCreepResult *r, char *err);
-wrStatus wrCreepFastsimKernel_(const wrCreepDef *def, const wrCreepage *c,
-                               const wrKalkerCoeffs *k, wrCreepResult *r,
-                               unsigned char *slipMap, char *err);
+ * wrCreepDefValidate / wrCreepageValidate on def and c with the kernel's method, checked r
+ * (and slipMap's size), and looked up k = wrKalkerCoefficients(a/b, nu) once.  Forces in
+ * the rolling frame. */
+void wr_creep_linear_kernel(const wrCreepDef *def, const wrCreepage *c, const wrKalkerCoeffs *k,
+                            wrCreepResult *r);
+void wr_creep_she_kernel(const wrCreepDef *def, const wrCreepage *c, const wrKalkerCoeffs *k,
+                         wrCreepResult *r);
+wrStatus wr_creep_polach_kernel(const wrCreepDef *def, const wrCreepage *c,
+                                const wrKalkerCoeffs *k, wrCreepResult *r, char *err,
+                                size_t errSize);
+wrStatus wr_creep_fastsim_kernel(const wrCreepDef *def, const wrCreepage *c,
+                                 const wrKalkerCoeffs *k, wrCreepResult *r,
+                                 unsigned char *slipMap, char *err, size_t errSize);
 /* WR_EINVAL with a message unless slipMapSize >= nx*ny of def (slipMap non-NULL). */
-wrStatus wrFastsimCheckMap_(const wrCreepDef *def, size_t slipMapSize, char *err);
+wrStatus wr_fastsim_check_map(const wrCreepDef *def, size_t slipMapSize, char *err,
+                              size_t errSize);
+
+/* profile.c: names a loaded profile after its file (profile_io.c). */
+void wr_profile_set_name(wrProfile *p, const char *name);
+
+/* The section of a tilted rail (track.c; used by geometry.c and wrRailGaugeOffset): the rail
+ * profile sampled at u = u0 + k step (the last sample at u1), each point turned by the signed
+ * inclination side * inclination toward the track centre,
+ *     y = side u cos(b) + w sin(b),  z = side u sin(b) - w cos(b)   (w the profile's depth),
+ * and stored ascending in y (the right rail's samples reversed, so that it is the left one's
+ * exact mirror).  Then the top (the highest sample, refined by golden section on the exact
+ * profile), the longest run [lo, hi] of strictly increasing y through it (steep ends may
+ * fold), and the gauge point: from the top toward the track centre to the first sample
+ * gaugeDepth below the top, refined by bisection.  At least 8 samples are needed.  Errors,
+ * prefixed by fn: WR_EINVAL (too short a profile, no gauge point), WR_ENOMEM. */
+typedef struct wrRailSection {
+    size_t n;           /* samples */
+    double *u, *y, *z;  /* n each (malloc; wr_rail_section_free), ascending in y */
+    size_t top, lo, hi; /* highest sample, the monotonic run */
+    double yTop, zTop;  /* the refined top */
+    double yGauge;      /* the refined gauge point's y (its z is zTop - gaugeDepth) */
+} wrRailSection;
+
+wrStatus wr_rail_section(const char *fn, const wrProfile *rail, wrSide side, double inclination,
+                         double step, double gaugeDepth, wrRailSection *out, char *err,
+                         size_t errSize);
+void wr_rail_section_free(wrRailSection *sec);
+
+/* Test-only (tests include this header).  Read-only view of Kalker's embedded table E.3
+ * (kalker.c): *rows = 19, each row of 14 doubles in the column order of
+ * kalker_coefficients.csv without the case column: g, a/b, C11 (nu = 0, 0.25, 0.5), C22 (..),
+ * C23 (..), C33 (..).  Rows run from a/b = 0.1 to 10. */
+const double *wr_kalker_table(int *rows);
+/* The irregularity generator's random numbers: splitmix64 (Steele, Lea & Flood, OOPSLA
+ * 2014), pure 64-bit integer arithmetic, so the stream is the same on every machine.
+ * Advances *state and returns the next output; 0 for a NULL state.  Channel c of a track
+ * with seed S uses the stream started at S ^ (0xD1B54A32D192ED03 * (c + 1)), one uniform
+ * phase 2 pi u per harmonic, u = (output >> 11) * 2^-53, harmonics in increasing
+ * wavenumber. */
+uint64_t wr_irregularity_random(uint64_t *state);
 
 #endif

@@ -51,36 +51,38 @@ typedef struct wrProfilePoint {
     double dz;        /* slope dz/dy, - */
     double d2z;       /* second derivative d2z/dy2, 1/m */
     double curvature; /* curvature, 1/m, convex positive (see above) */
+    int inside;       /* 1 when y is inside the profile's range, 0 outside (then the other
+                         fields hold the nearest end's value continued linearly, d2z = 0) */
 } wrProfilePoint;
 
 /* The analytic S1002 wheel of EN 13715 (sections A to H of wheel_rail.md, S in mm from
  * the taping line), y in [-0.070, 0.060] m.  At y = -0.070 (the flange back, section H)
  * the slope is infinite; the evaluation caps |dz| at 1e6 there. */
-wrStatus wrProfileCreateS1002(wrProfile **out, char *err);
+wrStatus wrProfileCreateS1002(wrProfile **out, char *err, size_t errSize);
 
 /* The analytic 60E1 rail head of EN 13674-1, untilted: crown R300 (centre 300 mm below the
  * top) up to |y| = 10.228 mm, R80 up to |y| = 26.0265 mm, R13 down to the tangent with the
  * 1:20 head side, the side continued down to 35 mm below the top (|y| <= 37.04 mm).
  * Head width 72 mm at the R13-side tangent.  Symmetric about y = 0. */
-wrStatus wrProfileCreate60E1(wrProfile **out, char *err);
+wrStatus wrProfileCreate60E1(wrProfile **out, char *err, size_t errSize);
 
 /* How a point profile is built. */
 typedef struct wrProfileSplineDef {
     double minSpacing; /* points closer than this in y to the previous kept point are dropped,
                           m, 0 .. 1e-3 (1e-5 m = 0.01 mm: keeps every point of the usual
                           0.1-0.4 mm files, drops near-duplicates of steep ends) */
-    int internal_;     /* set by wrDefaultProfileSplineDef; do not touch */
+    int cookie;        /* set by wrDefaultProfileSplineDef; do not change */
 } wrProfileSplineDef;
 
 wrProfileSplineDef wrDefaultProfileSplineDef(void);
 
 /* Makes a profile of the given kind (WHEEL or RAIL) from n >= 4 points (y[i], z[i]) in
  * the section coordinates above (m).  y must be strictly monotonic (ascending or
- * descending; descending data are reversed).  def may be NULL (the default).  Errors:
- * WR_EINVAL for a bad kind, n < 4, a non-finite value or non-monotonic y (the message
- * names the index). */
+ * descending; descending data are reversed).  def is made by wrDefaultProfileSplineDef.
+ * Errors: WR_EINVAL for a bad def or kind, n < 4, a non-finite value or non-monotonic y (the
+ * message names the index). */
 wrStatus wrProfileCreateFromPoints(wrProfileKind kind, const double *y, const double *z, size_t n,
-                                   const wrProfileSplineDef *def, wrProfile **out, char *err);
+                                   const wrProfileSplineDef *def, wrProfile **out, char *err, size_t errSize);
 
 /* How wrProfileLoad interprets a file. */
 typedef struct wrProfileFileDef {
@@ -93,7 +95,7 @@ typedef struct wrProfileFileDef {
     int mirrorY;               /* 1: y -> -y after the file's own transformations (0) */
     int mirrorZ;               /* 1: z -> -z after the file's own transformations (0) */
     wrProfileSplineDef spline; /* spline building (wrDefaultProfileSplineDef()) */
-    int internal_;             /* set by wrDefaultProfileFileDef; do not touch */
+    int cookie;                /* set by wrDefaultProfileFileDef; do not change */
 } wrProfileFileDef;
 
 wrProfileFileDef wrDefaultProfileFileDef(void);
@@ -117,7 +119,7 @@ wrProfileFileDef wrDefaultProfileFileDef(void);
  * Errors: WR_EIO (cannot open), WR_EFORMAT naming file and line (no points, a non-number,
  * NaN or infinity, fewer than two columns, non-monotonic y, unknown units, bad header
  * value, a header type contradicting def.kind), WR_EINVAL for a bad def. */
-wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile **out, char *err);
+wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile **out, char *err, size_t errSize);
 
 void wrProfileDestroy(wrProfile *p);
 
@@ -129,9 +131,9 @@ void wrProfileGetRange(const wrProfile *p, double *yMin, double *yMax);
 /* A short name: "S1002", "60E1", the file's base name or "points". */
 const char *wrProfileGetName(const wrProfile *p);
 
-/* Evaluates the profile at y (m).  Returns 1 when y is inside the range, 0 outside (then
- * *out holds the value at the nearest end, continued linearly, with d2z = 0). */
-int wrProfileEval(const wrProfile *p, double y, wrProfilePoint *out);
+/* Evaluates the profile at y (m) into *out; out->inside says whether y is inside the range
+ * (outside: the nearest end's value continued linearly, with d2z = 0). */
+void wrProfileEval(const wrProfile *p, double y, wrProfilePoint *out);
 
 /* The vertical coordinate z(y) alone (m), the nearest end's value continued linearly
  * outside the range. */

@@ -90,7 +90,7 @@ typedef struct wrIrregularityDef {
     double dx;                     /* sampling step [m], > 0; keep <= lambdaMin/8 for < 1 % spline
                                       amplitude error at the shortest wavelength (0.1 m) */
     uint64_t seed;                 /* random phases; the same seed gives the same track (1) */
-    int internal_;                 /* set by wrDefaultIrregularityDef; do not touch */
+    int cookie;                    /* set by wrDefaultIrregularityDef; do not change */
 } wrIrregularityDef;
 
 /* The default def: German high-speed LOW irregularity, all four channels, wavelengths
@@ -104,13 +104,6 @@ wrIrregularityDef wrDefaultIrregularityDef(void);
  * CUSTOM.  The variance of a channel is the integral of S over the synthesised band. */
 double wrIrregularityPsd(const wrIrregularityDef *def, wrIrrChannel channel, double omega);
 
-/* The generator's random numbers: splitmix64 (Steele, Lea & Flood, OOPSLA 2014), pure
- * 64-bit integer arithmetic, so the stream is the same on every machine.  Advances *state
- * and returns the next output.  Exposed so the stream can be checked against the
- * algorithm's published test vector.  Channel c of a track with seed S uses the stream
- * started at S ^ (0xD1B54A32D192ED03 * (c + 1)), one uniform phase 2 pi u per harmonic,
- * u = (output >> 11) * 2^-53, harmonics in increasing wavenumber. */
-uint64_t wrIrregularityRandom(uint64_t *state);
 
 /* ------------------------------------------------------------------------------------ */
 /* Irregularity objects                                                                  */
@@ -133,7 +126,7 @@ typedef struct wrRailIrregularity {
  * channel.  The record is periodic with period L = N dx (see `length`), so the track can
  * be evaluated at any s (it repeats).  On success *out owns new memory (free it with
  * wrIrregularityDestroy). */
-wrStatus wrIrregularityGenerate(const wrIrregularityDef *def, wrIrregularity **out, char *err);
+wrStatus wrIrregularityGenerate(const wrIrregularityDef *def, wrIrregularity **out, char *err, size_t errSize);
 
 /* How wrIrregularityLoad interprets a file. */
 typedef struct wrIrregularityLoadDef {
@@ -141,7 +134,7 @@ typedef struct wrIrregularityLoadDef {
                          1 = m, 0.001 = mm; 0 (default) = from a header comment
                          "# units: mm" or "# units: m" in the file, metres if none.
                          The distance column is always in metres. */
-    int internal_;    /* set by wrDefaultIrregularityLoadDef; do not touch */
+    int cookie;       /* set by wrDefaultIrregularityLoadDef; do not change */
 } wrIrregularityLoadDef;
 
 wrIrregularityLoadDef wrDefaultIrregularityLoadDef(void);
@@ -158,14 +151,14 @@ wrIrregularityLoadDef wrDefaultIrregularityLoadDef(void);
  * line and suggests "# units: mm").
  * The record is not periodic: evaluating outside [first s, last s] is an error. */
 wrStatus wrIrregularityLoad(const char *path, const wrIrregularityLoadDef *def,
-                            wrIrregularity **out, char *err);
+                            wrIrregularity **out, char *err, size_t errSize);
 
 /* Builds an irregularity from caller samples (n >= 3, s strictly increasing, all finite;
  * SI units).  periodic = 1 makes the record repeat with period s[n-1] - s[0] and requires
  * the last sample to equal the first in every column.  The arrays are copied. */
 wrStatus wrIrregularityFromSamples(int n, const double *s, const double *yL, const double *zL,
                                    const double *yR, const double *zR, int periodic,
-                                   wrIrregularity **out, char *err);
+                                   wrIrregularity **out, char *err, size_t errSize);
 
 void wrIrregularityDestroy(wrIrregularity *irr);
 
@@ -183,9 +176,9 @@ const double *wrIrregularitySamples(const wrIrregularity *irr, int column);
 /* Deviations, slopes and second derivatives at distance s [m], interpolated by cubic splines
  * (periodic ones for a periodic record, natural ones otherwise).  WR_EINVAL when s is not finite
  * or, for a non-periodic record, outside it (the message gives s and the record's range);
- * WR_ENUMERIC when an interpolated value is not finite. */
+ * WR_ENAN when an interpolated value is not finite. */
 wrStatus wrIrregularityEval(const wrIrregularity *irr, double s, wrRailIrregularity *out,
-                            char *err);
+                            char *err, size_t errSize);
 
 /* ------------------------------------------------------------------------------------ */
 /* Track geometry and rail frames                                                        */
@@ -195,11 +188,6 @@ wrStatus wrIrregularityEval(const wrIrregularity *irr, double s, wrRailIrregular
  * values of this enum with their own def fields, so callers that use STRAIGHT keep working. */
 typedef enum wrAlignment { WR_ALIGNMENT_STRAIGHT = 0 } wrAlignment;
 
-typedef enum wrRailSide {
-    WR_RAIL_LEFT = 0, /* the rail at +y */
-    WR_RAIL_RIGHT = 1 /* the rail at -y */
-} wrRailSide;
-
 /* Definition of a track.  Fill it with wrDefaultTrackDef(). */
 typedef struct wrTrackDef {
     wrAlignment alignment;  /* design alignment (STRAIGHT) */
@@ -208,25 +196,33 @@ typedef struct wrTrackDef {
     double gauge;           /* track gauge [m], 1.0..1.7 (1.435 m, standard gauge, EN 13848-1) */
     double railInclination; /* inclination of each rail toward the track centre [rad],
                                0..0.1 (atan(1/40) = 0.024995, the 1:40 of European track) */
+    double gaugeDepth;      /* depth below the rail top where the gauge is measured [m],
+                               0.005..0.03 (0.014 m, EN 13848-1) */
     const wrIrregularity *irregularity; /* borrowed, may be NULL (ideal track); must outlive
                                 the track.  Its s is the track's s. */
-    int internal_;                      /* set by wrDefaultTrackDef; do not touch */
+    int cookie;                         /* set by wrDefaultTrackDef; do not change */
 } wrTrackDef;
 
 wrTrackDef wrDefaultTrackDef(void);
 
 typedef struct wrTrack wrTrack;
 
-/* Checks the def and creates the track.  WR_EINVAL names a bad field. */
-wrStatus wrTrackCreate(const wrTrackDef *def, wrTrack **out, char *err);
+/* Checks the def and creates the track.  WR_EINVAL names a bad field.  The irregularity is
+ * borrowed (must outlive the track; only read). */
+wrStatus wrTrackCreate(const wrTrackDef *def, wrTrack **out, char *err, size_t errSize);
 void wrTrackDestroy(wrTrack *track);
+
+/* The track's section: gauge [m], rail inclination [rad], gauge depth [m] of its def. */
+double wrTrackGauge(const wrTrack *track);
+double wrTrackRailInclination(const wrTrack *track);
+double wrTrackGaugeDepth(const wrTrack *track);
 
 /* The frame of one rail at distance s.
  *
  * Origin p: the rail's gauge point carried up to the top-of-rail level, i.e. the design
  * point (s, +-gauge/2, 0) relative to the track origin, displaced by the irregularity
- * (y, z of that rail).  Gauge is measured between the gauge points, 14 mm below the top of
- * the rails (EN 13848-1; wrRailGaugeOffset finds a profile's gauge point).
+ * (y, z of that rail).  Gauge is measured between the gauge points, gaugeDepth below the top
+ * of the rails (EN 13848-1; wrRailGaugeOffset finds a profile's gauge point).
  *
  * Track-plane frame (t1, t2, n), right-handed, orthonormal:
  *   t1  unit tangent of the rail's line p(s): (1, y', z') normalised,
@@ -249,7 +245,7 @@ typedef struct wrRailFrame {
     double longCurvature;      /* curvature of the rail's line in its vertical plane [1/m],
                                   convex (crest) positive: -z''/(1 + z'^2)^1.5; this is
                                   wrContactCurvatures.railLongCurvature of wr_hertz.h */
-    double side;               /* +1 left rail, -1 right rail: the field side is side*t2 */
+    wrSide side;               /* the rail's side: the field side is side*t2 */
     double lateral0;           /* design lateral position of p in the track section [m]
                                   (+gauge/2 left, -gauge/2 right) */
 } wrRailFrame;
@@ -257,7 +253,7 @@ typedef struct wrRailFrame {
 /* Both rail frames at distance s [m].  Either output may be NULL.  WR_EINVAL when s is not
  * finite or outside a non-periodic irregularity record. Does not allocate. */
 wrStatus wrTrackRailFrames(const wrTrack *track, double s, wrRailFrame *left, wrRailFrame *right,
-                           char *err);
+                           char *err, size_t errSize);
 
 /* Maps a point of the ideal track cross-section (Y [m] lateral from the track centre,
  * positive left; Z [m] up from the top-of-rail plane) that moves with this rail to the
@@ -284,13 +280,14 @@ struct wrProfile;
  *             (its highest point), >= 0;
  *   *yOrigin  [m] the distance, along the track plane toward the field side, from the
  *             gauge point to the profile origin; the gauge point is the point of the gauge
- *             face (the profile's y < 0 side) `depth` [m] below the top (0.014 m,
- *             EN 13848-1; range 0.005..0.03).
- * The top is found by a 0.05 mm scan refined by golden-section search, the gauge point by
- * bisection to 1e-12 m.  WR_EINVAL for a NULL or non-rail profile or bad numbers; WR_ENUMERIC
- * when the profile's gauge side does not reach `depth` below the top. */
-wrStatus wrRailGaugeOffset(const struct wrProfile *rail, double inclination, double depth,
-                           double *yOrigin, double *zOrigin, char *err);
+ *             face (the profile's y < 0 side) gaugeDepth [m] below the top (0.005..0.03;
+ *             0.014, EN 13848-1).
+ * The same computation as the contact search's (wr_geometry.h), on the profile sampled
+ * every 0.05 mm: the top refined by golden section, the gauge point by bisection.
+ * WR_EINVAL for a NULL or non-rail profile, bad numbers, or a gauge side that does not
+ * reach gaugeDepth below the top; WR_ENAN for a non-finite result. */
+wrStatus wrRailGaugeOffset(const struct wrProfile *rail, double inclination, double gaugeDepth,
+                           double *yOrigin, double *zOrigin, char *err, size_t errSize);
 
 #ifdef __cplusplus
 }

@@ -141,7 +141,7 @@ typedef struct creepCtx {
 
 static int runCreep(void *p) {
     creepCtx *k = p;
-    if (wrCreepForces(&k->def, &k->c, &k->r, NULL, 0, NULL) != WR_OK) return 1;
+    if (wrCreepForces(&k->def, &k->c, &k->r, NULL, 0, NULL, 0) != WR_OK) return 1;
     gSink = k->r.Fy;
     return 0;
 }
@@ -167,24 +167,11 @@ typedef struct chainCtx {
     wrCreepDef creep;
     wrContactSet set; /* the search's result (reused by the chain without search) */
     wrHertzContact hertz;
+    wrHertzDampingDef damping; /* none (wrDefaultHertzDampingDef) */
     wrCreepage creepage;
     wrCreepResult r;
     int withSearch;
 } chainCtx;
-
-/* The search's contact point -> Hertz's curvatures -> the ellipse's shape (the glue every
- * caller of search + Hertz needs; field names differ between the two headers). */
-static wrStatus shapeAtPoint(const wrContactPoint *p, double Estar, wrHertzShape *shape,
-                             char *err) {
-    wrContactCurvatures cv = wrDefaultContactCurvatures();
-    cv.rollingRadius = p->rollingRadius;
-    cv.contactAngle = p->contactAngle;
-    cv.wheelProfileCurvature = p->wheelCurvature;
-    cv.railProfileCurvature = p->railCurvature;
-    double A, B;
-    wrStatus st = wrHertzCurvatures(&cv, &A, &B, err);
-    return st != WR_OK ? st : wrHertzShapeCompute(A, B, Estar, shape, err);
-}
 
 /* Hertz + creepages + creep forces for every contact point of ctx->set in overlap. */
 static int chainAfterSearch(chainCtx *k) {
@@ -194,15 +181,16 @@ static int chainAfterSearch(chainCtx *k) {
         if (p->penetration <= 0.0) continue;
         /* normal problem: curvatures -> ellipse -> force at this approach */
         wrHertzShape shape;
-        if (shapeAtPoint(p, k->Estar, &shape, NULL) != WR_OK) return 1;
-        if (wrHertzAtApproach(&shape, p->penetration, 0.0, NULL, &k->hertz, NULL) != WR_OK)
+        if (wrHertzShapeAtContact(p, 0.0, k->Estar, &shape, NULL, 0) != WR_OK) return 1;
+        if (wrHertzAtPenetration(&shape, p->penetration, 0.0, &k->damping, &k->hertz, NULL, 0) !=
+            WR_OK)
             return 1;
         /* creepages: velocity of the wheelset body at the contact point (rail frame axes =
          * world axes on the ideal track); contact frame t1 = x, n = (0, ny, nz), t2 = n x t1 */
         wrCreepKinematics kin;
         memset(&kin, 0, sizeof kin);
         double w[3] = {0.0, BENCH_V / 0.46, BENCH_YAWRATE};
-        double r[3] = {p->x, p->y - k->pose.y, p->z - k->pose.z};
+        double r[3] = {p->railX, p->railY - k->pose.y, p->railZ - k->pose.z};
         kin.vWheel[0] = BENCH_V + w[1] * r[2] - w[2] * r[1];
         kin.vWheel[1] = BENCH_VY + w[2] * r[0] - w[0] * r[2];
         kin.vWheel[2] = w[0] * r[1] - w[1] * r[0];
@@ -213,12 +201,12 @@ static int chainAfterSearch(chainCtx *k) {
         kin.t2[1] = p->nz;
         kin.t2[2] = -p->ny;
         kin.V = BENCH_V;
-        if (wrCreepages(&kin, &k->creepage, NULL) != WR_OK) return 1;
+        if (wrCreepages(&kin, &k->creepage, NULL, 0) != WR_OK) return 1;
         /* tangential problem on the Hertz ellipse */
         k->creep.a = k->hertz.a;
         k->creep.b = k->hertz.b;
         k->creep.N = k->hertz.N;
-        if (wrCreepForces(&k->creep, &k->creepage, &k->r, NULL, 0, NULL) != WR_OK) return 1;
+        if (wrCreepForces(&k->creep, &k->creepage, &k->r, NULL, 0, NULL, 0) != WR_OK) return 1;
         fy += k->r.Fy;
     }
     gSink = fy;
@@ -227,13 +215,14 @@ static int chainAfterSearch(chainCtx *k) {
 
 static int runChain(void *p) {
     chainCtx *k = p;
-    if (k->withSearch && wrWheelRailContact(k->wr, &k->pose, &k->set, NULL) != WR_OK) return 1;
+    if (k->withSearch && wrWheelRailContact(k->wr, &k->pose, &k->set, NULL, 0) != WR_OK)
+        return 1;
     return chainAfterSearch(k);
 }
 
 static int runSearch(void *p) {
     chainCtx *k = p;
-    if (wrWheelRailContact(k->wr, &k->pose, &k->set, NULL) != WR_OK) return 1;
+    if (wrWheelRailContact(k->wr, &k->pose, &k->set, NULL, 0) != WR_OK) return 1;
     gSink = k->set.minGap;
     return 0;
 }
@@ -241,25 +230,32 @@ static int runSearch(void *p) {
 /* Sets up the left wheel of the scenario and presses it in by the static load's approach. */
 static int setupChain(chainCtx *k, wrProfile **wheel, wrProfile **rail, char *err) {
     memset(k, 0, sizeof *k);
-    if (wrProfileCreateS1002(wheel, err) != WR_OK) return 1;
-    if (wrProfileCreate60E1(rail, err) != WR_OK) return 1;
+    const size_t errSize = WR_ERR_MAX;
+    if (wrProfileCreateS1002(wheel, err, errSize) != WR_OK) return 1;
+    if (wrProfileCreate60E1(rail, err, errSize) != WR_OK) return 1;
     wrGeometryDef g = wrDefaultGeometryDef();
-    if (wrWheelRailCreate(&g, *wheel, *rail, +1, &k->wr, err) != WR_OK) return 1;
-    if (wrHertzModulus(210e9, 0.28, 210e9, 0.28, &k->Estar, err) != WR_OK) return 1;
+    wrTrackDef td = wrDefaultTrackDef(); /* ideal straight track, read at creation only */
+    wrTrack *track = NULL;
+    if (wrTrackCreate(&td, &track, err, errSize) != WR_OK) return 1;
+    wrStatus st = wrWheelRailCreate(&g, track, *wheel, *rail, WR_SIDE_LEFT, &k->wr, err, errSize);
+    wrTrackDestroy(track);
+    if (st != WR_OK) return 1;
+    if (wrHertzModulus(210e9, 0.28, 210e9, 0.28, &k->Estar, err, errSize) != WR_OK) return 1;
+    k->damping = wrDefaultHertzDampingDef();
     double e0 = 0.5 * g.flangeBackSpacing + g.tapingOffset;
-    k->pose.y = e0 - 0.5 * g.gauge + BENCH_SHIFT;
+    k->pose.y = e0 - 0.5 * td.gauge + BENCH_SHIFT;
     k->pose.z = g.wheelRadius;
     k->pose.yaw = BENCH_YAW;
     /* lower the wheel until it touches, then press it in by the static load's approach */
-    if (wrWheelRailContact(k->wr, &k->pose, &k->set, err) != WR_OK) return 1;
+    if (wrWheelRailContact(k->wr, &k->pose, &k->set, err, errSize) != WR_OK) return 1;
     k->pose.z -= k->set.minGap;
-    if (wrWheelRailContact(k->wr, &k->pose, &k->set, err) != WR_OK) return 1;
+    if (wrWheelRailContact(k->wr, &k->pose, &k->set, err, errSize) != WR_OK) return 1;
     const wrContactPoint *p = &k->set.pt[k->set.main];
     wrHertzShape shape;
-    if (shapeAtPoint(p, k->Estar, &shape, err) != WR_OK) return 1;
-    double delta = shape.delta1 * pow(BENCH_LOAD, 2.0 / 3.0);
+    if (wrHertzShapeAtContact(p, 0.0, k->Estar, &shape, err, errSize) != WR_OK) return 1;
+    double delta = shape.penetration1 * pow(BENCH_LOAD, 2.0 / 3.0);
     k->pose.z -= delta / cos(p->contactAngle); /* penetration = -gap cos(gamma) */
-    if (wrWheelRailContact(k->wr, &k->pose, &k->set, err) != WR_OK) return 1;
+    if (wrWheelRailContact(k->wr, &k->pose, &k->set, err, errSize) != WR_OK) return 1;
     return 0;
 }
 
@@ -282,8 +278,8 @@ int main(int argc, char **argv) {
 
     /* reference: FASTSIM 200x200 on the spin case */
     methodSpec refSpec = {"FASTSIM 200x200", WR_CREEP_FASTSIM, 200};
-    creepCtx ref = {spinCaseDef(&refSpec), spinCaseCreepage(), {0, 0, 0, 0}};
-    if (wrCreepForces(&ref.def, &ref.c, &ref.r, NULL, 0, err) != WR_OK) {
+    creepCtx ref = {spinCaseDef(&refSpec), spinCaseCreepage(), {0, 0, 0, 0, 0}};
+    if (wrCreepForces(&ref.def, &ref.c, &ref.r, NULL, 0, err, sizeof err) != WR_OK) {
         fprintf(stderr, "bench_contact: reference FASTSIM failed: %s\n", err);
         return 1;
     }
@@ -294,8 +290,8 @@ int main(int argc, char **argv) {
            ref.r.Fy, ref.r.Fy / muN, ref.r.Fx, ref.r.Mz);
     double errF[NMETHODS], errM[NMETHODS], usCreep[NMETHODS];
     for (int m = 0; m < NMETHODS; m++) {
-        creepCtx k = {spinCaseDef(&kMethods[m]), spinCaseCreepage(), {0, 0, 0, 0}};
-        if (wrCreepForces(&k.def, &k.c, &k.r, NULL, 0, err) != WR_OK) {
+        creepCtx k = {spinCaseDef(&kMethods[m]), spinCaseCreepage(), {0, 0, 0, 0, 0}};
+        if (wrCreepForces(&k.def, &k.c, &k.r, NULL, 0, err, sizeof err) != WR_OK) {
             fprintf(stderr, "bench_contact: %s failed: %s\n", kMethods[m].name, err);
             return 1;
         }
@@ -321,7 +317,8 @@ int main(int argc, char **argv) {
            "%.0f km/h:\n  %d contact point(s); main: contact angle %.4f rad, r = %.5f m, "
            "approach %.2f um, wheel/rail curvature %.2f/%.2f 1/m\n",
            1e3 * BENCH_SHIFT, 1e3 * BENCH_YAW, 3.6 * BENCH_V, chain.set.n, cp->contactAngle,
-           cp->rollingRadius, 1e6 * cp->penetration, cp->wheelCurvature, cp->railCurvature);
+           cp->rollingRadius, 1e6 * cp->penetration, cp->wheelProfileCurvature,
+           cp->railProfileCurvature);
     printf("  Hertz: N = %.1f kN, a = %.2f mm, b = %.2f mm; creepages xi = %.2e, eta = %.2e, "
            "phi = %.3f 1/m\n",
            1e-3 * chain.hertz.N, 1e3 * chain.hertz.a, 1e3 * chain.hertz.b, chain.creepage.xi,
@@ -369,11 +366,13 @@ int main(int argc, char **argv) {
             wrWheelPose sw = chain.pose;
             sw.y = chain.pose.y - BENCH_SHIFT + sh;
             wrContactSet set;
-            int ok = wrWheelRailContact(chain.wr, &sw, &set, err) == WR_OK;
+            int ok = wrWheelRailContact(chain.wr, &sw, &set, err, sizeof err) == WR_OK;
             sw.z -= set.minGap + (pressed ? 1e-4 : 0.0);
-            ok = ok && wrWheelRailContact(chain.wr, &sw, &set, err) == WR_OK;
+            ok = ok && wrWheelRailContact(chain.wr, &sw, &set, err, sizeof err) == WR_OK;
             const wrContactPoint *q = &set.pt[set.main];
-            printf(" %s", !ok ? "err" : (q->wheelCurvature + q->railCurvature > 0.0 ? "+" : "-"));
+            printf(" %s", !ok ? "err"
+                              : (q->wheelProfileCurvature + q->railProfileCurvature > 0.0 ? "+"
+                                                                                           : "-"));
         }
         printf("\n");
     }

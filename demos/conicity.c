@@ -146,13 +146,13 @@ static wrProfile *profile(const char *name, wrProfileKind kind) {
     char err[WR_ERR_MAX] = "";
     wrStatus st;
     if (kind == WR_PROFILE_WHEEL && !strcmp(name, "s1002"))
-        st = wrProfileCreateS1002(&p, err);
+        st = wrProfileCreateS1002(&p, err, sizeof err);
     else if (kind == WR_PROFILE_RAIL && !strcmp(name, "60e1"))
-        st = wrProfileCreate60E1(&p, err);
+        st = wrProfileCreate60E1(&p, err, sizeof err);
     else {
         wrProfileFileDef d = wrDefaultProfileFileDef();
         d.kind = kind;
-        st = wrProfileLoad(name, &d, &p, err);
+        st = wrProfileLoad(name, &d, &p, err, sizeof err);
     }
     if (st != WR_OK) fprintf(stderr, "conicity: %s\n", err);
     return p;
@@ -189,17 +189,21 @@ int main(int argc, char **argv) {
         wrProfileDestroy(rail);
         return 2;
     }
+    wrTrackDef tdef = wrDefaultTrackDef(); /* an ideal straight track */
+    tdef.gauge = o.gauge * 1e-3;
+    tdef.railInclination = o.incl > 0 ? atan(1.0 / o.incl) : 0.0;
     wrGeometryDef def = wrDefaultGeometryDef();
-    def.gauge = o.gauge * 1e-3;
     def.flangeBackSpacing = o.flangeBack * 1e-3;
-    def.railInclination = o.incl > 0 ? atan(1.0 / o.incl) : 0.0;
     def.wheelRadius = o.radius * 1e-3;
     def.searchStep = o.search * 1e-3;
     def.contactBand = o.band * 1e-3;
     char err[WR_ERR_MAX] = "";
+    wrTrack *track = NULL;
     wrWheelset *ws = NULL;
-    if (wrWheelsetCreate(&def, wheel, wheel, rail, rail, &ws, err) != WR_OK) {
+    if (wrTrackCreate(&tdef, &track, err, sizeof err) != WR_OK ||
+        wrWheelsetCreate(&def, track, wheel, wheel, rail, rail, &ws, err, sizeof err) != WR_OK) {
         fprintf(stderr, "conicity: %s\n", err);
+        wrTrackDestroy(track);
         wrProfileDestroy(wheel);
         wrProfileDestroy(rail);
         return 1;
@@ -223,8 +227,8 @@ int main(int argc, char **argv) {
     for (size_t k = 0; k <= half; k++)
         yneg[k] = -y[half + k];
     double t0 = now();
-    if (wrWheelsetGeometryFunctions(ws, y + half, half + 1, rows + half, err) != WR_OK ||
-        wrWheelsetGeometryFunctions(ws, yneg, half + 1, rneg, err) != WR_OK) {
+    if (wrWheelsetGeometryFunctions(ws, y + half, half + 1, rows + half, err, sizeof err) != WR_OK ||
+        wrWheelsetGeometryFunctions(ws, yneg, half + 1, rneg, err, sizeof err) != WR_OK) {
         fprintf(stderr, "conicity: %s\n", err);
         rc = 1;
         goto shutdown;
@@ -242,15 +246,16 @@ int main(int argc, char **argv) {
         const wrGeometryRow *r = &rows[i];
         printf(
             "%.4f,%.6f,%.6f,%.6f,%.5f,%.5f,%.6f,%.6f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%d,%d,%d\n",
-            r->y * 1e3, r->z * 1e3, r->roll * 1e3, r->dr * 1e3, r->rL * 1e3, r->rR * 1e3, r->gammaL,
-            r->gammaR, r->yL * 1e3, r->yR * 1e3, r->sL * 1e3, r->sR * 1e3, r->uL * 1e3, r->uR * 1e3,
+            r->y * 1e3, r->z * 1e3, r->roll * 1e3, r->dr * 1e3, r->rollingRadiusL * 1e3,
+            r->rollingRadiusR * 1e3, r->contactAngleL, r->contactAngleR, r->trackYL * 1e3,
+            r->trackYR * 1e3, r->wheelSL * 1e3, r->wheelSR * 1e3, r->railUL * 1e3, r->railUR * 1e3,
             r->nL, r->nR, r->flangeL, r->flangeR);
     }
 
     /* output: scalars */
     double lambda = NAN, L = NAN;
     st = wrEquivalentConicity(y, dr, n, o.amplitude * 1e-3, def.wheelRadius,
-                              wrWheelsetHalfTapingDistance(ws), &lambda, &L, err);
+                              wrWheelsetHalfTapingDistance(ws), &lambda, &L, err, sizeof err);
     if (st != WR_OK) fprintf(stderr, "conicity: equivalent conicity: %s\n", err);
     double yFlange = NAN;
     for (size_t k = 0; k <= half; k++)
@@ -260,7 +265,7 @@ int main(int argc, char **argv) {
         }
     printf("# wheel %s -\n# rail %s -\n", wrProfileGetName(wheel), wrProfileGetName(rail));
     printf("# gauge %.1f mm\n# flange_back_spacing %.1f mm\n# rail_inclination %.7f rad\n", o.gauge,
-           o.flangeBack, def.railInclination);
+           o.flangeBack, wrTrackRailInclination(track));
     printf("# wheel_radius %.1f mm\n# half_taping_distance %.1f mm\n", o.radius,
            wrWheelsetHalfTapingDistance(ws) * 1e3);
     printf("# amplitude %.3f mm\n# equivalent_conicity %.4f -\n# klingel_wavelength %.3f m\n",
@@ -291,7 +296,7 @@ int main(int argc, char **argv) {
         double t1 = now();
         for (int r = 0; r < reps; r++) {
             p.y = 0.003 + 1e-6 * (r % 100);
-            wrWheelsetContact(ws, &p, &Ls, &Rs, err);
+            wrWheelsetContact(ws, &p, &Ls, &Rs, err, sizeof err);
         }
         double per = (now() - t1) / (2.0 * reps);
         printf("# contact_search_time_per_wheel %.2f us\n", per * 1e6);
@@ -301,7 +306,7 @@ int main(int argc, char **argv) {
         t1 = now();
         for (int r = 0; r < 50; r++) {
             p.y = 0.003 + 1e-6 * r;
-            wrWheelsetEquilibrium(ws, &p, NULL, NULL, err);
+            wrWheelsetEquilibrium(ws, &p, NULL, NULL, err, sizeof err);
         }
         printf("# equilibrium_solve_time %.1f us\n", (now() - t1) / 50 * 1e6);
     }
@@ -313,8 +318,8 @@ int main(int argc, char **argv) {
         FILE *f = fd >= 0 ? fdopen(fd, "w") : NULL;
         if (f) {
             for (size_t i = 0; i < n; i++)
-                fprintf(f, "%g %g %g %g\n", rows[i].y * 1e3, rows[i].dr * 1e3, rows[i].sL * 1e3,
-                        rows[i].sR * 1e3);
+                fprintf(f, "%g %g %g %g\n", rows[i].y * 1e3, rows[i].dr * 1e3, rows[i].wheelSL * 1e3,
+                        rows[i].wheelSR * 1e3);
             fclose(f);
             FILE *g = popen("gnuplot", "w");
             if (g) {
@@ -344,6 +349,7 @@ shutdown:
     free(yneg);
     free(rneg);
     wrWheelsetDestroy(ws);
+    wrTrackDestroy(track);
     wrProfileDestroy(wheel);
     wrProfileDestroy(rail);
     return rc;

@@ -104,7 +104,7 @@ static double timePerCall(const wrCreepDef *d, const wrCreepage *c) {
     int reps = 1;
     double t0 = seconds();
     while (seconds() - t0 < 2e-3 && reps < (1 << 24)) { /* warm-up, sizes the batch */
-        wrCreepForces(d, c, &r, NULL, 0, err);
+        wrCreepForces(d, c, &r, NULL, 0, err, sizeof err);
         sink += r.Fy;
         reps++;
     }
@@ -112,7 +112,7 @@ static double timePerCall(const wrCreepDef *d, const wrCreepage *c) {
     for (int s = 0; s < 21; s++) {
         double b0 = seconds();
         for (int i = 0; i < reps; i++) {
-            wrCreepForces(d, c, &r, NULL, 0, err);
+            wrCreepForces(d, c, &r, NULL, 0, err, sizeof err);
             sink += r.Fy;
         }
         t[s] = (seconds() - b0) / reps * 1e6;
@@ -128,7 +128,8 @@ static int evaluate(const opts *o, wrCreepMethod m, wrCreepage c, wrCreepResult 
     char err[WR_ERR_MAX];
     wrCreepDef d = o->def;
     d.method = m;
-    wrStatus st = wrCreepForces(&d, &c, r, m == WR_CREEP_FASTSIM ? map : NULL, mapSize, err);
+    wrStatus st =
+        wrCreepForces(&d, &c, r, m == WR_CREEP_FASTSIM ? map : NULL, mapSize, err, sizeof err);
     if (st != WR_OK) {
         fprintf(stderr, "creep: %s: %s\n", wrStatusName(st), err);
         return 1;
@@ -250,9 +251,9 @@ int main(int argc, char **argv) {
     memset(&hc, 0, sizeof hc);
     if (o.haveA) {
         wrHertzShape s;
-        wrStatus st = wrHertzModulus(o.E, o.def.nu, o.E, o.def.nu, &es, err);
-        if (st == WR_OK) st = wrHertzShapeCompute(o.A, o.B, es, &s, err);
-        if (st == WR_OK) st = wrHertzAtForce(&s, o.def.N, &hc, err);
+        wrStatus st = wrHertzModulus(o.E, o.def.nu, o.E, o.def.nu, &es, err, sizeof err);
+        if (st == WR_OK) st = wrHertzShapeCompute(o.A, o.B, es, &s, err, sizeof err);
+        if (st == WR_OK) st = wrHertzAtForce(&s, o.def.N, &hc, err, sizeof err);
         if (st != WR_OK) {
             fprintf(stderr, "creep: Hertz: %s: %s\n", wrStatusName(st), err);
             return 2;
@@ -269,14 +270,15 @@ int main(int argc, char **argv) {
 
     /* check every input first, so a bad --a is named as such, not as a bad a/b */
     wrKalkerCoeffs k;
-    if (wrCreepCheck(&o.def, &o.c, err) != WR_OK ||
-        wrKalkerCoefficients(o.def.a / o.def.b, o.def.nu, &k, err) != WR_OK) {
+    if (wrCreepDefValidate(&o.def, err, sizeof err) != WR_OK ||
+        wrCreepageValidate(&o.c, err, sizeof err) != WR_OK ||
+        wrKalkerCoefficients(o.def.a / o.def.b, o.def.nu, &k, err, sizeof err) != WR_OK) {
         fprintf(stderr, "creep: %s\n", err);
         free(map);
         return 2;
     }
     double xiC = o.def.mu * o.def.N / (o.def.a * o.def.b * o.def.G * k.c11);
-    if (!isfinite(xiC)) { /* cannot happen within wrCreepCheck's ranges; never print inf */
+    if (!isfinite(xiC)) { /* cannot happen within wrCreepDefValidate's ranges; never print inf */
         fprintf(stderr, "creep: saturation creepage xi_c = %g is not finite\n", xiC);
         free(map);
         return 2;
@@ -300,8 +302,8 @@ int main(int argc, char **argv) {
         /* ---- output ---- */
         if (o.haveA) {
             printf("Estar %.6g Pa\n", es);
-            printf("approach %.6g m\n", hc.delta);
-            printf("contact_stiffness %.6g N/m\n", hc.dNdDelta);
+            printf("approach %.6g m\n", hc.penetration);
+            printf("contact_stiffness %.6g N/m\n", hc.dNdPenetration);
             printf("peak_pressure %.6g Pa\n", hc.p0);
         }
         printf("a %.6g m\nb %.6g m\nN %.6g N\nC11 %.5f -\nC22 %.5f -\nC23 %.5f -\nC33 %.5f -\n",

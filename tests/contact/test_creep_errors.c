@@ -22,8 +22,8 @@ static void expectInvalid(wrCreepDef d, wrCreepage c, const char *word) {
     for (int m = 0; m < 4; m++) {
         d.method = (wrCreepMethod)m;
         char err[WR_ERR_MAX] = "";
-        wrCreepResult r = {12345.0, 12345.0, 12345.0, 12345.0};
-        wrStatus st = wrCreepForces(&d, &c, &r, NULL, 0, err);
+        wrCreepResult r = {12345.0, 12345.0, 12345.0, 12345.0, 0u};
+        wrStatus st = wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err);
         RT_CHECK(st == WR_EINVAL);
         RT_CHECK(strstr(err, word) != NULL);
         RT_CHECK(r.Fx == 12345.0 && r.Fy == 12345.0 && r.Mz == 12345.0);
@@ -36,19 +36,19 @@ static void expectInvalid(wrCreepDef d, wrCreepage c, const char *word) {
 static void test_bad_a(void) {
     wrCreepDef d = wrDefaultCreepDef();
     d.a = 0.0;
-    expectInvalid(d, goodCreep(), "semi-axis a");
+    expectInvalid(d, goodCreep(), "wrCreepDef.a");
     d.a = -1e-3;
-    expectInvalid(d, goodCreep(), "semi-axis a");
+    expectInvalid(d, goodCreep(), "wrCreepDef.a");
     d.a = NAN;
-    expectInvalid(d, goodCreep(), "semi-axis a");
+    expectInvalid(d, goodCreep(), "wrCreepDef.a");
 }
 
 static void test_bad_b(void) {
     wrCreepDef d = wrDefaultCreepDef();
     d.b = 0.0;
-    expectInvalid(d, goodCreep(), "semi-axis b");
+    expectInvalid(d, goodCreep(), "wrCreepDef.b");
     d.b = INFINITY;
-    expectInvalid(d, goodCreep(), "semi-axis b");
+    expectInvalid(d, goodCreep(), "wrCreepDef.b");
 }
 
 /* Finite but unphysical semi-axes below WR_CREEP_SEMI_AXIS_MIN = 1e-6 m (wr_creep.h): the
@@ -59,23 +59,23 @@ static void test_tiny_semi_axes(void) {
     wrCreepDef d = wrDefaultCreepDef();
     d.a = 1e-300;
     d.b = 1e-300;
-    expectInvalid(d, goodCreep(), "semi-axis a must be >= 1e-6 m");
+    expectInvalid(d, goodCreep(), "wrCreepDef.a = 1e-300 is out of range, expected [1e-06, inf)");
     d.a = 4e-6;
     d.b = 0.99e-6;
-    expectInvalid(d, goodCreep(), "semi-axis b must be >= 1e-6 m");
+    expectInvalid(d, goodCreep(), "wrCreepDef.b = 9.9e-07 is out of range, expected [1e-06, inf)");
     char err[WR_ERR_MAX] = "";
     wrCreepage c = goodCreep();
     wrCreepResult r;
-    RT_CHECK(wrCreepLinear(&d, &c, &r, err) == WR_EINVAL && strstr(err, "semi-axis b"));
-    RT_CHECK(wrCreepShe(&d, &c, &r, err) == WR_EINVAL && strstr(err, "semi-axis b"));
-    RT_CHECK(wrCreepPolach(&d, &c, &r, err) == WR_EINVAL && strstr(err, "semi-axis b"));
-    RT_CHECK(wrCreepFastsim(&d, &c, &r, NULL, 0, err) == WR_EINVAL && strstr(err, "semi-axis b"));
+    RT_CHECK(wrCreepLinear(&d, &c, &r, err, sizeof err) == WR_EINVAL && strstr(err, "wrCreepDef.b"));
+    RT_CHECK(wrCreepShe(&d, &c, &r, err, sizeof err) == WR_EINVAL && strstr(err, "wrCreepDef.b"));
+    RT_CHECK(wrCreepPolach(&d, &c, &r, err, sizeof err) == WR_EINVAL && strstr(err, "wrCreepDef.b"));
+    RT_CHECK(wrCreepFastsim(&d, &c, &r, NULL, 0, err, sizeof err) == WR_EINVAL && strstr(err, "wrCreepDef.b"));
     printf("  a = 4e-6, b = 0.99e-6 m: %s\n", err);
     d.a = WR_CREEP_SEMI_AXIS_MIN;
     d.b = WR_CREEP_SEMI_AXIS_MIN;
     for (int m = 0; m < 4; m++) {
         d.method = (wrCreepMethod)m;
-        RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err) == WR_OK);
+        RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_OK);
         RT_CHECK(isfinite(r.Fx) && isfinite(r.Fy) && isfinite(r.Mz));
     }
 }
@@ -90,15 +90,15 @@ static void test_bad_ratio(void) {
 static void test_bad_mu(void) {
     wrCreepDef d = wrDefaultCreepDef();
     d.mu = -0.1;
-    expectInvalid(d, goodCreep(), "friction coefficient mu");
+    expectInvalid(d, goodCreep(), "wrCreepDef.mu");
     d.mu = NAN;
-    expectInvalid(d, goodCreep(), "friction coefficient mu");
+    expectInvalid(d, goodCreep(), "wrCreepDef.mu");
 }
 
 static void test_bad_nu(void) {
     wrCreepDef d = wrDefaultCreepDef();
     d.nu = -0.01;
-    expectInvalid(d, goodCreep(), "Poisson's ratio nu");
+    expectInvalid(d, goodCreep(), "wrCreepDef.nu");
     d.nu = 0.51;
     expectInvalid(d, goodCreep(), "[0, 0.5]");
 }
@@ -106,28 +106,28 @@ static void test_bad_nu(void) {
 static void test_bad_N(void) {
     wrCreepDef d = wrDefaultCreepDef();
     d.N = -1.0;
-    expectInvalid(d, goodCreep(), "normal force N");
+    expectInvalid(d, goodCreep(), "wrCreepDef.N");
     d.N = NAN;
-    expectInvalid(d, goodCreep(), "normal force N");
+    expectInvalid(d, goodCreep(), "wrCreepDef.N");
 }
 
 static void test_bad_G(void) {
     wrCreepDef d = wrDefaultCreepDef();
     d.G = 0.0;
-    expectInvalid(d, goodCreep(), "shear modulus G");
+    expectInvalid(d, goodCreep(), "G");
 }
 
 static void test_nan_creepages(void) {
     wrCreepDef d = wrDefaultCreepDef();
     wrCreepage c = goodCreep();
     c.xi = NAN;
-    expectInvalid(d, c, "creepage xi");
+    expectInvalid(d, c, "wrCreepage.xi");
     c = goodCreep();
     c.eta = NAN;
-    expectInvalid(d, c, "creepage eta");
+    expectInvalid(d, c, "wrCreepage.eta");
     c = goodCreep();
     c.phi = INFINITY;
-    expectInvalid(d, c, "creepage phi");
+    expectInvalid(d, c, "wrCreepage.phi");
     c = goodCreep();
     c.direction = 0;
     expectInvalid(d, c, "direction");
@@ -139,19 +139,19 @@ static void test_bad_grid(void) {
     wrCreepage c = goodCreep();
     wrCreepResult r;
     d.nx = 0;
-    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err) == WR_EINVAL && strstr(err, "nx"));
+    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_EINVAL && strstr(err, "nx"));
     d.nx = 20;
     d.ny = 0;
-    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err) == WR_EINVAL && strstr(err, "ny"));
+    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_EINVAL && strstr(err, "ny"));
     d.ny = 1001;
-    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err) == WR_EINVAL && strstr(err, "ny"));
+    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_EINVAL && strstr(err, "ny"));
     /* the grid is not used by the other methods, so it is not checked for them */
     d.method = WR_CREEP_POLACH;
-    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err) == WR_OK);
+    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_OK);
     /* a grid of one cell is legal */
     d.method = WR_CREEP_FASTSIM;
     d.nx = d.ny = 1;
-    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err) == WR_OK && isfinite(r.Fx) && isfinite(r.Mz));
+    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_OK && isfinite(r.Fx) && isfinite(r.Mz));
 }
 
 static void test_bad_slip_map(void) {
@@ -160,7 +160,7 @@ static void test_bad_slip_map(void) {
     wrCreepage c = goodCreep();
     wrCreepResult r;
     unsigned char map[10];
-    RT_CHECK(wrCreepForces(&d, &c, &r, map, sizeof map, err) == WR_EINVAL &&
+    RT_CHECK(wrCreepForces(&d, &c, &r, map, sizeof map, err, sizeof err) == WR_EINVAL &&
              strstr(err, "slipMapSize"));
 }
 
@@ -170,30 +170,30 @@ static void test_bad_enums(void) {
     wrCreepage c = goodCreep();
     wrCreepResult r;
     d.method = (wrCreepMethod)7;
-    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err) == WR_EINVAL && strstr(err, "method"));
+    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_EINVAL && strstr(err, "method"));
     d = wrDefaultCreepDef();
     d.bound = (wrTractionBound)3;
-    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err) == WR_EINVAL && strstr(err, "bound"));
+    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_EINVAL && strstr(err, "bound"));
     d = wrDefaultCreepDef();
     d.method = WR_CREEP_POLACH;
     d.polachKA = 0.0;
-    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err) == WR_EINVAL && strstr(err, "polachKA"));
-    RT_CHECK(wrCreepForces(NULL, &c, &r, NULL, 0, err) == WR_EINVAL);
-    RT_CHECK(wrCreepForces(&d, NULL, &r, NULL, 0, err) == WR_EINVAL);
+    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_EINVAL && strstr(err, "polachKA"));
+    RT_CHECK(wrCreepForces(NULL, &c, &r, NULL, 0, err, sizeof err) == WR_EINVAL);
+    RT_CHECK(wrCreepForces(&d, NULL, &r, NULL, 0, err, sizeof err) == WR_EINVAL);
 }
 
 static void test_bad_kalker_input(void) {
     char err[WR_ERR_MAX];
     wrKalkerCoeffs k;
     double L[3];
-    RT_CHECK(wrKalkerCoefficients(0.05, 0.28, &k, err) == WR_EINVAL && strstr(err, "a/b"));
-    RT_CHECK(wrKalkerCoefficients(2.0, 0.6, &k, err) == WR_EINVAL && strstr(err, "nu"));
-    RT_CHECK(wrKalkerCoefficients(NAN, 0.28, &k, err) == WR_EINVAL);
-    RT_CHECK(wrKalkerCoefficients(2.0, 0.28, &k, err) == WR_OK);
-    RT_CHECK(wrFastsimFlexibilities(-1.0, 1e-3, 82e9, &k, L, err) == WR_EINVAL &&
-             strstr(err, "semi-axis a"));
-    RT_CHECK(wrFastsimFlexibilities(1e-3, 1e-3, 0.0, &k, L, err) == WR_EINVAL &&
-             strstr(err, "shear modulus G"));
+    RT_CHECK(wrKalkerCoefficients(0.05, 0.28, &k, err, sizeof err) == WR_EINVAL && strstr(err, "a/b"));
+    RT_CHECK(wrKalkerCoefficients(2.0, 0.6, &k, err, sizeof err) == WR_EINVAL && strstr(err, "nu"));
+    RT_CHECK(wrKalkerCoefficients(NAN, 0.28, &k, err, sizeof err) == WR_EINVAL);
+    RT_CHECK(wrKalkerCoefficients(2.0, 0.28, &k, err, sizeof err) == WR_OK);
+    RT_CHECK(wrFastsimFlexibilities(-1.0, 1e-3, 82e9, &k, L, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "wrFastsimFlexibilities: a"));
+    RT_CHECK(wrFastsimFlexibilities(1e-3, 1e-3, 0.0, &k, L, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "wrFastsimFlexibilities: G"));
 }
 
 static void test_bad_kinematics(void) {
@@ -201,19 +201,19 @@ static void test_bad_kinematics(void) {
     wrCreepKinematics k = {{0.01, 0, 0}, {0, 0, 0}, {0, -40, 0}, {0, 0, 0},
                            {1, 0, 0},    {0, 1, 0}, {0, 0, 1},   20.0};
     wrCreepage c;
-    RT_CHECK(wrCreepages(&k, &c, err) == WR_OK);
+    RT_CHECK(wrCreepages(&k, &c, err, sizeof err) == WR_OK);
     wrCreepKinematics b = k;
     b.V = 0.0;
-    RT_CHECK(wrCreepages(&b, &c, err) == WR_EINVAL && strstr(err, "rolling speed V"));
+    RT_CHECK(wrCreepages(&b, &c, err, sizeof err) == WR_EINVAL && strstr(err, "wrCreepKinematics.V"));
     b = k;
     b.n[2] = -1.0; /* left-handed frame */
-    RT_CHECK(wrCreepages(&b, &c, err) == WR_EINVAL && strstr(err, "orthonormal"));
+    RT_CHECK(wrCreepages(&b, &c, err, sizeof err) == WR_EINVAL && strstr(err, "orthonormal"));
     b = k;
     b.t1[0] = 1.01; /* not unit */
-    RT_CHECK(wrCreepages(&b, &c, err) == WR_EINVAL && strstr(err, "orthonormal"));
+    RT_CHECK(wrCreepages(&b, &c, err, sizeof err) == WR_EINVAL && strstr(err, "orthonormal"));
     b = k;
     b.wWheel[1] = NAN;
-    RT_CHECK(wrCreepages(&b, &c, err) == WR_EINVAL && strstr(err, "wWheel"));
+    RT_CHECK(wrCreepages(&b, &c, err, sizeof err) == WR_EINVAL && strstr(err, "wrCreepKinematics.wWheel"));
 }
 
 int main(int argc, char **argv) {

@@ -25,9 +25,9 @@ static wrCreepResult run(wrCreepMethod m, double xi, double eta, double phi) {
     c.xi = xi;
     c.eta = eta;
     c.phi = phi;
-    wrCreepResult r = {0, 0, 0, 0};
+    wrCreepResult r = {0, 0, 0, 0, 0};
     char err[WR_ERR_MAX];
-    wrStatus st = wrCreepForces(&d, &c, &r, NULL, 0, err);
+    wrStatus st = wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err);
     RT_CHECK(st == WR_OK);
     if (st != WR_OK) fprintf(stderr, "  %s\n", err);
     return r;
@@ -39,7 +39,7 @@ static void satCreep(double *xc, double *ec, double *pc) {
     wrCreepDef d = caseDef(WR_CREEP_LINEAR);
     wrKalkerCoeffs k;
     char err[WR_ERR_MAX];
-    RT_CHECK(wrKalkerCoefficients(d.a / d.b, d.nu, &k, err) == WR_OK);
+    RT_CHECK(wrKalkerCoefficients(d.a / d.b, d.nu, &k, err, sizeof err) == WR_OK);
     double muN = d.mu * d.N, ab = d.a * d.b;
     *xc = muN / (ab * d.G * k.c11);
     *ec = muN / (ab * d.G * k.c22);
@@ -136,7 +136,7 @@ static void test_polach_reduction(void) {
     c.xi = 1e-3 * xc;
     wrCreepResult r, l;
     char err[WR_ERR_MAX];
-    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err) == WR_OK);
+    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_OK);
     l = run(WR_CREEP_LINEAR, c.xi, 0, 0);
     RT_REL(r.Fx, 0.75 * l.Fx, 1e-6);
 }
@@ -190,11 +190,11 @@ static void test_interface_dispatch(void) {
     wrCreepResult r, s;
     for (int m = 0; m < 4; m++) {
         wrCreepDef d = caseDef((wrCreepMethod)m);
-        RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err) == WR_OK);
-        wrStatus st = m == 0   ? wrCreepLinear(&d, &c, &s, err)
-                      : m == 1 ? wrCreepFastsim(&d, &c, &s, NULL, 0, err)
-                      : m == 2 ? wrCreepPolach(&d, &c, &s, err)
-                               : wrCreepShe(&d, &c, &s, err);
+        RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_OK);
+        wrStatus st = m == 0   ? wrCreepLinear(&d, &c, &s, err, sizeof err)
+                      : m == 1 ? wrCreepFastsim(&d, &c, &s, NULL, 0, err, sizeof err)
+                      : m == 2 ? wrCreepPolach(&d, &c, &s, err, sizeof err)
+                               : wrCreepShe(&d, &c, &s, err, sizeof err);
         RT_CHECK(st == WR_OK);
         RT_CHECK(r.Fx == s.Fx && r.Fy == s.Fy && r.Mz == s.Mz);
         printf("  %-8s Fx = %9.1f Fy = %9.1f Mz = %8.3f\n", wrCreepMethodName((wrCreepMethod)m),

@@ -22,7 +22,7 @@ static wrCreepDef caseDef(int n, wrTractionBound bound) {
 static wrKalkerCoeffs coeffs(const wrCreepDef *d) {
     wrKalkerCoeffs k;
     char err[WR_ERR_MAX];
-    RT_CHECK(wrKalkerCoefficients(d->a / d->b, d->nu, &k, err) == WR_OK);
+    RT_CHECK(wrKalkerCoefficients(d->a / d->b, d->nu, &k, err, sizeof err) == WR_OK);
     return k;
 }
 
@@ -35,9 +35,9 @@ static wrCreepage creep(double xi, double eta, double phi) {
 }
 
 static wrCreepResult run(const wrCreepDef *d, wrCreepage c) {
-    wrCreepResult r = {0, 0, 0, 0};
+    wrCreepResult r = {0, 0, 0, 0, 0};
     char err[WR_ERR_MAX];
-    wrStatus st = wrCreepForces(d, &c, &r, NULL, 0, err);
+    wrStatus st = wrCreepForces(d, &c, &r, NULL, 0, err, sizeof err);
     RT_CHECK(st == WR_OK);
     if (st != WR_OK) fprintf(stderr, "  %s\n", err);
     return r;
@@ -58,7 +58,7 @@ static void test_linear_limit(void) {
         wrKalkerCoeffs k = coeffs(&d);
         double L[3];
         char err[WR_ERR_MAX];
-        RT_CHECK(wrFastsimFlexibilities(d.a, d.b, d.G, &k, L, err) == WR_OK);
+        RT_CHECK(wrFastsimFlexibilities(d.a, d.b, d.G, &k, L, err, sizeof err) == WR_OK);
         double a = d.a, b = d.b, G = d.G, ab = a * b, muN = d.mu * d.N;
         double xi = 1e-3 * muN / (ab * G * k.c11), eta = 1e-3 * muN / (ab * G * k.c22);
         double phi = 1e-3 * muN / (G * pow(ab, 1.5) * k.c23);
@@ -139,8 +139,8 @@ static void test_rolling_direction_exact(void) {
     kb.wWheel[0] = -k.wWheel[0];
     kb.wWheel[1] = -k.wWheel[1];
     wrCreepage c, cb;
-    RT_CHECK(wrCreepages(&k, &c, err) == WR_OK);
-    RT_CHECK(wrCreepages(&kb, &cb, err) == WR_OK);
+    RT_CHECK(wrCreepages(&k, &c, err, sizeof err) == WR_OK);
+    RT_CHECK(wrCreepages(&kb, &cb, err, sizeof err) == WR_OK);
     RT_CHECK(c.direction == 1 && cb.direction == -1);
     RT_CHECK(c.xi == cb.xi && c.eta == cb.eta && c.phi == cb.phi);
     RT_NEAR(c.xi, 0.012 / 20.0, 1e-18);
@@ -165,7 +165,7 @@ static void test_slip_map(void) {
     char err[WR_ERR_MAX];
     wrCreepResult r;
     wrCreepage c = creep(0.5 * xic, 0, 0);
-    RT_CHECK(wrCreepForces(&d, &c, &r, map, sizeof map, err) == WR_OK);
+    RT_CHECK(wrCreepForces(&d, &c, &r, map, sizeof map, err, sizeof err) == WR_OK);
     double slipArea = 0.0, area = 0.0, dy = 2.0 * d.b / d.ny;
     int changesOk = 1;
     for (int j = 0; j < d.ny; j++) {
@@ -191,7 +191,7 @@ static void test_slip_map(void) {
         printf("\n");
     }
     c = creep(1e-3 * xic, 0, 0);
-    RT_CHECK(wrCreepForces(&d, &c, &r, map, sizeof map, err) == WR_OK);
+    RT_CHECK(wrCreepForces(&d, &c, &r, map, sizeof map, err, sizeof err) == WR_OK);
     int any = 0;
     for (int i = 0; i < 12 * 9; i++)
         any |= map[i];
@@ -204,7 +204,7 @@ static void test_slip_map(void) {
     wrCreepDef f = caseDef(1000, WR_BOUND_PARABOLIC);
     f.ny = 50;
     c = creep(0.5 * xic, 0, 0);
-    RT_CHECK(wrCreepForces(&f, &c, &r, NULL, 0, err) == WR_OK);
+    RT_CHECK(wrCreepForces(&f, &c, &r, NULL, 0, err, sizeof err) == WR_OK);
     double l = 3.0 * M_PI * f.a / 32.0, sum = 0.0;
     int m = 200000;
     for (int j = 0; j < m; j++) {
@@ -229,7 +229,7 @@ static void test_simplified_theory_pure_creep(void) {
     wrKalkerCoeffs k = coeffs(&d);
     double L[3];
     char err[WR_ERR_MAX];
-    RT_CHECK(wrFastsimFlexibilities(d.a, d.b, d.G, &k, L, err) == WR_OK);
+    RT_CHECK(wrFastsimFlexibilities(d.a, d.b, d.G, &k, L, err, sizeof err) == WR_OK);
     double a = d.a, b = d.b, muN = d.mu * d.N, g0 = 2.0 * muN / (M_PI * a * b);
     double xic = muN / (a * b * d.G * k.c11);
     const double lv[4] = {0.25, 0.5, 1.0, 2.0};

@@ -10,13 +10,21 @@
 #include "wr_profile.h"
 
 static wrProfile *gWheel, *gRail;
+static wrTrack *gTrack; /* ideal straight standard-gauge track, 1:40 */
+
+/* The rail height at railY; 1 when it lies on the sampled rail (then *z is set). */
+static int railHeight(const wrWheelRail *wr, double railY, double *z) {
+    wrRailHeight h = wrWheelRailRailHeight(wr, railY);
+    if (h.inside) *z = h.railZ;
+    return h.inside;
+}
 
 static wrWheelset *standardWheelset(double band) {
     wrGeometryDef d = wrDefaultGeometryDef();
     d.contactBand = band;
     wrWheelset *ws = NULL;
     char err[WR_ERR_MAX] = "";
-    wrStatus st = wrWheelsetCreate(&d, gWheel, gWheel, gRail, gRail, &ws, err);
+    wrStatus st = wrWheelsetCreate(&d, gTrack, gWheel, gWheel, gRail, gRail, &ws, err, sizeof err);
     if (st != WR_OK) fprintf(stderr, "wheelset: %s\n", err);
     RT_CHECK(st == WR_OK && ws);
     return ws;
@@ -32,10 +40,10 @@ static wrGeometryRow *table(wrWheelset *ws, double ymax, double h, size_t *n) {
         y[i] = ((double)i - (double)half) * h;
     char err[WR_ERR_MAX] = "";
     /* from the centre outward on each side (continuation) */
-    wrStatus a = wrWheelsetGeometryFunctions(ws, y + half, half + 1, r + half, err);
+    wrStatus a = wrWheelsetGeometryFunctions(ws, y + half, half + 1, r + half, err, sizeof err);
     for (size_t k = 1; k <= half && a == WR_OK; k++) {
         double yy = y[half - k];
-        a = wrWheelsetGeometryFunctions(ws, &yy, 1, &r[half - k], err);
+        a = wrWheelsetGeometryFunctions(ws, &yy, 1, &r[half - k], err, sizeof err);
     }
     if (a != WR_OK) fprintf(stderr, "table: %s\n", err);
     RT_CHECK(a == WR_OK);
@@ -53,19 +61,19 @@ static void test_symmetry(void) {
     wrGeometryRow r[5];
     char err[WR_ERR_MAX];
     for (int i = 0; i < 5; i++)
-        RT_CHECK(wrWheelsetGeometryFunctions(ws, &ys[i], 1, &r[i], err) == WR_OK);
+        RT_CHECK(wrWheelsetGeometryFunctions(ws, &ys[i], 1, &r[i], err, sizeof err) == WR_OK);
     printf("  y = 0: dr = %.3g m, roll = %.3g rad, contact at s = %.3f mm (wheel), u = %.3f mm "
            "(rail), "
            "gamma = %.4f rad\n",
-           r[0].dr, r[0].roll, r[0].sL * 1e3, r[0].uL * 1e3, r[0].gammaL);
+           r[0].dr, r[0].roll, r[0].wheelSL * 1e3, r[0].railUL * 1e3, r[0].contactAngleL);
     RT_NEAR(r[0].dr, 0.0, 1e-12);
     RT_NEAR(r[0].roll, 0.0, 1e-12);
-    RT_NEAR(r[0].sL, r[0].sR, 1e-9);
-    RT_NEAR(r[0].yL, -r[0].yR, 1e-9);
+    RT_NEAR(r[0].wheelSL, r[0].wheelSR, 1e-9);
+    RT_NEAR(r[0].trackYL, -r[0].trackYR, 1e-9);
     for (int i = 1; i < 5; i += 2) {
         RT_NEAR(r[i].dr, -r[i + 1].dr, 1e-9);
         RT_NEAR(r[i].roll, -r[i + 1].roll, 1e-9);
-        RT_NEAR(r[i].sL, r[i + 1].sR, 1e-7);
+        RT_NEAR(r[i].wheelSL, r[i + 1].wheelSR, 1e-7);
         RT_CHECK(r[i].dr > 0);
     }
     wrWheelsetDestroy(ws);
@@ -91,7 +99,7 @@ static void test_dr_and_flange(void) {
         const wrGeometryRow *f = &r[c + (size_t)lround(yFlange / 5e-5)];
         printf("  flange contact from y = %.2f mm (dr there %.3f mm, contact angle %.3f rad); "
                "largest decrease of dr before it %.2g m\n",
-               yFlange * 1e3, f->dr * 1e3, f->gammaL, worstDrop);
+               yFlange * 1e3, f->dr * 1e3, f->contactAngleL, worstDrop);
     } else {
         printf("  no flange contact within 10 mm; largest decrease of dr %.2g m\n", worstDrop);
     }
@@ -107,11 +115,11 @@ static void test_dr_and_flange(void) {
     for (size_t i = c; i < n; i += 4) {
         wrContactSet L, R;
         p.y = r[i].y;
-        RT_CHECK(wrWheelsetEquilibrium(ws, &p, &L, &R, err) == WR_OK);
+        RT_CHECK(wrWheelsetEquilibrium(ws, &p, &L, &R, err, sizeof err) == WR_OK);
         for (int k = 0; k < L.n; k++)
-            minB = fmin(minB, L.pt[k].wheelCurvature + L.pt[k].railCurvature);
+            minB = fmin(minB, L.pt[k].wheelProfileCurvature + L.pt[k].railProfileCurvature);
         for (int k = 0; k < R.n; k++)
-            minB = fmin(minB, R.pt[k].wheelCurvature + R.pt[k].railCurvature);
+            minB = fmin(minB, R.pt[k].wheelProfileCurvature + R.pt[k].railProfileCurvature);
     }
     printf("  smallest wheel + rail curvature over 0 .. 10 mm: %.4g 1/m\n", minB);
     RT_CHECK(minB >= 0.0);
@@ -120,7 +128,7 @@ static void test_dr_and_flange(void) {
         const wrGeometryRow *q = &r[c + (size_t)lround(y / 5e-5)];
         printf("    y %4.1f mm: dr %.4f mm, gammaL %.4f, gammaR %.4f rad, roll %.3f mrad, sL %.2f "
                "mm, nL %d\n",
-               q->y * 1e3, q->dr * 1e3, q->gammaL, q->gammaR, q->roll * 1e3, q->sL * 1e3, q->nL);
+               q->y * 1e3, q->dr * 1e3, q->contactAngleL, q->contactAngleR, q->roll * 1e3, q->wheelSL * 1e3, q->nL);
     }
     free(r);
     wrWheelsetDestroy(ws);
@@ -144,7 +152,7 @@ static void test_equivalent_conicity_s1002_uic60(void) {
         }
         char err[WR_ERR_MAX] = "";
         wrStatus st = wrEquivalentConicity(y, dr, n, 0.003, 0.46, wrWheelsetHalfTapingDistance(ws),
-                                           &lam, &L, err);
+                                           &lam, &L, err, sizeof err);
         if (st != WR_OK) fprintf(stderr, "%s\n", err);
         RT_CHECK(st == WR_OK);
         printf("  table step %.2f mm: equivalent conicity at 3 mm = %.4f, wavelength %.3f m\n",
@@ -177,23 +185,23 @@ static void test_conicity_method(void) {
         y[i] = -0.010 + 5e-5 * i;
         dr[i] = 2 * 0.18 * y[i];
     }
-    RT_CHECK(wrEquivalentConicity(y, dr, N, 0.003, 0.46, 0.75, &lam, &L, err) == WR_OK);
+    RT_CHECK(wrEquivalentConicity(y, dr, N, 0.003, 0.46, 0.75, &lam, &L, err, sizeof err) == WR_OK);
     RT_REL(lam, 0.18, 1e-6);
     RT_NEAR(L, 8.70, 0.005);
     for (int i = 0; i < N; i++)
         dr[i] = 2 * (y[i] > 0 ? 0.25 : 0.10) * y[i];
-    RT_CHECK(wrEquivalentConicity(y, dr, N, 0.003, 0.46, 0.75, &lam, &L, err) == WR_OK);
+    RT_CHECK(wrEquivalentConicity(y, dr, N, 0.003, 0.46, 0.75, &lam, &L, err, sizeof err) == WR_OK);
     double Lx = M_PI * sqrt(0.46 * 0.75 / 0.25) + M_PI * sqrt(0.46 * 0.75 / 0.10);
     RT_REL(L, Lx, 1e-6);
     /* bad tables */
-    RT_CHECK(wrEquivalentConicity(y, dr, N, 0.02, 0.46, 0.75, &lam, &L, err) == WR_EINVAL);
-    RT_CHECK(wrEquivalentConicity(y, dr, N, 0.003, -1, 0.75, &lam, &L, err) == WR_EINVAL);
+    RT_CHECK(wrEquivalentConicity(y, dr, N, 0.02, 0.46, 0.75, &lam, &L, err, sizeof err) == WR_EINVAL);
+    RT_CHECK(wrEquivalentConicity(y, dr, N, 0.003, -1, 0.75, &lam, &L, err, sizeof err) == WR_EINVAL);
     for (int i = 0; i < N; i++)
         dr[i] = -y[i];
-    RT_CHECK(wrEquivalentConicity(y, dr, N, 0.003, 0.46, 0.75, &lam, &L, err) == WR_EINVAL);
+    RT_CHECK(wrEquivalentConicity(y, dr, N, 0.003, 0.46, 0.75, &lam, &L, err, sizeof err) == WR_EINVAL);
     RT_CHECK(strstr(err, "restoring") != NULL);
     y[10] = y[9];
-    RT_CHECK(wrEquivalentConicity(y, dr, N, 0.003, 0.46, 0.75, &lam, &L, err) == WR_EINVAL);
+    RT_CHECK(wrEquivalentConicity(y, dr, N, 0.003, 0.46, 0.75, &lam, &L, err, sizeof err) == WR_EINVAL);
 }
 
 /* Continuity of the contact search where the gap is flat (wheel_rail.md's warning): the
@@ -219,7 +227,7 @@ static void sweep(double band, double y0, double h, int n, double *maxStep, doub
     for (int i = 0; i <= n; i++) {
         p.y = y0 + h * i;
         wrContactSet L, R;
-        wrStatus st = wrWheelsetEquilibrium(ws, &p, &L, &R, err);
+        wrStatus st = wrWheelsetEquilibrium(ws, &p, &L, &R, err, sizeof err);
         if (st != WR_OK) {
             fprintf(stderr, "%s\n", err);
             RT_CHECK(st == WR_OK);
@@ -271,7 +279,7 @@ static void test_single_wheel(void) {
     wrGeometryDef d = wrDefaultGeometryDef();
     wrWheelRail *wr = NULL;
     char err[WR_ERR_MAX];
-    RT_CHECK(wrWheelRailCreate(&d, gWheel, gRail, 1, &wr, err) == WR_OK);
+    RT_CHECK(wrWheelRailCreate(&d, gTrack, gWheel, gRail, WR_SIDE_LEFT, &wr, err, sizeof err) == WR_OK);
     if (!wr) return;
     /* the placement maps profile points onto the sampled inclined rail: the cubic spline
        at 50 um agrees with the exact profile to 1e-8 m wherever contact can occur (|rail
@@ -282,16 +290,16 @@ static void test_single_wheel(void) {
     wrWheelRailRailPlacement(wr, &y0, &z0, &ang);
     RT_NEAR(ang, atan(1.0 / 40.0), 1e-15);
     for (double u = -0.0355; u <= 0.0355; u += 0.0005) {
-        double w = wrProfileZ(gRail, u), zr;
+        double w = wrProfileZ(gRail, u), zr = NAN;
         double yy = y0 + u * cos(ang) + w * sin(ang), zz = z0 + u * sin(ang) - w * cos(ang);
-        RT_CHECK(wrWheelRailRailHeight(wr, yy, &zr, NULL) == 1);
+        RT_CHECK(railHeight(wr, yy, &zr) == 1);
         RT_NEAR(zr, zz, 1e-8);
     }
     /* gauge point (exact profile): at y = 0 where the gauge face is gaugeDepth below the top */
     double ua = -0.037, ub = -0.026;
     for (int i = 0; i < 80; i++) {
         double um = 0.5 * (ua + ub), w = wrProfileZ(gRail, um);
-        if (z0 + um * sin(ang) - w * cos(ang) < -d.gaugeDepth)
+        if (z0 + um * sin(ang) - w * cos(ang) < -wrTrackGaugeDepth(gTrack))
             ua = um;
         else
             ub = um;
@@ -301,52 +309,57 @@ static void test_single_wheel(void) {
     double ztop = -1;
     for (double yy = 0.0; yy < 0.07; yy += 1e-6) {
         double zz;
-        if (wrWheelRailRailHeight(wr, yy, &zz, NULL) && zz > ztop) ztop = zz;
+        if (railHeight(wr, yy, &zz) && zz > ztop) ztop = zz;
     }
     RT_NEAR(ztop, 0.0, 1e-10); /* the crown R300 near its top: 1 um sampling errs by 2e-12 m */
     wrWheelsetPose wp = {0.002, 0, 0, 0};
     wrWheelset *ws = standardWheelset(2e-5);
     wrContactSet L, R, S0, S1;
-    RT_CHECK(wrWheelsetEquilibrium(ws, &wp, &L, &R, err) == WR_OK);
+    RT_CHECK(wrWheelsetEquilibrium(ws, &wp, &L, &R, err, sizeof err) == WR_OK);
     double e0 = wrWheelsetHalfTapingDistance(ws);
-    wrWheelPose pose = {wp.y + cos(wp.roll) * e0 - 0.5 * d.gauge, 0.46 + wp.z + sin(wp.roll) * e0,
+    wrWheelPose pose = {wp.y + cos(wp.roll) * e0 - 0.5 * wrTrackGauge(gTrack), 0.46 + wp.z + sin(wp.roll) * e0,
                         wp.roll, 0};
-    RT_CHECK(wrWheelRailContact(wr, &pose, &S0, err) == WR_OK);
+    RT_CHECK(wrWheelRailContact(wr, &pose, &S0, err, sizeof err) == WR_OK);
     RT_NEAR(S0.minGap, 0.0, 1e-10);
     RT_NEAR(S0.pt[S0.main].wheelS, L.pt[L.main].wheelS, 1e-12);
-    RT_NEAR(S0.pt[S0.main].y + 0.5 * d.gauge, L.pt[L.main].y, 1e-12);
+    RT_NEAR(S0.pt[S0.main].railY + 0.5 * wrTrackGauge(gTrack), L.pt[L.main].trackY, 1e-12);
+    /* both frames are filled by both calls: trackY = railY + side gauge/2, trackZ = railZ */
+    RT_CHECK(S0.pt[S0.main].trackY == S0.pt[S0.main].railY + 0.5 * wrTrackGauge(gTrack));
+    RT_CHECK(S0.pt[S0.main].trackZ == S0.pt[S0.main].railZ);
+    RT_CHECK(L.pt[L.main].trackY == L.pt[L.main].railY + 0.5 * wrTrackGauge(gTrack));
+    RT_CHECK(R.pt[R.main].trackY == R.pt[R.main].railY - 0.5 * wrTrackGauge(gTrack));
     pose.z -= 1e-4;
-    RT_CHECK(wrWheelRailContact(wr, &pose, &S1, err) == WR_OK);
+    RT_CHECK(wrWheelRailContact(wr, &pose, &S1, err, sizeof err) == WR_OK);
     const wrContactPoint *p = &S1.pt[S1.main];
     RT_NEAR(S1.minGap, S0.minGap - 1e-4, 1e-12);
     RT_NEAR(p->penetration, -p->gap * cos(p->contactAngle), 1e-15);
     RT_CHECK(p->penetration > 0);
     printf("  lowered 0.1 mm: penetration %.4f mm, contact angle %.4f rad, r = %.3f mm, "
            "wheel curvature %.3f 1/m, rail curvature %.3f 1/m, railU %.2f mm\n",
-           p->penetration * 1e3, p->contactAngle, p->rollingRadius * 1e3, p->wheelCurvature,
-           p->railCurvature, p->railU * 1e3);
+           p->penetration * 1e3, p->contactAngle, p->rollingRadius * 1e3, p->wheelProfileCurvature,
+           p->railProfileCurvature, p->railU * 1e3);
     /* the rail curvature is that of one of the analytic 60E1 arcs (R300, R80, R13) at the
        zone's deepest point, and the relative curvature is not negative there */
-    double kr = p->railCurvature;
+    double kr = p->railProfileCurvature;
     RT_CHECK(fabs(kr - 1 / 0.3) < 1e-9 || fabs(kr - 1 / 0.08) < 1e-9 ||
              fabs(kr - 1 / 0.013) < 1e-9);
-    RT_CHECK(p->wheelCurvature + kr >= 0);
+    RT_CHECK(p->wheelProfileCurvature + kr >= 0);
     /* normal: unit and tilted by the contact angle */
     RT_NEAR(p->ny * p->ny + p->nz * p->nz, 1.0, 1e-12);
     RT_NEAR(atan2(-p->ny, p->nz), p->contactAngle, 1e-12);
     /* yaw: gaps are even in the yaw, the contact lead odd */
     wrContactSet Yp, Ym;
     pose.yaw = 0.01;
-    RT_CHECK(wrWheelRailContact(wr, &pose, &Yp, err) == WR_OK);
+    RT_CHECK(wrWheelRailContact(wr, &pose, &Yp, err, sizeof err) == WR_OK);
     pose.yaw = -0.01;
-    RT_CHECK(wrWheelRailContact(wr, &pose, &Ym, err) == WR_OK);
+    RT_CHECK(wrWheelRailContact(wr, &pose, &Ym, err, sizeof err) == WR_OK);
     RT_NEAR(Yp.minGap, Ym.minGap, 1e-15);
-    RT_NEAR(Yp.pt[Yp.main].x, -Ym.pt[Ym.main].x, 1e-15);
+    RT_NEAR(Yp.pt[Yp.main].railX, -Ym.pt[Ym.main].railX, 1e-15);
     /* bad poses */
     pose.yaw = NAN;
-    RT_CHECK(wrWheelRailContact(wr, &pose, &Yp, err) == WR_EINVAL);
+    RT_CHECK(wrWheelRailContact(wr, &pose, &Yp, err, sizeof err) == WR_EINVAL);
     pose.yaw = 0.5;
-    RT_CHECK(wrWheelRailContact(wr, &pose, &Yp, err) == WR_EINVAL);
+    RT_CHECK(wrWheelRailContact(wr, &pose, &Yp, err, sizeof err) == WR_EINVAL);
     RT_CHECK(strstr(err, "yaw") != NULL);
     wrWheelRailDestroy(wr);
     wrWheelsetDestroy(ws);
@@ -360,12 +373,13 @@ static void test_single_wheel(void) {
 static double surfaceGap(const wrWheelRail *wr, const wrWheelPose *p, double r0, double slope,
                          double theta, double s, double *Yout) {
     wrProfilePoint wp;
-    if (!wrProfileEval(gWheel, s, &wp) || fabs(wp.dz) > slope) return HUGE_VAL;
+    wrProfileEval(gWheel, s, &wp);
+    if (!wp.inside || fabs(wp.dz) > slope) return HUGE_VAL;
     double R = r0 + wp.z, xw = R * sin(theta), yw = s, zw = -R * cos(theta); /* left: sigma 1 */
     double Y = sin(p->yaw) * xw + cos(p->yaw) * yw;
     double Yr = p->y + cos(p->roll) * Y - sin(p->roll) * zw;
     double Zr = p->z + sin(p->roll) * Y + cos(p->roll) * zw, zr;
-    if (!wrWheelRailRailHeight(wr, Yr, &zr, NULL)) return HUGE_VAL;
+    if (!railHeight(wr, Yr, &zr)) return HUGE_VAL;
     if (Yout) *Yout = Yr;
     return Zr - zr;
 }
@@ -429,16 +443,16 @@ static void test_yaw_brute_force(void) {
     wrGeometryDef d = wrDefaultGeometryDef();
     wrWheelRail *wr = NULL;
     char err[WR_ERR_MAX];
-    RT_CHECK(wrWheelRailCreate(&d, gWheel, gRail, 1, &wr, err) == WR_OK);
+    RT_CHECK(wrWheelRailCreate(&d, gTrack, gWheel, gRail, WR_SIDE_LEFT, &wr, err, sizeof err) == WR_OK);
     if (!wr) return;
     const double psis[2] = {0.0, 0.02};
     double offs[2] = {0, 0};
     for (int k = 0; k < 2; k++) {
         wrWheelPose pose = {0.0325 + 0.009, 0.46, 0.0, psis[k]};
         wrContactSet S;
-        RT_CHECK(wrWheelRailContact(wr, &pose, &S, err) == WR_OK);
+        RT_CHECK(wrWheelRailContact(wr, &pose, &S, err, sizeof err) == WR_OK);
         pose.z -= S.minGap; /* gaps are linear in z: touch */
-        RT_CHECK(wrWheelRailContact(wr, &pose, &S, err) == WR_OK);
+        RT_CHECK(wrWheelRailContact(wr, &pose, &S, err, sizeof err) == WR_OK);
         const wrContactPoint *p = &S.pt[S.main];
         double sb, th, Yb = NAN;
         double gb = surfaceMin(wr, &pose, d.wheelRadius, d.maxWheelSlope, &sb, &th, &Yb);
@@ -451,7 +465,7 @@ static void test_yaw_brute_force(void) {
                "theta %.5f rad (-z' psi = %.5f), Y = %.4f mm; point wheelS %.4f mm, y %.4f mm, "
                "contact angle %.3f rad, r %.4f mm (brute force R %.4f mm), x %.4f mm\n",
                psi, S.minGap, gb, tol, sb * 1e3, th, -wp.dz * psi, Yb * 1e3, p->wheelS * 1e3,
-               p->y * 1e3, p->contactAngle, p->rollingRadius * 1e3, R * 1e3, p->x * 1e3);
+               p->railY * 1e3, p->contactAngle, p->rollingRadius * 1e3, R * 1e3, p->railX * 1e3);
         RT_CHECK(p->contactAngle > d.flangeAngle); /* the case meant: flange contact */
         RT_NEAR(S.minGap, gb, tol);
         /* the lead x is first order in psi: the brute-force point's X = R sin(theta) cos(psi)
@@ -459,8 +473,8 @@ static void test_yaw_brute_force(void) {
            theta is located only to ~sqrt(machine eps) ~ 1e-8 rad by golden section */
         double Xb = R * sin(th) * cos(psi) - sb * sin(psi), tolx = 2.0 * R * pow(zp * psi, 3);
         printf("  yaw %.3f rad: lead x %.4f mm, brute force X %.4f mm (tol %.3f mm)\n", psi,
-               p->x * 1e3, Xb * 1e3, tolx * 1e3);
-        RT_NEAR(p->x, Xb, tolx + R * 1e-7);
+               p->railX * 1e3, Xb * 1e3, tolx * 1e3);
+        RT_NEAR(p->railX, Xb, tolx + R * 1e-7);
     }
     printf("  centroid - minimum along the wheel: %.4f mm at yaw 0, %.4f mm at yaw 0.02\n",
            offs[0] * 1e3, offs[1] * 1e3);
@@ -478,24 +492,24 @@ static void test_coarse_equals_full(void) {
     int cases = 0, mismatch = 0;
     for (int side = -1; side <= 1; side += 2) {
         wrWheelRail *a = NULL, *b = NULL;
-        RT_CHECK(wrWheelRailCreate(&fine, gWheel, gRail, side, &a, err) == WR_OK);
-        RT_CHECK(wrWheelRailCreate(&coarse, gWheel, gRail, side, &b, err) == WR_OK);
+        RT_CHECK(wrWheelRailCreate(&fine, gTrack, gWheel, gRail, (wrSide)side, &a, err, sizeof err) == WR_OK);
+        RT_CHECK(wrWheelRailCreate(&coarse, gTrack, gWheel, gRail, (wrSide)side, &b, err, sizeof err) == WR_OK);
         if (!a || !b) return;
         for (double dy = -0.012; dy <= 0.012; dy += 0.00037) {
             for (int r = -1; r <= 1; r++) {
                 for (int q = -1; q <= 1; q++) {
                     wrWheelPose p = {side * 0.0325 + side * dy, 0.46, 0.005 * r, 0.01 * q};
                     wrContactSet A, B;
-                    RT_CHECK(wrWheelRailContact(a, &p, &A, err) == WR_OK);
+                    RT_CHECK(wrWheelRailContact(a, &p, &A, err, sizeof err) == WR_OK);
                     /* lower the wheel to an overlap 0 .. 0.5 mm, cycling with the case */
                     p.z -= A.minGap + 1e-4 * (cases % 6);
-                    RT_CHECK(wrWheelRailContact(a, &p, &A, err) == WR_OK);
-                    RT_CHECK(wrWheelRailContact(b, &p, &B, err) == WR_OK);
+                    RT_CHECK(wrWheelRailContact(a, &p, &A, err, sizeof err) == WR_OK);
+                    RT_CHECK(wrWheelRailContact(b, &p, &B, err, sizeof err) == WR_OK);
                     cases++;
                     int same = A.n == B.n && A.main == B.main && A.minGap == B.minGap;
                     for (int k = 0; same && k < A.n; k++)
                         same = A.pt[k].wheelS == B.pt[k].wheelS && A.pt[k].gap == B.pt[k].gap &&
-                               A.pt[k].y == B.pt[k].y &&
+                               A.pt[k].railY == B.pt[k].railY &&
                                A.pt[k].contactAngle == B.pt[k].contactAngle;
                     if (!same) mismatch++;
                 }
@@ -520,7 +534,7 @@ static void test_two_points(void) {
     for (double y = 0.004; y <= 0.0075 && !found; y += 1e-5) {
         wrContactSet L, R;
         p.y = y;
-        RT_CHECK(wrWheelsetEquilibrium(ws, &p, &L, &R, err) == WR_OK);
+        RT_CHECK(wrWheelsetEquilibrium(ws, &p, &L, &R, err, sizeof err) == WR_OK);
         if (L.n >= 2) {
             found = 1;
             printf("  two-point contact at y = %.2f mm: s = %.2f mm (gamma %.3f, gap %.2g m) and "
@@ -561,7 +575,9 @@ static void test_many_zones(void) {
     }
     char err[WR_ERR_MAX] = "";
     wrProfile *wheel = NULL;
-    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_WHEEL, ys, zs, NP, NULL, &wheel, err) == WR_OK);
+    wrProfileSplineDef sd = wrDefaultProfileSplineDef();
+    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_WHEEL, ys, zs, NP, &sd, &wheel, err, sizeof err) ==
+             WR_OK);
     if (!wheel) {
         fprintf(stderr, "%s\n", err);
         return;
@@ -571,7 +587,7 @@ static void test_many_zones(void) {
     d.searchStep = 2e-5;
     d.coarseFactor = 1;
     wrWheelRail *wr = NULL;
-    RT_CHECK(wrWheelRailCreate(&d, wheel, gRail, 1, &wr, err) == WR_OK);
+    RT_CHECK(wrWheelRailCreate(&d, gTrack, wheel, gRail, WR_SIDE_LEFT, &wr, err, sizeof err) == WR_OK);
     if (!wr) {
         fprintf(stderr, "%s\n", err);
         wrProfileDestroy(wheel);
@@ -581,16 +597,16 @@ static void test_many_zones(void) {
     double ytop = 0, ztop = -1;
     for (double yy = 0.0; yy < 0.07; yy += 1e-5) {
         double zz;
-        if (wrWheelRailRailHeight(wr, yy, &zz, NULL) && zz > ztop) {
+        if (railHeight(wr, yy, &zz) && zz > ztop) {
             ztop = zz;
             ytop = yy;
         }
     }
     wrWheelPose pose = {ytop, 0.46, 0.0, 0.0};
     wrContactSet S;
-    RT_CHECK(wrWheelRailContact(wr, &pose, &S, err) == WR_OK);
+    RT_CHECK(wrWheelRailContact(wr, &pose, &S, err, sizeof err) == WR_OK);
     pose.z -= S.minGap;
-    RT_CHECK(wrWheelRailContact(wr, &pose, &S, err) == WR_OK);
+    RT_CHECK(wrWheelRailContact(wr, &pose, &S, err, sizeof err) == WR_OK);
     const wrContactPoint *m = &S.pt[S.main];
     printf("  20 zones: %d kept, main at s = %.3f mm (gap %.2e m, minGap %.2e m); kept s:", S.n,
            m->wheelS * 1e3, m->gap, S.minGap);
@@ -611,46 +627,57 @@ static void test_bad_parameters(void) {
     char err[WR_ERR_MAX] = "";
     wrWheelset *ws = NULL;
     wrGeometryDef d = wrDefaultGeometryDef();
-    d.gauge = 2.0;
-    RT_CHECK(wrWheelsetCreate(&d, gWheel, gWheel, gRail, gRail, &ws, err) == WR_EINVAL && !ws);
-    RT_CHECK(strstr(err, "gauge") != NULL);
-    d = wrDefaultGeometryDef();
-    d.railInclination = -0.1;
-    RT_CHECK(wrWheelsetCreate(&d, gWheel, gWheel, gRail, gRail, &ws, err) == WR_EINVAL);
-    RT_CHECK(strstr(err, "railInclination") != NULL);
-    d = wrDefaultGeometryDef();
+    /* the track's section is the wrTrack's: a narrow gauge does not fit the wheelset */
+    wrTrackDef td = wrDefaultTrackDef();
+    td.gauge = 1.0;
+    wrTrack *narrow = NULL;
+    RT_CHECK(wrTrackCreate(&td, &narrow, err, sizeof err) == WR_OK);
+    RT_CHECK(wrWheelsetCreate(&d, narrow, gWheel, gWheel, gRail, gRail, &ws, err, sizeof err) ==
+                 WR_EINVAL &&
+             !ws);
+    RT_CHECK(strstr(err, "wrGeometryDef.flangeBackSpacing") != NULL && strstr(err, "gauge"));
+    wrTrackDestroy(narrow);
+    RT_CHECK(wrWheelsetCreate(&d, NULL, gWheel, gWheel, gRail, gRail, &ws, err, sizeof err) ==
+                 WR_EINVAL &&
+             !ws && strstr(err, "track") != NULL);
+    RT_CHECK(wrGeometryDefValidate(NULL, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "wrGeometryDef") != NULL);
     d.wheelRadius = NAN;
-    RT_CHECK(wrWheelsetCreate(&d, gWheel, gWheel, gRail, gRail, &ws, err) == WR_EINVAL);
+    RT_CHECK(wrWheelsetCreate(&d, gTrack, gWheel, gWheel, gRail, gRail, &ws, err, sizeof err) == WR_EINVAL);
     RT_CHECK(strstr(err, "wheelRadius") != NULL);
     d = wrDefaultGeometryDef();
     d.flangeBackSpacing = 1.5;
-    RT_CHECK(wrWheelsetCreate(&d, gWheel, gWheel, gRail, gRail, &ws, err) == WR_EINVAL);
+    RT_CHECK(wrWheelsetCreate(&d, gTrack, gWheel, gWheel, gRail, gRail, &ws, err, sizeof err) == WR_EINVAL);
     RT_CHECK(strstr(err, "flangeBackSpacing") != NULL);
-    wrGeometryDef raw = {1.435, 0.014, 0.025, 1.36, 0.07, 0.46, 1e-4,
-                         1e-5,  5e-5,  5,     0.78, 8,    2e-4, 0};
-    RT_CHECK(wrWheelsetCreate(&raw, gWheel, gWheel, gRail, gRail, &ws, err) == WR_EINVAL);
+    wrGeometryDef raw = {1.36, 0.07, 0.46, 1e-4, 1e-5, 5e-5, 5, 0.78, 8, 2e-4, 0};
+    RT_CHECK(wrWheelsetCreate(&raw, gTrack, gWheel, gWheel, gRail, gRail, &ws, err, sizeof err) ==
+             WR_EINVAL);
+    RT_CHECK(strstr(err, "wrGeometryDef was not made by wrDefaultGeometryDef()") != NULL);
     d = wrDefaultGeometryDef();
     d.coarseFactor = 0;
-    RT_CHECK(wrWheelsetCreate(&d, gWheel, gWheel, gRail, gRail, &ws, err) == WR_EINVAL);
+    RT_CHECK(wrWheelsetCreate(&d, gTrack, gWheel, gWheel, gRail, gRail, &ws, err, sizeof err) == WR_EINVAL);
     RT_CHECK(strstr(err, "coarseFactor") != NULL);
     d = wrDefaultGeometryDef();
-    RT_CHECK(wrWheelsetCreate(&d, gRail, gWheel, gRail, gRail, &ws, err) == WR_EINVAL);
+    RT_CHECK(wrWheelsetCreate(&d, gTrack, gRail, gWheel, gRail, gRail, &ws, err, sizeof err) == WR_EINVAL);
     RT_CHECK(strstr(err, "wheel profile") != NULL);
     wrWheelRail *wr = NULL;
-    RT_CHECK(wrWheelRailCreate(&d, gWheel, gRail, 0, &wr, err) == WR_EINVAL && !wr);
+    RT_CHECK(wrWheelRailCreate(&d, gTrack, gWheel, gRail, (wrSide)0, &wr, err, sizeof err) == WR_EINVAL && !wr);
     RT_CHECK(strstr(err, "side") != NULL);
-    RT_CHECK(wrWheelsetCreate(&d, gWheel, gWheel, gRail, gRail, &ws, err) == WR_OK);
+    RT_CHECK(wrWheelsetCreate(&d, gTrack, gWheel, gWheel, gRail, gRail, &ws, err, sizeof err) == WR_OK);
     wrWheelsetPose p = {0.06, 0, 0, 0};
-    RT_CHECK(wrWheelsetEquilibrium(ws, &p, NULL, NULL, err) == WR_EINVAL);
+    RT_CHECK(wrWheelsetEquilibrium(ws, &p, NULL, NULL, err, sizeof err) == WR_EINVAL);
     double y = NAN;
     wrGeometryRow row;
-    RT_CHECK(wrWheelsetGeometryFunctions(ws, &y, 1, &row, err) == WR_EINVAL);
+    RT_CHECK(wrWheelsetGeometryFunctions(ws, &y, 1, &row, err, sizeof err) == WR_EINVAL);
     wrWheelsetDestroy(ws);
 }
 
 int main(int argc, char **argv) {
     char err[WR_ERR_MAX];
-    if (wrProfileCreateS1002(&gWheel, err) != WR_OK || wrProfileCreate60E1(&gRail, err) != WR_OK) {
+    wrTrackDef td = wrDefaultTrackDef();
+    if (wrProfileCreateS1002(&gWheel, err, sizeof err) != WR_OK ||
+        wrProfileCreate60E1(&gRail, err, sizeof err) != WR_OK ||
+        wrTrackCreate(&td, &gTrack, err, sizeof err) != WR_OK) {
         fprintf(stderr, "profiles: %s\n", err);
         return 1;
     }
@@ -667,5 +694,6 @@ int main(int argc, char **argv) {
     RT_RUN(test_bad_parameters);
     wrProfileDestroy(gWheel);
     wrProfileDestroy(gRail);
+    wrTrackDestroy(gTrack);
     return rtFinish();
 }

@@ -3,14 +3,17 @@
  * force-approach law, Hunt-Crossley damping and the wheel-rail order of magnitude. */
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "rtest.h"
 #include "wr_hertz.h"
 
+static wrHertzDampingDef noDamping; /* wrDefaultHertzDampingDef(), set in main */
+
 static double estarSteel(void) {
     double es = 0.0;
     char err[WR_ERR_MAX];
-    RT_CHECK(wrHertzModulus(210e9, 0.28, 210e9, 0.28, &es, err) == WR_OK);
+    RT_CHECK(wrHertzModulus(210e9, 0.28, 210e9, 0.28, &es, err, sizeof err) == WR_OK);
     return es;
 }
 
@@ -41,7 +44,7 @@ static void test_mn_spot_values(void) {
         double c = cos(theta[i] * M_PI / 180.0);
         double A = 0.7, B = A * (1.0 + c) / (1.0 - c);
         wrHertzShape s;
-        RT_CHECK(wrHertzShapeCompute(A, B, estarSteel(), &s, err) == WR_OK);
+        RT_CHECK(wrHertzShapeCompute(A, B, estarSteel(), &s, err, sizeof err) == WR_OK);
         printf("  theta = %2.0f deg: m = %.4f (table %.3f), n = %.4f (table %.3f)\n", theta[i], s.m,
                m[i], s.n, n[i]);
         RT_REL(s.m, m[i], 0.01);
@@ -59,16 +62,16 @@ static void test_circular_contact(void) {
     double aJ = cbrt(3.0 * N * R / (4.0 * es)), dJ = aJ * aJ / R;
     wrHertzShape s;
     wrHertzContact c;
-    RT_CHECK(wrHertzShapeCompute(A, A, es, &s, err) == WR_OK);
-    RT_CHECK(wrHertzAtForce(&s, N, &c, err) == WR_OK);
+    RT_CHECK(wrHertzShapeCompute(A, A, es, &s, err, sizeof err) == WR_OK);
+    RT_CHECK(wrHertzAtForce(&s, N, &c, err, sizeof err) == WR_OK);
     RT_REL(c.a, aJ, 1e-12);
     RT_REL(c.b, aJ, 1e-12);
-    RT_REL(c.delta, dJ, 1e-12);
-    RT_CHECK(wrHertzShapeCompute(A, A * (1.0 + 1e-7), es, &s, err) == WR_OK);
-    RT_CHECK(wrHertzAtForce(&s, N, &c, err) == WR_OK);
+    RT_REL(c.penetration, dJ, 1e-12);
+    RT_CHECK(wrHertzShapeCompute(A, A * (1.0 + 1e-7), es, &s, err, sizeof err) == WR_OK);
+    RT_CHECK(wrHertzAtForce(&s, N, &c, err, sizeof err) == WR_OK);
     RT_REL(c.a, aJ, 1e-6);
     RT_REL(c.b, aJ, 1e-6);
-    RT_REL(c.delta, dJ, 1e-6);
+    RT_REL(c.penetration, dJ, 1e-6);
 }
 
 /* The solved ellipse satisfies Hertz's equations, evaluated here with AGM integrals:
@@ -83,20 +86,20 @@ static void test_eccentricity_equation(void) {
         double A = 1.2, B = A * ratio[i];
         wrHertzShape s, t;
         wrHertzContact c, d;
-        RT_CHECK(wrHertzShapeCompute(A, B, es, &s, err) == WR_OK);
-        RT_CHECK(wrHertzAtForce(&s, N, &c, err) == WR_OK);
+        RT_CHECK(wrHertzShapeCompute(A, B, es, &s, err, sizeof err) == WR_OK);
+        RT_CHECK(wrHertzAtForce(&s, N, &c, err, sizeof err) == WR_OK);
         double K, E, e = s.e;
         agmKE(e, &K, &E);
         RT_REL((E / (1.0 - e * e) - K) / (K - E), ratio[i], 1e-9);
         RT_REL(c.a * c.a * c.a, 3.0 * N * (K - E) / (2.0 * M_PI * es * e * e * A), 1e-9);
         RT_REL(c.b, c.a * sqrt(1.0 - e * e), 1e-9);
-        RT_REL(c.delta, 3.0 * N * K / (2.0 * M_PI * c.a * es), 1e-9);
+        RT_REL(c.penetration, 3.0 * N * K / (2.0 * M_PI * c.a * es), 1e-9);
         /* the other orientation */
-        RT_CHECK(wrHertzShapeCompute(B, A, es, &t, err) == WR_OK);
-        RT_CHECK(wrHertzAtForce(&t, N, &d, err) == WR_OK);
+        RT_CHECK(wrHertzShapeCompute(B, A, es, &t, err, sizeof err) == WR_OK);
+        RT_CHECK(wrHertzAtForce(&t, N, &d, err, sizeof err) == WR_OK);
         RT_REL(d.a, c.b, 1e-12);
         RT_REL(d.b, c.a, 1e-12);
-        RT_REL(d.delta, c.delta, 1e-12);
+        RT_REL(d.penetration, c.penetration, 1e-12);
     }
 }
 
@@ -108,7 +111,7 @@ static void test_extreme_ratios(void) {
     double prev = 0.0;
     for (int k = -8; k <= 8; k++) {
         wrHertzShape s;
-        wrStatus st = wrHertzShapeCompute(1.0, pow(10.0, k), estarSteel(), &s, err);
+        wrStatus st = wrHertzShapeCompute(1.0, pow(10.0, k), estarSteel(), &s, err, sizeof err);
         RT_CHECK(st == WR_OK);
         if (st != WR_OK) continue;
         RT_CHECK(isfinite(s.a1) && isfinite(s.b1) && isfinite(s.C) && s.C > 0.0);
@@ -125,19 +128,19 @@ static void test_force_approach_law(void) {
     char err[WR_ERR_MAX];
     wrHertzShape s;
     wrHertzContact c, up, dn;
-    RT_CHECK(wrHertzShapeCompute(1.0, 2.5, estarSteel(), &s, err) == WR_OK);
-    RT_CHECK(wrHertzAtForce(&s, 7e4, &c, err) == WR_OK);
-    RT_REL(s.C * pow(c.delta, 1.5), 7e4, 1e-12);
+    RT_CHECK(wrHertzShapeCompute(1.0, 2.5, estarSteel(), &s, err, sizeof err) == WR_OK);
+    RT_CHECK(wrHertzAtForce(&s, 7e4, &c, err, sizeof err) == WR_OK);
+    RT_REL(s.C * pow(c.penetration, 1.5), 7e4, 1e-12);
     wrHertzContact back;
-    RT_CHECK(wrHertzAtApproach(&s, c.delta, 0.0, NULL, &back, err) == WR_OK);
+    RT_CHECK(wrHertzAtPenetration(&s, c.penetration, 0.0, &noDamping, &back, err, sizeof err) == WR_OK);
     RT_REL(back.N, 7e4, 1e-12);
     RT_REL(back.a, c.a, 1e-12);
-    double h = 1e-4 * c.delta;
-    RT_CHECK(wrHertzAtApproach(&s, c.delta + h, 0.0, NULL, &up, err) == WR_OK);
-    RT_CHECK(wrHertzAtApproach(&s, c.delta - h, 0.0, NULL, &dn, err) == WR_OK);
-    RT_REL(c.dNdDelta, (up.N - dn.N) / (2.0 * h), 1e-6);
+    double h = 1e-4 * c.penetration;
+    RT_CHECK(wrHertzAtPenetration(&s, c.penetration + h, 0.0, &noDamping, &up, err, sizeof err) == WR_OK);
+    RT_CHECK(wrHertzAtPenetration(&s, c.penetration - h, 0.0, &noDamping, &dn, err, sizeof err) == WR_OK);
+    RT_REL(c.dNdPenetration, (up.N - dn.N) / (2.0 * h), 1e-6);
     /* no contact */
-    RT_CHECK(wrHertzAtApproach(&s, -1e-6, 0.0, NULL, &back, err) == WR_OK);
+    RT_CHECK(wrHertzAtPenetration(&s, -1e-6, 0.0, &noDamping, &back, err, sizeof err) == WR_OK);
     RT_CHECK(back.N == 0.0 && back.a == 0.0);
 }
 
@@ -149,15 +152,15 @@ static void test_hunt_crossley_damping(void) {
     wrHertzContact c;
     wrHertzDampingDef def = wrDefaultHertzDampingDef();
     RT_CHECK(def.alpha == 0.0);
-    RT_CHECK(wrHuntCrossleyAlpha(0.8, 0.5, &def.alpha, err) == WR_OK);
+    RT_CHECK(wrHuntCrossleyAlpha(0.8, 0.5, &def.alpha, err, sizeof err) == WR_OK);
     RT_REL(def.alpha, 0.6, 1e-15);
-    RT_CHECK(wrHertzShapeCompute(1.0, 2.0, estarSteel(), &s, err) == WR_OK);
+    RT_CHECK(wrHertzShapeCompute(1.0, 2.0, estarSteel(), &s, err, sizeof err) == WR_OK);
     double d = 5e-5, nel = s.C * pow(d, 1.5);
-    RT_CHECK(wrHertzAtApproach(&s, d, 0.1, &def, &c, err) == WR_OK);
+    RT_CHECK(wrHertzAtPenetration(&s, d, 0.1, &def, &c, err, sizeof err) == WR_OK);
     RT_REL(c.N, nel * 1.06, 1e-12);
     RT_REL(c.Nelastic, nel, 1e-12);
-    RT_REL(c.dNdRate, nel * 0.6, 1e-12);
-    RT_CHECK(wrHertzAtApproach(&s, d, -2.0, &def, &c, err) == WR_OK); /* 1 - 1.2 < 0: separating */
+    RT_REL(c.dNdPenetrationRate, nel * 0.6, 1e-12);
+    RT_CHECK(wrHertzAtPenetration(&s, d, -2.0, &def, &c, err, sizeof err) == WR_OK); /* 1 - 1.2 < 0: separating */
     RT_CHECK(c.N == 0.0);
 }
 
@@ -179,14 +182,14 @@ static void test_wheel_rail_magnitude(void) {
     double A, B;
     wrHertzShape s;
     wrHertzContact c;
-    RT_CHECK(wrHertzCurvatures(&g, &A, &B, err) == WR_OK);
-    RT_CHECK(wrHertzShapeCompute(A, B, estarSteel(), &s, err) == WR_OK);
-    RT_CHECK(wrHertzAtForce(&s, 1e4, &c, err) == WR_OK);
+    RT_CHECK(wrHertzCurvatures(&g, &A, &B, err, sizeof err) == WR_OK);
+    RT_CHECK(wrHertzShapeCompute(A, B, estarSteel(), &s, err, sizeof err) == WR_OK);
+    RT_CHECK(wrHertzAtForce(&s, 1e4, &c, err, sizeof err) == WR_OK);
     printf("  S1002/UIC60, N = 10 kN: A = %.4f, B = %.4f 1/m, a = %.3f mm, b = %.3f mm, "
            "approach = %.4f mm (ref ~0.023), dN/ddelta = %.3g N/mm (ref ~6.6e5), p0 = %.0f MPa\n",
-           A, B, c.a * 1e3, c.b * 1e3, c.delta * 1e3, c.dNdDelta * 1e-3, c.p0 * 1e-6);
-    RT_REL(c.delta, 0.023e-3, 0.05);
-    RT_REL(c.dNdDelta * 1e-3, 6.6e5, 0.05);
+           A, B, c.a * 1e3, c.b * 1e3, c.penetration * 1e3, c.dNdPenetration * 1e-3, c.p0 * 1e-6);
+    RT_REL(c.penetration, 0.023e-3, 0.05);
+    RT_REL(c.dNdPenetration * 1e-3, 6.6e5, 0.05);
 }
 
 /* Bad input: clear WR_EINVAL, no crash, message names the quantity. */
@@ -195,47 +198,98 @@ static void test_hertz_bad_input(void) {
     wrHertzShape s;
     wrHertzContact c;
     double A, B, es;
-    RT_CHECK(wrHertzShapeCompute(0.0, 1.0, 1e11, &s, err) == WR_EINVAL &&
-             strstr(err, "curvature A"));
-    RT_CHECK(wrHertzShapeCompute(1.0, NAN, 1e11, &s, err) == WR_EINVAL &&
-             strstr(err, "curvature B"));
-    RT_CHECK(wrHertzShapeCompute(1.0, 1.0, -1.0, &s, err) == WR_EINVAL && strstr(err, "Estar"));
-    RT_CHECK(wrHertzShapeCompute(1.0, 1e9, 1e11, &s, err) == WR_EINVAL && strstr(err, "ratio"));
-    RT_CHECK(wrHertzModulus(210e9, 0.6, 210e9, 0.28, &es, err) == WR_EINVAL && strstr(err, "nu1"));
-    RT_CHECK(wrHertzShapeCompute(1.0, 2.0, 1e11, &s, err) == WR_OK);
-    RT_CHECK(wrHertzAtForce(&s, -1.0, &c, err) == WR_EINVAL && strstr(err, "normal force"));
-    RT_CHECK(wrHertzAtApproach(&s, NAN, 0.0, NULL, &c, err) == WR_EINVAL &&
-             strstr(err, "approach"));
+    RT_CHECK(wrHertzShapeCompute(0.0, 1.0, 1e11, &s, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "wrHertzShapeCompute: A"));
+    RT_CHECK(wrHertzShapeCompute(1.0, NAN, 1e11, &s, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "wrHertzShapeCompute: B"));
+    RT_CHECK(wrHertzShapeCompute(1.0, 1.0, -1.0, &s, err, sizeof err) == WR_EINVAL && strstr(err, "Estar"));
+    RT_CHECK(wrHertzShapeCompute(1.0, 1e9, 1e11, &s, err, sizeof err) == WR_EINVAL && strstr(err, "B/A"));
+    RT_CHECK(wrHertzModulus(210e9, 0.6, 210e9, 0.28, &es, err, sizeof err) == WR_EINVAL && strstr(err, "nu1"));
+    RT_CHECK(wrHertzShapeCompute(1.0, 2.0, 1e11, &s, err, sizeof err) == WR_OK);
+    RT_CHECK(wrHertzAtForce(&s, -1.0, &c, err, sizeof err) == WR_EINVAL && strstr(err, "wrHertzAtForce: N"));
+    RT_CHECK(wrHertzAtPenetration(&s, NAN, 0.0, &noDamping, &c, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "penetration"));
+    /* a damping def not made by its Default function, or none: refused, naming the type */
+    wrHertzDampingDef handMade = {0.1, 0};
+    RT_CHECK(wrHertzAtPenetration(&s, 1e-5, 0.0, &handMade, &c, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "wrHertzDampingDef was not made by wrDefaultHertzDampingDef()"));
+    RT_CHECK(wrHertzAtPenetration(&s, 1e-5, 0.0, NULL, &c, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "wrHertzDampingDef"));
     wrContactCurvatures g = wrDefaultContactCurvatures();
     g.rollingRadius = 0.46;
     g.wheelProfileCurvature = -4.0; /* concave wheel more curved than the rail: conformal */
     g.railProfileCurvature = 1.0 / 0.3;
-    RT_CHECK(wrHertzCurvatures(&g, &A, &B, err) == WR_EINVAL && strstr(err, "conformal"));
+    RT_CHECK(wrHertzCurvatures(&g, &A, &B, err, sizeof err) == WR_EINVAL && strstr(err, "conformal"));
     g.rollingRadius = 0.0;
-    RT_CHECK(wrHertzCurvatures(&g, &A, &B, err) == WR_EINVAL && strstr(err, "rollingRadius"));
+    RT_CHECK(wrHertzCurvatures(&g, &A, &B, err, sizeof err) == WR_EINVAL && strstr(err, "rollingRadius"));
 }
 
 /* Degenerate but finite input: E* outside [1e6, 1e13] Pa (wr_hertz.h) is WR_EINVAL naming
  * Estar; a load that overflows the closed forms (N = 1e308 N: 3N overflows in p0) is
- * WR_ENUMERIC, never WR_OK with NaN or inf. */
+ * WR_ENAN, never WR_OK with NaN or inf. */
 static void test_hertz_degenerate_input(void) {
     char err[WR_ERR_MAX] = "";
     wrHertzShape s;
     wrHertzContact c;
-    RT_CHECK(wrHertzShapeCompute(1.0, 2.0, 1e-300, &s, err) == WR_EINVAL && strstr(err, "Estar"));
+    RT_CHECK(wrHertzShapeCompute(1.0, 2.0, 1e-300, &s, err, sizeof err) == WR_EINVAL && strstr(err, "Estar"));
     printf("  E* = 1e-300: %s\n", err);
-    RT_CHECK(wrHertzShapeCompute(1.0, 2.0, 0.99e6, &s, err) == WR_EINVAL && strstr(err, "Estar"));
-    RT_CHECK(wrHertzShapeCompute(1.0, 2.0, 1.01e13, &s, err) == WR_EINVAL && strstr(err, "Estar"));
-    RT_CHECK(wrHertzShapeCompute(1.0, 2.0, WR_HERTZ_ESTAR_MIN, &s, err) == WR_OK);
-    RT_CHECK(wrHertzShapeCompute(1.0, 2.0, WR_HERTZ_ESTAR_MAX, &s, err) == WR_OK);
-    RT_CHECK(wrHertzShapeCompute(1.0, 2.0, estarSteel(), &s, err) == WR_OK);
-    RT_CHECK(wrHertzAtForce(&s, 1e308, &c, err) == WR_ENUMERIC && strstr(err, "not finite"));
+    RT_CHECK(wrHertzShapeCompute(1.0, 2.0, 0.99e6, &s, err, sizeof err) == WR_EINVAL && strstr(err, "Estar"));
+    RT_CHECK(wrHertzShapeCompute(1.0, 2.0, 1.01e13, &s, err, sizeof err) == WR_EINVAL && strstr(err, "Estar"));
+    RT_CHECK(wrHertzShapeCompute(1.0, 2.0, WR_HERTZ_ESTAR_MIN, &s, err, sizeof err) == WR_OK);
+    RT_CHECK(wrHertzShapeCompute(1.0, 2.0, WR_HERTZ_ESTAR_MAX, &s, err, sizeof err) == WR_OK);
+    RT_CHECK(wrHertzShapeCompute(1.0, 2.0, estarSteel(), &s, err, sizeof err) == WR_OK);
+    RT_CHECK(wrHertzAtForce(&s, 1e308, &c, err, sizeof err) == WR_ENAN && strstr(err, "not finite"));
     printf("  N = 1e308: %s\n", err);
-    RT_CHECK(wrHertzAtApproach(&s, 1e300, 0.0, NULL, &c, err) == WR_ENUMERIC);
-    RT_CHECK(wrHertzAtForce(&s, 1e4, &c, err) == WR_OK && isfinite(c.p0));
+    RT_CHECK(wrHertzAtPenetration(&s, 1e300, 0.0, &noDamping, &c, err, sizeof err) == WR_ENAN);
+    RT_CHECK(wrHertzAtForce(&s, 1e4, &c, err, sizeof err) == WR_OK && isfinite(c.p0));
+}
+
+/* wrHertzShapeAtContact is the chain contact point -> wrHertzCurvatures ->
+ * wrHertzShapeCompute, bit for bit (a tread point of S1002 on 60E1 and a flange point, with
+ * and without a vertical curve of the rail), and it passes the chain's errors on: a
+ * conformal point (concave wheel more curved than the convex rail) is WR_EINVAL naming the
+ * conformal lateral curvature, a NULL point WR_EINVAL. */
+static void test_shape_at_contact(void) {
+    char err[WR_ERR_MAX] = "";
+    wrContactPoint p;
+    memset(&p, 0, sizeof p);
+    const double cases[2][4] = {{0.4597, 0.0281, -0.9, 3.333}, {0.4860, 1.1, 45.0, 76.9}};
+    for (int k = 0; k < 2; k++) {
+        for (int curved = 0; curved < 2; curved++) {
+            double longK = curved ? 1.0 / 2000.0 : 0.0;
+            p.rollingRadius = cases[k][0];
+            p.contactAngle = cases[k][1];
+            p.wheelProfileCurvature = cases[k][2];
+            p.railProfileCurvature = cases[k][3];
+            wrContactCurvatures cv = wrDefaultContactCurvatures();
+            cv.rollingRadius = p.rollingRadius;
+            cv.contactAngle = p.contactAngle;
+            cv.wheelProfileCurvature = p.wheelProfileCurvature;
+            cv.railProfileCurvature = p.railProfileCurvature;
+            cv.railLongCurvature = longK;
+            double A, B;
+            wrHertzShape manual, glued;
+            memset(&manual, 0, sizeof manual);
+            memset(&glued, 0xff, sizeof glued);
+            RT_CHECK(wrHertzCurvatures(&cv, &A, &B, err, sizeof err) == WR_OK);
+            RT_CHECK(wrHertzShapeCompute(A, B, estarSteel(), &manual, err, sizeof err) == WR_OK);
+            RT_CHECK(wrHertzShapeAtContact(&p, longK, estarSteel(), &glued, err, sizeof err) ==
+                     WR_OK);
+            RT_CHECK(memcmp(&manual, &glued, sizeof manual) == 0);
+        }
+    }
+    p.wheelProfileCurvature = -4.0; /* concave wheel more curved than the rail: conformal */
+    p.railProfileCurvature = 1.0 / 0.3;
+    wrHertzShape s;
+    RT_CHECK(wrHertzShapeAtContact(&p, 0.0, estarSteel(), &s, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "conformal") != NULL);
+    printf("  conformal point: %s\n", err);
+    RT_CHECK(wrHertzShapeAtContact(NULL, 0.0, estarSteel(), &s, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "wrHertzShapeAtContact") != NULL);
 }
 
 int main(int argc, char **argv) {
+    noDamping = wrDefaultHertzDampingDef();
     RT_RUN(test_mn_spot_values);
     RT_RUN(test_circular_contact);
     RT_RUN(test_eccentricity_equation);
@@ -245,5 +299,6 @@ int main(int argc, char **argv) {
     RT_RUN(test_wheel_rail_magnitude);
     RT_RUN(test_hertz_bad_input);
     RT_RUN(test_hertz_degenerate_input);
+    RT_RUN(test_shape_at_contact);
     return rtFinish();
 }

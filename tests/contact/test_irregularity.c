@@ -19,9 +19,17 @@
 #include <gsl/gsl_fft_real.h>
 
 #include "rtest.h"
+#include "wr_internal.h"
 #include "wr_track.h"
 
 /* Target octave mean of the def's channel spectrum by Simpson's rule (2000 panels). */
+/* The default wrIrregularityLoadDef (units from the file). */
+static const wrIrregularityLoadDef *loadDef(void) {
+    static wrIrregularityLoadDef d;
+    d = wrDefaultIrregularityLoadDef();
+    return &d;
+}
+
 static double octaveMean(const wrIrregularityDef *d, wrIrrChannel ch, double w0, double w1) {
     int n = 2000;
     double h = (w1 - w0) / n, sum = 0.0;
@@ -54,7 +62,7 @@ static void checkSpectrum10km(wrSpectrum spectrum, uint64_t seed) {
     d.length = 10000.0;
     d.seed = seed;
     wrIrregularity *irr = NULL;
-    wrStatus st = wrIrregularityGenerate(&d, &irr, err);
+    wrStatus st = wrIrregularityGenerate(&d, &irr, err, sizeof err);
     RT_CHECK(st == WR_OK);
     if (st != WR_OK) {
         fprintf(stderr, "  %s\n", err);
@@ -69,7 +77,7 @@ static void checkSpectrum10km(wrSpectrum spectrum, uint64_t seed) {
         ch[c] = malloc(sizeof(double) * (size_t)n);
     for (long j = 0; j < n; j++) {
         wrRailIrregularity r;
-        if (wrIrregularityEval(irr, ((double)j + 0.37) * d.dx, &r, err) != WR_OK) {
+        if (wrIrregularityEval(irr, ((double)j + 0.37) * d.dx, &r, err, sizeof err) != WR_OK) {
             RT_CHECK(!"eval failed");
             break;
         }
@@ -140,7 +148,7 @@ static void test_variance_of_channels(void) {
     wrIrregularityDef d = wrDefaultIrregularityDef();
     d.length = 10000.0;
     wrIrregularity *irr = NULL;
-    RT_CHECK(wrIrregularityGenerate(&d, &irr, err) == WR_OK);
+    RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_OK);
     if (!irr) return;
     int n = wrIrregularitySampleCount(irr) - 1; /* the last repeats the first */
     const double *yL = wrIrregularitySamples(irr, 1), *zL = wrIrregularitySamples(irr, 2);
@@ -178,10 +186,10 @@ static void test_seed_repeatable(void) {
     wrIrregularityDef d = wrDefaultIrregularityDef();
     d.seed = 12345;
     wrIrregularity *a = NULL, *b = NULL, *c = NULL;
-    RT_CHECK(wrIrregularityGenerate(&d, &a, err) == WR_OK);
-    RT_CHECK(wrIrregularityGenerate(&d, &b, err) == WR_OK);
+    RT_CHECK(wrIrregularityGenerate(&d, &a, err, sizeof err) == WR_OK);
+    RT_CHECK(wrIrregularityGenerate(&d, &b, err, sizeof err) == WR_OK);
     d.seed = 12346;
-    RT_CHECK(wrIrregularityGenerate(&d, &c, err) == WR_OK);
+    RT_CHECK(wrIrregularityGenerate(&d, &c, err, sizeof err) == WR_OK);
     if (!a || !b || !c) return;
     int n = wrIrregularitySampleCount(a);
     RT_CHECK(n == wrIrregularitySampleCount(b) && n == wrIrregularitySampleCount(c));
@@ -209,7 +217,7 @@ static void test_rng_test_vector(void) {
                               9817491932198370423ull, 4593380528125082431ull,
                               16408922859458223821ull};
     for (int i = 0; i < 5; i++)
-        RT_CHECK(wrIrregularityRandom(&st) == want[i]);
+        RT_CHECK(wr_irregularity_random(&st) == want[i]);
 }
 
 /* The synthesis is the documented sum of harmonics exactly: a band holding one harmonic
@@ -226,13 +234,13 @@ static void test_single_harmonic_exact(void) {
     for (int c = 1; c < WR_IRR_CHANNELS; c++)
         d.channels[c] = 0;
     wrIrregularity *irr = NULL;
-    RT_CHECK(wrIrregularityGenerate(&d, &irr, err) == WR_OK);
+    RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_OK);
     if (!irr) {
         fprintf(stderr, "  %s\n", err);
         return;
     }
     uint64_t st = 77ull ^ (0xD1B54A32D192ED03ull * 1ull);
-    double u = (double)(wrIrregularityRandom(&st) >> 11) * (1.0 / 9007199254740992.0);
+    double u = (double)(wr_irregularity_random(&st) >> 11) * (1.0 / 9007199254740992.0);
     double W = 2.0 * M_PI * 5.0 / 100.0, dW = 2.0 * M_PI / 100.0;
     double A = sqrt(2.0 * wrIrregularityPsd(&d, WR_IRR_LEVEL, W) * dW), phi = 2.0 * M_PI * u;
     int n = wrIrregularitySampleCount(irr);
@@ -257,9 +265,9 @@ static void test_channels_independent(void) {
     wrIrregularityDef d = wrDefaultIrregularityDef();
     d.length = 200.0;
     wrIrregularity *all = NULL, *nog = NULL;
-    RT_CHECK(wrIrregularityGenerate(&d, &all, err) == WR_OK);
+    RT_CHECK(wrIrregularityGenerate(&d, &all, err, sizeof err) == WR_OK);
     d.channels[WR_IRR_GAUGE] = 0;
-    RT_CHECK(wrIrregularityGenerate(&d, &nog, err) == WR_OK);
+    RT_CHECK(wrIrregularityGenerate(&d, &nog, err, sizeof err) == WR_OK);
     if (!all || !nog) return;
     int n = wrIrregularitySampleCount(all), same = 1, zeroGauge = 1;
     for (int j = 0; j < n; j++) {
@@ -280,47 +288,47 @@ static void test_generate_bad_def(void) {
     wrIrregularity *irr = NULL;
     wrIrregularityDef d;
     memset(&d, 0, sizeof d);
-    RT_CHECK(wrIrregularityGenerate(&d, &irr, err) == WR_EINVAL && irr == NULL);
+    RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_EINVAL && irr == NULL);
     RT_CHECK(strstr(err, "wrDefaultIrregularityDef") != NULL);
     d = wrDefaultIrregularityDef();
     d.dx = -0.1;
-    RT_CHECK(wrIrregularityGenerate(&d, &irr, err) == WR_EINVAL && strstr(err, "dx") != NULL);
+    RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_EINVAL && strstr(err, "dx") != NULL);
     d = wrDefaultIrregularityDef();
     d.lambdaMin = 0.15;
-    RT_CHECK(wrIrregularityGenerate(&d, &irr, err) == WR_EINVAL &&
+    RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_EINVAL &&
              strstr(err, "lambdaMin") != NULL);
     d = wrDefaultIrregularityDef();
     d.lambdaMax = 2000.0;
-    RT_CHECK(wrIrregularityGenerate(&d, &irr, err) == WR_EINVAL &&
+    RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_EINVAL &&
              strstr(err, "lambdaMax") != NULL);
     d = wrDefaultIrregularityDef();
     d.length = NAN;
-    RT_CHECK(wrIrregularityGenerate(&d, &irr, err) == WR_EINVAL && strstr(err, "length") != NULL);
+    RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_EINVAL && strstr(err, "length") != NULL);
     d = wrDefaultIrregularityDef();
     d.spectrum = WR_SPECTRUM_CUSTOM;
     d.omegaC = 0.0;
-    RT_CHECK(wrIrregularityGenerate(&d, &irr, err) == WR_EINVAL && strstr(err, "omegaC") != NULL);
+    RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_EINVAL && strstr(err, "omegaC") != NULL);
     RT_CHECK(irr == NULL);
     /* CUSTOM amplitudes above WR_IRR_A_MAX = 1e-4 m rad (wr_track.h) are a unit mistake:
      * Av = 1e300 once gave a 5.7e150 m track */
     d = wrDefaultIrregularityDef();
     d.spectrum = WR_SPECTRUM_CUSTOM;
     d.Av = 1e300;
-    RT_CHECK(wrIrregularityGenerate(&d, &irr, err) == WR_EINVAL && strstr(err, "Av") != NULL);
+    RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_EINVAL && strstr(err, "Av") != NULL);
     printf("  Av = 1e300: %s\n", err);
     d.Av = 1.01e-4;
-    RT_CHECK(wrIrregularityGenerate(&d, &irr, err) == WR_EINVAL && strstr(err, "Av") != NULL);
+    RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_EINVAL && strstr(err, "Av") != NULL);
     d.Av = 4.032e-7;
     d.Aa = 2e-4;
-    RT_CHECK(wrIrregularityGenerate(&d, &irr, err) == WR_EINVAL && strstr(err, "Aa") != NULL);
+    RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_EINVAL && strstr(err, "Aa") != NULL);
     d.Aa = 2.119e-7;
     d.Ag = 1e10;
-    RT_CHECK(wrIrregularityGenerate(&d, &irr, err) == WR_EINVAL && strstr(err, "Ag") != NULL);
+    RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_EINVAL && strstr(err, "Ag") != NULL);
     RT_CHECK(irr == NULL);
     /* the bound itself is accepted */
     d.Ag = WR_IRR_A_MAX;
     d.length = 200.0;
-    RT_CHECK(wrIrregularityGenerate(&d, &irr, err) == WR_OK && irr != NULL);
+    RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_OK && irr != NULL);
     wrIrregularityDestroy(irr);
 }
 
@@ -345,7 +353,7 @@ static void checkGood(const wrIrregularity *irr) {
     /* the spline passes through its knots: at s = 1.0 the values read back exactly up to
      * round-off of the spline's own arithmetic */
     wrRailIrregularity r;
-    RT_CHECK(wrIrregularityEval(irr, 1.0, &r, NULL) == WR_OK);
+    RT_CHECK(wrIrregularityEval(irr, 1.0, &r, NULL, 0) == WR_OK);
     RT_NEAR(r.yL, 0.002, 1e-15);
     RT_NEAR(r.zR, 0.0005, 1e-15);
 }
@@ -353,7 +361,7 @@ static void checkGood(const wrIrregularity *irr) {
 static void test_read_good_metres(void) {
     char err[WR_ERR_MAX] = "";
     wrIrregularity *irr = NULL;
-    wrStatus st = wrIrregularityLoad(DATA("irr_good_m.txt"), NULL, &irr, err);
+    wrStatus st = wrIrregularityLoad(DATA("irr_good_m.txt"), loadDef(), &irr, err, sizeof err);
     RT_CHECK(st == WR_OK);
     if (st != WR_OK) {
         fprintf(stderr, "  %s\n", err);
@@ -368,7 +376,7 @@ static void test_read_good_metres(void) {
 static void test_read_good_millimetres(void) {
     char err[WR_ERR_MAX] = "";
     wrIrregularity *irr = NULL;
-    wrStatus st = wrIrregularityLoad(DATA("irr_good_mm.txt"), NULL, &irr, err);
+    wrStatus st = wrIrregularityLoad(DATA("irr_good_mm.txt"), loadDef(), &irr, err, sizeof err);
     RT_CHECK(st == WR_OK);
     if (st != WR_OK) {
         fprintf(stderr, "  %s\n", err);
@@ -381,13 +389,13 @@ static void test_read_good_millimetres(void) {
     wrIrregularityLoadDef ld = wrDefaultIrregularityLoadDef();
     ld.unitScale = 0.01;
     irr = NULL;
-    RT_CHECK(wrIrregularityLoad(DATA("irr_good_mm.txt"), &ld, &irr, err) == WR_OK);
+    RT_CHECK(wrIrregularityLoad(DATA("irr_good_mm.txt"), &ld, &irr, err, sizeof err) == WR_OK);
     if (irr) RT_CHECK(wrIrregularitySamples(irr, 1)[0] == 0.01);
     wrIrregularityDestroy(irr);
     /* read as metres, its 1..2.5 "m" deviations exceed the 0.1 m plausibility bound */
     ld.unitScale = 1.0;
     irr = NULL;
-    RT_CHECK(wrIrregularityLoad(DATA("irr_good_mm.txt"), &ld, &irr, err) == WR_EFORMAT);
+    RT_CHECK(wrIrregularityLoad(DATA("irr_good_mm.txt"), &ld, &irr, err, sizeof err) == WR_EFORMAT);
     RT_CHECK(irr == NULL && strstr(err, ":4: column 2 (yL)") && strstr(err, "# units: mm"));
 }
 
@@ -396,7 +404,7 @@ static void test_read_good_millimetres(void) {
 static void expectLoadError(const char *path, wrStatus want, const char *fragment) {
     char err[WR_ERR_MAX] = "";
     wrIrregularity *irr = NULL;
-    wrStatus st = wrIrregularityLoad(path, NULL, &irr, err);
+    wrStatus st = wrIrregularityLoad(path, loadDef(), &irr, err, sizeof err);
     printf("  %s -> %s: %s\n", strrchr(path, '/') + 1, wrStatusName(st), err);
     RT_CHECK(st == want);
     RT_CHECK(irr == NULL);
@@ -439,18 +447,18 @@ static void test_read_mm_without_units(void) {
 
 /* Eval checks its outputs: caller samples of +-1e308 (finite, accepted by
  * wrIrregularityFromSamples, which takes SI values as given) overflow the spline, and
- * Eval must say WR_ENUMERIC instead of returning NaN. */
+ * Eval must say WR_ENAN instead of returning NaN. */
 static void test_eval_not_finite(void) {
     char err[WR_ERR_MAX] = "";
     const double s[4] = {0.0, 1.0, 2.0, 3.0}, y[4] = {0.0, 1e308, -1e308, 0.0};
     const double z[4] = {0.0, 0.0, 0.0, 0.0};
     wrIrregularity *irr = NULL;
-    RT_CHECK(wrIrregularityFromSamples(4, s, y, z, z, z, 0, &irr, err) == WR_OK);
+    RT_CHECK(wrIrregularityFromSamples(4, s, y, z, z, z, 0, &irr, err, sizeof err) == WR_OK);
     if (!irr) return;
     wrRailIrregularity r;
-    wrStatus st = wrIrregularityEval(irr, 1.5, &r, err);
+    wrStatus st = wrIrregularityEval(irr, 1.5, &r, err, sizeof err);
     printf("  samples +-1e308, s = 1.5 m -> %s: %s\n", wrStatusName(st), err);
-    RT_CHECK(st == WR_ENUMERIC && strstr(err, "not finite") != NULL);
+    RT_CHECK(st == WR_ENAN && strstr(err, "not finite") != NULL);
     wrIrregularityDestroy(irr);
 }
 
@@ -463,12 +471,12 @@ static void test_read_unknown_units(void) {
 static void test_eval_outside_record(void) {
     char err[WR_ERR_MAX] = "";
     wrIrregularity *irr = NULL;
-    RT_CHECK(wrIrregularityLoad(DATA("irr_good_m.txt"), NULL, &irr, err) == WR_OK);
+    RT_CHECK(wrIrregularityLoad(DATA("irr_good_m.txt"), loadDef(), &irr, err, sizeof err) == WR_OK);
     if (!irr) return;
     wrRailIrregularity r;
-    RT_CHECK(wrIrregularityEval(irr, 2.5, &r, err) == WR_EINVAL);
+    RT_CHECK(wrIrregularityEval(irr, 2.5, &r, err, sizeof err) == WR_EINVAL);
     RT_CHECK(strstr(err, "outside") != NULL);
-    RT_CHECK(wrIrregularityEval(irr, NAN, &r, err) == WR_EINVAL);
+    RT_CHECK(wrIrregularityEval(irr, NAN, &r, err, sizeof err) == WR_EINVAL);
     wrIrregularityDestroy(irr);
 }
 
@@ -484,7 +492,7 @@ static void test_periodic_wrap(void) {
         z[j] = j == 6 ? 2e-3 : 2e-3 * cos(2.0 * M_PI * j / 6.0);
     }
     wrIrregularity *irr = NULL;
-    RT_CHECK(wrIrregularityFromSamples(7, s, y, z, y, z, 1, &irr, err) == WR_OK);
+    RT_CHECK(wrIrregularityFromSamples(7, s, y, z, y, z, 1, &irr, err, sizeof err) == WR_OK);
     if (!irr) {
         fprintf(stderr, "  %s\n", err);
         return;
@@ -493,7 +501,7 @@ static void test_periodic_wrap(void) {
     const double at[6] = {0.7, s[6], 1.3, -0.5, 0.1 + 6.0 * 0.6, 0.1 - 1000.0 * 0.6};
     for (int i = 0; i < 6; i++) {
         wrRailIrregularity r;
-        RT_CHECK(wrIrregularityEval(irr, at[i], &r, err) == WR_OK);
+        RT_CHECK(wrIrregularityEval(irr, at[i], &r, err, sizeof err) == WR_OK);
         /* every one of these is a copy of the first knot, up to the wrap's round-off
          * (1e3 periods: |s| ~ 600 m, ulp 1e-13 m times slope 1e-2) */
         RT_NEAR(r.yL, 0.0, 1e-12);
@@ -502,7 +510,7 @@ static void test_periodic_wrap(void) {
     /* the last knot of a periodic record must equal its first */
     z[6] = 2.1e-3;
     wrIrregularity *bad = NULL;
-    RT_CHECK(wrIrregularityFromSamples(7, s, y, z, y, z, 1, &bad, err) == WR_EINVAL && !bad);
+    RT_CHECK(wrIrregularityFromSamples(7, s, y, z, y, z, 1, &bad, err, sizeof err) == WR_EINVAL && !bad);
     wrIrregularityDestroy(irr);
 }
 

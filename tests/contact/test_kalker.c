@@ -6,6 +6,7 @@
 #include <stdlib.h>
 
 #include "rtest.h"
+#include "wr_internal.h"
 #include "wr_creep.h"
 
 /* Every number of tests/data/kalker_coefficients.csv (a copy of the reference file) equals
@@ -16,7 +17,7 @@ static void test_table_matches_file(void) {
     RT_CHECK(f != NULL);
     if (!f) return;
     int rows = 0;
-    const double *t = wrKalkerTable(&rows);
+    const double *t = wr_kalker_table(&rows);
     RT_CHECK(rows == 19);
     char line[1024];
     int r = 0, mismatches = 0;
@@ -40,7 +41,7 @@ static void test_table_matches_file(void) {
 static void test_worked_coefficients(void) {
     char err[WR_ERR_MAX];
     wrKalkerCoeffs c;
-    RT_CHECK(wrKalkerCoefficients(2.0, 0.28, &c, err) == WR_OK);
+    RT_CHECK(wrKalkerCoefficients(2.0, 0.28, &c, err, sizeof err) == WR_OK);
     printf("  nu = 0.28, a/b = 2: C11 = %.5f C22 = %.5f C23 = %.5f C33 = %.5f\n", c.c11, c.c22,
            c.c23, c.c33);
     RT_NEAR(c.c11, 5.2037, 5e-5);
@@ -55,13 +56,13 @@ static void test_worked_coefficients(void) {
 static void test_interpolation_nodes(void) {
     char err[WR_ERR_MAX];
     int rows = 0;
-    const double *t = wrKalkerTable(&rows);
+    const double *t = wr_kalker_table(&rows);
     const double nus[3] = {0.0, 0.25, 0.5};
     for (int r = 0; r < rows; r++) {
         double g = t[r * 14], ab = t[r * 14 + 1] <= 1.0 ? g : 1.0 / g;
         for (int j = 0; j < 3; j++) {
             wrKalkerCoeffs c;
-            RT_CHECK(wrKalkerCoefficients(ab, nus[j], &c, err) == WR_OK);
+            RT_CHECK(wrKalkerCoefficients(ab, nus[j], &c, err, sizeof err) == WR_OK);
             RT_REL(c.c11, t[r * 14 + 2 + j], 1e-12);
             RT_REL(c.c22, t[r * 14 + 5 + j], 1e-12);
             RT_REL(c.c23, t[r * 14 + 8 + j], 1e-12);
@@ -69,16 +70,16 @@ static void test_interpolation_nodes(void) {
         }
     }
     wrKalkerCoeffs lo, mid, hi;
-    RT_CHECK(wrKalkerCoefficients(2.0, 0.28, &lo, err) == WR_OK);
-    RT_CHECK(wrKalkerCoefficients(2.2, 0.28, &mid, err) == WR_OK);
-    RT_CHECK(wrKalkerCoefficients(2.5, 0.28, &hi, err) == WR_OK);
+    RT_CHECK(wrKalkerCoefficients(2.0, 0.28, &lo, err, sizeof err) == WR_OK);
+    RT_CHECK(wrKalkerCoefficients(2.2, 0.28, &mid, err, sizeof err) == WR_OK);
+    RT_CHECK(wrKalkerCoefficients(2.5, 0.28, &hi, err, sizeof err) == WR_OK);
     RT_CHECK(mid.c11 > lo.c11 && mid.c11 < hi.c11);
     RT_CHECK(mid.c23 > lo.c23 && mid.c23 < hi.c23);
     RT_CHECK(mid.c33 < lo.c33 && mid.c33 > hi.c33);
     /* continuity across a/b = 1 where the table switches from g = a/b to g = b/a */
     wrKalkerCoeffs l1, r1;
-    RT_CHECK(wrKalkerCoefficients(1.0 - 1e-9, 0.3, &l1, err) == WR_OK);
-    RT_CHECK(wrKalkerCoefficients(1.0 + 1e-9, 0.3, &r1, err) == WR_OK);
+    RT_CHECK(wrKalkerCoefficients(1.0 - 1e-9, 0.3, &l1, err, sizeof err) == WR_OK);
+    RT_CHECK(wrKalkerCoefficients(1.0 + 1e-9, 0.3, &r1, err, sizeof err) == WR_OK);
     RT_REL(l1.c11, r1.c11, 1e-8);
     RT_REL(l1.c33, r1.c33, 1e-8);
 }
@@ -90,8 +91,8 @@ static void test_worked_flexibilities(void) {
     char err[WR_ERR_MAX];
     wrKalkerCoeffs c;
     double L[3];
-    RT_CHECK(wrKalkerCoefficients(2.0, 0.28, &c, err) == WR_OK);
-    RT_CHECK(wrFastsimFlexibilities(8e-3, 4e-3, 82e9, &c, L, err) == WR_OK);
+    RT_CHECK(wrKalkerCoefficients(2.0, 0.28, &c, err, sizeof err) == WR_OK);
+    RT_CHECK(wrFastsimFlexibilities(8e-3, 4e-3, 82e9, &c, L, err, sizeof err) == WR_OK);
     printf("  L1 = %.5e, L2 = %.5e, L3 = %.5e mm^3/N\n", L[0] * 1e9, L[1] * 1e9, L[2] * 1e9);
     RT_REL(L[0] * 1e9, 4.9996e-5, 1e-4);
     RT_REL(L[1] * 1e9, 5.2331e-5, 1e-4);
@@ -112,8 +113,8 @@ static void test_linear_theory(void) {
     c.phi = 0.05;
     wrCreepResult r;
     wrKalkerCoeffs k;
-    RT_CHECK(wrKalkerCoefficients(2.0, 0.28, &k, err) == WR_OK);
-    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err) == WR_OK);
+    RT_CHECK(wrKalkerCoefficients(2.0, 0.28, &k, err, sizeof err) == WR_OK);
+    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_OK);
     double G = 82e9, ab = 32e-6;
     RT_REL(r.Fx, -G * ab * k.c11 * c.xi, 1e-14);
     RT_REL(r.Fy, -G * ab * k.c22 * c.eta - G * pow(ab, 1.5) * k.c23 * c.phi, 1e-14);

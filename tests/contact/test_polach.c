@@ -24,7 +24,7 @@ static wrCreepDef caseDef(wrCreepMethod m, double aOverB) {
 static wrKalkerCoeffs coeffs(const wrCreepDef *d) {
     wrKalkerCoeffs k = {0, 0, 0, 0};
     char err[WR_ERR_MAX];
-    RT_CHECK(wrKalkerCoefficients(d->a / d->b, d->nu, &k, err) == WR_OK);
+    RT_CHECK(wrKalkerCoefficients(d->a / d->b, d->nu, &k, err, sizeof err) == WR_OK);
     return k;
 }
 
@@ -41,9 +41,9 @@ static wrCreepResult run(const wrCreepDef *d, double xi, double eta, double phi)
     c.xi = xi;
     c.eta = eta;
     c.phi = phi;
-    wrCreepResult r = {0, 0, 0, 0};
+    wrCreepResult r = {0, 0, 0, 0, 0};
     char err[WR_ERR_MAX];
-    wrStatus st = wrCreepForces(d, &c, &r, NULL, 0, err);
+    wrStatus st = wrCreepForces(d, &c, &r, NULL, 0, err, sizeof err);
     RT_CHECK(st == WR_OK);
     if (st != WR_OK) fprintf(stderr, "  %s\n", err);
     return r;
@@ -181,7 +181,7 @@ static void test_pure_spin_peak_and_asymptote(void) {
  * xi and eta, and for loads down to 1e-300 N with a, b held fixed (a caller that does not
  * update the ellipse).  Before the reduced K_M the printed form gave |Fy| = 2.8 mu N at
  * N = 1e-12 N and phi = 1 1/m, and NaN for N <= 1e-200 N.  A spin whose linear-theory force
- * overflows is refused with WR_ENUMERIC and a message. */
+ * overflows is refused with WR_ENAN and a message. */
 static void test_bounded_extreme(void) {
     wrCreepDef d = caseDef(WR_CREEP_POLACH, 1.5);
     double pc = phiCrit(&d), worst = 0.0;
@@ -210,7 +210,7 @@ static void test_bounded_extreme(void) {
     c.phi = 1e308; /* G (ab)^1.5 C23 phi overflows */
     wrCreepResult r;
     char err[WR_ERR_MAX] = "";
-    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err) == WR_ENUMERIC);
+    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_ENAN);
     RT_CHECK(strstr(err, "polach") != NULL);
 }
 

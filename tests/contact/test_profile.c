@@ -13,7 +13,7 @@ static wrProfile *loadData(const char *name, wrProfileKind kind) {
     wrProfileFileDef d = wrDefaultProfileFileDef();
     d.kind = kind;
     wrProfile *p = NULL;
-    wrStatus st = wrProfileLoad(path, &d, &p, err);
+    wrStatus st = wrProfileLoad(path, &d, &p, err, sizeof err);
     if (st != WR_OK) fprintf(stderr, "load %s: %s %s\n", name, wrStatusName(st), err);
     RT_CHECK(st == WR_OK && p != NULL);
     return p;
@@ -25,7 +25,7 @@ static wrProfile *loadData(const char *name, wrProfileKind kind) {
 static void test_s1002_checkpoints(void) {
     wrProfile *w = NULL;
     char err[WR_ERR_MAX];
-    RT_CHECK(wrProfileCreateS1002(&w, err) == WR_OK);
+    RT_CHECK(wrProfileCreateS1002(&w, err, sizeof err) == WR_OK);
     RT_CHECK(wrProfileGetKind(w) == WR_PROFILE_WHEEL);
     RT_NEAR(wrProfileZ(w, -0.070) * 1e3, 9.5193, 0.5e-4);
     RT_NEAR(wrProfileZ(w, 0.060) * 1e3, -2.6357, 0.5e-4);
@@ -51,7 +51,7 @@ static void test_s1002_checkpoints(void) {
 static void test_s1002_joints(void) {
     wrProfile *w = NULL;
     char err[WR_ERR_MAX];
-    RT_CHECK(wrProfileCreateS1002(&w, err) == WR_OK);
+    RT_CHECK(wrProfileCreateS1002(&w, err, sizeof err) == WR_OK);
     const double joints[] = {32.15796,      -26.0,         -35.0,        -38.426669071,
                              -39.764473993, -49.662510381, -62.764705882};
     double worst = 0, worstSlope = 0;
@@ -78,7 +78,7 @@ static void test_s1002_joints(void) {
 static void test_s1002_vs_manchester_file(void) {
     wrProfile *w = NULL, *f = loadData("MBench_S1002_v3.prw", WR_PROFILE_KIND_FROM_FILE);
     char err[WR_ERR_MAX];
-    RT_CHECK(wrProfileCreateS1002(&w, err) == WR_OK);
+    RT_CHECK(wrProfileCreateS1002(&w, err, sizeof err) == WR_OK);
     if (!f) return;
     RT_CHECK(wrProfileGetKind(f) == WR_PROFILE_WHEEL);
     double y0, y1;
@@ -113,7 +113,7 @@ static void test_s1002_vs_manchester_file(void) {
 static void test_60e1_geometry(void) {
     wrProfile *r = NULL;
     char err[WR_ERR_MAX];
-    RT_CHECK(wrProfileCreate60E1(&r, err) == WR_OK);
+    RT_CHECK(wrProfileCreate60E1(&r, err, sizeof err) == WR_OK);
     RT_CHECK(wrProfileGetKind(r) == WR_PROFILE_RAIL);
     wrProfilePoint q, a, b;
     wrProfileEval(r, 0.0, &q);
@@ -150,7 +150,7 @@ static void test_60e1_geometry(void) {
 static void test_60e1_vs_uic60_true(void) {
     wrProfile *r = NULL, *f = loadData("uic60_true.prr", WR_PROFILE_KIND_FROM_FILE);
     char err[WR_ERR_MAX];
-    RT_CHECK(wrProfileCreate60E1(&r, err) == WR_OK);
+    RT_CHECK(wrProfileCreate60E1(&r, err, sizeof err) == WR_OK);
     if (!f) return;
     RT_CHECK(wrProfileGetKind(f) == WR_PROFILE_RAIL);
     double crown = 0, head = 0, at = 0;
@@ -181,7 +181,7 @@ static void test_60e1_vs_uic60_true(void) {
 static void test_60e1_vs_manchester_untilted(void) {
     wrProfile *r = NULL, *f = loadData("MBench_UIC60_v3.prr", WR_PROFILE_KIND_FROM_FILE);
     char err[WR_ERR_MAX];
-    RT_CHECK(wrProfileCreate60E1(&r, err) == WR_OK);
+    RT_CHECK(wrProfileCreate60E1(&r, err, sizeof err) == WR_OK);
     if (!f) return;
     /* dense samples of the file, turned back about x by +atan(1/40) (gauge side at -y went
        down with the cant, so untilting lifts it) */
@@ -235,11 +235,13 @@ static void test_spline_circle(void) {
     }
     wrProfile *p = NULL;
     char err[WR_ERR_MAX];
-    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_RAIL, y, z, N, NULL, &p, err) == WR_OK);
+    wrProfileSplineDef sd = wrDefaultProfileSplineDef();
+    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_RAIL, y, z, N, &sd, &p, err, sizeof err) == WR_OK);
     if (!p) return;
     for (double t = -0.010; t <= 0.010; t += 0.00037) {
         wrProfilePoint q;
-        RT_CHECK(wrProfileEval(p, t, &q) == 1);
+        wrProfileEval(p, t, &q);
+        RT_CHECK(q.inside == 1);
         double w = sqrt(R * R - t * t);
         RT_NEAR(q.z, R - w, 1e-9);
         RT_NEAR(q.dz, t / w, 1e-6);
@@ -247,7 +249,8 @@ static void test_spline_circle(void) {
     }
     /* outside the range: reported, continued linearly */
     wrProfilePoint q;
-    RT_CHECK(wrProfileEval(p, 0.031, &q) == 0);
+    wrProfileEval(p, 0.031, &q);
+    RT_CHECK(q.inside == 0);
     RT_CHECK(isfinite(q.z));
     wrProfileDestroy(p);
 }
@@ -257,23 +260,29 @@ static void test_points_bad_input(void) {
     double y[5] = {0, 1e-3, 2e-3, 1.5e-3, 4e-3}, z[5] = {0, 0, 0, 0, 0};
     wrProfile *p = NULL;
     char err[WR_ERR_MAX] = "";
-    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_RAIL, y, z, 3, NULL, &p, err) == WR_EINVAL && !p);
-    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_RAIL, y, z, 5, NULL, &p, err) == WR_EINVAL && !p);
+    wrProfileSplineDef sd = wrDefaultProfileSplineDef();
+    /* no def: refused, naming the def type */
+    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_RAIL, y, z, 5, NULL, &p, err, sizeof err) ==
+                 WR_EINVAL &&
+             !p && strstr(err, "wrProfileSplineDef") != NULL);
+    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_RAIL, y, z, 3, &sd, &p, err, sizeof err) == WR_EINVAL && !p);
+    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_RAIL, y, z, 5, &sd, &p, err, sizeof err) == WR_EINVAL && !p);
     RT_CHECK(strstr(err, "point 3") != NULL);
     y[3] = 3e-3;
     z[2] = NAN;
-    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_RAIL, y, z, 5, NULL, &p, err) == WR_EINVAL && !p);
+    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_RAIL, y, z, 5, &sd, &p, err, sizeof err) == WR_EINVAL && !p);
     RT_CHECK(strstr(err, "point 2") != NULL);
     z[2] = 0;
-    RT_CHECK(wrProfileCreateFromPoints((wrProfileKind)7, y, z, 5, NULL, &p, err) == WR_EINVAL &&
+    RT_CHECK(wrProfileCreateFromPoints((wrProfileKind)7, y, z, 5, &sd, &p, err, sizeof err) == WR_EINVAL &&
              !p);
     wrProfileSplineDef d = {1e-5, 0};
-    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_RAIL, y, z, 5, &d, &p, err) == WR_EINVAL && !p);
+    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_RAIL, y, z, 5, &d, &p, err, sizeof err) == WR_EINVAL && !p);
+    RT_CHECK(strstr(err, "was not made by wrDefaultProfileSplineDef()") != NULL);
     d = wrDefaultProfileSplineDef();
     d.minSpacing = -1;
-    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_RAIL, y, z, 5, &d, &p, err) == WR_EINVAL && !p);
+    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_RAIL, y, z, 5, &d, &p, err, sizeof err) == WR_EINVAL && !p);
     RT_CHECK(strstr(err, "minSpacing") != NULL);
-    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_WHEEL, y, z, 5, NULL, &p, err) == WR_OK && p);
+    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_WHEEL, y, z, 5, &sd, &p, err, sizeof err) == WR_OK && p);
     wrProfileDestroy(p);
 }
 

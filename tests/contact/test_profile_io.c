@@ -14,12 +14,13 @@
 
 static char gTmp[256];
 
-static wrStatus load(const char *path, wrProfileKind kind, wrProfile **p, char *err) {
+static wrStatus load(const char *path, wrProfileKind kind, wrProfile **p, char *err,
+                     size_t errSize) {
     wrProfileFileDef d = wrDefaultProfileFileDef();
     d.kind = kind;
     *p = NULL;
     err[0] = '\0';
-    return wrProfileLoad(path, &d, p, err);
+    return wrProfileLoad(path, &d, p, err, errSize);
 }
 
 static const char *bad(const char *name) {
@@ -59,7 +60,7 @@ static void test_simpack_transformations(void) {
     fclose(f);
     wrProfile *p;
     char err[WR_ERR_MAX];
-    wrStatus st = load(path, WR_PROFILE_KIND_FROM_FILE, &p, err);
+    wrStatus st = load(path, WR_PROFILE_KIND_FROM_FILE, &p, err, sizeof err);
     if (st != WR_OK) fprintf(stderr, "%s\n", err);
     RT_CHECK(st == WR_OK);
     if (!p) return;
@@ -89,12 +90,12 @@ static void test_plain_files(void) {
     fclose(f);
     wrProfile *p;
     char err[WR_ERR_MAX];
-    RT_CHECK(load(path, WR_PROFILE_KIND_FROM_FILE, &p, err) == WR_EINVAL && !p);
+    RT_CHECK(load(path, WR_PROFILE_KIND_FROM_FILE, &p, err, sizeof err) == WR_EINVAL && !p);
     RT_CHECK(strstr(err, "kind") != NULL);
     wrProfileFileDef d = wrDefaultProfileFileDef();
     d.kind = WR_PROFILE_WHEEL;
     d.mirrorY = 1;
-    RT_CHECK(wrProfileLoad(path, &d, &p, err) == WR_OK && p);
+    RT_CHECK(wrProfileLoad(path, &d, &p, err, sizeof err) == WR_OK && p);
     if (!p) return;
     double y0, y1;
     wrProfileGetRange(p, &y0, &y1);
@@ -103,7 +104,7 @@ static void test_plain_files(void) {
     RT_NEAR(wrProfileZ(p, 0.005), -0.1 * 0.005, 1e-12); /* mirrored: z = -0.1 y */
     wrProfileDestroy(p);
     d.lengthScale = 0;
-    RT_CHECK(wrProfileLoad(path, &d, &p, err) == WR_EINVAL && !p);
+    RT_CHECK(wrProfileLoad(path, &d, &p, err, sizeof err) == WR_EINVAL && !p);
     RT_CHECK(strstr(err, "lengthScale") != NULL);
     remove(path);
 }
@@ -115,7 +116,7 @@ static void test_vertical_sides(void) {
     char path[512], err[WR_ERR_MAX];
     snprintf(path, sizeof path, "%s/uic60_true.prr", RAILODE_TEST_DATA);
     wrProfile *p;
-    RT_CHECK(load(path, WR_PROFILE_KIND_FROM_FILE, &p, err) == WR_OK && p);
+    RT_CHECK(load(path, WR_PROFILE_KIND_FROM_FILE, &p, err, sizeof err) == WR_OK && p);
     if (!p) return;
     double y0, y1;
     wrProfileGetRange(p, &y0, &y1);
@@ -130,21 +131,21 @@ static void test_kind_mismatch(void) {
     char path[512], err[WR_ERR_MAX];
     snprintf(path, sizeof path, "%s/MBench_S1002_v3.prw", RAILODE_TEST_DATA);
     wrProfile *p;
-    RT_CHECK(load(path, WR_PROFILE_RAIL, &p, err) == WR_EFORMAT && !p);
+    RT_CHECK(load(path, WR_PROFILE_RAIL, &p, err, sizeof err) == WR_EFORMAT && !p);
     RT_CHECK(strstr(err, "type = 1") != NULL);
 }
 
 static void test_missing_file(void) {
     wrProfile *p;
     char err[WR_ERR_MAX];
-    RT_CHECK(load(bad("no_such_profile.prr"), WR_PROFILE_RAIL, &p, err) == WR_EIO && !p);
+    RT_CHECK(load(bad("no_such_profile.prr"), WR_PROFILE_RAIL, &p, err, sizeof err) == WR_EIO && !p);
     RT_CHECK(strstr(err, "no_such_profile.prr") != NULL);
 }
 
 static void test_empty_file(void) {
     wrProfile *p;
     char err[WR_ERR_MAX];
-    RT_CHECK(load(bad("profile_empty.prw"), WR_PROFILE_KIND_FROM_FILE, &p, err) == WR_EFORMAT &&
+    RT_CHECK(load(bad("profile_empty.prw"), WR_PROFILE_KIND_FROM_FILE, &p, err, sizeof err) == WR_EFORMAT &&
              !p);
     RT_CHECK(strstr(err, "profile_empty.prw") != NULL && strstr(err, "no profile points") != NULL);
 }
@@ -152,7 +153,7 @@ static void test_empty_file(void) {
 static void test_not_monotonic(void) {
     wrProfile *p;
     char err[WR_ERR_MAX];
-    RT_CHECK(load(bad("profile_nonmonotonic.txt"), WR_PROFILE_RAIL, &p, err) == WR_EFORMAT && !p);
+    RT_CHECK(load(bad("profile_nonmonotonic.txt"), WR_PROFILE_RAIL, &p, err, sizeof err) == WR_EFORMAT && !p);
     RT_CHECK(strstr(err, "profile_nonmonotonic.txt:6:") != NULL &&
              strstr(err, "monotonic") != NULL);
 }
@@ -160,29 +161,29 @@ static void test_not_monotonic(void) {
 static void test_nan(void) {
     wrProfile *p;
     char err[WR_ERR_MAX];
-    RT_CHECK(load(bad("profile_nan.txt"), WR_PROFILE_RAIL, &p, err) == WR_EFORMAT && !p);
+    RT_CHECK(load(bad("profile_nan.txt"), WR_PROFILE_RAIL, &p, err, sizeof err) == WR_EFORMAT && !p);
     RT_CHECK(strstr(err, "profile_nan.txt:5:") != NULL);
 }
 
 static void test_unknown_units(void) {
     wrProfile *p;
     char err[WR_ERR_MAX];
-    RT_CHECK(load(bad("profile_units.prr"), WR_PROFILE_KIND_FROM_FILE, &p, err) == WR_EFORMAT &&
+    RT_CHECK(load(bad("profile_units.prr"), WR_PROFILE_KIND_FROM_FILE, &p, err, sizeof err) == WR_EFORMAT &&
              !p);
     RT_CHECK(strstr(err, "profile_units.prr:5:") != NULL && strstr(err, "unit") != NULL);
-    RT_CHECK(load(bad("profile_units_factor.prr"), WR_PROFILE_KIND_FROM_FILE, &p, err) ==
+    RT_CHECK(load(bad("profile_units_factor.prr"), WR_PROFILE_KIND_FROM_FILE, &p, err, sizeof err) ==
                  WR_EFORMAT &&
              !p);
     RT_CHECK(strstr(err, "profile_units_factor.prr:5:") != NULL &&
              strstr(err, "units.len.f") != NULL);
-    RT_CHECK(load(bad("profile_units_plain.txt"), WR_PROFILE_RAIL, &p, err) == WR_EFORMAT && !p);
+    RT_CHECK(load(bad("profile_units_plain.txt"), WR_PROFILE_RAIL, &p, err, sizeof err) == WR_EFORMAT && !p);
     RT_CHECK(strstr(err, "profile_units_plain.txt:2:") != NULL && strstr(err, "furlong") != NULL);
 }
 
 static void test_malformed_line(void) {
     wrProfile *p;
     char err[WR_ERR_MAX];
-    RT_CHECK(load(bad("profile_columns.txt"), WR_PROFILE_RAIL, &p, err) == WR_EFORMAT && !p);
+    RT_CHECK(load(bad("profile_columns.txt"), WR_PROFILE_RAIL, &p, err, sizeof err) == WR_EFORMAT && !p);
     RT_CHECK(strstr(err, "profile_columns.txt:4:") != NULL);
 }
 

@@ -8,6 +8,13 @@
 #include "wr_profile.h"
 #include "wr_track.h"
 
+/* The default wrIrregularityLoadDef (units from the file). */
+static const wrIrregularityLoadDef *loadDef(void) {
+    static wrIrregularityLoadDef d;
+    d = wrDefaultIrregularityLoadDef();
+    return &d;
+}
+
 static double dot3(const double a[3], const double b[3]) {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
@@ -38,13 +45,13 @@ static void test_ideal_frames(void) {
     def.origin[0] = 10.0;
     def.origin[2] = 0.5;
     wrTrack *t = NULL;
-    RT_CHECK(wrTrackCreate(&def, &t, err) == WR_OK);
+    RT_CHECK(wrTrackCreate(&def, &t, err, sizeof err) == WR_OK);
     if (!t) return;
     const double s[4] = {0.0, 1.25, 333.3, -7.0};
     double a = atan(1.0 / 40.0);
     for (int i = 0; i < 4; i++) {
         wrRailFrame L, R;
-        RT_CHECK(wrTrackRailFrames(t, s[i], &L, &R, err) == WR_OK);
+        RT_CHECK(wrTrackRailFrames(t, s[i], &L, &R, err, sizeof err) == WR_OK);
         RT_CHECK(L.p[0] == 10.0 + s[i] && L.p[1] == 0.7175 && L.p[2] == 0.5);
         RT_CHECK(R.p[0] == 10.0 + s[i] && R.p[1] == -0.7175 && R.p[2] == 0.5);
         const wrRailFrame *f[2] = {&L, &R};
@@ -86,11 +93,11 @@ static void test_orthonormal_random_track(void) {
     idef.length = 500.0;
     idef.seed = 99;
     wrIrregularity *irr = NULL;
-    RT_CHECK(wrIrregularityGenerate(&idef, &irr, err) == WR_OK);
+    RT_CHECK(wrIrregularityGenerate(&idef, &irr, err, sizeof err) == WR_OK);
     wrTrackDef def = wrDefaultTrackDef();
     def.irregularity = irr;
     wrTrack *t = NULL;
-    RT_CHECK(wrTrackCreate(&def, &t, err) == WR_OK);
+    RT_CHECK(wrTrackCreate(&def, &t, err, sizeof err) == WR_OK);
     if (!t || !irr) return;
     uint64_t x = 88172645463325252ull; /* xorshift64 for the test's own sample points */
     double maxTilt = 0.0;
@@ -100,7 +107,7 @@ static void test_orthonormal_random_track(void) {
         x ^= x << 17;
         double s = 1500.0 * (double)(x >> 11) / 9007199254740992.0 - 500.0;
         wrRailFrame L, R;
-        RT_CHECK(wrTrackRailFrames(t, s, &L, &R, err) == WR_OK);
+        RT_CHECK(wrTrackRailFrames(t, s, &L, &R, err, sizeof err) == WR_OK);
         checkOrthonormal(&L, 1e-14);
         checkOrthonormal(&R, 1e-14);
         double d[3] = {L.p[0] - R.p[0], L.p[1] - R.p[1], L.p[2] - R.p[2]};
@@ -131,7 +138,7 @@ static wrIrregularity *sineIrregularity(double A, double lam, const double sign[
     }
     wrIrregularity *irr = NULL;
     char err[WR_ERR_MAX] = "";
-    if (wrIrregularityFromSamples(n, col[0], col[1], col[2], col[3], col[4], 1, &irr, err) != WR_OK)
+    if (wrIrregularityFromSamples(n, col[0], col[1], col[2], col[3], col[4], 1, &irr, err, sizeof err) != WR_OK)
         fprintf(stderr, "  %s\n", err);
     for (int c = 0; c < 5; c++)
         free(col[c]);
@@ -151,13 +158,13 @@ static void test_frame_follows_vertical_sine(void) {
     wrTrackDef def = wrDefaultTrackDef();
     def.irregularity = irr;
     wrTrack *t = NULL;
-    RT_CHECK(irr && wrTrackCreate(&def, &t, err) == WR_OK);
+    RT_CHECK(irr && wrTrackCreate(&def, &t, err, sizeof err) == WR_OK);
     if (!t) return;
     double worst = 0.0;
     for (int i = 0; i <= 40; i++) {
         double s = 3.03 + 0.5 * i;
         wrRailFrame L, R;
-        RT_CHECK(wrTrackRailFrames(t, s, &L, &R, err) == WR_OK);
+        RT_CHECK(wrTrackRailFrames(t, s, &L, &R, err, sizeof err) == WR_OK);
         double z = A * sin(k * s), dz = A * k * cos(k * s), nl = sqrt(1.0 + dz * dz);
         RT_NEAR(L.p[2], z, 1e-9); /* value error of the spline: (kh)^4/384 A ~ 1e-11 m */
         RT_NEAR(L.t1[2], dz / nl, 1e-8);
@@ -185,12 +192,12 @@ static void test_frame_follows_lateral_sine(void) {
     wrTrackDef def = wrDefaultTrackDef();
     def.irregularity = irr;
     wrTrack *t = NULL;
-    RT_CHECK(irr && wrTrackCreate(&def, &t, err) == WR_OK);
+    RT_CHECK(irr && wrTrackCreate(&def, &t, err, sizeof err) == WR_OK);
     if (!t) return;
     for (int i = 0; i <= 40; i++) {
         double s = 1.7 + 0.61 * i;
         wrRailFrame L, R;
-        RT_CHECK(wrTrackRailFrames(t, s, &L, &R, err) == WR_OK);
+        RT_CHECK(wrTrackRailFrames(t, s, &L, &R, err, sizeof err) == WR_OK);
         double dy = A * k * cos(k * s), nl = sqrt(1.0 + dy * dy);
         RT_NEAR(L.p[1], 0.7175 + A * sin(k * s), 1e-9);
         RT_NEAR(L.t1[1], dy / nl, 1e-8);
@@ -213,12 +220,12 @@ static void test_frame_follows_crosslevel(void) {
     wrTrackDef def = wrDefaultTrackDef();
     def.irregularity = irr;
     wrTrack *t = NULL;
-    RT_CHECK(irr && wrTrackCreate(&def, &t, err) == WR_OK);
+    RT_CHECK(irr && wrTrackCreate(&def, &t, err, sizeof err) == WR_OK);
     if (!t) return;
     for (int i = 0; i <= 20; i++) {
         double s = 2.2 + 1.3 * i;
         wrRailFrame L, R;
-        RT_CHECK(wrTrackRailFrames(t, s, &L, &R, err) == WR_OK);
+        RT_CHECK(wrTrackRailFrames(t, s, &L, &R, err, sizeof err) == WR_OK);
         double phi = atan2(2.0 * A * sin(k * s), 1.435);
         /* the sleeper line is exactly (0, cos phi, sin phi); t2 is it made orthogonal to
          * t1 (pitch z' <= A k = 6.3e-4): t2_z = sin phi (1 - z'^2) + ..., so its y, z
@@ -240,30 +247,38 @@ static void test_bad_inputs(void) {
     wrTrack *t = NULL;
     wrTrackDef def;
     memset(&def, 0, sizeof def);
-    RT_CHECK(wrTrackCreate(&def, &t, err) == WR_EINVAL && t == NULL);
+    RT_CHECK(wrTrackCreate(&def, &t, err, sizeof err) == WR_EINVAL && t == NULL);
+    RT_CHECK(strstr(err, "wrTrackDef was not made by wrDefaultTrackDef()") != NULL);
+    RT_CHECK(wrTrackCreate(NULL, &t, err, sizeof err) == WR_EINVAL && t == NULL);
+    def = wrDefaultTrackDef();
+    def.gaugeDepth = 0.05;
+    RT_CHECK(wrTrackCreate(&def, &t, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "wrTrackDef.gaugeDepth") != NULL);
     def = wrDefaultTrackDef();
     def.gauge = 2.0;
-    RT_CHECK(wrTrackCreate(&def, &t, err) == WR_EINVAL && strstr(err, "gauge") != NULL);
+    RT_CHECK(wrTrackCreate(&def, &t, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "wrTrackDef.gauge") != NULL);
     def = wrDefaultTrackDef();
     def.railInclination = -0.1;
-    RT_CHECK(wrTrackCreate(&def, &t, err) == WR_EINVAL && strstr(err, "railInclination") != NULL);
+    RT_CHECK(wrTrackCreate(&def, &t, err, sizeof err) == WR_EINVAL && strstr(err, "railInclination") != NULL);
     def = wrDefaultTrackDef();
     def.alignment = (wrAlignment)3;
-    RT_CHECK(wrTrackCreate(&def, &t, err) == WR_EINVAL && strstr(err, "alignment") != NULL);
+    RT_CHECK(wrTrackCreate(&def, &t, err, sizeof err) == WR_EINVAL && strstr(err, "alignment") != NULL);
 
     wrIrregularity *irr = NULL;
-    RT_CHECK(wrIrregularityLoad(RAILODE_TEST_DATA "/irr_good_m.txt", NULL, &irr, err) == WR_OK);
+    RT_CHECK(wrIrregularityLoad(RAILODE_TEST_DATA "/irr_good_m.txt", loadDef(), &irr, err, sizeof err) == WR_OK);
     def = wrDefaultTrackDef();
     def.irregularity = irr;
-    RT_CHECK(wrTrackCreate(&def, &t, err) == WR_OK);
+    RT_CHECK(wrTrackCreate(&def, &t, err, sizeof err) == WR_OK);
     if (!t) {
         wrIrregularityDestroy(irr);
         return;
     }
     wrRailFrame L;
-    RT_CHECK(wrTrackRailFrames(t, NAN, &L, NULL, err) == WR_EINVAL && strstr(err, "not finite"));
-    RT_CHECK(wrTrackRailFrames(t, 3.0, &L, NULL, err) == WR_EINVAL && strstr(err, "outside"));
-    RT_CHECK(wrTrackRailFrames(t, 1.0, &L, NULL, err) == WR_OK);
+    RT_CHECK(wrTrackRailFrames(t, NAN, &L, NULL, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "is not a finite number"));
+    RT_CHECK(wrTrackRailFrames(t, 3.0, &L, NULL, err, sizeof err) == WR_EINVAL && strstr(err, "outside"));
+    RT_CHECK(wrTrackRailFrames(t, 1.0, &L, NULL, err, sizeof err) == WR_OK);
     RT_NEAR(L.p[1], 0.7175 + 0.002, 1e-15); /* the file's yL at s = 1 m */
     wrTrackDestroy(t);
     wrIrregularityDestroy(irr);
@@ -278,13 +293,13 @@ static void test_bad_inputs(void) {
 static void test_gauge_offset_60e1(void) {
     char err[WR_ERR_MAX] = "";
     wrProfile *rail = NULL;
-    if (wrProfileCreate60E1(&rail, err) != WR_OK) {
+    if (wrProfileCreate60E1(&rail, err, sizeof err) != WR_OK) {
         fprintf(stderr, "  60E1: %s\n", err);
         RT_CHECK(!"60E1 profile");
         return;
     }
     double a = atan(1.0 / 40.0), yO = 0, zO = 0;
-    RT_CHECK(wrRailGaugeOffset(rail, a, 0.014, &yO, &zO, err) == WR_OK);
+    RT_CHECK(wrRailGaugeOffset(rail, a, 0.014, &yO, &zO, err, sizeof err) == WR_OK);
     printf("  60E1 1:40: profile origin %.4f mm field-side of the gauge point, %.4f mm below "
            "the top\n",
            1e3 * yO, 1e3 * zO);
@@ -292,9 +307,9 @@ static void test_gauge_offset_60e1(void) {
     RT_CHECK(zO >= 0.0 && zO < 2e-4);
     wrTrackDef def = wrDefaultTrackDef();
     wrTrack *t = NULL;
-    RT_CHECK(wrTrackCreate(&def, &t, err) == WR_OK);
+    RT_CHECK(wrTrackCreate(&def, &t, err, sizeof err) == WR_OK);
     wrRailFrame F[2];
-    RT_CHECK(t && wrTrackRailFrames(t, 5.0, &F[0], &F[1], err) == WR_OK);
+    RT_CHECK(t && wrTrackRailFrames(t, 5.0, &F[0], &F[1], err, sizeof err) == WR_OK);
     for (int k = 0; k < 2 && t; k++) {
         /* find the gauge-side profile point 14 mm below the top again, in world coordinates */
         double lo = -0.037, hi = 0.0, q[3];
@@ -318,7 +333,7 @@ static void test_gauge_offset_60e1(void) {
         }
         RT_NEAR(top, 0.0, 1e-9); /* scan step 0.01 mm on a 300 mm crown: < 2e-10 m */
     }
-    RT_CHECK(wrRailGaugeOffset(rail, 0.5, 0.014, &yO, &zO, err) == WR_EINVAL);
+    RT_CHECK(wrRailGaugeOffset(rail, 0.5, 0.014, &yO, &zO, err, sizeof err) == WR_EINVAL);
     wrTrackDestroy(t);
     wrProfileDestroy(rail);
 }
@@ -331,8 +346,8 @@ static void test_gauge_offset_60e1(void) {
 static void test_frame_agrees_with_contact_search(void) {
     char err[WR_ERR_MAX] = "";
     wrProfile *rail = NULL, *wheel = NULL;
-    RT_CHECK(wrProfileCreate60E1(&rail, err) == WR_OK);
-    RT_CHECK(wrProfileCreateS1002(&wheel, err) == WR_OK);
+    RT_CHECK(wrProfileCreate60E1(&rail, err, sizeof err) == WR_OK);
+    RT_CHECK(wrProfileCreateS1002(&wheel, err, sizeof err) == WR_OK);
     if (!rail || !wheel) {
         wrProfileDestroy(rail);
         wrProfileDestroy(wheel);
@@ -340,27 +355,29 @@ static void test_frame_agrees_with_contact_search(void) {
     }
     wrGeometryDef g = wrDefaultGeometryDef();
     wrTrackDef def = wrDefaultTrackDef();
-    def.gauge = g.gauge;
-    def.railInclination = g.railInclination;
     wrTrack *t = NULL;
-    RT_CHECK(wrTrackCreate(&def, &t, err) == WR_OK);
+    RT_CHECK(wrTrackCreate(&def, &t, err, sizeof err) == WR_OK);
     double yO = 0.0, zO = 0.0;
-    RT_CHECK(wrRailGaugeOffset(rail, g.railInclination, g.gaugeDepth, &yO, &zO, err) == WR_OK);
+    RT_CHECK(wrRailGaugeOffset(rail, def.railInclination, def.gaugeDepth, &yO, &zO, err,
+                               sizeof err) == WR_OK);
     wrRailFrame F[2];
-    RT_CHECK(t && wrTrackRailFrames(t, 0.0, &F[0], &F[1], err) == WR_OK);
+    RT_CHECK(t && wrTrackRailFrames(t, 0.0, &F[0], &F[1], err, sizeof err) == WR_OK);
     double worst = 0.0;
     for (int k = 0; k < 2 && t; k++) {
         wrWheelRail *wr = NULL;
-        RT_CHECK(wrWheelRailCreate(&g, wheel, rail, k == 0 ? +1 : -1, &wr, err) == WR_OK);
+        RT_CHECK(wrWheelRailCreate(&g, t, wheel, rail, k == 0 ? WR_SIDE_LEFT : WR_SIDE_RIGHT, &wr,
+                                   err, sizeof err) == WR_OK);
         if (!wr) {
             fprintf(stderr, "  %s\n", err);
             continue;
         }
         int checked = 0;
         for (double yp = -0.030; yp <= 0.030; yp += 5e-4) {
-            double q[3], z = 0.0;
+            double q[3];
             wrRailFrameProfileToWorld(&F[k], yO, zO, yp, wrProfileZ(rail, yp), q);
-            if (!wrWheelRailRailHeight(wr, q[1] - F[k].p[1], &z, NULL)) continue;
+            wrRailHeight h = wrWheelRailRailHeight(wr, q[1] - F[k].p[1]);
+            if (!h.inside) continue;
+            double z = h.railZ;
             worst = fmax(worst, fabs(z - (q[2] - F[k].p[2])));
             checked++;
         }
