@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #define WR_PROFILE_FILE_DEF_MAGIC 0x50524649 /* "PRFI" */
 #define LINE_MAX_ 1024
@@ -117,6 +118,31 @@ static int parsePointLine(char *s, double *y, double *z) {
     return 1;
 }
 
+/* The first byte that no text file holds (a control character other than tab, line feed,
+ * carriage return, vertical tab and form feed; NUL included) and its line; 0 when none.
+ * Leaves the file rewound. */
+static int findBinary(FILE *f, int *line, int *byte) {
+    unsigned char chunk[4096];
+    size_t got;
+    int ln = 1, found = 0;
+    while (!found && (got = fread(chunk, 1, sizeof chunk, f)) > 0) {
+        for (size_t i = 0; i < got; i++) {
+            unsigned c = chunk[i];
+            if (c == '\n') {
+                ln++;
+            } else if ((c < 0x20 && c != '\t' && c != '\r' && c != '\v' && c != '\f') ||
+                       c == 0x7f) {
+                *line = ln;
+                *byte = (int)c;
+                found = 1;
+                break;
+            }
+        }
+    }
+    rewind(f);
+    return found;
+}
+
 static const char *baseName(const char *path) {
     const char *b = strrchr(path, '/');
     return b ? b + 1 : path;
@@ -143,10 +169,26 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
                      (int)d.kind);
         return WR_EINVAL;
     }
+    struct stat sb;
+    if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode)) {
+        wr_set_error(err, errSize, "%s: is a directory, expected a profile file", path);
+        return WR_EIO;
+    }
     FILE *f = fopen(path, "r");
     if (!f) {
         wr_set_error(err, errSize, "%s: cannot open (%s)", path, strerror(errno));
         return WR_EIO;
+    }
+    {
+        int binLine = 0, binByte = 0;
+        if (findBinary(f, &binLine, &binByte)) {
+            wr_set_error(err, errSize,
+                         "%s:%d: not a profile file: it holds binary data (byte 0x%02x), "
+                         "expected text",
+                         path, binLine, binByte);
+            fclose(f);
+            return WR_EFORMAT;
+        }
     }
 
     simpackHeader h = {-1, 0, 0, 0, 1, 0, 1, 0, 0, 0, 0, 0.0, 1.0, 0.0, 0.0};
@@ -154,6 +196,7 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
     wrStatus st = WR_OK;
     char buf[LINE_MAX_];
     int lineNo = 0, simpack = 0, inPoints = 0, pointsEnded = 0, inHeader = 0;
+    int headerLine = 0, splineLine = 0, pointLine = 0; /* where an open block began, 0 = closed */
     double plainUnit = 0.0;
     int unitLine = 0;
     while (fgets(buf, sizeof buf, f)) {
@@ -192,26 +235,35 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
         if (strcmp(s, "header.begin") == 0) {
             simpack = 1;
             inHeader = 1;
+            headerLine = lineNo;
             continue;
         }
         if (strcmp(s, "spline.begin") == 0) {
             simpack = 1;
             inHeader = 0;
+            headerLine = 0;
+            splineLine = lineNo;
             continue;
         }
         if (strcmp(s, "header.end") == 0) {
             inHeader = 0;
+            headerLine = 0;
             continue;
         }
-        if (strcmp(s, "spline.end") == 0) continue;
+        if (strcmp(s, "spline.end") == 0) {
+            splineLine = 0;
+            continue;
+        }
         if (strcmp(s, "point.begin") == 0) {
             simpack = 1;
             inPoints = 1;
+            pointLine = lineNo;
             continue;
         }
         if (strcmp(s, "point.end") == 0) {
             inPoints = 0;
             pointsEnded = 1;
+            pointLine = 0;
             continue;
         }
         if (simpack && !inPoints) {
@@ -312,8 +364,20 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
         }
     }
     if (ferror(f)) {
-        wr_set_error(err, errSize, "%s: read error", path);
+        wr_set_error(err, errSize, "%s: read error after line %d (%s)", path, lineNo,
+                     strerror(errno));
         st = WR_EIO;
+        goto done;
+    }
+    /* a SIMPACK file must close what it opens: a file cut short is not a partial profile */
+    if (pointLine || splineLine || headerLine) {
+        const char *block = pointLine ? "point" : splineLine ? "spline" : "header";
+        wr_set_error(err, errSize,
+                     "%s:%d: the file ends inside the %s block opened at line %d (no %s.end): "
+                     "truncated?",
+                     path, lineNo, block, pointLine ? pointLine : splineLine ? splineLine : headerLine,
+                     block);
+        st = WR_EFORMAT;
         goto done;
     }
     if (pts.n == 0) {
@@ -409,6 +473,30 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
         wr_set_error(err, errSize, "%s: fewer than 4 distinct lateral positions", path);
         st = WR_EFORMAT;
         goto done;
+    }
+    /* plausibility of the size: a wrong length unit scales the profile by 10 .. 1000 */
+    {
+        double yLo = pts.y[0], yHi = pts.y[0], zLo = pts.z[0], zHi = pts.z[0];
+        for (size_t i = 1; i < pts.n; i++) {
+            yLo = fmin(yLo, pts.y[i]);
+            yHi = fmax(yHi, pts.y[i]);
+            zLo = fmin(zLo, pts.z[i]);
+            zHi = fmax(zHi, pts.z[i]);
+        }
+        double hMax = kind == WR_PROFILE_WHEEL ? WR_PROFILE_WHEEL_HEIGHT_MAX
+                                               : WR_PROFILE_RAIL_HEIGHT_MAX;
+        double width = yHi - yLo, height = zHi - zLo;
+        if (!(width >= WR_PROFILE_WIDTH_MIN && width <= WR_PROFILE_WIDTH_MAX) ||
+            !(height <= hMax)) {
+            wr_set_error(err, errSize,
+                         "%s: implausible %s profile: %g m wide and %g m high, expected a width "
+                         "in [%g, %g] m and a height of at most %g m (units? %g m per file unit "
+                         "were used)",
+                         path, kind == WR_PROFILE_WHEEL ? "wheel" : "rail", width, height,
+                         WR_PROFILE_WIDTH_MIN, WR_PROFILE_WIDTH_MAX, hMax, toM);
+            st = WR_EFORMAT;
+            goto done;
+        }
     }
     int dir = pts.y[1] > pts.y[0] ? 1 : -1;
     for (size_t i = 2; i < pts.n; i++) {

@@ -84,6 +84,17 @@ wrProfileSplineDef wrDefaultProfileSplineDef(void);
 wrStatus wrProfileCreateFromPoints(wrProfileKind kind, const double *y, const double *z, size_t n,
                                    const wrProfileSplineDef *def, wrProfile **out, char *err, size_t errSize);
 
+/* Plausible size of a loaded profile (wrProfileLoad, after the unit conversion), m: the
+ * lateral extent of a wheel or rail profile and the height range (max z - min z).  A wheel
+ * tread with its flange is ~0.13 m wide and ~0.035 m high (S1002), a rail head ~0.07 m wide
+ * (a whole rail section 0.15 m wide and 0.17 m high); a wrong length unit scales these by
+ * 10 (cm), 25.4 (in) or 1000 (m over mm data), or by 1/1000 (mm over m data).  Every profile
+ * file of tests/data lies inside (a modelling choice). */
+#define WR_PROFILE_WIDTH_MIN 0.01
+#define WR_PROFILE_WIDTH_MAX 0.25
+#define WR_PROFILE_WHEEL_HEIGHT_MAX 0.1
+#define WR_PROFILE_RAIL_HEIGHT_MAX 0.25
+
 /* How wrProfileLoad interprets a file. */
 typedef struct wrProfileFileDef {
     wrProfileKind kind;        /* WHEEL, RAIL, or KIND_FROM_FILE (default): the SIMPACK header's
@@ -116,9 +127,12 @@ wrProfileFileDef wrDefaultProfileFileDef(void);
  * field side, z down); use mirrorY/mirrorZ for files that differ.  Runs of equal y (the
  * vertical sides of some rail files) are collapsed to the point the other body sees (the
  * smallest z of a rail, the largest of a wheel).
- * Errors: WR_EIO (cannot open), WR_EFORMAT naming file and line (no points, a non-number,
- * NaN or infinity, fewer than two columns, non-monotonic y, unknown units, bad header
- * value, a header type contradicting def.kind), WR_EINVAL for a bad def. */
+ * Errors: WR_EIO (cannot open, a directory, a read error), WR_EFORMAT naming file and line
+ * (binary data, no points, a non-number, NaN or infinity, fewer than two columns,
+ * non-monotonic y, unknown units, bad header value, a header type contradicting def.kind,
+ * a SIMPACK block without its .end (a truncated file), a profile whose size is implausible
+ * for its kind (WR_PROFILE_WIDTH_MIN .. _MAX, *_HEIGHT_MAX: a wrong unit)), WR_EINVAL for a
+ * bad def. */
 wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile **out, char *err, size_t errSize);
 
 void wrProfileDestroy(wrProfile *p);

@@ -1,6 +1,7 @@
 /* test_profile_io.c - the profile readers: SIMPACK header transformations, plain files,
  * vertical-side collapsing, and one test per kind of bad file (missing, empty, not
- * monotonic, NaN, unknown units, malformed line), each error naming file and line.
+ * monotonic, NaN, unknown units, malformed line, implausible size (a wrong unit), a
+ * truncated SIMPACK file, binary data, a directory), each error naming file and line.
  * Fixtures: tests/data/bad/ (hand-written, see SOURCES-wrgeom.md) and files written here
  * into a temporary folder. */
 #include <math.h>
@@ -187,6 +188,105 @@ static void test_malformed_line(void) {
     RT_CHECK(strstr(err, "profile_columns.txt:4:") != NULL);
 }
 
+/* Copies the first `lines` lines of src into dst (all when lines < 0), replacing every
+ * line that starts (after blanks) with `key` by `replacement` (NULL: no replacement). */
+static int copyFile(const char *src, const char *dst, int lines, const char *key,
+                    const char *replacement) {
+    FILE *in = fopen(src, "r"), *out = fopen(dst, "w");
+    if (!in || !out) {
+        if (in) fclose(in);
+        if (out) fclose(out);
+        return 0;
+    }
+    char buf[1100];
+    for (int n = 0; (lines < 0 || n < lines) && fgets(buf, sizeof buf, in); n++) {
+        const char *t = buf;
+        while (*t == ' ' || *t == '\t')
+            t++;
+        if (key && strncmp(t, key, strlen(key)) == 0)
+            fprintf(out, "%s\n", replacement);
+        else
+            fputs(buf, out);
+    }
+    fclose(in);
+    fclose(out);
+    return 1;
+}
+
+/* Plausibility of the size (wr_profile.h, WR_PROFILE_WIDTH_MIN ..): the UIC60 file with its
+ * units line saying m (or in) over mm data gives a rail 1000 (25.4) times too large: it is
+ * WR_EFORMAT naming the file, the measured width and the likely cause; every profile file of
+ * tests/data loads (the bounds are not too tight). */
+static void test_implausible_size(void) {
+    char path[300], err[WR_ERR_MAX];
+    wrProfile *p = NULL;
+    const char *good[3] = {"uic60_true.prr", "MBench_UIC60_v3.prr", "MBench_S1002_v3.prw"};
+    for (int k = 0; k < 3; k++) {
+        char src[512];
+        snprintf(src, sizeof src, "%s/%s", RAILODE_TEST_DATA, good[k]);
+        RT_CHECK(load(src, WR_PROFILE_KIND_FROM_FILE, &p, err, sizeof err) == WR_OK && p);
+        wrProfileDestroy(p);
+    }
+    char src[512];
+    snprintf(src, sizeof src, "%s/uic60_true.prr", RAILODE_TEST_DATA);
+    const char *units[2] = {"units.len.f = 1.", "units.len = 'in'"};
+    for (int k = 0; k < 2; k++) {
+        snprintf(path, sizeof path, "%s/units%d.prr", gTmp, k);
+        RT_CHECK(copyFile(src, path, -1, "units.len.f", units[k]));
+        RT_CHECK(load(path, WR_PROFILE_KIND_FROM_FILE, &p, err, sizeof err) == WR_EFORMAT && !p);
+        RT_CHECK(strstr(err, path) != NULL && strstr(err, "implausible rail profile") != NULL &&
+                 strstr(err, k == 0 ? "80.8718 m wide" : "2.05414 m wide") != NULL &&
+                 strstr(err, "units?") != NULL);
+        printf("  %s: %s\n", units[k], err + strlen(gTmp) + 1); /* without the random folder */
+        remove(path);
+    }
+}
+
+/* A SIMPACK file cut inside its point block (no point.end, no spline.end) is WR_EFORMAT
+ * naming the file and its last line, never a partial profile; cut after point.end (no
+ * spline.end) likewise. */
+static void test_truncated_simpack(void) {
+    char src[512], path[300], err[WR_ERR_MAX];
+    wrProfile *p = NULL;
+    snprintf(src, sizeof src, "%s/MBench_S1002_v3.prw", RAILODE_TEST_DATA);
+    snprintf(path, sizeof path, "%s/cut.prw", gTmp);
+    RT_CHECK(copyFile(src, path, 120, NULL, NULL));
+    RT_CHECK(load(path, WR_PROFILE_KIND_FROM_FILE, &p, err, sizeof err) == WR_EFORMAT && !p);
+    char where[320];
+    snprintf(where, sizeof where, "%s:120:", path);
+    RT_CHECK(strstr(err, where) != NULL && strstr(err, "point.end") != NULL);
+    printf("  cut at line 120: %s\n", err + strlen(gTmp) + 1);
+    /* the same file up to its point.end (line 443), without the spline.end of line 444 */
+    RT_CHECK(copyFile(src, path, 443, NULL, NULL));
+    RT_CHECK(load(path, WR_PROFILE_KIND_FROM_FILE, &p, err, sizeof err) == WR_EFORMAT && !p);
+    RT_CHECK(strstr(err, "spline.end") != NULL);
+    RT_CHECK(copyFile(src, path, 444, NULL, NULL));
+    RT_CHECK(load(path, WR_PROFILE_KIND_FROM_FILE, &p, err, sizeof err) == WR_OK && p);
+    wrProfileDestroy(p);
+    remove(path);
+}
+
+/* Binary input is "not a profile file" naming the line of the first binary byte (not a
+ * line-length complaint); a directory is named as one (not "read error"). */
+static void test_binary_and_directory(void) {
+    char path[300], err[WR_ERR_MAX];
+    wrProfile *p = NULL;
+    snprintf(path, sizeof path, "%s/binary.prr", gTmp);
+    FILE *f = fopen(path, "wb");
+    RT_CHECK(f != NULL);
+    if (!f) return;
+    fputs("header.begin\n  type = 0\n", f);
+    for (int i = 0; i < 3000; i++)
+        fputc((i * 37) & 0xff, f); /* bytes 0..255, no line of text */
+    fclose(f);
+    RT_CHECK(load(path, WR_PROFILE_RAIL, &p, err, sizeof err) == WR_EFORMAT && !p);
+    RT_CHECK(strstr(err, "binary.prr:3:") != NULL && strstr(err, "not a profile file") != NULL);
+    printf("  binary: %s\n", err + strlen(gTmp) + 1);
+    remove(path);
+    RT_CHECK(load(gTmp, WR_PROFILE_RAIL, &p, err, sizeof err) == WR_EIO && !p);
+    RT_CHECK(strstr(err, gTmp) != NULL && strstr(err, "is a directory") != NULL);
+}
+
 int main(int argc, char **argv) {
     snprintf(gTmp, sizeof gTmp, "/tmp/railode_profile_io_XXXXXX");
     if (!mkdtemp(gTmp)) {
@@ -203,6 +303,9 @@ int main(int argc, char **argv) {
     RT_RUN(test_nan);
     RT_RUN(test_unknown_units);
     RT_RUN(test_malformed_line);
+    RT_RUN(test_implausible_size);
+    RT_RUN(test_truncated_simpack);
+    RT_RUN(test_binary_and_directory);
     rmdir(gTmp);
     return rtFinish();
 }
