@@ -139,6 +139,8 @@ void wr_creep_linear_kernel(const wrCreepDef *d, const wrCreepage *c, const wrKa
     r->Mz = d->G * ab * sab * (k->c23 * c->eta - sab * k->c33 * c->phi);
     double muN = d->mu * d->N;
     r->slipFraction = muN > 0.0 ? hypot(r->Fx, r->Fy) / muN : 0.0;
+    /* the linear theory does not saturate: beyond mu N its force is not physical */
+    r->warnings = r->slipFraction > 1.0 ? 1u << WR_WARN_CREEP_BEYOND_FRICTION : 0u;
 }
 
 wrStatus wrCreepLinear(const wrCreepDef *d, const wrCreepage *c, wrCreepResult *r, char *err,
@@ -157,6 +159,7 @@ void wr_creep_she_kernel(const wrCreepDef *d, const wrCreepage *c, const wrKalke
      * F' = mu N (t - t^2/3 + t^3/27), t = F_lin/(mu N) <= 3, else F' = mu N */
     double muN = d->mu * d->N;
     double flin = hypot(r->Fx, r->Fy);
+    r->warnings = 0u; /* saturated: nothing beyond friction */
     if (muN <= 0.0) {
         r->Fx = r->Fy = r->Mz = 0.0;
         r->slipFraction = 0.0;

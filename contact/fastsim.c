@@ -169,5 +169,6 @@ wrStatus wr_creep_fastsim_kernel(const wrCreepDef *d, const wrCreepage *c,
     r->Fy = F[1] * dy;
     r->Mz = F[2] * dy;
     r->slipFraction = area > 0.0 ? F[3] * dy / area : 0.0;
+    r->warnings = 0u; /* bounded by the traction bound: nothing beyond friction */
     return WR_OK;
 }

@@ -61,6 +61,7 @@ wrStatus wr_creep_polach_kernel(const wrCreepDef *d, const wrCreepage *c, const 
     wr_creep_linear_kernel(d, c, kc, r);
     double fxl = r->Fx, fyl = r->Fy, mzl = r->Mz;
     r->Fx = r->Fy = r->Mz = r->slipFraction = 0.0;
+    r->warnings = 0u; /* saturated: nothing beyond friction */
     if (!isfinite(fxl) || !isfinite(fyl) || !isfinite(mzl)) {
         wr_set_error(err, errSize,
                      "polach: the linear-theory force overflows for the creepage (%g, %g, "

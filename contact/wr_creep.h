@@ -145,7 +145,8 @@ typedef struct wrCreepResult {
     double slipFraction; /* FASTSIM: fraction of the contact area that slips, 0 .. 1; the other
                             methods: |F|/(mu N) as a measure of saturation (0 when mu N = 0) */
     unsigned warnings;   /* bit mask 1u << wrWarning of what the call raised (wr_common.h):
-                            WR_WARN_CREEP_BEYOND_FRICTION for the linear theory beyond mu N */
+                            WR_WARN_CREEP_BEYOND_FRICTION when the linear theory's |F| exceeds
+                            mu N > 0 (slipFraction > 1); the other methods saturate: 0 */
 } wrCreepResult;
 
 /* Creep forces by def->method for creepage c.  slipMap (FASTSIM only; NULL when not wanted)

@@ -4,6 +4,7 @@
  * Case: a = 6 mm, b = 3 mm, N = 100 kN, mu = 0.3, G = 82 GPa, nu = 0.28, FASTSIM 20x20. */
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "rtest.h"
 #include "wr_creep.h"
@@ -203,6 +204,35 @@ static void test_interface_dispatch(void) {
     RT_CHECK(strcmp(wrCreepMethodName(WR_CREEP_SHE), "she") == 0);
 }
 
+/* The creep warning: Kalker's linear theory does not saturate, so a creepage whose linear
+ * force exceeds mu N raises WR_WARN_CREEP_BEYOND_FRICTION (slipFraction > 1); the saturating
+ * methods at the same creepage, and the linear theory at a small one, raise nothing. */
+static void test_beyond_friction_warning(void) {
+    char err[WR_ERR_MAX] = "";
+    wrCreepDef d = wrDefaultCreepDef();
+    wrCreepage c = wrDefaultCreepage();
+    c.xi = 0.01; /* ~ten times the saturation creepage of the default contact */
+    wrCreepResult r;
+    d.method = WR_CREEP_LINEAR;
+    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_OK);
+    RT_CHECK(r.slipFraction > 1.0 && r.warnings == 1u << WR_WARN_CREEP_BEYOND_FRICTION);
+    RT_CHECK(wrCreepLinear(&d, &c, &r, err, sizeof err) == WR_OK &&
+             r.warnings == 1u << WR_WARN_CREEP_BEYOND_FRICTION);
+    printf("  linear at xi = 0.01: |F| = %.2f mu N, %s\n", r.slipFraction,
+           wrWarningName(WR_WARN_CREEP_BEYOND_FRICTION));
+    RT_CHECK(strcmp(wrWarningName(WR_WARN_CREEP_BEYOND_FRICTION),
+                    "WR_WARN_CREEP_BEYOND_FRICTION") == 0);
+    const wrCreepMethod sat[3] = {WR_CREEP_FASTSIM, WR_CREEP_POLACH, WR_CREEP_SHE};
+    for (int q = 0; q < 3; q++) {
+        d.method = sat[q];
+        r.warnings = 12345u;
+        RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_OK && r.warnings == 0);
+    }
+    d.method = WR_CREEP_LINEAR;
+    c.xi = 1e-5;
+    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_OK && r.warnings == 0);
+}
+
 int main(int argc, char **argv) {
     RT_RUN(test_small_creepage_agreement);
     RT_RUN(test_saturation_laws);
@@ -211,5 +241,6 @@ int main(int argc, char **argv) {
     RT_RUN(test_friction_limit);
     RT_RUN(test_symmetry_all_methods);
     RT_RUN(test_interface_dispatch);
+    RT_RUN(test_beyond_friction_warning);
     return rtFinish();
 }

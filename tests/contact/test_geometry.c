@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "rtest.h"
 #include "wr_geometry.h"
@@ -606,7 +607,15 @@ static void test_many_zones(void) {
     wrContactSet S;
     RT_CHECK(wrWheelRailContact(wr, &pose, &S, err, sizeof err) == WR_OK);
     pose.z -= S.minGap;
+    long dropped = wrWheelRailWarningCount(wr, WR_WARN_ZONES_DROPPED);
     RT_CHECK(wrWheelRailContact(wr, &pose, &S, err, sizeof err) == WR_OK);
+    /* 20 zones, WR_MAX_CONTACTS kept: the warning is raised, counted once more, and named */
+    RT_CHECK(S.warnings == 1u << WR_WARN_ZONES_DROPPED);
+    RT_CHECK(wrWheelRailWarningCount(wr, WR_WARN_ZONES_DROPPED) == dropped + 1);
+    RT_CHECK(wrWheelRailWarningCount(wr, WR_WARN_YAW_BEYOND_SECOND_ORDER) == 0);
+    RT_CHECK(strcmp(wrWarningName(WR_WARN_ZONES_DROPPED), "WR_WARN_ZONES_DROPPED") == 0);
+    printf("  %s: %ld times in %ld searches\n", wrWarningName(WR_WARN_ZONES_DROPPED),
+           wrWheelRailWarningCount(wr, WR_WARN_ZONES_DROPPED), dropped + 2);
     const wrContactPoint *m = &S.pt[S.main];
     printf("  20 zones: %d kept, main at s = %.3f mm (gap %.2e m, minGap %.2e m); kept s:", S.n,
            m->wheelS * 1e3, m->gap, S.minGap);
@@ -672,6 +681,43 @@ static void test_bad_parameters(void) {
     wrWheelsetDestroy(ws);
 }
 
+/* The yaw warning: the search's second-order yaw form is accurate to
+ * WR_YAW_SECOND_ORDER_MAX = 0.02 rad (geometry.c); a yaw beyond raises
+ * WR_WARN_YAW_BEYOND_SECOND_ORDER in the result and the pair's count, a yaw at the bound does
+ * not.  The wheelset counts its wheels' warnings.  Names: every warning has one, an unknown
+ * value "WR_WARN_UNKNOWN". */
+static void test_warnings(void) {
+    char err[WR_ERR_MAX] = "";
+    wrGeometryDef d = wrDefaultGeometryDef();
+    wrWheelRail *wr = NULL;
+    RT_CHECK(wrWheelRailCreate(&d, gTrack, gWheel, gRail, WR_SIDE_LEFT, &wr, err, sizeof err) ==
+             WR_OK);
+    if (!wr) return;
+    wrWheelPose pose = {0.0325, 0.46, 0.0, WR_YAW_SECOND_ORDER_MAX};
+    wrContactSet S;
+    RT_CHECK(wrWheelRailContact(wr, &pose, &S, err, sizeof err) == WR_OK && S.warnings == 0);
+    pose.yaw = -0.03;
+    RT_CHECK(wrWheelRailContact(wr, &pose, &S, err, sizeof err) == WR_OK);
+    RT_CHECK(S.warnings == 1u << WR_WARN_YAW_BEYOND_SECOND_ORDER);
+    pose.yaw = 0.0;
+    RT_CHECK(wrWheelRailContact(wr, &pose, &S, err, sizeof err) == WR_OK && S.warnings == 0);
+    RT_CHECK(wrWheelRailWarningCount(wr, WR_WARN_YAW_BEYOND_SECOND_ORDER) == 1);
+    RT_CHECK(wrWheelRailWarningCount(wr, WR_WARN_ZONES_DROPPED) == 0);
+    RT_CHECK(wrWheelRailWarningCount(wr, WR_WARN_COUNT) == 0);
+    RT_CHECK(strcmp(wrWarningName(WR_WARN_YAW_BEYOND_SECOND_ORDER),
+                    "WR_WARN_YAW_BEYOND_SECOND_ORDER") == 0);
+    RT_CHECK(strcmp(wrWarningName(WR_WARN_COUNT), "WR_WARN_UNKNOWN") == 0);
+    wrWheelRailDestroy(wr);
+    wrWheelset *ws = standardWheelset(2e-5);
+    if (!ws) return;
+    wrWheelsetPose wp = {0.0, 0.0, 0.0, 0.05};
+    wrContactSet L, R;
+    RT_CHECK(wrWheelsetContact(ws, &wp, &L, &R, err, sizeof err) == WR_OK);
+    RT_CHECK(L.warnings & R.warnings & (1u << WR_WARN_YAW_BEYOND_SECOND_ORDER));
+    RT_CHECK(wrWheelsetWarningCount(ws, WR_WARN_YAW_BEYOND_SECOND_ORDER) == 2);
+    wrWheelsetDestroy(ws);
+}
+
 int main(int argc, char **argv) {
     char err[WR_ERR_MAX];
     wrTrackDef td = wrDefaultTrackDef();
@@ -692,6 +738,7 @@ int main(int argc, char **argv) {
     RT_RUN(test_two_points);
     RT_RUN(test_many_zones);
     RT_RUN(test_bad_parameters);
+    RT_RUN(test_warnings);
     wrProfileDestroy(gWheel);
     wrProfileDestroy(gRail);
     wrTrackDestroy(gTrack);
