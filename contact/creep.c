@@ -56,10 +56,10 @@ wrStatus wrCreepDefValidate(const wrCreepDef *d, char *err, size_t errSize) {
         return WR_EINVAL;
     }
     /* WR_CREEP_SEMI_AXIS_MIN: wr_creep.h (a contact patch, not a point) */
-    if (!wr_check_range("wrCreepDef.a", d->a, WR_CREEP_SEMI_AXIS_MIN, WR_CLOSED, INFINITY,
-                        WR_OPEN, err, errSize) ||
-        !wr_check_range("wrCreepDef.b", d->b, WR_CREEP_SEMI_AXIS_MIN, WR_CLOSED, INFINITY,
-                        WR_OPEN, err, errSize) ||
+    if (!wr_check_range("wrCreepDef.a", d->a, WR_CREEP_SEMI_AXIS_MIN, WR_CLOSED, INFINITY, WR_OPEN,
+                        err, errSize) ||
+        !wr_check_range("wrCreepDef.b", d->b, WR_CREEP_SEMI_AXIS_MIN, WR_CLOSED, INFINITY, WR_OPEN,
+                        err, errSize) ||
         !wr_check_range("wrCreepDef.a/b (Kalker's table)", d->a / d->b, 0.1, WR_CLOSED, 10.0,
                         WR_CLOSED, err, errSize) ||
         !wr_check_range("wrCreepDef.N", d->N, 0.0, WR_CLOSED, INFINITY, WR_OPEN, err, errSize) ||
@@ -109,8 +109,7 @@ wrStatus wrCreepageValidate(const wrCreepage *c, char *err, size_t errSize) {
 }
 
 /* def (with def->method's fields), then the creepage. */
-static wrStatus checkInputs(const wrCreepDef *d, const wrCreepage *c, char *err,
-                            size_t errSize) {
+static wrStatus checkInputs(const wrCreepDef *d, const wrCreepage *c, char *err, size_t errSize) {
     wrStatus st = wrCreepDefValidate(d, err, errSize);
     return st != WR_OK ? st : wrCreepageValidate(c, err, errSize);
 }
@@ -122,8 +121,8 @@ static wrStatus nullResult(const char *fn, char *err, size_t errSize) {
 
 /* The checks every public call starts with: def and c (with def->method's fields), r, and
  * the single table look-up. */
-static wrStatus prepare(const char *fn, const wrCreepDef *d, const wrCreepage *c,
-                        wrCreepResult *r, wrKalkerCoeffs *k, char *err, size_t errSize) {
+static wrStatus prepare(const char *fn, const wrCreepDef *d, const wrCreepage *c, wrCreepResult *r,
+                        wrKalkerCoeffs *k, char *err, size_t errSize) {
     wrStatus st = checkInputs(d, c, err, errSize);
     if (st != WR_OK) return st;
     if (!r) return nullResult(fn, err, errSize);
@@ -131,7 +130,7 @@ static wrStatus prepare(const char *fn, const wrCreepDef *d, const wrCreepage *c
 }
 
 void wr_creep_linear_kernel(const wrCreepDef *d, const wrCreepage *c, const wrKalkerCoeffs *k,
-                          wrCreepResult *r) {
+                            wrCreepResult *r) {
     double ab = d->a * d->b, sab = sqrt(ab);
     /* Kalker's linear theory (wheel_rail.md) */
     r->Fx = -d->G * ab * k->c11 * c->xi;
@@ -153,7 +152,7 @@ wrStatus wrCreepLinear(const wrCreepDef *d, const wrCreepage *c, wrCreepResult *
 }
 
 void wr_creep_she_kernel(const wrCreepDef *d, const wrCreepage *c, const wrKalkerCoeffs *k,
-                       wrCreepResult *r) {
+                         wrCreepResult *r) {
     wr_creep_linear_kernel(d, c, k, r);
     /* Shen, Hedrick & Elkins (1983): saturate the resultant linear force with the cubic
      * F' = mu N (t - t^2/3 + t^3/27), t = F_lin/(mu N) <= 3, else F' = mu N */

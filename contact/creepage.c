@@ -48,7 +48,7 @@ wrStatus wrCreepages(const wrCreepKinematics *k, wrCreepage *c, char *err, size_
         wr_set_error(err, errSize,
                      "wrCreepKinematics.t1, t2, n are not orthonormal with t1 x t2 = n "
                      "(deviation %g, expected <= 1e-6)",
-                dev);
+                     dev);
         return WR_EINVAL;
     }
     double dv[3] = {k->vWheel[0] - k->vRail[0], k->vWheel[1] - k->vRail[1],

@@ -114,9 +114,9 @@ wrStatus wrCreepFastsim(const wrCreepDef *d, const wrCreepage *c, wrCreepResult 
 
 /* Unchecked: the caller ran wrCreepDefValidate with the FASTSIM fields, checked slipMap's size
  * and looked kc up. */
-wrStatus wr_creep_fastsim_kernel(const wrCreepDef *d, const wrCreepage *c,
-                               const wrKalkerCoeffs *kc, wrCreepResult *r,
-                               unsigned char *slipMap, char *err, size_t errSize) {
+wrStatus wr_creep_fastsim_kernel(const wrCreepDef *d, const wrCreepage *c, const wrKalkerCoeffs *kc,
+                                 wrCreepResult *r, unsigned char *slipMap, char *err,
+                                 size_t errSize) {
     int nx = d->nx, ny = d->ny;
     /* the flexibilities' own range checks are four comparisons, already implied by the
      * caller's wrCreepDefValidate; the call keeps their formula in one place (kalker.c) */

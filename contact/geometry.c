@@ -157,7 +157,7 @@ struct wrWheelRail {
     gsl_interp_accel *racc;
     size_t ng; /* wheel grid */
     double sMin, step;
-    double *gg; /* gap at each grid point (HUGE_VAL: not a candidate) */
+    double *gg;                   /* gap at each grid point (HUGE_VAL: not a candidate) */
     long warnings[WR_WARN_COUNT]; /* counts since creation */
 };
 
@@ -199,8 +199,9 @@ wrStatus wrWheelRailCreate(const wrGeometryDef *def, const wrTrack *track, const
         return WR_EINVAL;
     }
     if (side != WR_SIDE_LEFT && side != WR_SIDE_RIGHT) {
-        wr_set_error(err, errSize, "%s: side = %d, expected WR_SIDE_LEFT (+1) or WR_SIDE_RIGHT (-1)",
-                     fn, (int)side);
+        wr_set_error(err, errSize,
+                     "%s: side = %d, expected WR_SIDE_LEFT (+1) or WR_SIDE_RIGHT (-1)", fn,
+                     (int)side);
         return WR_EINVAL;
     }
     wrWheelRail *wr = calloc(1, sizeof *wr);
@@ -442,8 +443,7 @@ static int checkPose(const wrWheelPose *p, char *err, size_t errSize) {
                           WR_CLOSED, 1.0, WR_CLOSED, err, errSize) &&
            wr_check_range("wrWheelPose.roll", p->roll, -0.1, WR_CLOSED, 0.1, WR_CLOSED, err,
                           errSize) &&
-           wr_check_range("wrWheelPose.yaw", p->yaw, -0.1, WR_CLOSED, 0.1, WR_CLOSED, err,
-                          errSize);
+           wr_check_range("wrWheelPose.yaw", p->yaw, -0.1, WR_CLOSED, 0.1, WR_CLOSED, err, errSize);
 }
 
 /* The smallest gap of the wheel (refined) and where; HUGE_VAL when no candidate. */
@@ -511,8 +511,8 @@ static void makePoint(wrWheelRail *wr, const poseCache *c, double s, double g, d
     p->railU = railCoordinate(wr, Y, Z);
 }
 
-wrStatus wrWheelRailContact(wrWheelRail *wr, const wrWheelPose *pose, wrContactSet *out,
-                            char *err, size_t errSize) {
+wrStatus wrWheelRailContact(wrWheelRail *wr, const wrWheelPose *pose, wrContactSet *out, char *err,
+                            size_t errSize) {
     if (!wr || !out) {
         wr_set_error(err, errSize, "wrWheelRailContact: wr or out is NULL");
         return WR_EINVAL;
@@ -525,9 +525,10 @@ wrStatus wrWheelRailContact(wrWheelRail *wr, const wrWheelPose *pose, wrContactS
     poseCache c = makePose(wr, pose);
     long kmin = fillGrid(wr, &c);
     if (kmin < 0) {
-        wr_set_error(err, errSize,
-               "wrWheelRailContact: no point of the %s wheel lies above the rail (pose y = %g m)",
-               wr->side > 0 ? "left" : "right", pose->y);
+        wr_set_error(
+            err, errSize,
+            "wrWheelRailContact: no point of the %s wheel lies above the rail (pose y = %g m)",
+            wr->side > 0 ? "left" : "right", pose->y);
         return WR_ENOCONTACT;
     }
     double sg;
@@ -609,7 +610,8 @@ wrStatus wrWheelRailContact(wrWheelRail *wr, const wrWheelPose *pose, wrContactS
         /* yaw lead: x = -sigma s psi - R sigma z'(s) psi (first order in psi, wr_geometry.h) */
         wrProfilePoint wp;
         wrProfileEval(wr->wheel, p->wheelS, &wp);
-        p->railX = -c.sigma * p->wheelS * pose->yaw - p->rollingRadius * c.sigma * wp.dz * pose->yaw;
+        p->railX =
+            -c.sigma * p->wheelS * pose->yaw - p->rollingRadius * c.sigma * wp.dz * pose->yaw;
         p->trackX = p->railX;
         if (p->gap < best) {
             best = p->gap;
@@ -660,8 +662,7 @@ wrStatus wrWheelsetCreate(const wrGeometryDef *def, const wrTrack *track,
     ws->def = *def;
     ws->gauge = wrTrackGauge(track);
     ws->e0 = 0.5 * def->flangeBackSpacing + def->tapingOffset;
-    st = wrWheelRailCreate(def, track, wheelLeft, railLeft, WR_SIDE_LEFT, &ws->wr[0], err,
-                           errSize);
+    st = wrWheelRailCreate(def, track, wheelLeft, railLeft, WR_SIDE_LEFT, &ws->wr[0], err, errSize);
     if (st == WR_OK)
         st = wrWheelRailCreate(def, track, wheelRight, railRight, WR_SIDE_RIGHT, &ws->wr[1], err,
                                errSize);
@@ -698,8 +699,7 @@ static wrWheelPose wheelPoseOf(const wrWheelset *ws, const wrWheelsetPose *p, in
     return w;
 }
 
-static int checkWheelsetPose(const char *fn, const wrWheelsetPose *p, char *err,
-                             size_t errSize) {
+static int checkWheelsetPose(const char *fn, const wrWheelsetPose *p, char *err, size_t errSize) {
     if (!p) {
         wr_set_error(err, errSize, "%s: the pose is NULL", fn);
         return 0;
@@ -755,7 +755,8 @@ wrStatus wrWheelsetEquilibrium(wrWheelset *ws, wrWheelsetPose *pose, wrContactSe
     wrWheelsetPose p = *pose;
     double g[2];
     if (!bothGaps(ws, &p, g)) {
-        wr_set_error(err, errSize, "wrWheelsetEquilibrium: a wheel has no point above its rail at y = %g m", p.y);
+        wr_set_error(err, errSize,
+                     "wrWheelsetEquilibrium: a wheel has no point above its rail at y = %g m", p.y);
         return WR_ENOCONTACT;
     }
     const double tol = 1e-11, h = 1e-7;
@@ -793,9 +794,9 @@ wrStatus wrWheelsetEquilibrium(wrWheelset *ws, wrWheelsetPose *pose, wrContactSe
     }
     if (!(fmax(fabs(g[0]), fabs(g[1])) < tol)) {
         wr_set_error(err, errSize,
-               "wrWheelsetEquilibrium: no rigid-wheelset contact found at y = %g m after %d "
-               "iterations (gaps %g, %g m)",
-               pose->y, it, g[0], g[1]);
+                     "wrWheelsetEquilibrium: no rigid-wheelset contact found at y = %g m after %d "
+                     "iterations (gaps %g, %g m)",
+                     pose->y, it, g[0], g[1]);
         return WR_ENOCONV;
     }
     *pose = p;
@@ -886,14 +887,14 @@ static double drAt(const potential *P, double x) {
 }
 
 /* V(x) from the node values (exact for linear dr). */
-static double Vat(const potential *P, double x) {
+static double potentialAt(const potential *P, double x) {
     size_t k = findInterval(P->y, P->n, x);
     return P->V[k] + 0.5 * (x - P->y[k]) * (P->dr[k] + drAt(P, x)) * P->c;
 }
 
 wrStatus wrEquivalentConicity(const double *y, const double *dr, size_t n, double amplitude,
-                              double r0, double e0, double *conicity, double *wavelength,
-                              char *err, size_t errSize) {
+                              double r0, double e0, double *conicity, double *wavelength, char *err,
+                              size_t errSize) {
     if (!y || !dr || !conicity) {
         wr_set_error(err, errSize, "wrEquivalentConicity: NULL argument");
         return WR_EINVAL;
@@ -903,7 +904,8 @@ wrStatus wrEquivalentConicity(const double *y, const double *dr, size_t n, doubl
         return WR_EINVAL;
     }
     if (!(r0 > 0 && isfinite(r0)) || !(e0 > 0 && isfinite(e0))) {
-        wr_set_error(err, errSize, "wrEquivalentConicity: r0 = %g m, e0 = %g m, expected > 0", r0, e0);
+        wr_set_error(err, errSize, "wrEquivalentConicity: r0 = %g m, e0 = %g m, expected > 0", r0,
+                     e0);
         return WR_EINVAL;
     }
     for (size_t i = 0; i < n; i++) {
@@ -912,15 +914,16 @@ wrStatus wrEquivalentConicity(const double *y, const double *dr, size_t n, doubl
             return WR_EINVAL;
         }
         if (i > 0 && !(y[i] > y[i - 1])) {
-            wr_set_error(err, errSize, "wrEquivalentConicity: y is not strictly increasing at point %zu", i);
+            wr_set_error(err, errSize,
+                         "wrEquivalentConicity: y is not strictly increasing at point %zu", i);
             return WR_EINVAL;
         }
     }
     if (!(amplitude > 0 && amplitude <= y[n - 1] && y[0] < 0)) {
         wr_set_error(err, errSize,
-               "wrEquivalentConicity: amplitude = %g m, expected 0 < amplitude <= %g m (the "
-               "table's end) with a table starting below 0",
-               amplitude, y[n - 1]);
+                     "wrEquivalentConicity: amplitude = %g m, expected 0 < amplitude <= %g m (the "
+                     "table's end) with a table starting below 0",
+                     amplitude, y[n - 1]);
         return WR_EINVAL;
     }
     double *V = malloc(n * sizeof *V);
@@ -932,39 +935,41 @@ wrStatus wrEquivalentConicity(const double *y, const double *dr, size_t n, doubl
     V[0] = 0;
     for (size_t i = 1; i < n; i++)
         V[i] = V[i - 1] + 0.5 * (y[i] - y[i - 1]) * (dr[i] + dr[i - 1]) * P.c;
-    double V0 = Vat(&P, 0.0);
+    double V0 = potentialAt(&P, 0.0);
     for (size_t i = 0; i < n; i++)
         V[i] -= V0;
     wrStatus st = WR_OK;
-    double VA = Vat(&P, amplitude);
+    double VA = potentialAt(&P, amplitude);
     if (!(drAt(&P, amplitude) > 0) || !(VA > 0)) {
         wr_set_error(err, errSize,
-               "wrEquivalentConicity: dr(%g m) = %g m is not restoring (expected dr > 0 at "
-               "+amplitude)",
-               amplitude, drAt(&P, amplitude));
+                     "wrEquivalentConicity: dr(%g m) = %g m is not restoring (expected dr > 0 at "
+                     "+amplitude)",
+                     amplitude, drAt(&P, amplitude));
         st = WR_EINVAL;
         goto done;
     }
     /* the other turning point y- < 0 with V(y-) = V(A) */
-    if (!(Vat(&P, y[0]) >= VA)) {
-        wr_set_error(err, errSize,
-               "wrEquivalentConicity: the table starts at %g m, before the motion of amplitude "
-               "%g m turns on the negative side: extend it",
-               y[0], amplitude);
+    if (!(potentialAt(&P, y[0]) >= VA)) {
+        wr_set_error(
+            err, errSize,
+            "wrEquivalentConicity: the table starts at %g m, before the motion of amplitude "
+            "%g m turns on the negative side: extend it",
+            y[0], amplitude);
         st = WR_EINVAL;
         goto done;
     }
     double lo = y[0], hi = 0.0;
     for (int it = 0; it < 200 && hi - lo > 1e-16; it++) {
         double m = 0.5 * (lo + hi);
-        if (Vat(&P, m) >= VA)
+        if (potentialAt(&P, m) >= VA)
             lo = m;
         else
             hi = m;
     }
     double ym = 0.5 * (lo + hi);
     if (!(drAt(&P, ym) < 0)) {
-        wr_set_error(err, errSize,
+        wr_set_error(
+            err, errSize,
             "wrEquivalentConicity: dr(%g m) = %g m is not restoring at the negative turning point",
             ym, drAt(&P, ym));
         st = WR_EINVAL;
@@ -978,10 +983,11 @@ wrStatus wrEquivalentConicity(const double *y, const double *dr, size_t n, doubl
         for (int i = 0; i < N; i++) {
             double t = (i + 0.5) * dt;
             double x = side == 0 ? end - t * t : end + t * t;
-            double q = 2.0 * (VA - Vat(&P, x));
+            double q = 2.0 * (VA - potentialAt(&P, x));
             if (!(q > 0)) {
-                wr_set_error(err, errSize,
-                       "wrEquivalentConicity: dr is not restoring near y = %g m (V(y) >= V(A))", x);
+                wr_set_error(
+                    err, errSize,
+                    "wrEquivalentConicity: dr is not restoring near y = %g m (V(y) >= V(A))", x);
                 st = WR_EINVAL;
                 goto done;
             }

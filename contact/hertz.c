@@ -35,18 +35,19 @@ wrContactCurvatures wrDefaultContactCurvatures(void) {
     return g;
 }
 
-wrStatus wrHertzCurvatures(const wrContactCurvatures *geo, double *A, double *B, char *err, size_t errSize) {
+wrStatus wrHertzCurvatures(const wrContactCurvatures *geo, double *A, double *B, char *err,
+                           size_t errSize) {
     if (!geo || !A || !B) return nullArgument("wrHertzCurvatures", "geo, A or B", err, errSize);
     if (!wr_check_range("wrContactCurvatures.rollingRadius", geo->rollingRadius, 0.0, WR_OPEN,
                         INFINITY, WR_OPEN, err, errSize) ||
-        !wr_check_range("wrContactCurvatures.contactAngle", geo->contactAngle, -0.5 * M_PI,
-                        WR_OPEN, 0.5 * M_PI, WR_OPEN, err, errSize) ||
+        !wr_check_range("wrContactCurvatures.contactAngle", geo->contactAngle, -0.5 * M_PI, WR_OPEN,
+                        0.5 * M_PI, WR_OPEN, err, errSize) ||
         !wr_check_range("wrContactCurvatures.wheelProfileCurvature", geo->wheelProfileCurvature,
                         -INFINITY, WR_OPEN, INFINITY, WR_OPEN, err, errSize) ||
         !wr_check_range("wrContactCurvatures.railProfileCurvature", geo->railProfileCurvature,
                         -INFINITY, WR_OPEN, INFINITY, WR_OPEN, err, errSize) ||
-        !wr_check_range("wrContactCurvatures.railLongCurvature", geo->railLongCurvature,
-                        -INFINITY, WR_OPEN, INFINITY, WR_OPEN, err, errSize))
+        !wr_check_range("wrContactCurvatures.railLongCurvature", geo->railLongCurvature, -INFINITY,
+                        WR_OPEN, INFINITY, WR_OPEN, err, errSize))
         return WR_EINVAL;
     /* Meusnier: the wheel circle of radius r seen in the tangent plane tilted by gamma */
     double a = 0.5 * (cos(geo->contactAngle) / geo->rollingRadius + geo->railLongCurvature);
@@ -65,7 +66,8 @@ wrStatus wrHertzCurvatures(const wrContactCurvatures *geo, double *A, double *B,
     return WR_OK;
 }
 
-wrStatus wrHertzModulus(double E1, double nu1, double E2, double nu2, double *Estar, char *err, size_t errSize) {
+wrStatus wrHertzModulus(double E1, double nu1, double E2, double nu2, double *Estar, char *err,
+                        size_t errSize) {
     if (!Estar) return nullArgument("wrHertzModulus", "Estar", err, errSize);
     if (!wr_check_range("wrHertzModulus: E1", E1, 0.0, WR_OPEN, INFINITY, WR_OPEN, err, errSize) ||
         !wr_check_range("wrHertzModulus: E2", E2, 0.0, WR_OPEN, INFINITY, WR_OPEN, err, errSize) ||
@@ -99,15 +101,15 @@ static int logRatioOf(double t, double *out) {
     return isfinite(*out);
 }
 
-wrStatus wrHertzShapeCompute(double A, double B, double Estar, wrHertzShape *s, char *err, size_t errSize) {
+wrStatus wrHertzShapeCompute(double A, double B, double Estar, wrHertzShape *s, char *err,
+                             size_t errSize) {
     if (!s) return nullArgument("wrHertzShapeCompute", "shape", err, errSize);
     if (!wr_check_range("wrHertzShapeCompute: A", A, 0.0, WR_OPEN, INFINITY, WR_OPEN, err,
                         errSize) ||
         !wr_check_range("wrHertzShapeCompute: B", B, 0.0, WR_OPEN, INFINITY, WR_OPEN, err,
                         errSize) ||
-        !wr_check_range("wrHertzShapeCompute: Estar", Estar,
-                        WR_HERTZ_ESTAR_MIN, WR_CLOSED, WR_HERTZ_ESTAR_MAX, WR_CLOSED, err,
-                        errSize))
+        !wr_check_range("wrHertzShapeCompute: Estar", Estar, WR_HERTZ_ESTAR_MIN, WR_CLOSED,
+                        WR_HERTZ_ESTAR_MAX, WR_CLOSED, err, errSize))
         return WR_EINVAL;
     double r = B >= A ? B / A : A / B; /* large over small curvature, >= 1 */
     if (!wr_check_range("wrHertzShapeCompute: B/A", B / A, HERTZ_RATIO_MIN, WR_CLOSED,
@@ -190,8 +192,7 @@ noBracket:
 }
 
 /* WR_ENAN unless every output of a loaded contact is a finite number. */
-static wrStatus checkContact(const char *fn, const wrHertzContact *c, char *err,
-                             size_t errSize) {
+static wrStatus checkContact(const char *fn, const wrHertzContact *c, char *err, size_t errSize) {
     if (isfinite(c->N) && isfinite(c->Nelastic) && isfinite(c->a) && isfinite(c->b) &&
         isfinite(c->penetration) && isfinite(c->p0) && isfinite(c->dNdPenetration) &&
         isfinite(c->dNdPenetrationRate))
@@ -266,15 +267,15 @@ wrStatus wrHertzAtPenetration(const wrHertzShape *s, double penetration, double 
     wrStatus st = checkShape(fn, s, err, errSize);
     if (st != WR_OK) return st;
     if (!c) return nullArgument(fn, "contact", err, errSize);
-    if (!wr_check_cookie(def ? &def->cookie : NULL, WR_HERTZ_DAMPING_DEF_MAGIC,
-                         "wrHertzDampingDef", "wrDefaultHertzDampingDef", err, errSize))
+    if (!wr_check_cookie(def ? &def->cookie : NULL, WR_HERTZ_DAMPING_DEF_MAGIC, "wrHertzDampingDef",
+                         "wrDefaultHertzDampingDef", err, errSize))
         return WR_EINVAL;
     if (!wr_check_range("wrHertzAtPenetration: penetration", penetration, -INFINITY, WR_OPEN,
                         INFINITY, WR_OPEN, err, errSize) ||
         !wr_check_range("wrHertzAtPenetration: penetrationRate", penetrationRate, -INFINITY,
                         WR_OPEN, INFINITY, WR_OPEN, err, errSize) ||
-        !wr_check_range("wrHertzDampingDef.alpha", def->alpha, 0.0, WR_CLOSED, 10.0, WR_CLOSED,
-                        err, errSize))
+        !wr_check_range("wrHertzDampingDef.alpha", def->alpha, 0.0, WR_CLOSED, 10.0, WR_CLOSED, err,
+                        errSize))
         return WR_EINVAL;
     double alpha = def->alpha;
     if (penetration <= 0.0) {

@@ -40,8 +40,8 @@
 #include <gsl/gsl_fft_real.h>
 #include <gsl/gsl_spline.h>
 
-#include "wr_track.h"
 #include "wr_internal.h"
+#include "wr_track.h"
 
 #define IRR_DEF_MAGIC 0x49525231  /* "IRR1" */
 #define IRR_LOAD_MAGIC 0x4952524c /* "IRRL" */
@@ -175,7 +175,8 @@ static wrStatus irrFinish(wrIrregularity *irr, int periodic, char *err, size_t e
     for (int i = 0; i < 4; i++) {
         irr->spline[i] = gsl_spline_alloc(type, (size_t)irr->n);
         if (!irr->spline[i]) {
-            wr_set_error(err, errSize, "irregularity: cannot allocate a spline of %d points", irr->n);
+            wr_set_error(err, errSize, "irregularity: cannot allocate a spline of %d points",
+                         irr->n);
             return WR_ENOMEM;
         }
         if (gsl_spline_init(irr->spline[i], irr->col[0], irr->col[i + 1], (size_t)irr->n)) {
@@ -197,8 +198,8 @@ const double *wrIrregularitySamples(const wrIrregularity *irr, int column) {
     return irr->col[column];
 }
 
-wrStatus wrIrregularityEval(const wrIrregularity *irr, double s, wrRailIrregularity *out,
-                            char *err, size_t errSize) {
+wrStatus wrIrregularityEval(const wrIrregularity *irr, double s, wrRailIrregularity *out, char *err,
+                            size_t errSize) {
     if (!irr || !out) {
         wr_set_error(err, errSize, "wrIrregularityEval: irr and out must not be NULL");
         return WR_EINVAL;
@@ -215,9 +216,9 @@ wrStatus wrIrregularityEval(const wrIrregularity *irr, double s, wrRailIrregular
         x = fmin(irr->s0 + t, xEnd);
     } else if (s < irr->s0 || s > xEnd) {
         wr_set_error(err, errSize,
-               "wrIrregularityEval: s = %.6g m is outside the irregularity record "
-               "[%.6g, %.6g] m",
-               s, irr->s0, xEnd);
+                     "wrIrregularityEval: s = %.6g m is outside the irregularity record "
+                     "[%.6g, %.6g] m",
+                     s, irr->s0, xEnd);
         return WR_EINVAL;
     }
     /* a NULL accelerator makes GSL bisect: no shared state, safe from several threads */
@@ -246,9 +247,9 @@ wrStatus wrIrregularityEval(const wrIrregularity *irr, double s, wrRailIrregular
     for (int i = 0; i < 4; i++) {
         if (!(isfinite(v[i]) && isfinite(d[i]) && isfinite(d2[i]))) {
             wr_set_error(err, errSize,
-                       "wrIrregularityEval: interpolated value not finite at s = %.6g m "
-                       "(channel %d: %g, slope %g, curvature %g)",
-                       s, i, v[i], d[i], d2[i]);
+                         "wrIrregularityEval: interpolated value not finite at s = %.6g m "
+                         "(channel %d: %g, slope %g, curvature %g)",
+                         s, i, v[i], d[i], d2[i]);
             return WR_ENAN;
         }
     }
@@ -257,21 +258,22 @@ wrStatus wrIrregularityEval(const wrIrregularity *irr, double s, wrRailIrregular
 
 /* Checks caller or file columns: s strictly increasing, all finite.  `where` prefixes the
  * message (a file name or the function). */
-static wrStatus checkColumns(const wrIrregularity *irr, const char *where, char *err, size_t errSize) {
+static wrStatus checkColumns(const wrIrregularity *irr, const char *where, char *err,
+                             size_t errSize) {
     const char *name[5] = {"s", "yL", "zL", "yR", "zR"};
     for (int j = 0; j < irr->n; j++) {
         for (int c = 0; c < 5; c++) {
             if (!isfinite(irr->col[c][j])) {
-                wr_set_error(err, errSize, "%s: sample %d: %s = %g is not a finite number", where, j, name[c],
-                       irr->col[c][j]);
+                wr_set_error(err, errSize, "%s: sample %d: %s = %g is not a finite number", where,
+                             j, name[c], irr->col[c][j]);
                 return WR_EINVAL;
             }
         }
         if (j > 0 && !(irr->col[0][j] > irr->col[0][j - 1])) {
             wr_set_error(err, errSize,
-                   "%s: sample %d: s = %.9g is not greater than the previous %.9g "
-                   "(distance must increase strictly)",
-                   where, j, irr->col[0][j], irr->col[0][j - 1]);
+                         "%s: sample %d: s = %.9g is not greater than the previous %.9g "
+                         "(distance must increase strictly)",
+                         where, j, irr->col[0][j], irr->col[0][j - 1]);
             return WR_EINVAL;
         }
     }
@@ -303,9 +305,9 @@ wrStatus wrIrregularityFromSamples(int n, const double *s, const double *yL, con
         for (int c = 1; c < 5; c++) {
             if (irr->col[c][n - 1] != irr->col[c][0]) {
                 wr_set_error(err, errSize,
-                       "wrIrregularityFromSamples: periodic record, but column %d's last "
-                       "sample %g differs from its first %g",
-                       c, irr->col[c][n - 1], irr->col[c][0]);
+                             "wrIrregularityFromSamples: periodic record, but column %d's last "
+                             "sample %g differs from its first %g",
+                             c, irr->col[c][n - 1], irr->col[c][0]);
                 st = WR_EINVAL;
                 break;
             }
@@ -347,31 +349,31 @@ static wrStatus checkDef(const wrIrregularityDef *d, char *err, size_t errSize) 
     }
     if (!wr_check_range("wrIrregularityDef.dx", d->dx, 0.0, WR_OPEN, INFINITY, WR_OPEN, err,
                         errSize) ||
-        !wr_check_range("wrIrregularityDef.length", d->length, 0.0, WR_OPEN, INFINITY, WR_OPEN,
-                        err, errSize) ||
+        !wr_check_range("wrIrregularityDef.length", d->length, 0.0, WR_OPEN, INFINITY, WR_OPEN, err,
+                        errSize) ||
         !wr_check_range("wrIrregularityDef.lambdaMin (2 dx: Nyquist)", d->lambdaMin, 2.0 * d->dx,
                         WR_CLOSED, INFINITY, WR_OPEN, err, errSize) ||
         !wr_check_range("wrIrregularityDef.length/dx (samples)", d->length / d->dx, 0.0, WR_OPEN,
                         (double)IRR_MAX_SAMPLES, WR_OPEN, err, errSize) ||
-        !wr_check_range("wrIrregularityDef.lambdaMax", d->lambdaMax,
-                        d->lambdaMin, WR_OPEN, d->length, WR_CLOSED, err, errSize) ||
+        !wr_check_range("wrIrregularityDef.lambdaMax", d->lambdaMax, d->lambdaMin, WR_OPEN,
+                        d->length, WR_CLOSED, err, errSize) ||
         !wr_check_range("wrIrregularityDef.halfRailDistance", d->halfRailDistance, 0.5, WR_CLOSED,
                         1.0, WR_CLOSED, err, errSize))
         return WR_EINVAL;
     if (d->spectrum == WR_SPECTRUM_CUSTOM) {
         /* upper bound WR_IRR_A_MAX: see wr_track.h */
-        if (!wr_check_range("wrIrregularityDef.Av", d->Av, 0.0, WR_CLOSED, WR_IRR_A_MAX,
-                            WR_CLOSED, err, errSize) ||
-            !wr_check_range("wrIrregularityDef.Aa", d->Aa, 0.0, WR_CLOSED, WR_IRR_A_MAX,
-                            WR_CLOSED, err, errSize) ||
-            !wr_check_range("wrIrregularityDef.Ag", d->Ag, 0.0, WR_CLOSED, WR_IRR_A_MAX,
-                            WR_CLOSED, err, errSize) ||
-            !wr_check_range("wrIrregularityDef.omegaC", d->omegaC, 0.0, WR_OPEN, INFINITY,
-                            WR_OPEN, err, errSize) ||
-            !wr_check_range("wrIrregularityDef.omegaR", d->omegaR, 0.0, WR_OPEN, INFINITY,
-                            WR_OPEN, err, errSize) ||
-            !wr_check_range("wrIrregularityDef.omegaS", d->omegaS, 0.0, WR_OPEN, INFINITY,
-                            WR_OPEN, err, errSize))
+        if (!wr_check_range("wrIrregularityDef.Av", d->Av, 0.0, WR_CLOSED, WR_IRR_A_MAX, WR_CLOSED,
+                            err, errSize) ||
+            !wr_check_range("wrIrregularityDef.Aa", d->Aa, 0.0, WR_CLOSED, WR_IRR_A_MAX, WR_CLOSED,
+                            err, errSize) ||
+            !wr_check_range("wrIrregularityDef.Ag", d->Ag, 0.0, WR_CLOSED, WR_IRR_A_MAX, WR_CLOSED,
+                            err, errSize) ||
+            !wr_check_range("wrIrregularityDef.omegaC", d->omegaC, 0.0, WR_OPEN, INFINITY, WR_OPEN,
+                            err, errSize) ||
+            !wr_check_range("wrIrregularityDef.omegaR", d->omegaR, 0.0, WR_OPEN, INFINITY, WR_OPEN,
+                            err, errSize) ||
+            !wr_check_range("wrIrregularityDef.omegaS", d->omegaS, 0.0, WR_OPEN, INFINITY, WR_OPEN,
+                            err, errSize))
             return WR_EINVAL;
     }
     return WR_OK;
@@ -396,7 +398,8 @@ static void synthChannel(const spectrumConst *c, double b, wrIrrChannel ch, long
     gsl_fft_halfcomplex_backward(data, 1, (size_t)N, wt, ws);
 }
 
-wrStatus wrIrregularityGenerate(const wrIrregularityDef *def, wrIrregularity **out, char *err, size_t errSize) {
+wrStatus wrIrregularityGenerate(const wrIrregularityDef *def, wrIrregularity **out, char *err,
+                                size_t errSize) {
     if (!out) {
         wr_set_error(err, errSize, "wrIrregularityGenerate: out is NULL");
         return WR_EINVAL;
@@ -415,9 +418,9 @@ wrStatus wrIrregularityGenerate(const wrIrregularityDef *def, wrIrregularity **o
     if (2 * kmax >= N) kmax = (N - 1) / 2;
     if (kmin > kmax) {
         wr_set_error(err, errSize,
-               "wrIrregularityGenerate: no harmonic of the %g m record lies in the band "
-               "%g..%g m: lengthen the track or widen the band",
-               L, def->lambdaMin, def->lambdaMax);
+                     "wrIrregularityGenerate: no harmonic of the %g m record lies in the band "
+                     "%g..%g m: lengthen the track or widen the band",
+                     L, def->lambdaMin, def->lambdaMax);
         return WR_EINVAL;
     }
 
@@ -550,7 +553,8 @@ wrStatus wrIrregularityLoad(const char *path, const wrIrregularityLoadDef *def,
         lineNo++;
         size_t len = strlen(line);
         if (len == sizeof line - 1 && line[len - 1] != '\n' && !feof(f)) {
-            wr_set_error(err, errSize, "%s:%d: line longer than %d characters", path, lineNo, IRR_LINE_MAX - 2);
+            wr_set_error(err, errSize, "%s:%d: line longer than %d characters", path, lineNo,
+                         IRR_LINE_MAX - 2);
             st = WR_EFORMAT;
             break;
         }
@@ -562,14 +566,16 @@ wrStatus wrIrregularityLoad(const char *path, const wrIrregularityLoadDef *def,
             double sc = 0.0;
             int h = unitsHeader(p, &sc);
             if (h < 0) {
-                wr_set_error(err, errSize, "%s:%d: units header names an unknown unit (expected 'm' or 'mm')",
-                       path, lineNo);
+                wr_set_error(err, errSize,
+                             "%s:%d: units header names an unknown unit (expected 'm' or 'mm')",
+                             path, lineNo);
                 st = WR_EFORMAT;
                 break;
             }
             if (h > 0) {
                 if (fileScale != 0.0 && fileScale != sc) {
-                    wr_set_error(err, errSize, "%s:%d: a second units header contradicts the first", path, lineNo);
+                    wr_set_error(err, errSize, "%s:%d: a second units header contradicts the first",
+                                 path, lineNo);
                     st = WR_EFORMAT;
                     break;
                 }
@@ -590,7 +596,8 @@ wrStatus wrIrregularityLoad(const char *path, const wrIrregularityLoadDef *def,
                 q++;
         }
         if (ntok != 5) {
-            wr_set_error(err, errSize, "%s:%d: %d columns, expected 5 (s yL zL yR zR)", path, lineNo, ntok);
+            wr_set_error(err, errSize, "%s:%d: %d columns, expected 5 (s yL zL yR zR)", path,
+                         lineNo, ntok);
             st = WR_EFORMAT;
             break;
         }
@@ -603,21 +610,21 @@ wrStatus wrIrregularityLoad(const char *path, const wrIrregularityLoadDef *def,
                 int w = 0;
                 while (tok[c][w] && !isSep((unsigned char)tok[c][w]) && w < 24)
                     w++;
-                wr_set_error(err, errSize, "%s:%d: column %d (%s): '%.*s' is not a number", path, lineNo, c + 1,
-                       colName[c], w, tok[c]);
+                wr_set_error(err, errSize, "%s:%d: column %d (%s): '%.*s' is not a number", path,
+                             lineNo, c + 1, colName[c], w, tok[c]);
                 st = WR_EFORMAT;
             } else if (!isfinite(row[c])) {
-                wr_set_error(err, errSize, "%s:%d: column %d (%s): %g is not a finite number", path, lineNo, c + 1,
-                       colName[c], row[c]);
+                wr_set_error(err, errSize, "%s:%d: column %d (%s): %g is not a finite number", path,
+                             lineNo, c + 1, colName[c], row[c]);
                 st = WR_EFORMAT;
             }
         }
         if (st != WR_OK) break;
         if (g.n > 0 && !(row[0] > g.v[g.n - ROW_W])) {
             wr_set_error(err, errSize,
-                   "%s:%d: distance %.9g m is not greater than %.9g m on line %d "
-                   "(distance must increase strictly)",
-                   path, lineNo, row[0], g.v[g.n - ROW_W], prevLine);
+                         "%s:%d: distance %.9g m is not greater than %.9g m on line %d "
+                         "(distance must increase strictly)",
+                         path, lineNo, row[0], g.v[g.n - ROW_W], prevLine);
             st = WR_EFORMAT;
             break;
         }
@@ -635,13 +642,15 @@ wrStatus wrIrregularityLoad(const char *path, const wrIrregularityLoadDef *def,
     fclose(f);
     size_t n = g.n / ROW_W;
     if (st == WR_OK && n == 0) {
-        wr_set_error(err, errSize, "%s: no data lines (the file is empty or holds only comments)", path);
+        wr_set_error(err, errSize, "%s: no data lines (the file is empty or holds only comments)",
+                     path);
         st = WR_EFORMAT;
     } else if (st == WR_OK && n < 3) {
         wr_set_error(err, errSize, "%s: %zu data lines, need at least 3 for the spline", path, n);
         st = WR_EFORMAT;
     } else if (st == WR_OK && n > (size_t)IRR_MAX_SAMPLES) {
-        wr_set_error(err, errSize, "%s: %zu data lines, at most %d supported", path, n, IRR_MAX_SAMPLES);
+        wr_set_error(err, errSize, "%s: %zu data lines, at most %d supported", path, n,
+                     IRR_MAX_SAMPLES);
         st = WR_EFORMAT;
     }
     wrIrregularity *irr = NULL;
@@ -666,10 +675,10 @@ wrStatus wrIrregularityLoad(const char *path, const wrIrregularityLoadDef *def,
                 irr->col[c][j] = v;
                 if (fabs(v) > WR_IRR_MAX_DEVIATION) { /* wr_track.h: a unit mistake */
                     wr_set_error(err, errSize,
-                               "%s:%d: column %d (%s): deviation %g m exceeds the plausible "
-                               "%g m (track irregularities are millimetres): if the file is "
-                               "in mm, add a line '# units: mm'",
-                               path, (int)row[5], c + 1, colName[c], v, WR_IRR_MAX_DEVIATION);
+                                 "%s:%d: column %d (%s): deviation %g m exceeds the plausible "
+                                 "%g m (track irregularities are millimetres): if the file is "
+                                 "in mm, add a line '# units: mm'",
+                                 path, (int)row[5], c + 1, colName[c], v, WR_IRR_MAX_DEVIATION);
                     st = WR_EFORMAT;
                     break;
                 }

@@ -57,7 +57,7 @@ static double ratioSat(double x) { return x > 1.0 ? 1.0 / (x + 1.0 / x) : x / (1
 
 /* Unchecked: the caller ran wrCreepDefValidate with the Polach fields and looked k up. */
 wrStatus wr_creep_polach_kernel(const wrCreepDef *d, const wrCreepage *c, const wrKalkerCoeffs *kc,
-                              wrCreepResult *r, char *err, size_t errSize) {
+                                wrCreepResult *r, char *err, size_t errSize) {
     wr_creep_linear_kernel(d, c, kc, r);
     double fxl = r->Fx, fyl = r->Fy, mzl = r->Mz;
     r->Fx = r->Fy = r->Mz = r->slipFraction = 0.0;
@@ -100,7 +100,8 @@ wrStatus wr_creep_polach_kernel(const wrCreepDef *d, const wrCreepage *c, const 
     return WR_OK;
 }
 
-wrStatus wrCreepPolach(const wrCreepDef *d, const wrCreepage *c, wrCreepResult *r, char *err, size_t errSize) {
+wrStatus wrCreepPolach(const wrCreepDef *d, const wrCreepage *c, wrCreepResult *r, char *err,
+                       size_t errSize) {
     if (!wr_check_cookie(d ? &d->cookie : NULL, WR_CREEP_DEF_MAGIC, "wrCreepDef",
                          "wrDefaultCreepDef", err, errSize))
         return WR_EINVAL;

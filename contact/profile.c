@@ -1,7 +1,7 @@
 /* profile.c - the profile object: analytic S1002 and 60E1, and cubic-spline point profiles.
  * Conventions (y toward the field side, z down, curvature convex positive) in wr_profile.h. */
-#include "wr_profile.h"
 #include "wr_internal.h"
+#include "wr_profile.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -214,7 +214,8 @@ wrStatus wrProfileCreate60E1(wrProfile **out, char *err, size_t errSize) {
 }
 
 wrStatus wrProfileCreateFromPoints(wrProfileKind kind, const double *y, const double *z, size_t n,
-                                   const wrProfileSplineDef *def, wrProfile **out, char *err, size_t errSize) {
+                                   const wrProfileSplineDef *def, wrProfile **out, char *err,
+                                   size_t errSize) {
     if (!out || !y || !z) {
         wr_set_error(err, errSize, "wrProfileCreateFromPoints: y, z or out is NULL");
         return WR_EINVAL;
@@ -228,9 +229,10 @@ wrStatus wrProfileCreateFromPoints(wrProfileKind kind, const double *y, const do
                         WR_CLOSED, err, errSize))
         return WR_EINVAL;
     if (kind != WR_PROFILE_WHEEL && kind != WR_PROFILE_RAIL) {
-        wr_set_error(err, errSize,
-               "wrProfileCreateFromPoints: kind = %d, expected WR_PROFILE_WHEEL or WR_PROFILE_RAIL",
-               (int)kind);
+        wr_set_error(
+            err, errSize,
+            "wrProfileCreateFromPoints: kind = %d, expected WR_PROFILE_WHEEL or WR_PROFILE_RAIL",
+            (int)kind);
         return WR_EINVAL;
     }
     if (n < 4) {
@@ -239,8 +241,9 @@ wrStatus wrProfileCreateFromPoints(wrProfileKind kind, const double *y, const do
     }
     for (size_t i = 0; i < n; i++) {
         if (!isfinite(y[i]) || !isfinite(z[i])) {
-            wr_set_error(err, errSize, "wrProfileCreateFromPoints: point %zu is not finite (y = %g, z = %g)", i,
-                   y[i], z[i]);
+            wr_set_error(err, errSize,
+                         "wrProfileCreateFromPoints: point %zu is not finite (y = %g, z = %g)", i,
+                         y[i], z[i]);
             return WR_EINVAL;
         }
     }
@@ -248,9 +251,9 @@ wrStatus wrProfileCreateFromPoints(wrProfileKind kind, const double *y, const do
     for (size_t i = 1; i < n; i++) {
         if (!((y[i] - y[i - 1]) * dir > 0.0)) {
             wr_set_error(err, errSize,
-                   "wrProfileCreateFromPoints: y is not strictly monotonic at point %zu "
-                   "(y = %.9g after %.9g)",
-                   i, y[i], y[i - 1]);
+                         "wrProfileCreateFromPoints: y is not strictly monotonic at point %zu "
+                         "(y = %.9g after %.9g)",
+                         i, y[i], y[i - 1]);
             return WR_EINVAL;
         }
     }
@@ -285,9 +288,9 @@ wrStatus wrProfileCreateFromPoints(wrProfileKind kind, const double *y, const do
     if (m < 4) {
         wrProfileDestroy(p);
         wr_set_error(err, errSize,
-               "wrProfileCreateFromPoints: only %zu points left after removing points closer "
-               "than minSpacing = %g m, expected at least 4",
-               m, d.minSpacing);
+                     "wrProfileCreateFromPoints: only %zu points left after removing points closer "
+                     "than minSpacing = %g m, expected at least 4",
+                     m, d.minSpacing);
         return WR_EINVAL;
     }
     p->n = m;

@@ -1,7 +1,7 @@
 /* profile_io.c - reading SIMPACK .prw/.prr and plain two-column profile files into a
  * wrProfile (format and conventions in wr_profile.h).  The only file I/O of the module. */
-#include "wr_profile.h"
 #include "wr_internal.h"
+#include "wr_profile.h"
 
 #include <ctype.h>
 #include <errno.h>
@@ -148,7 +148,8 @@ static const char *baseName(const char *path) {
     return b ? b + 1 : path;
 }
 
-wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile **out, char *err, size_t errSize) {
+wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile **out, char *err,
+                       size_t errSize) {
     if (!path || !out) {
         wr_set_error(err, errSize, "wrProfileLoad: NULL argument");
         return WR_EINVAL;
@@ -202,7 +203,8 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
     while (fgets(buf, sizeof buf, f)) {
         lineNo++;
         if (!strchr(buf, '\n') && !feof(f)) {
-            wr_set_error(err, errSize, "%s:%d: line longer than %d characters", path, lineNo, LINE_MAX_ - 2);
+            wr_set_error(err, errSize, "%s:%d: line longer than %d characters", path, lineNo,
+                         LINE_MAX_ - 2);
             st = WR_EFORMAT;
             goto done;
         }
@@ -220,9 +222,10 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
                 if (strncmp(t, "units:", 6) == 0) {
                     char name[32] = "";
                     if (sscanf(t + 6, "%31s", name) != 1 || !unitFactor(name, &plainUnit)) {
-                        wr_set_error(err, errSize,
-                               "%s:%d: unknown length unit '%s' (expected mm, cm, dm, m or in)",
-                               path, lineNo, name);
+                        wr_set_error(
+                            err, errSize,
+                            "%s:%d: unknown length unit '%s' (expected mm, cm, dm, m or in)", path,
+                            lineNo, name);
                         st = WR_EFORMAT;
                         goto done;
                     }
@@ -270,8 +273,9 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
             char *eq = strchr(s, '=');
             if (!eq) {
                 if (pointsEnded) continue;
-                wr_set_error(err, errSize, "%s:%d: expected 'key = value' in the SIMPACK header, got '%s'", path,
-                       lineNo, s);
+                wr_set_error(err, errSize,
+                             "%s:%d: expected 'key = value' in the SIMPACK header, got '%s'", path,
+                             lineNo, s);
                 st = WR_EFORMAT;
                 goto done;
             }
@@ -301,7 +305,8 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
                 if (strcmp(key, dk[i].k) != 0) continue;
                 known = 1;
                 if (!isNum || !isfinite(v)) {
-                    wr_set_error(err, errSize, "%s:%d: %s = '%s' is not a finite number", path, lineNo, key, val);
+                    wr_set_error(err, errSize, "%s:%d: %s = '%s' is not a finite number", path,
+                                 lineNo, key, val);
                     st = WR_EFORMAT;
                     goto done;
                 }
@@ -316,7 +321,8 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
                 }
                 known = 1;
                 if (!isNum || (v != 0.0 && v != 1.0)) {
-                    wr_set_error(err, errSize, "%s:%d: %s = '%s', expected 0 or 1", path, lineNo, key, val);
+                    wr_set_error(err, errSize, "%s:%d: %s = '%s', expected 0 or 1", path, lineNo,
+                                 key, val);
                     st = WR_EFORMAT;
                     goto done;
                 }
@@ -327,18 +333,20 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
                 sscanf(val, " '%31[^']'", name);
                 double fct;
                 if (!unitFactor(name, &fct)) {
-                    wr_set_error(err, errSize,
-                           "%s:%d: unknown length unit %s (expected 'mm', 'cm', 'dm', 'm' or 'in')",
-                           path, lineNo, val);
+                    wr_set_error(
+                        err, errSize,
+                        "%s:%d: unknown length unit %s (expected 'mm', 'cm', 'dm', 'm' or 'in')",
+                        path, lineNo, val);
                     st = WR_EFORMAT;
                     goto done;
                 }
                 if (h.lenF == 0.0) h.lenF = fct;
             }
             if (strcmp(key, "units.len.f") == 0 && !(v > 0.0)) {
-                wr_set_error(err, errSize,
-                       "%s:%d: units.len.f = %s, expected a positive factor (file units per metre)",
-                       path, lineNo, val);
+                wr_set_error(
+                    err, errSize,
+                    "%s:%d: units.len.f = %s, expected a positive factor (file units per metre)",
+                    path, lineNo, val);
                 st = WR_EFORMAT;
                 goto done;
             }
@@ -348,12 +356,14 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
         double y, z;
         int rc = parsePointLine(s, &y, &z);
         if (rc == 0) {
-            wr_set_error(err, errSize, "%s:%d: expected two numbers 'y z', got '%s'", path, lineNo, s);
+            wr_set_error(err, errSize, "%s:%d: expected two numbers 'y z', got '%s'", path, lineNo,
+                         s);
             st = WR_EFORMAT;
             goto done;
         }
         if (rc < 0) {
-            wr_set_error(err, errSize, "%s:%d: the point is not finite (NaN or infinity)", path, lineNo);
+            wr_set_error(err, errSize, "%s:%d: the point is not finite (NaN or infinity)", path,
+                         lineNo);
             st = WR_EFORMAT;
             goto done;
         }
@@ -375,7 +385,10 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
         wr_set_error(err, errSize,
                      "%s:%d: the file ends inside the %s block opened at line %d (no %s.end): "
                      "truncated?",
-                     path, lineNo, block, pointLine ? pointLine : splineLine ? splineLine : headerLine,
+                     path, lineNo, block,
+                     pointLine    ? pointLine
+                     : splineLine ? splineLine
+                                  : headerLine,
                      block);
         st = WR_EFORMAT;
         goto done;
@@ -391,28 +404,31 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
     if (kind == WR_PROFILE_KIND_FROM_FILE) {
         if (!simpack || h.type < 0) {
             wr_set_error(err, errSize,
-                   "%s: the file does not say whether it is a wheel or a rail (no SIMPACK "
-                   "'type'): set wrProfileFileDef.kind",
-                   path);
+                         "%s: the file does not say whether it is a wheel or a rail (no SIMPACK "
+                         "'type'): set wrProfileFileDef.kind",
+                         path);
             st = WR_EINVAL;
             goto done;
         }
         kind = h.type == 1 ? WR_PROFILE_WHEEL : WR_PROFILE_RAIL;
     } else if (simpack && h.type >= 0 && (h.type == 1) != (kind == WR_PROFILE_WHEEL)) {
-        wr_set_error(err, errSize, "%s: the header says type = %d (%s profile), but a %s profile was asked for",
-               path, h.type, h.type == 1 ? "a wheel" : "a rail",
-               kind == WR_PROFILE_WHEEL ? "wheel" : "rail");
+        wr_set_error(err, errSize,
+                     "%s: the header says type = %d (%s profile), but a %s profile was asked for",
+                     path, h.type, h.type == 1 ? "a wheel" : "a rail",
+                     kind == WR_PROFILE_WHEEL ? "wheel" : "rail");
         st = WR_EFORMAT;
         goto done;
     }
     if (h.smooth != 0.0) {
-        wr_set_error(err, errSize, "%s: approx.smooth = %g: smoothing splines are not implemented, expected 0",
-               path, h.smooth);
+        wr_set_error(err, errSize,
+                     "%s: approx.smooth = %g: smoothing splines are not implemented, expected 0",
+                     path, h.smooth);
         st = WR_EFORMAT;
         goto done;
     }
     if (!(h.angF > 0.0)) {
-        wr_set_error(err, errSize, "%s: units.ang.f = %g, expected a positive factor", path, h.angF);
+        wr_set_error(err, errSize, "%s: units.ang.f = %g, expected a positive factor", path,
+                     h.angF);
         st = WR_EFORMAT;
         goto done;
     }
@@ -445,7 +461,8 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
     /* the inversion flag only reverses the order; wrProfileCreateFromPoints accepts
        either direction, so only the monotonicity check below depends on it */
     if (pts.n < 4) {
-        wr_set_error(err, errSize, "%s: %zu points inside the bounds, expected at least 4", path, pts.n);
+        wr_set_error(err, errSize, "%s: %zu points inside the bounds, expected at least 4", path,
+                     pts.n);
         st = WR_EFORMAT;
         goto done;
     }
@@ -483,8 +500,8 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
             zLo = fmin(zLo, pts.z[i]);
             zHi = fmax(zHi, pts.z[i]);
         }
-        double hMax = kind == WR_PROFILE_WHEEL ? WR_PROFILE_WHEEL_HEIGHT_MAX
-                                               : WR_PROFILE_RAIL_HEIGHT_MAX;
+        double hMax =
+            kind == WR_PROFILE_WHEEL ? WR_PROFILE_WHEEL_HEIGHT_MAX : WR_PROFILE_RAIL_HEIGHT_MAX;
         double width = yHi - yLo, height = zHi - zLo;
         if (!(width >= WR_PROFILE_WIDTH_MIN && width <= WR_PROFILE_WIDTH_MAX) ||
             !(height <= hMax)) {
@@ -501,10 +518,11 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
     int dir = pts.y[1] > pts.y[0] ? 1 : -1;
     for (size_t i = 2; i < pts.n; i++) {
         if ((pts.y[i] - pts.y[i - 1]) * dir < 0.0) {
-            wr_set_error(err, errSize,
-                   "%s:%d: the profile is not monotonic in y: y = %.6g after %.6g (file units) "
-                   "reverses the direction of the previous points",
-                   path, pts.line[i], pts.y[i] / toM, pts.y[i - 1] / toM);
+            wr_set_error(
+                err, errSize,
+                "%s:%d: the profile is not monotonic in y: y = %.6g after %.6g (file units) "
+                "reverses the direction of the previous points",
+                path, pts.line[i], pts.y[i] / toM, pts.y[i - 1] / toM);
             st = WR_EFORMAT;
             goto done;
         }

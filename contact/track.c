@@ -16,13 +16,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "wr_profile.h"
 #include "wr_internal.h"
+#include "wr_profile.h"
 #include "wr_track.h"
 
 #define TRACK_DEF_MAGIC 0x54524b31 /* "TRK1" */
-#define WR_GAUGE_OFFSET_STEP 5e-5  /* sampling of wrRailGaugeOffset, m (the default
-                                      wrGeometryDef.railSampleStep) */
+#define WR_GAUGE_OFFSET_STEP                                                                       \
+    5e-5 /* sampling of wrRailGaugeOffset, m (the default                                          \
+            wrGeometryDef.railSampleStep) */
 
 struct wrTrack {
     wrTrackDef def;
@@ -66,8 +67,8 @@ wrStatus wrTrackCreate(const wrTrackDef *def, wrTrack **out, char *err, size_t e
                         errSize) ||
         !wr_check_range("wrTrackDef.railInclination", def->railInclination, 0.0, WR_CLOSED, 0.1,
                         WR_CLOSED, err, errSize) ||
-        !wr_check_range("wrTrackDef.gaugeDepth", def->gaugeDepth, 0.005, WR_CLOSED, 0.03,
-                        WR_CLOSED, err, errSize))
+        !wr_check_range("wrTrackDef.gaugeDepth", def->gaugeDepth, 0.005, WR_CLOSED, 0.03, WR_CLOSED,
+                        err, errSize))
         return WR_EINVAL;
     wrTrack *t = calloc(1, sizeof *t);
     if (!t) {
@@ -147,9 +148,9 @@ wrStatus wrTrackRailFrames(const wrTrack *track, double s, wrRailFrame *left, wr
     double dl = sqrt(dot3(d, d));
     if (!(d[1] > 0.5 * track->def.gauge) || !isfinite(dl)) {
         wr_set_error(err, errSize,
-               "wrTrackRailFrames: at s = %.6g m the rails are %.6g m apart laterally "
-               "(irregularity yL = %g, yR = %g m is not small against the gauge)",
-               s, d[1], ir.yL, ir.yR);
+                     "wrTrackRailFrames: at s = %.6g m the rails are %.6g m apart laterally "
+                     "(irregularity yL = %g, yR = %g m is not small against the gauge)",
+                     s, d[1], ir.yL, ir.yR);
         return WR_EINVAL;
     }
     for (int i = 0; i < 3; i++)
@@ -159,10 +160,10 @@ wrStatus wrTrackRailFrames(const wrTrack *track, double s, wrRailFrame *left, wr
     return WR_OK;
 }
 
-void wrRailFrameSectionToWorld(const wrRailFrame *f, double Y, double Z, double out[3]) {
-    double u = Y - f->lateral0;
+void wrRailFrameSectionToWorld(const wrRailFrame *f, double trackY, double trackZ, double out[3]) {
+    double u = trackY - f->lateral0;
     for (int i = 0; i < 3; i++)
-        out[i] = f->p[i] + u * f->t2[i] + Z * f->n[i];
+        out[i] = f->p[i] + u * f->t2[i] + trackZ * f->n[i];
 }
 
 void wrRailFrameProfileToWorld(const wrRailFrame *f, double yOrigin, double zOrigin, double yp,
@@ -213,8 +214,7 @@ wrStatus wr_rail_section(const char *fn, const wrProfile *rail, wrSide side, dou
                      fn, wrProfileGetName(rail), u1 - u0, step);
         return WR_EINVAL;
     }
-    double *us = malloc(n * sizeof *us), *ry = malloc(n * sizeof *ry),
-           *rz = malloc(n * sizeof *rz);
+    double *us = malloc(n * sizeof *us), *ry = malloc(n * sizeof *ry), *rz = malloc(n * sizeof *rz);
     if (!us || !ry || !rz) {
         free(us);
         free(ry);

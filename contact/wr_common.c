@@ -9,24 +9,36 @@
 
 const char *wrStatusName(wrStatus s) {
     switch (s) {
-    case WR_OK: return "WR_OK";
-    case WR_EINVAL: return "WR_EINVAL";
-    case WR_ENOMEM: return "WR_ENOMEM";
-    case WR_EIO: return "WR_EIO";
-    case WR_EFORMAT: return "WR_EFORMAT";
-    case WR_ENOCONV: return "WR_ENOCONV";
-    case WR_ENAN: return "WR_ENAN";
-    case WR_ENOCONTACT: return "WR_ENOCONTACT";
+    case WR_OK:
+        return "WR_OK";
+    case WR_EINVAL:
+        return "WR_EINVAL";
+    case WR_ENOMEM:
+        return "WR_ENOMEM";
+    case WR_EIO:
+        return "WR_EIO";
+    case WR_EFORMAT:
+        return "WR_EFORMAT";
+    case WR_ENOCONV:
+        return "WR_ENOCONV";
+    case WR_ENAN:
+        return "WR_ENAN";
+    case WR_ENOCONTACT:
+        return "WR_ENOCONTACT";
     }
     return "WR_UNKNOWN";
 }
 
 const char *wrWarningName(wrWarning w) {
     switch (w) {
-    case WR_WARN_ZONES_DROPPED: return "WR_WARN_ZONES_DROPPED";
-    case WR_WARN_YAW_BEYOND_SECOND_ORDER: return "WR_WARN_YAW_BEYOND_SECOND_ORDER";
-    case WR_WARN_CREEP_BEYOND_FRICTION: return "WR_WARN_CREEP_BEYOND_FRICTION";
-    case WR_WARN_COUNT: break;
+    case WR_WARN_ZONES_DROPPED:
+        return "WR_WARN_ZONES_DROPPED";
+    case WR_WARN_YAW_BEYOND_SECOND_ORDER:
+        return "WR_WARN_YAW_BEYOND_SECOND_ORDER";
+    case WR_WARN_CREEP_BEYOND_FRICTION:
+        return "WR_WARN_CREEP_BEYOND_FRICTION";
+    case WR_WARN_COUNT:
+        break;
     }
     return "WR_WARN_UNKNOWN";
 }
@@ -59,8 +71,8 @@ int wr_check_int(const char *name, int v, int lo, int hi, char *err, size_t errS
     return 0;
 }
 
-int wr_check_cookie(const int *cookie, int magic, const char *typeName,
-                    const char *defaultName, char *err, size_t errSize) {
+int wr_check_cookie(const int *cookie, int magic, const char *typeName, const char *defaultName,
+                    char *err, size_t errSize) {
     if (cookie && *cookie == magic) return 1;
     if (!cookie)
         wr_set_error(err, errSize, "%s is NULL, expected one made by %s()", typeName, defaultName);

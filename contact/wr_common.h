@@ -21,13 +21,13 @@ extern "C" {
  * not used by this module). */
 typedef enum wrStatus {
     WR_OK = 0,
-    WR_EINVAL = 1,     /* an invalid definition, argument or input (the message names it) */
-    WR_ENOMEM = 3,     /* allocation failed */
-    WR_EIO = 4,        /* a file that cannot be opened or read */
-    WR_EFORMAT = 5,    /* a file whose content is malformed or implausible (file and line) */
-    WR_ENOCONV = 6,    /* an iteration did not converge in its allowed iterations */
-    WR_ENAN = 8,       /* a NaN or infinity appeared in a result */
-    WR_ENOCONTACT = 9  /* no contact found where one was required */
+    WR_EINVAL = 1,    /* an invalid definition, argument or input (the message names it) */
+    WR_ENOMEM = 3,    /* allocation failed */
+    WR_EIO = 4,       /* a file that cannot be opened or read */
+    WR_EFORMAT = 5,   /* a file whose content is malformed or implausible (file and line) */
+    WR_ENOCONV = 6,   /* an iteration did not converge in its allowed iterations */
+    WR_ENAN = 8,      /* a NaN or infinity appeared in a result */
+    WR_ENOCONTACT = 9 /* no contact found where one was required */
 } wrStatus;
 
 /* The enum's name as text, e.g. "WR_EFORMAT"; "WR_UNKNOWN" for another value. */

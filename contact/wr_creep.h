@@ -3,7 +3,7 @@
  * Shen-Hedrick-Elkins).
  *
  * Units: SI (m, N, Pa, rad, s).  No allocation, no printing; errors come back as a
- * wrStatus with a message (at most WR_ERR_MAX bytes) naming the parameter and its range.
+ * wrStatus with a message (into err, errSize) naming the parameter and its range.
  *
  * SIGN CONVENTION (one for the whole library)
  *   Contact frame: t1 along the rail (track x), t2 lateral in the tangent plane, n the contact
@@ -77,7 +77,8 @@ typedef struct wrKalkerCoeffs {
  * ratio nu in [0, 0.5].  Kalker (1990) table E.3, embedded.  Interpolation: linear in the
  * table's parameter g (g = a/b for a <= b, g = b/a for a > b) within each half, and 1/C
  * quadratic in nu through the columns nu = 0, 1/4, 1/2 (wheel_rail.md). */
-wrStatus wrKalkerCoefficients(double aOverB, double nu, wrKalkerCoeffs *c, char *err, size_t errSize);
+wrStatus wrKalkerCoefficients(double aOverB, double nu, wrKalkerCoeffs *c, char *err,
+                              size_t errSize);
 
 /* FASTSIM flexibilities L1 = 8a/(3 C11 G), L2 = 8a/(3 C22 G), L3 = pi a sqrt(a/b)/(4 G C23)
  * (Kalker 1982; m^3/N in SI), so that FASTSIM reproduces the linear theory's Fx(xi), Fy(eta),
@@ -164,11 +165,14 @@ wrStatus wrCreepForces(const wrCreepDef *def, const wrCreepage *c, wrCreepResult
  * forces in the rolling frame (direction is ignored).  wrCreepFastsim and wrCreepPolach
  * check their own method's fields whatever def->method says; wrCreepLinear and wrCreepShe
  * check the fields of def->method. */
-wrStatus wrCreepLinear(const wrCreepDef *def, const wrCreepage *c, wrCreepResult *r, char *err, size_t errSize);
+wrStatus wrCreepLinear(const wrCreepDef *def, const wrCreepage *c, wrCreepResult *r, char *err,
+                       size_t errSize);
 wrStatus wrCreepFastsim(const wrCreepDef *def, const wrCreepage *c, wrCreepResult *r,
                         unsigned char *slipMap, size_t slipMapSize, char *err, size_t errSize);
-wrStatus wrCreepPolach(const wrCreepDef *def, const wrCreepage *c, wrCreepResult *r, char *err, size_t errSize);
-wrStatus wrCreepShe(const wrCreepDef *def, const wrCreepage *c, wrCreepResult *r, char *err, size_t errSize);
+wrStatus wrCreepPolach(const wrCreepDef *def, const wrCreepage *c, wrCreepResult *r, char *err,
+                       size_t errSize);
+wrStatus wrCreepShe(const wrCreepDef *def, const wrCreepage *c, wrCreepResult *r, char *err,
+                    size_t errSize);
 
 /* Checks every field of def (the method-specific ones only for def->method); WR_EINVAL
  * names the first bad field as wrCreepDef.field, or a def not made by wrDefaultCreepDef. */

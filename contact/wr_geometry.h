@@ -39,11 +39,13 @@
 extern "C" {
 #endif
 
-#define WR_MAX_CONTACTS 4 /* contact points per wheel (more zones: the lowest gaps are kept,
-                             WR_WARN_ZONES_DROPPED) */
-#define WR_YAW_SECOND_ORDER_MAX 0.02 /* |yaw| up to which the search's second-order yaw form is
-                                        accurate (rad; geometry.c); beyond it the search warns
-                                        WR_WARN_YAW_BEYOND_SECOND_ORDER */
+#define WR_MAX_CONTACTS                                                                            \
+    4 /* contact points per wheel (more zones: the lowest gaps are kept,                           \
+         WR_WARN_ZONES_DROPPED) */
+#define WR_YAW_SECOND_ORDER_MAX                                                                    \
+    0.02 /* |yaw| up to which the search's second-order yaw form is                                \
+            accurate (rad; geometry.c); beyond it the search warns                                 \
+            WR_WARN_YAW_BEYOND_SECOND_ORDER */
 
 /* The wheelset and the search's resolution (the track's section is the wrTrack's).  Fill
  * with wrDefaultGeometryDef(); creation rejects a def that did not come from there. */
@@ -78,6 +80,7 @@ typedef struct wrGeometryDef {
     int cookie;               /* set by wrDefaultGeometryDef; do not change */
 } wrGeometryDef;
 
+/* The defaults documented field by field above, with the cookie set. */
 wrGeometryDef wrDefaultGeometryDef(void);
 
 /* Checks every field of a def; WR_EINVAL names the first bad field and its range. */
@@ -90,10 +93,10 @@ wrStatus wrGeometryDefValidate(const wrGeometryDef *def, char *err, size_t errSi
  * wrWheelRailContact, which knows no wheelset).  wrHertzShapeAtContact (wr_hertz.h) turns
  * it into the Hertz ellipse; penetration is Hertz's approach. */
 typedef struct wrContactPoint {
-    wrSide side;          /* the wheel's and rail's side */
-    double railX;         /* longitudinal position ahead of the wheel's axle point (yaw), m */
-    double railY, railZ;  /* position in the section plane, rail frame, m */
-    double trackX;        /* longitudinal position, track frame (see above), m */
+    wrSide side;           /* the wheel's and rail's side */
+    double railX;          /* longitudinal position ahead of the wheel's axle point (yaw), m */
+    double railY, railZ;   /* position in the section plane, rail frame, m */
+    double trackX;         /* longitudinal position, track frame (see above), m */
     double trackY, trackZ; /* position in the ideal track section, track frame, m */
     double wheelS;        /* wheel profile coordinate (toward the field side, 0 = taping line), m */
     double railU;         /* rail profile coordinate (toward the field side, 0 = head centre), m */
@@ -146,14 +149,15 @@ typedef struct wrWheelPose {
 wrStatus wrWheelRailCreate(const wrGeometryDef *def, const wrTrack *track, const wrProfile *wheel,
                            const wrProfile *rail, wrSide side, wrWheelRail **out, char *err,
                            size_t errSize);
+/* Frees the pair (not the profiles); NULL is a no-op. */
 void wrWheelRailDestroy(wrWheelRail *wr);
 
 /* The contact points of the wheel at the pose (every frame, see wrContactPoint).  Finds the
  * points whether the wheel overlaps the rail or floats above it (then gap > 0 and
  * penetration < 0).  WR_EINVAL for a non-finite or out-of-range pose; WR_ENOCONTACT when
  * no wheel point lies above the rail (out->n = 0).  Warnings: out->warnings, counted. */
-wrStatus wrWheelRailContact(wrWheelRail *wr, const wrWheelPose *pose, wrContactSet *out,
-                            char *err, size_t errSize);
+wrStatus wrWheelRailContact(wrWheelRail *wr, const wrWheelPose *pose, wrContactSet *out, char *err,
+                            size_t errSize);
 
 /* How many times the searches of this pair raised warning w since its creation. */
 long wrWheelRailWarningCount(const wrWheelRail *wr, wrWarning w);
@@ -197,6 +201,7 @@ wrStatus wrWheelsetCreate(const wrGeometryDef *def, const wrTrack *track,
                           const wrProfile *wheelLeft, const wrProfile *wheelRight,
                           const wrProfile *railLeft, const wrProfile *railRight, wrWheelset **out,
                           char *err, size_t errSize);
+/* Frees the wheelset (not the profiles); NULL is a no-op. */
 void wrWheelsetDestroy(wrWheelset *ws);
 
 /* e0: half the distance between the taping lines, m. */
@@ -222,17 +227,17 @@ wrStatus wrWheelsetEquilibrium(wrWheelset *ws, wrWheelsetPose *pose, wrContactSe
 /* One row of the contact geometry functions; L/R: the main point (smallest gap) of the
  * left/right wheel, named as in wrContactPoint. */
 typedef struct wrGeometryRow {
-    double y;                          /* lateral shift of the wheelset, track frame, m */
-    double z, roll;                    /* solved height change (m) and roll (rad) */
-    double dr;                         /* rolling radius difference rollingRadiusL - R, m
-                                          (> 0 for y > 0) */
+    double y;                              /* lateral shift of the wheelset, track frame, m */
+    double z, roll;                        /* solved height change (m) and roll (rad) */
+    double dr;                             /* rolling radius difference rollingRadiusL - R, m
+                                              (> 0 for y > 0) */
     double rollingRadiusL, rollingRadiusR; /* m */
     double contactAngleL, contactAngleR;   /* rad (convention of wrContactPoint) */
     double trackYL, trackYR;               /* lateral positions, track frame, m */
     double wheelSL, wheelSR;               /* wheel profile coordinates, m */
     double railUL, railUR;                 /* rail profile coordinates, m */
     int nL, nR;                            /* number of contact points of each wheel */
-    int flangeL, flangeR; /* 1 when a point has contactAngle >= def.flangeAngle */
+    int flangeL, flangeR;                  /* 1 when a point has contactAngle >= def.flangeAngle */
 } wrGeometryRow;
 
 /* The geometry functions at n lateral shifts y[i] (m, |y| <= 0.05), yaw 0, solving the
@@ -252,8 +257,8 @@ wrStatus wrWheelsetGeometryFunctions(wrWheelset *ws, const double *y, size_t n, 
  * dr must be restoring (dr(y) y > 0 for y != 0 inside).  r0, e0 in m (> 0).  wavelength
  * (m) may be NULL.  WR_EINVAL otherwise, naming the problem. */
 wrStatus wrEquivalentConicity(const double *y, const double *dr, size_t n, double amplitude,
-                              double r0, double e0, double *conicity, double *wavelength,
-                              char *err, size_t errSize);
+                              double r0, double e0, double *conicity, double *wavelength, char *err,
+                              size_t errSize);
 
 #ifdef __cplusplus
 }

@@ -136,9 +136,9 @@ wrStatus wrHuntCrossleyAlpha(double restitution, double impactSpeed, double *alp
  * The semi-axes follow from the elastic part of the force.  WR_EINVAL for a bad shape, def
  * or non-finite input; WR_ENAN when a result is not finite (a penetration so large that the
  * force overflows). */
-wrStatus wrHertzAtPenetration(const wrHertzShape *shape, double penetration,
-                              double penetrationRate, const wrHertzDampingDef *def,
-                              wrHertzContact *c, char *err, size_t errSize);
+wrStatus wrHertzAtPenetration(const wrHertzShape *shape, double penetration, double penetrationRate,
+                              const wrHertzDampingDef *def, wrHertzContact *c, char *err,
+                              size_t errSize);
 
 #ifdef __cplusplus
 }

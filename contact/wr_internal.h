@@ -32,8 +32,8 @@ int wr_check_int(const char *name, int v, int lo, int hi, char *err, size_t errS
 
 /* 1 when the def's cookie (NULL: the def pointer is NULL) equals magic; else 0 and
  * "TypeName was not made by DefaultName()" (or "TypeName is NULL, ..."). */
-int wr_check_cookie(const int *cookie, int magic, const char *typeName,
-                    const char *defaultName, char *err, size_t errSize);
+int wr_check_cookie(const int *cookie, int magic, const char *typeName, const char *defaultName,
+                    char *err, size_t errSize);
 
 /* The cookie of wrCreepDef (creep.c, fastsim.c, polach.c). */
 #define WR_CREEP_DEF_MAGIC 0x43524550 /* "CREP" */
@@ -46,15 +46,13 @@ void wr_creep_linear_kernel(const wrCreepDef *def, const wrCreepage *c, const wr
                             wrCreepResult *r);
 void wr_creep_she_kernel(const wrCreepDef *def, const wrCreepage *c, const wrKalkerCoeffs *k,
                          wrCreepResult *r);
-wrStatus wr_creep_polach_kernel(const wrCreepDef *def, const wrCreepage *c,
-                                const wrKalkerCoeffs *k, wrCreepResult *r, char *err,
-                                size_t errSize);
+wrStatus wr_creep_polach_kernel(const wrCreepDef *def, const wrCreepage *c, const wrKalkerCoeffs *k,
+                                wrCreepResult *r, char *err, size_t errSize);
 wrStatus wr_creep_fastsim_kernel(const wrCreepDef *def, const wrCreepage *c,
-                                 const wrKalkerCoeffs *k, wrCreepResult *r,
-                                 unsigned char *slipMap, char *err, size_t errSize);
+                                 const wrKalkerCoeffs *k, wrCreepResult *r, unsigned char *slipMap,
+                                 char *err, size_t errSize);
 /* WR_EINVAL with a message unless slipMapSize >= nx*ny of def (slipMap non-NULL). */
-wrStatus wr_fastsim_check_map(const wrCreepDef *def, size_t slipMapSize, char *err,
-                              size_t errSize);
+wrStatus wr_fastsim_check_map(const wrCreepDef *def, size_t slipMapSize, char *err, size_t errSize);
 
 /* profile.c: names a loaded profile after its file (profile_io.c). */
 void wr_profile_set_name(wrProfile *p, const char *name);

@@ -74,6 +74,7 @@ typedef struct wrProfileSplineDef {
     int cookie;        /* set by wrDefaultProfileSplineDef; do not change */
 } wrProfileSplineDef;
 
+/* The defaults documented above, with the cookie set. */
 wrProfileSplineDef wrDefaultProfileSplineDef(void);
 
 /* Makes a profile of the given kind (WHEEL or RAIL) from n >= 4 points (y[i], z[i]) in
@@ -82,7 +83,8 @@ wrProfileSplineDef wrDefaultProfileSplineDef(void);
  * Errors: WR_EINVAL for a bad def or kind, n < 4, a non-finite value or non-monotonic y (the
  * message names the index). */
 wrStatus wrProfileCreateFromPoints(wrProfileKind kind, const double *y, const double *z, size_t n,
-                                   const wrProfileSplineDef *def, wrProfile **out, char *err, size_t errSize);
+                                   const wrProfileSplineDef *def, wrProfile **out, char *err,
+                                   size_t errSize);
 
 /* Plausible size of a loaded profile (wrProfileLoad, after the unit conversion), m: the
  * lateral extent of a wheel or rail profile and the height range (max z - min z).  A wheel
@@ -109,6 +111,7 @@ typedef struct wrProfileFileDef {
     int cookie;                /* set by wrDefaultProfileFileDef; do not change */
 } wrProfileFileDef;
 
+/* The defaults documented above (kind from the file, mm), with the cookie set. */
 wrProfileFileDef wrDefaultProfileFileDef(void);
 
 /* Reads a profile file.  Two formats, told apart by content:
@@ -133,10 +136,13 @@ wrProfileFileDef wrDefaultProfileFileDef(void);
  * a SIMPACK block without its .end (a truncated file), a profile whose size is implausible
  * for its kind (WR_PROFILE_WIDTH_MIN .. _MAX, *_HEIGHT_MAX: a wrong unit)), WR_EINVAL for a
  * bad def. */
-wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile **out, char *err, size_t errSize);
+wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile **out, char *err,
+                       size_t errSize);
 
+/* Frees a profile; NULL is a no-op. */
 void wrProfileDestroy(wrProfile *p);
 
+/* WR_PROFILE_WHEEL or WR_PROFILE_RAIL. */
 wrProfileKind wrProfileGetKind(const wrProfile *p);
 
 /* The lateral range [yMin, yMax] in m on which the profile is defined. */

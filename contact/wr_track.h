@@ -104,7 +104,6 @@ wrIrregularityDef wrDefaultIrregularityDef(void);
  * CUSTOM.  The variance of a channel is the integral of S over the synthesised band. */
 double wrIrregularityPsd(const wrIrregularityDef *def, wrIrrChannel channel, double omega);
 
-
 /* ------------------------------------------------------------------------------------ */
 /* Irregularity objects                                                                  */
 /* ------------------------------------------------------------------------------------ */
@@ -126,7 +125,8 @@ typedef struct wrRailIrregularity {
  * channel.  The record is periodic with period L = N dx (see `length`), so the track can
  * be evaluated at any s (it repeats).  On success *out owns new memory (free it with
  * wrIrregularityDestroy). */
-wrStatus wrIrregularityGenerate(const wrIrregularityDef *def, wrIrregularity **out, char *err, size_t errSize);
+wrStatus wrIrregularityGenerate(const wrIrregularityDef *def, wrIrregularity **out, char *err,
+                                size_t errSize);
 
 /* How wrIrregularityLoad interprets a file. */
 typedef struct wrIrregularityLoadDef {
@@ -137,6 +137,7 @@ typedef struct wrIrregularityLoadDef {
     int cookie;       /* set by wrDefaultIrregularityLoadDef; do not change */
 } wrIrregularityLoadDef;
 
+/* unitScale 0 (from the file), with the cookie set. */
 wrIrregularityLoadDef wrDefaultIrregularityLoadDef(void);
 
 /* Reads a measured irregularity file: one line per point with five numbers
@@ -160,6 +161,7 @@ wrStatus wrIrregularityFromSamples(int n, const double *s, const double *yL, con
                                    const double *yR, const double *zR, int periodic,
                                    wrIrregularity **out, char *err, size_t errSize);
 
+/* Frees an irregularity; NULL is a no-op. */
 void wrIrregularityDestroy(wrIrregularity *irr);
 
 /* Number of stored samples, the record's start and length [m], and whether it repeats. */
@@ -177,8 +179,8 @@ const double *wrIrregularitySamples(const wrIrregularity *irr, int column);
  * (periodic ones for a periodic record, natural ones otherwise).  WR_EINVAL when s is not finite
  * or, for a non-periodic record, outside it (the message gives s and the record's range);
  * WR_ENAN when an interpolated value is not finite. */
-wrStatus wrIrregularityEval(const wrIrregularity *irr, double s, wrRailIrregularity *out,
-                            char *err, size_t errSize);
+wrStatus wrIrregularityEval(const wrIrregularity *irr, double s, wrRailIrregularity *out, char *err,
+                            size_t errSize);
 
 /* ------------------------------------------------------------------------------------ */
 /* Track geometry and rail frames                                                        */
@@ -203,6 +205,7 @@ typedef struct wrTrackDef {
     int cookie;                         /* set by wrDefaultTrackDef; do not change */
 } wrTrackDef;
 
+/* Straight, at the origin, standard gauge, 1:40, gaugeDepth 0.014 m, no irregularity. */
 wrTrackDef wrDefaultTrackDef(void);
 
 typedef struct wrTrack wrTrack;
@@ -210,6 +213,7 @@ typedef struct wrTrack wrTrack;
 /* Checks the def and creates the track.  WR_EINVAL names a bad field.  The irregularity is
  * borrowed (must outlive the track; only read). */
 wrStatus wrTrackCreate(const wrTrackDef *def, wrTrack **out, char *err, size_t errSize);
+/* Frees the track (not its irregularity); NULL is a no-op. */
 void wrTrackDestroy(wrTrack *track);
 
 /* The track's section: gauge [m], rail inclination [rad], gauge depth [m] of its def. */
@@ -251,16 +255,17 @@ typedef struct wrRailFrame {
 } wrRailFrame;
 
 /* Both rail frames at distance s [m].  Either output may be NULL.  WR_EINVAL when s is not
- * finite or outside a non-periodic irregularity record. Does not allocate. */
+ * finite or outside a non-periodic irregularity record, or when the irregularity brings the
+ * rails within gauge/2 of each other; WR_ENAN from the irregularity.  Does not allocate. */
 wrStatus wrTrackRailFrames(const wrTrack *track, double s, wrRailFrame *left, wrRailFrame *right,
                            char *err, size_t errSize);
 
-/* Maps a point of the ideal track cross-section (Y [m] lateral from the track centre,
- * positive left; Z [m] up from the top-of-rail plane) that moves with this rail to the
- * world: p + (Y - lateral0) t2 + Z n.  Use it for contact points computed by a contact
- * search that works in the ideal section: the rail's irregularity displaces and rotates
- * its neighbourhood rigidly. */
-void wrRailFrameSectionToWorld(const wrRailFrame *f, double Y, double Z, double out[3]);
+/* Maps a point of the ideal track cross-section (trackY [m] lateral from the track centre,
+ * positive left; trackZ [m] up from the top-of-rail plane: wrContactPoint.trackY/trackZ)
+ * that moves with this rail to the world: p + (trackY - lateral0) t2 + trackZ n.  Use it for
+ * contact points computed by a contact search that works in the ideal section: the rail's
+ * irregularity displaces and rotates its neighbourhood rigidly. */
+void wrRailFrameSectionToWorld(const wrRailFrame *f, double trackY, double trackZ, double out[3]);
 
 /* Maps a point (yp, zp) [m] of an untilted rail profile in the wr_profile.h convention
  * (yp toward the field side, zp down, origin on the crown) to the world, with the rail

@@ -66,10 +66,13 @@ static void test_tiny_semi_axes(void) {
     char err[WR_ERR_MAX] = "";
     wrCreepage c = goodCreep();
     wrCreepResult r;
-    RT_CHECK(wrCreepLinear(&d, &c, &r, err, sizeof err) == WR_EINVAL && strstr(err, "wrCreepDef.b"));
+    RT_CHECK(wrCreepLinear(&d, &c, &r, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "wrCreepDef.b"));
     RT_CHECK(wrCreepShe(&d, &c, &r, err, sizeof err) == WR_EINVAL && strstr(err, "wrCreepDef.b"));
-    RT_CHECK(wrCreepPolach(&d, &c, &r, err, sizeof err) == WR_EINVAL && strstr(err, "wrCreepDef.b"));
-    RT_CHECK(wrCreepFastsim(&d, &c, &r, NULL, 0, err, sizeof err) == WR_EINVAL && strstr(err, "wrCreepDef.b"));
+    RT_CHECK(wrCreepPolach(&d, &c, &r, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "wrCreepDef.b"));
+    RT_CHECK(wrCreepFastsim(&d, &c, &r, NULL, 0, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "wrCreepDef.b"));
     printf("  a = 4e-6, b = 0.99e-6 m: %s\n", err);
     d.a = WR_CREEP_SEMI_AXIS_MIN;
     d.b = WR_CREEP_SEMI_AXIS_MIN;
@@ -151,7 +154,8 @@ static void test_bad_grid(void) {
     /* a grid of one cell is legal */
     d.method = WR_CREEP_FASTSIM;
     d.nx = d.ny = 1;
-    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_OK && isfinite(r.Fx) && isfinite(r.Mz));
+    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_OK && isfinite(r.Fx) &&
+             isfinite(r.Mz));
 }
 
 static void test_bad_slip_map(void) {
@@ -170,14 +174,17 @@ static void test_bad_enums(void) {
     wrCreepage c = goodCreep();
     wrCreepResult r;
     d.method = (wrCreepMethod)7;
-    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_EINVAL && strstr(err, "method"));
+    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "method"));
     d = wrDefaultCreepDef();
     d.bound = (wrTractionBound)3;
-    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_EINVAL && strstr(err, "bound"));
+    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "bound"));
     d = wrDefaultCreepDef();
     d.method = WR_CREEP_POLACH;
     d.polachKA = 0.0;
-    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_EINVAL && strstr(err, "polachKA"));
+    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "polachKA"));
     RT_CHECK(wrCreepForces(NULL, &c, &r, NULL, 0, err, sizeof err) == WR_EINVAL);
     RT_CHECK(wrCreepForces(&d, NULL, &r, NULL, 0, err, sizeof err) == WR_EINVAL);
 }
@@ -186,7 +193,8 @@ static void test_bad_kalker_input(void) {
     char err[WR_ERR_MAX];
     wrKalkerCoeffs k;
     double L[3];
-    RT_CHECK(wrKalkerCoefficients(0.05, 0.28, &k, err, sizeof err) == WR_EINVAL && strstr(err, "a/b"));
+    RT_CHECK(wrKalkerCoefficients(0.05, 0.28, &k, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "a/b"));
     RT_CHECK(wrKalkerCoefficients(2.0, 0.6, &k, err, sizeof err) == WR_EINVAL && strstr(err, "nu"));
     RT_CHECK(wrKalkerCoefficients(NAN, 0.28, &k, err, sizeof err) == WR_EINVAL);
     RT_CHECK(wrKalkerCoefficients(2.0, 0.28, &k, err, sizeof err) == WR_OK);
@@ -204,7 +212,8 @@ static void test_bad_kinematics(void) {
     RT_CHECK(wrCreepages(&k, &c, err, sizeof err) == WR_OK);
     wrCreepKinematics b = k;
     b.V = 0.0;
-    RT_CHECK(wrCreepages(&b, &c, err, sizeof err) == WR_EINVAL && strstr(err, "wrCreepKinematics.V"));
+    RT_CHECK(wrCreepages(&b, &c, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "wrCreepKinematics.V"));
     b = k;
     b.n[2] = -1.0; /* left-handed frame */
     RT_CHECK(wrCreepages(&b, &c, err, sizeof err) == WR_EINVAL && strstr(err, "orthonormal"));
@@ -213,7 +222,8 @@ static void test_bad_kinematics(void) {
     RT_CHECK(wrCreepages(&b, &c, err, sizeof err) == WR_EINVAL && strstr(err, "orthonormal"));
     b = k;
     b.wWheel[1] = NAN;
-    RT_CHECK(wrCreepages(&b, &c, err, sizeof err) == WR_EINVAL && strstr(err, "wrCreepKinematics.wWheel"));
+    RT_CHECK(wrCreepages(&b, &c, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "wrCreepKinematics.wWheel"));
 }
 
 int main(int argc, char **argv) {

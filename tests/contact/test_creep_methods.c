@@ -220,8 +220,8 @@ static void test_beyond_friction_warning(void) {
              r.warnings == 1u << WR_WARN_CREEP_BEYOND_FRICTION);
     printf("  linear at xi = 0.01: |F| = %.2f mu N, %s\n", r.slipFraction,
            wrWarningName(WR_WARN_CREEP_BEYOND_FRICTION));
-    RT_CHECK(strcmp(wrWarningName(WR_WARN_CREEP_BEYOND_FRICTION),
-                    "WR_WARN_CREEP_BEYOND_FRICTION") == 0);
+    RT_CHECK(
+        strcmp(wrWarningName(WR_WARN_CREEP_BEYOND_FRICTION), "WR_WARN_CREEP_BEYOND_FRICTION") == 0);
     const wrCreepMethod sat[3] = {WR_CREEP_FASTSIM, WR_CREEP_POLACH, WR_CREEP_SHE};
     for (int q = 0; q < 3; q++) {
         d.method = sat[q];

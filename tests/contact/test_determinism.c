@@ -37,11 +37,21 @@ static void hashDouble(fnv *f, double v) { hashBytes(f, &v, sizeof v); }
 static void hashInt(fnv *f, long v) { hashBytes(f, &v, sizeof v); }
 
 static void hashPoint(fnv *f, const wrContactPoint *p) {
-    const double d[] = {p->railX,        p->railY,   p->railZ,
-                        p->trackX,       p->trackY,  p->trackZ,
-                        p->wheelS,       p->railU,   p->contactAngle,
-                        p->ny,           p->nz,      p->rollingRadius,
-                        p->gap,          p->penetration, p->wheelProfileCurvature,
+    const double d[] = {p->railX,
+                        p->railY,
+                        p->railZ,
+                        p->trackX,
+                        p->trackY,
+                        p->trackZ,
+                        p->wheelS,
+                        p->railU,
+                        p->contactAngle,
+                        p->ny,
+                        p->nz,
+                        p->rollingRadius,
+                        p->gap,
+                        p->penetration,
+                        p->wheelProfileCurvature,
                         p->railProfileCurvature};
     hashInt(f, (long)p->side);
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
@@ -49,10 +59,20 @@ static void hashPoint(fnv *f, const wrContactPoint *p) {
 }
 
 static void hashRow(fnv *f, const wrGeometryRow *r) {
-    const double d[] = {r->y,           r->z,           r->roll,          r->dr,
-                        r->rollingRadiusL, r->rollingRadiusR, r->contactAngleL,
-                        r->contactAngleR, r->trackYL,    r->trackYR,      r->wheelSL,
-                        r->wheelSR,     r->railUL,      r->railUR};
+    const double d[] = {r->y,
+                        r->z,
+                        r->roll,
+                        r->dr,
+                        r->rollingRadiusL,
+                        r->rollingRadiusR,
+                        r->contactAngleL,
+                        r->contactAngleR,
+                        r->trackYL,
+                        r->trackYR,
+                        r->wheelSL,
+                        r->wheelSR,
+                        r->railUL,
+                        r->railUR};
     for (size_t i = 0; i < sizeof d / sizeof d[0]; i++)
         hashDouble(f, d[i]);
     hashInt(f, r->nL);

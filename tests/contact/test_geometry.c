@@ -129,7 +129,8 @@ static void test_dr_and_flange(void) {
         const wrGeometryRow *q = &r[c + (size_t)lround(y / 5e-5)];
         printf("    y %4.1f mm: dr %.4f mm, gammaL %.4f, gammaR %.4f rad, roll %.3f mrad, sL %.2f "
                "mm, nL %d\n",
-               q->y * 1e3, q->dr * 1e3, q->contactAngleL, q->contactAngleR, q->roll * 1e3, q->wheelSL * 1e3, q->nL);
+               q->y * 1e3, q->dr * 1e3, q->contactAngleL, q->contactAngleR, q->roll * 1e3,
+               q->wheelSL * 1e3, q->nL);
     }
     free(r);
     wrWheelsetDestroy(ws);
@@ -195,14 +196,18 @@ static void test_conicity_method(void) {
     double Lx = M_PI * sqrt(0.46 * 0.75 / 0.25) + M_PI * sqrt(0.46 * 0.75 / 0.10);
     RT_REL(L, Lx, 1e-6);
     /* bad tables */
-    RT_CHECK(wrEquivalentConicity(y, dr, N, 0.02, 0.46, 0.75, &lam, &L, err, sizeof err) == WR_EINVAL);
-    RT_CHECK(wrEquivalentConicity(y, dr, N, 0.003, -1, 0.75, &lam, &L, err, sizeof err) == WR_EINVAL);
+    RT_CHECK(wrEquivalentConicity(y, dr, N, 0.02, 0.46, 0.75, &lam, &L, err, sizeof err) ==
+             WR_EINVAL);
+    RT_CHECK(wrEquivalentConicity(y, dr, N, 0.003, -1, 0.75, &lam, &L, err, sizeof err) ==
+             WR_EINVAL);
     for (int i = 0; i < N; i++)
         dr[i] = -y[i];
-    RT_CHECK(wrEquivalentConicity(y, dr, N, 0.003, 0.46, 0.75, &lam, &L, err, sizeof err) == WR_EINVAL);
+    RT_CHECK(wrEquivalentConicity(y, dr, N, 0.003, 0.46, 0.75, &lam, &L, err, sizeof err) ==
+             WR_EINVAL);
     RT_CHECK(strstr(err, "restoring") != NULL);
     y[10] = y[9];
-    RT_CHECK(wrEquivalentConicity(y, dr, N, 0.003, 0.46, 0.75, &lam, &L, err, sizeof err) == WR_EINVAL);
+    RT_CHECK(wrEquivalentConicity(y, dr, N, 0.003, 0.46, 0.75, &lam, &L, err, sizeof err) ==
+             WR_EINVAL);
 }
 
 /* Continuity of the contact search where the gap is flat (wheel_rail.md's warning): the
@@ -280,7 +285,8 @@ static void test_single_wheel(void) {
     wrGeometryDef d = wrDefaultGeometryDef();
     wrWheelRail *wr = NULL;
     char err[WR_ERR_MAX];
-    RT_CHECK(wrWheelRailCreate(&d, gTrack, gWheel, gRail, WR_SIDE_LEFT, &wr, err, sizeof err) == WR_OK);
+    RT_CHECK(wrWheelRailCreate(&d, gTrack, gWheel, gRail, WR_SIDE_LEFT, &wr, err, sizeof err) ==
+             WR_OK);
     if (!wr) return;
     /* the placement maps profile points onto the sampled inclined rail: the cubic spline
        at 50 um agrees with the exact profile to 1e-8 m wherever contact can occur (|rail
@@ -318,8 +324,8 @@ static void test_single_wheel(void) {
     wrContactSet L, R, S0, S1;
     RT_CHECK(wrWheelsetEquilibrium(ws, &wp, &L, &R, err, sizeof err) == WR_OK);
     double e0 = wrWheelsetHalfTapingDistance(ws);
-    wrWheelPose pose = {wp.y + cos(wp.roll) * e0 - 0.5 * wrTrackGauge(gTrack), 0.46 + wp.z + sin(wp.roll) * e0,
-                        wp.roll, 0};
+    wrWheelPose pose = {wp.y + cos(wp.roll) * e0 - 0.5 * wrTrackGauge(gTrack),
+                        0.46 + wp.z + sin(wp.roll) * e0, wp.roll, 0};
     RT_CHECK(wrWheelRailContact(wr, &pose, &S0, err, sizeof err) == WR_OK);
     RT_NEAR(S0.minGap, 0.0, 1e-10);
     RT_NEAR(S0.pt[S0.main].wheelS, L.pt[L.main].wheelS, 1e-12);
@@ -444,7 +450,8 @@ static void test_yaw_brute_force(void) {
     wrGeometryDef d = wrDefaultGeometryDef();
     wrWheelRail *wr = NULL;
     char err[WR_ERR_MAX];
-    RT_CHECK(wrWheelRailCreate(&d, gTrack, gWheel, gRail, WR_SIDE_LEFT, &wr, err, sizeof err) == WR_OK);
+    RT_CHECK(wrWheelRailCreate(&d, gTrack, gWheel, gRail, WR_SIDE_LEFT, &wr, err, sizeof err) ==
+             WR_OK);
     if (!wr) return;
     const double psis[2] = {0.0, 0.02};
     double offs[2] = {0, 0};
@@ -493,8 +500,10 @@ static void test_coarse_equals_full(void) {
     int cases = 0, mismatch = 0;
     for (int side = -1; side <= 1; side += 2) {
         wrWheelRail *a = NULL, *b = NULL;
-        RT_CHECK(wrWheelRailCreate(&fine, gTrack, gWheel, gRail, (wrSide)side, &a, err, sizeof err) == WR_OK);
-        RT_CHECK(wrWheelRailCreate(&coarse, gTrack, gWheel, gRail, (wrSide)side, &b, err, sizeof err) == WR_OK);
+        RT_CHECK(wrWheelRailCreate(&fine, gTrack, gWheel, gRail, (wrSide)side, &a, err,
+                                   sizeof err) == WR_OK);
+        RT_CHECK(wrWheelRailCreate(&coarse, gTrack, gWheel, gRail, (wrSide)side, &b, err,
+                                   sizeof err) == WR_OK);
         if (!a || !b) return;
         for (double dy = -0.012; dy <= 0.012; dy += 0.00037) {
             for (int r = -1; r <= 1; r++) {
@@ -577,8 +586,8 @@ static void test_many_zones(void) {
     char err[WR_ERR_MAX] = "";
     wrProfile *wheel = NULL;
     wrProfileSplineDef sd = wrDefaultProfileSplineDef();
-    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_WHEEL, ys, zs, NP, &sd, &wheel, err, sizeof err) ==
-             WR_OK);
+    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_WHEEL, ys, zs, NP, &sd, &wheel, err,
+                                       sizeof err) == WR_OK);
     if (!wheel) {
         fprintf(stderr, "%s\n", err);
         return;
@@ -588,7 +597,8 @@ static void test_many_zones(void) {
     d.searchStep = 2e-5;
     d.coarseFactor = 1;
     wrWheelRail *wr = NULL;
-    RT_CHECK(wrWheelRailCreate(&d, gTrack, wheel, gRail, WR_SIDE_LEFT, &wr, err, sizeof err) == WR_OK);
+    RT_CHECK(wrWheelRailCreate(&d, gTrack, wheel, gRail, WR_SIDE_LEFT, &wr, err, sizeof err) ==
+             WR_OK);
     if (!wr) {
         fprintf(stderr, "%s\n", err);
         wrProfileDestroy(wheel);
@@ -652,11 +662,13 @@ static void test_bad_parameters(void) {
     RT_CHECK(wrGeometryDefValidate(NULL, err, sizeof err) == WR_EINVAL &&
              strstr(err, "wrGeometryDef") != NULL);
     d.wheelRadius = NAN;
-    RT_CHECK(wrWheelsetCreate(&d, gTrack, gWheel, gWheel, gRail, gRail, &ws, err, sizeof err) == WR_EINVAL);
+    RT_CHECK(wrWheelsetCreate(&d, gTrack, gWheel, gWheel, gRail, gRail, &ws, err, sizeof err) ==
+             WR_EINVAL);
     RT_CHECK(strstr(err, "wheelRadius") != NULL);
     d = wrDefaultGeometryDef();
     d.flangeBackSpacing = 1.5;
-    RT_CHECK(wrWheelsetCreate(&d, gTrack, gWheel, gWheel, gRail, gRail, &ws, err, sizeof err) == WR_EINVAL);
+    RT_CHECK(wrWheelsetCreate(&d, gTrack, gWheel, gWheel, gRail, gRail, &ws, err, sizeof err) ==
+             WR_EINVAL);
     RT_CHECK(strstr(err, "flangeBackSpacing") != NULL);
     wrGeometryDef raw = {1.36, 0.07, 0.46, 1e-4, 1e-5, 5e-5, 5, 0.78, 8, 2e-4, 0};
     RT_CHECK(wrWheelsetCreate(&raw, gTrack, gWheel, gWheel, gRail, gRail, &ws, err, sizeof err) ==
@@ -664,15 +676,20 @@ static void test_bad_parameters(void) {
     RT_CHECK(strstr(err, "wrGeometryDef was not made by wrDefaultGeometryDef()") != NULL);
     d = wrDefaultGeometryDef();
     d.coarseFactor = 0;
-    RT_CHECK(wrWheelsetCreate(&d, gTrack, gWheel, gWheel, gRail, gRail, &ws, err, sizeof err) == WR_EINVAL);
+    RT_CHECK(wrWheelsetCreate(&d, gTrack, gWheel, gWheel, gRail, gRail, &ws, err, sizeof err) ==
+             WR_EINVAL);
     RT_CHECK(strstr(err, "coarseFactor") != NULL);
     d = wrDefaultGeometryDef();
-    RT_CHECK(wrWheelsetCreate(&d, gTrack, gRail, gWheel, gRail, gRail, &ws, err, sizeof err) == WR_EINVAL);
+    RT_CHECK(wrWheelsetCreate(&d, gTrack, gRail, gWheel, gRail, gRail, &ws, err, sizeof err) ==
+             WR_EINVAL);
     RT_CHECK(strstr(err, "wheel profile") != NULL);
     wrWheelRail *wr = NULL;
-    RT_CHECK(wrWheelRailCreate(&d, gTrack, gWheel, gRail, (wrSide)0, &wr, err, sizeof err) == WR_EINVAL && !wr);
+    RT_CHECK(wrWheelRailCreate(&d, gTrack, gWheel, gRail, (wrSide)0, &wr, err, sizeof err) ==
+                 WR_EINVAL &&
+             !wr);
     RT_CHECK(strstr(err, "side") != NULL);
-    RT_CHECK(wrWheelsetCreate(&d, gTrack, gWheel, gWheel, gRail, gRail, &ws, err, sizeof err) == WR_OK);
+    RT_CHECK(wrWheelsetCreate(&d, gTrack, gWheel, gWheel, gRail, gRail, &ws, err, sizeof err) ==
+             WR_OK);
     wrWheelsetPose p = {0.06, 0, 0, 0};
     RT_CHECK(wrWheelsetEquilibrium(ws, &p, NULL, NULL, err, sizeof err) == WR_EINVAL);
     double y = NAN;

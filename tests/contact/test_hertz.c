@@ -132,12 +132,15 @@ static void test_force_approach_law(void) {
     RT_CHECK(wrHertzAtForce(&s, 7e4, &c, err, sizeof err) == WR_OK);
     RT_REL(s.C * pow(c.penetration, 1.5), 7e4, 1e-12);
     wrHertzContact back;
-    RT_CHECK(wrHertzAtPenetration(&s, c.penetration, 0.0, &noDamping, &back, err, sizeof err) == WR_OK);
+    RT_CHECK(wrHertzAtPenetration(&s, c.penetration, 0.0, &noDamping, &back, err, sizeof err) ==
+             WR_OK);
     RT_REL(back.N, 7e4, 1e-12);
     RT_REL(back.a, c.a, 1e-12);
     double h = 1e-4 * c.penetration;
-    RT_CHECK(wrHertzAtPenetration(&s, c.penetration + h, 0.0, &noDamping, &up, err, sizeof err) == WR_OK);
-    RT_CHECK(wrHertzAtPenetration(&s, c.penetration - h, 0.0, &noDamping, &dn, err, sizeof err) == WR_OK);
+    RT_CHECK(wrHertzAtPenetration(&s, c.penetration + h, 0.0, &noDamping, &up, err, sizeof err) ==
+             WR_OK);
+    RT_CHECK(wrHertzAtPenetration(&s, c.penetration - h, 0.0, &noDamping, &dn, err, sizeof err) ==
+             WR_OK);
     RT_REL(c.dNdPenetration, (up.N - dn.N) / (2.0 * h), 1e-6);
     /* no contact */
     RT_CHECK(wrHertzAtPenetration(&s, -1e-6, 0.0, &noDamping, &back, err, sizeof err) == WR_OK);
@@ -160,7 +163,8 @@ static void test_hunt_crossley_damping(void) {
     RT_REL(c.N, nel * 1.06, 1e-12);
     RT_REL(c.Nelastic, nel, 1e-12);
     RT_REL(c.dNdPenetrationRate, nel * 0.6, 1e-12);
-    RT_CHECK(wrHertzAtPenetration(&s, d, -2.0, &def, &c, err, sizeof err) == WR_OK); /* 1 - 1.2 < 0: separating */
+    RT_CHECK(wrHertzAtPenetration(&s, d, -2.0, &def, &c, err, sizeof err) ==
+             WR_OK); /* 1 - 1.2 < 0: separating */
     RT_CHECK(c.N == 0.0);
 }
 
@@ -202,11 +206,15 @@ static void test_hertz_bad_input(void) {
              strstr(err, "wrHertzShapeCompute: A"));
     RT_CHECK(wrHertzShapeCompute(1.0, NAN, 1e11, &s, err, sizeof err) == WR_EINVAL &&
              strstr(err, "wrHertzShapeCompute: B"));
-    RT_CHECK(wrHertzShapeCompute(1.0, 1.0, -1.0, &s, err, sizeof err) == WR_EINVAL && strstr(err, "Estar"));
-    RT_CHECK(wrHertzShapeCompute(1.0, 1e9, 1e11, &s, err, sizeof err) == WR_EINVAL && strstr(err, "B/A"));
-    RT_CHECK(wrHertzModulus(210e9, 0.6, 210e9, 0.28, &es, err, sizeof err) == WR_EINVAL && strstr(err, "nu1"));
+    RT_CHECK(wrHertzShapeCompute(1.0, 1.0, -1.0, &s, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "Estar"));
+    RT_CHECK(wrHertzShapeCompute(1.0, 1e9, 1e11, &s, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "B/A"));
+    RT_CHECK(wrHertzModulus(210e9, 0.6, 210e9, 0.28, &es, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "nu1"));
     RT_CHECK(wrHertzShapeCompute(1.0, 2.0, 1e11, &s, err, sizeof err) == WR_OK);
-    RT_CHECK(wrHertzAtForce(&s, -1.0, &c, err, sizeof err) == WR_EINVAL && strstr(err, "wrHertzAtForce: N"));
+    RT_CHECK(wrHertzAtForce(&s, -1.0, &c, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "wrHertzAtForce: N"));
     RT_CHECK(wrHertzAtPenetration(&s, NAN, 0.0, &noDamping, &c, err, sizeof err) == WR_EINVAL &&
              strstr(err, "penetration"));
     /* a damping def not made by its Default function, or none: refused, naming the type */
@@ -219,9 +227,11 @@ static void test_hertz_bad_input(void) {
     g.rollingRadius = 0.46;
     g.wheelProfileCurvature = -4.0; /* concave wheel more curved than the rail: conformal */
     g.railProfileCurvature = 1.0 / 0.3;
-    RT_CHECK(wrHertzCurvatures(&g, &A, &B, err, sizeof err) == WR_EINVAL && strstr(err, "conformal"));
+    RT_CHECK(wrHertzCurvatures(&g, &A, &B, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "conformal"));
     g.rollingRadius = 0.0;
-    RT_CHECK(wrHertzCurvatures(&g, &A, &B, err, sizeof err) == WR_EINVAL && strstr(err, "rollingRadius"));
+    RT_CHECK(wrHertzCurvatures(&g, &A, &B, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "rollingRadius"));
 }
 
 /* Degenerate but finite input: E* outside [1e6, 1e13] Pa (wr_hertz.h) is WR_EINVAL naming
@@ -231,14 +241,18 @@ static void test_hertz_degenerate_input(void) {
     char err[WR_ERR_MAX] = "";
     wrHertzShape s;
     wrHertzContact c;
-    RT_CHECK(wrHertzShapeCompute(1.0, 2.0, 1e-300, &s, err, sizeof err) == WR_EINVAL && strstr(err, "Estar"));
+    RT_CHECK(wrHertzShapeCompute(1.0, 2.0, 1e-300, &s, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "Estar"));
     printf("  E* = 1e-300: %s\n", err);
-    RT_CHECK(wrHertzShapeCompute(1.0, 2.0, 0.99e6, &s, err, sizeof err) == WR_EINVAL && strstr(err, "Estar"));
-    RT_CHECK(wrHertzShapeCompute(1.0, 2.0, 1.01e13, &s, err, sizeof err) == WR_EINVAL && strstr(err, "Estar"));
+    RT_CHECK(wrHertzShapeCompute(1.0, 2.0, 0.99e6, &s, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "Estar"));
+    RT_CHECK(wrHertzShapeCompute(1.0, 2.0, 1.01e13, &s, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "Estar"));
     RT_CHECK(wrHertzShapeCompute(1.0, 2.0, WR_HERTZ_ESTAR_MIN, &s, err, sizeof err) == WR_OK);
     RT_CHECK(wrHertzShapeCompute(1.0, 2.0, WR_HERTZ_ESTAR_MAX, &s, err, sizeof err) == WR_OK);
     RT_CHECK(wrHertzShapeCompute(1.0, 2.0, estarSteel(), &s, err, sizeof err) == WR_OK);
-    RT_CHECK(wrHertzAtForce(&s, 1e308, &c, err, sizeof err) == WR_ENAN && strstr(err, "not finite"));
+    RT_CHECK(wrHertzAtForce(&s, 1e308, &c, err, sizeof err) == WR_ENAN &&
+             strstr(err, "not finite"));
     printf("  N = 1e308: %s\n", err);
     RT_CHECK(wrHertzAtPenetration(&s, 1e300, 0.0, &noDamping, &c, err, sizeof err) == WR_ENAN);
     RT_CHECK(wrHertzAtForce(&s, 1e4, &c, err, sizeof err) == WR_OK && isfinite(c.p0));

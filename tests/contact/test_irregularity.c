@@ -292,7 +292,8 @@ static void test_generate_bad_def(void) {
     RT_CHECK(strstr(err, "wrDefaultIrregularityDef") != NULL);
     d = wrDefaultIrregularityDef();
     d.dx = -0.1;
-    RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_EINVAL && strstr(err, "dx") != NULL);
+    RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "dx") != NULL);
     d = wrDefaultIrregularityDef();
     d.lambdaMin = 0.15;
     RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_EINVAL &&
@@ -303,27 +304,33 @@ static void test_generate_bad_def(void) {
              strstr(err, "lambdaMax") != NULL);
     d = wrDefaultIrregularityDef();
     d.length = NAN;
-    RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_EINVAL && strstr(err, "length") != NULL);
+    RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "length") != NULL);
     d = wrDefaultIrregularityDef();
     d.spectrum = WR_SPECTRUM_CUSTOM;
     d.omegaC = 0.0;
-    RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_EINVAL && strstr(err, "omegaC") != NULL);
+    RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "omegaC") != NULL);
     RT_CHECK(irr == NULL);
     /* CUSTOM amplitudes above WR_IRR_A_MAX = 1e-4 m rad (wr_track.h) are a unit mistake:
      * Av = 1e300 once gave a 5.7e150 m track */
     d = wrDefaultIrregularityDef();
     d.spectrum = WR_SPECTRUM_CUSTOM;
     d.Av = 1e300;
-    RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_EINVAL && strstr(err, "Av") != NULL);
+    RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "Av") != NULL);
     printf("  Av = 1e300: %s\n", err);
     d.Av = 1.01e-4;
-    RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_EINVAL && strstr(err, "Av") != NULL);
+    RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "Av") != NULL);
     d.Av = 4.032e-7;
     d.Aa = 2e-4;
-    RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_EINVAL && strstr(err, "Aa") != NULL);
+    RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "Aa") != NULL);
     d.Aa = 2.119e-7;
     d.Ag = 1e10;
-    RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_EINVAL && strstr(err, "Ag") != NULL);
+    RT_CHECK(wrIrregularityGenerate(&d, &irr, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "Ag") != NULL);
     RT_CHECK(irr == NULL);
     /* the bound itself is accepted */
     d.Ag = WR_IRR_A_MAX;
@@ -510,7 +517,8 @@ static void test_periodic_wrap(void) {
     /* the last knot of a periodic record must equal its first */
     z[6] = 2.1e-3;
     wrIrregularity *bad = NULL;
-    RT_CHECK(wrIrregularityFromSamples(7, s, y, z, y, z, 1, &bad, err, sizeof err) == WR_EINVAL && !bad);
+    RT_CHECK(wrIrregularityFromSamples(7, s, y, z, y, z, 1, &bad, err, sizeof err) == WR_EINVAL &&
+             !bad);
     wrIrregularityDestroy(irr);
 }
 

@@ -6,8 +6,8 @@
 #include <stdlib.h>
 
 #include "rtest.h"
-#include "wr_internal.h"
 #include "wr_creep.h"
+#include "wr_internal.h"
 
 /* Every number of tests/data/kalker_coefficients.csv (a copy of the reference file) equals
  * the embedded table bit for bit: both come from the same decimal text. */

@@ -139,14 +139,16 @@ static void test_kind_mismatch(void) {
 static void test_missing_file(void) {
     wrProfile *p;
     char err[WR_ERR_MAX];
-    RT_CHECK(load(bad("no_such_profile.prr"), WR_PROFILE_RAIL, &p, err, sizeof err) == WR_EIO && !p);
+    RT_CHECK(load(bad("no_such_profile.prr"), WR_PROFILE_RAIL, &p, err, sizeof err) == WR_EIO &&
+             !p);
     RT_CHECK(strstr(err, "no_such_profile.prr") != NULL);
 }
 
 static void test_empty_file(void) {
     wrProfile *p;
     char err[WR_ERR_MAX];
-    RT_CHECK(load(bad("profile_empty.prw"), WR_PROFILE_KIND_FROM_FILE, &p, err, sizeof err) == WR_EFORMAT &&
+    RT_CHECK(load(bad("profile_empty.prw"), WR_PROFILE_KIND_FROM_FILE, &p, err, sizeof err) ==
+                 WR_EFORMAT &&
              !p);
     RT_CHECK(strstr(err, "profile_empty.prw") != NULL && strstr(err, "no profile points") != NULL);
 }
@@ -154,7 +156,9 @@ static void test_empty_file(void) {
 static void test_not_monotonic(void) {
     wrProfile *p;
     char err[WR_ERR_MAX];
-    RT_CHECK(load(bad("profile_nonmonotonic.txt"), WR_PROFILE_RAIL, &p, err, sizeof err) == WR_EFORMAT && !p);
+    RT_CHECK(load(bad("profile_nonmonotonic.txt"), WR_PROFILE_RAIL, &p, err, sizeof err) ==
+                 WR_EFORMAT &&
+             !p);
     RT_CHECK(strstr(err, "profile_nonmonotonic.txt:6:") != NULL &&
              strstr(err, "monotonic") != NULL);
 }
@@ -162,29 +166,34 @@ static void test_not_monotonic(void) {
 static void test_nan(void) {
     wrProfile *p;
     char err[WR_ERR_MAX];
-    RT_CHECK(load(bad("profile_nan.txt"), WR_PROFILE_RAIL, &p, err, sizeof err) == WR_EFORMAT && !p);
+    RT_CHECK(load(bad("profile_nan.txt"), WR_PROFILE_RAIL, &p, err, sizeof err) == WR_EFORMAT &&
+             !p);
     RT_CHECK(strstr(err, "profile_nan.txt:5:") != NULL);
 }
 
 static void test_unknown_units(void) {
     wrProfile *p;
     char err[WR_ERR_MAX];
-    RT_CHECK(load(bad("profile_units.prr"), WR_PROFILE_KIND_FROM_FILE, &p, err, sizeof err) == WR_EFORMAT &&
+    RT_CHECK(load(bad("profile_units.prr"), WR_PROFILE_KIND_FROM_FILE, &p, err, sizeof err) ==
+                 WR_EFORMAT &&
              !p);
     RT_CHECK(strstr(err, "profile_units.prr:5:") != NULL && strstr(err, "unit") != NULL);
-    RT_CHECK(load(bad("profile_units_factor.prr"), WR_PROFILE_KIND_FROM_FILE, &p, err, sizeof err) ==
-                 WR_EFORMAT &&
+    RT_CHECK(load(bad("profile_units_factor.prr"), WR_PROFILE_KIND_FROM_FILE, &p, err,
+                  sizeof err) == WR_EFORMAT &&
              !p);
     RT_CHECK(strstr(err, "profile_units_factor.prr:5:") != NULL &&
              strstr(err, "units.len.f") != NULL);
-    RT_CHECK(load(bad("profile_units_plain.txt"), WR_PROFILE_RAIL, &p, err, sizeof err) == WR_EFORMAT && !p);
+    RT_CHECK(load(bad("profile_units_plain.txt"), WR_PROFILE_RAIL, &p, err, sizeof err) ==
+                 WR_EFORMAT &&
+             !p);
     RT_CHECK(strstr(err, "profile_units_plain.txt:2:") != NULL && strstr(err, "furlong") != NULL);
 }
 
 static void test_malformed_line(void) {
     wrProfile *p;
     char err[WR_ERR_MAX];
-    RT_CHECK(load(bad("profile_columns.txt"), WR_PROFILE_RAIL, &p, err, sizeof err) == WR_EFORMAT && !p);
+    RT_CHECK(load(bad("profile_columns.txt"), WR_PROFILE_RAIL, &p, err, sizeof err) == WR_EFORMAT &&
+             !p);
     RT_CHECK(strstr(err, "profile_columns.txt:4:") != NULL);
 }
 

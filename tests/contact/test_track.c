@@ -138,7 +138,8 @@ static wrIrregularity *sineIrregularity(double A, double lam, const double sign[
     }
     wrIrregularity *irr = NULL;
     char err[WR_ERR_MAX] = "";
-    if (wrIrregularityFromSamples(n, col[0], col[1], col[2], col[3], col[4], 1, &irr, err, sizeof err) != WR_OK)
+    if (wrIrregularityFromSamples(n, col[0], col[1], col[2], col[3], col[4], 1, &irr, err,
+                                  sizeof err) != WR_OK)
         fprintf(stderr, "  %s\n", err);
     for (int c = 0; c < 5; c++)
         free(col[c]);
@@ -260,13 +261,16 @@ static void test_bad_inputs(void) {
              strstr(err, "wrTrackDef.gauge") != NULL);
     def = wrDefaultTrackDef();
     def.railInclination = -0.1;
-    RT_CHECK(wrTrackCreate(&def, &t, err, sizeof err) == WR_EINVAL && strstr(err, "railInclination") != NULL);
+    RT_CHECK(wrTrackCreate(&def, &t, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "railInclination") != NULL);
     def = wrDefaultTrackDef();
     def.alignment = (wrAlignment)3;
-    RT_CHECK(wrTrackCreate(&def, &t, err, sizeof err) == WR_EINVAL && strstr(err, "alignment") != NULL);
+    RT_CHECK(wrTrackCreate(&def, &t, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "alignment") != NULL);
 
     wrIrregularity *irr = NULL;
-    RT_CHECK(wrIrregularityLoad(RAILODE_TEST_DATA "/irr_good_m.txt", loadDef(), &irr, err, sizeof err) == WR_OK);
+    RT_CHECK(wrIrregularityLoad(RAILODE_TEST_DATA "/irr_good_m.txt", loadDef(), &irr, err,
+                                sizeof err) == WR_OK);
     def = wrDefaultTrackDef();
     def.irregularity = irr;
     RT_CHECK(wrTrackCreate(&def, &t, err, sizeof err) == WR_OK);
@@ -277,7 +281,8 @@ static void test_bad_inputs(void) {
     wrRailFrame L;
     RT_CHECK(wrTrackRailFrames(t, NAN, &L, NULL, err, sizeof err) == WR_EINVAL &&
              strstr(err, "is not a finite number"));
-    RT_CHECK(wrTrackRailFrames(t, 3.0, &L, NULL, err, sizeof err) == WR_EINVAL && strstr(err, "outside"));
+    RT_CHECK(wrTrackRailFrames(t, 3.0, &L, NULL, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "outside"));
     RT_CHECK(wrTrackRailFrames(t, 1.0, &L, NULL, err, sizeof err) == WR_OK);
     RT_NEAR(L.p[1], 0.7175 + 0.002, 1e-15); /* the file's yL at s = 1 m */
     wrTrackDestroy(t);
