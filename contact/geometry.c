@@ -903,11 +903,11 @@ wrStatus wrEquivalentConicity(const double *y, const double *dr, size_t n, doubl
         wr_set_error(err, errSize, "wrEquivalentConicity: n = %zu table points, expected >= 3", n);
         return WR_EINVAL;
     }
-    if (!(r0 > 0 && isfinite(r0)) || !(e0 > 0 && isfinite(e0))) {
-        wr_set_error(err, errSize, "wrEquivalentConicity: r0 = %g m, e0 = %g m, expected > 0", r0,
-                     e0);
+    if (!wr_check_range("wrEquivalentConicity: r0", r0, 0.0, WR_OPEN, INFINITY, WR_OPEN, err,
+                        errSize) ||
+        !wr_check_range("wrEquivalentConicity: e0", e0, 0.0, WR_OPEN, INFINITY, WR_OPEN, err,
+                        errSize))
         return WR_EINVAL;
-    }
     for (size_t i = 0; i < n; i++) {
         if (!isfinite(y[i]) || !isfinite(dr[i])) {
             wr_set_error(err, errSize, "wrEquivalentConicity: table point %zu is not finite", i);

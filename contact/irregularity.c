@@ -30,6 +30,7 @@
  * the track itself is bit-identical for the same libm and GSL (cos/sin and FFT twiddles). */
 #include <ctype.h>
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -288,10 +289,8 @@ wrStatus wrIrregularityFromSamples(int n, const double *s, const double *yL, con
         return WR_EINVAL;
     }
     *out = NULL;
-    if (n < 3) {
-        wr_set_error(err, errSize, "wrIrregularityFromSamples: n = %d, need at least 3 samples", n);
+    if (!wr_check_int("wrIrregularityFromSamples: n (samples)", n, 3, INT_MAX, err, errSize))
         return WR_EINVAL;
-    }
     wrIrregularity *irr = irrAlloc(n);
     if (!irr) {
         wr_set_error(err, errSize, "wrIrregularityFromSamples: out of memory for %d samples", n);
