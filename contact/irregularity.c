@@ -537,10 +537,23 @@ wrStatus wrIrregularityLoad(const char *path, const wrIrregularityLoadDef *def,
         !wr_check_range("wrIrregularityLoadDef.unitScale (0: from the file)", def->unitScale, 0.0,
                         WR_CLOSED, INFINITY, WR_OPEN, err, errSize))
         return WR_EINVAL;
+    if (wr_path_is_directory(path)) {
+        wr_set_error(err, errSize, "%s: is a directory, expected an irregularity file", path);
+        return WR_EIO;
+    }
     FILE *f = fopen(path, "r");
     if (!f) {
         wr_set_error(err, errSize, "%s: cannot open: %s", path, strerror(errno));
         return WR_EIO;
+    }
+    int binLine = 0, binByte = 0;
+    if (wr_find_binary(f, &binLine, &binByte)) {
+        wr_set_error(err, errSize,
+                     "%s:%d: not an irregularity file: it holds binary data (byte 0x%02x), "
+                     "expected text",
+                     path, binLine, binByte);
+        fclose(f);
+        return WR_EFORMAT;
     }
     static const char *colName[5] = {"s", "yL", "zL", "yR", "zR"};
     char line[IRR_LINE_MAX];

@@ -10,7 +10,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 #define WR_PROFILE_FILE_DEF_MAGIC 0x50524649 /* "PRFI" */
 #define LINE_MAX_ 1024
@@ -118,31 +117,6 @@ static int parsePointLine(char *s, double *y, double *z) {
     return 1;
 }
 
-/* The first byte that no text file holds (a control character other than tab, line feed,
- * carriage return, vertical tab and form feed; NUL included) and its line; 0 when none.
- * Leaves the file rewound. */
-static int findBinary(FILE *f, int *line, int *byte) {
-    unsigned char chunk[4096];
-    size_t got;
-    int ln = 1, found = 0;
-    while (!found && (got = fread(chunk, 1, sizeof chunk, f)) > 0) {
-        for (size_t i = 0; i < got; i++) {
-            unsigned c = chunk[i];
-            if (c == '\n') {
-                ln++;
-            } else if ((c < 0x20 && c != '\t' && c != '\r' && c != '\v' && c != '\f') ||
-                       c == 0x7f) {
-                *line = ln;
-                *byte = (int)c;
-                found = 1;
-                break;
-            }
-        }
-    }
-    rewind(f);
-    return found;
-}
-
 static const char *baseName(const char *path) {
     const char *b = strrchr(path, '/');
     return b ? b + 1 : path;
@@ -170,8 +144,7 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
                      (int)d.kind);
         return WR_EINVAL;
     }
-    struct stat sb;
-    if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode)) {
+    if (wr_path_is_directory(path)) {
         wr_set_error(err, errSize, "%s: is a directory, expected a profile file", path);
         return WR_EIO;
     }
@@ -182,7 +155,7 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
     }
     {
         int binLine = 0, binByte = 0;
-        if (findBinary(f, &binLine, &binByte)) {
+        if (wr_find_binary(f, &binLine, &binByte)) {
             wr_set_error(err, errSize,
                          "%s:%d: not a profile file: it holds binary data (byte 0x%02x), "
                          "expected text",

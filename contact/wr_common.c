@@ -6,6 +6,7 @@
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <sys/stat.h>
 
 const char *wrStatusName(wrStatus s) {
     switch (s) {
@@ -79,4 +80,34 @@ int wr_check_cookie(const int *cookie, int magic, const char *typeName, const ch
     else
         wr_set_error(err, errSize, "%s was not made by %s()", typeName, defaultName);
     return 0;
+}
+
+/* The first byte that no text file holds (a control character other than tab, line feed,
+ * carriage return, vertical tab and form feed; NUL included) and its line; 0 when none.
+ * Leaves the file rewound. */
+int wr_find_binary(FILE *f, int *line, int *byte) {
+    unsigned char chunk[4096];
+    size_t got;
+    int ln = 1, found = 0;
+    while (!found && (got = fread(chunk, 1, sizeof chunk, f)) > 0) {
+        for (size_t i = 0; i < got; i++) {
+            unsigned c = chunk[i];
+            if (c == '\n') {
+                ln++;
+            } else if ((c < 0x20 && c != '\t' && c != '\r' && c != '\v' && c != '\f') ||
+                       c == 0x7f) {
+                *line = ln;
+                *byte = (int)c;
+                found = 1;
+                break;
+            }
+        }
+    }
+    rewind(f);
+    return found;
+}
+
+int wr_path_is_directory(const char *path) {
+    struct stat sb;
+    return stat(path, &sb) == 0 && S_ISDIR(sb.st_mode);
 }

@@ -8,6 +8,7 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 
 /* Writes a printf-style message of at most errSize - 1 characters into err (nothing when
  * err is NULL or errSize is 0). */
@@ -16,6 +17,13 @@ void wr_set_error(char *err, size_t errSize, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)))
 #endif
     ;
+
+/* Text files (profile_io.c, irregularity.c).  wr_find_binary: 1 when f holds a byte that no
+ * text file holds (a control character other than tab, line feed, carriage return, vertical
+ * tab and form feed; NUL included), with its line and value; leaves f rewound.
+ * wr_path_is_directory: 1 when path names a directory. */
+int wr_find_binary(FILE *f, int *line, int *byte);
+int wr_path_is_directory(const char *path);
 
 /* Ends of a range for wr_check_range. */
 #define WR_CLOSED 0

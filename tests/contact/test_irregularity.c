@@ -15,6 +15,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <gsl/gsl_fft_real.h>
 
@@ -223,7 +224,7 @@ static void test_rng_test_vector(void) {
 /* The synthesis is the documented sum of harmonics exactly: a band holding one harmonic
  * (L = 100 m, k = 5, lambda = 20 m) of the level channel alone must equal
  * A cos(2 pi k x / L + phi) with A = sqrt(2 S dOmega) and phi = 2 pi u from the documented
- * stream (wr_track.h, wrIrregularityRandom), to FFT round-off (1e-12 A). */
+ * stream (wr_internal.h, wr_irregularity_random), to FFT round-off (1e-12 A). */
 static void test_single_harmonic_exact(void) {
     char err[WR_ERR_MAX] = "";
     wrIrregularityDef d = wrDefaultIrregularityDef();
@@ -475,6 +476,28 @@ static void test_read_unknown_units(void) {
 }
 
 /* A measured record is not periodic: evaluating past its end is an error, not a guess. */
+/* A directory is named as one (not "read error"); binary data is "not an irregularity
+ * file" naming the line of the first binary byte (not a line-length complaint). */
+static void test_read_directory_and_binary(void) {
+    expectLoadError(DATA("bad"), WR_EIO, "is a directory");
+    char dir[] = "/tmp/railode_irr_XXXXXX", path[64], err[WR_ERR_MAX] = "";
+    RT_CHECK(mkdtemp(dir) != NULL);
+    snprintf(path, sizeof path, "%s/binary.txt", dir);
+    FILE *f = fopen(path, "wb");
+    RT_CHECK(f != NULL);
+    if (!f) return;
+    fputs("# s yL zL yR zR\n0 0 0 0 0\n", f);
+    for (int i = 0; i < 5000; i++)
+        fputc((i * 37) & 0xff, f);
+    fclose(f);
+    wrIrregularity *irr = NULL;
+    RT_CHECK(wrIrregularityLoad(path, loadDef(), &irr, err, sizeof err) == WR_EFORMAT && !irr);
+    RT_CHECK(strstr(err, "binary.txt:3:") != NULL && strstr(err, "not an irregularity file"));
+    printf("  binary -> %s\n", err + strlen(dir) + 1);
+    remove(path);
+    rmdir(dir);
+}
+
 static void test_eval_outside_record(void) {
     char err[WR_ERR_MAX] = "";
     wrIrregularity *irr = NULL;
@@ -546,5 +569,6 @@ int main(int argc, char **argv) {
     RT_RUN(test_read_mm_without_units);
     RT_RUN(test_eval_not_finite);
     RT_RUN(test_eval_outside_record);
+    RT_RUN(test_read_directory_and_binary);
     return rtFinish();
 }
