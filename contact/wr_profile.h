@@ -51,36 +51,51 @@ typedef struct wrProfilePoint {
     double dz;        /* slope dz/dy, - */
     double d2z;       /* second derivative d2z/dy2, 1/m */
     double curvature; /* curvature, 1/m, convex positive (see above) */
+    int inside;       /* 1 when y is inside the profile's range, 0 outside (then the other
+                         fields hold the nearest end's value continued linearly, d2z = 0) */
 } wrProfilePoint;
 
 /* The analytic S1002 wheel of EN 13715 (sections A to H of wheel_rail.md, S in mm from
  * the taping line), y in [-0.070, 0.060] m.  At y = -0.070 (the flange back, section H)
  * the slope is infinite; the evaluation caps |dz| at 1e6 there. */
-wrStatus wrProfileCreateS1002(wrProfile **out, char *err);
+wrStatus wrProfileCreateS1002(wrProfile **out, char *err, size_t errSize);
 
 /* The analytic 60E1 rail head of EN 13674-1, untilted: crown R300 (centre 300 mm below the
  * top) up to |y| = 10.228 mm, R80 up to |y| = 26.0265 mm, R13 down to the tangent with the
  * 1:20 head side, the side continued down to 35 mm below the top (|y| <= 37.04 mm).
  * Head width 72 mm at the R13-side tangent.  Symmetric about y = 0. */
-wrStatus wrProfileCreate60E1(wrProfile **out, char *err);
+wrStatus wrProfileCreate60E1(wrProfile **out, char *err, size_t errSize);
 
 /* How a point profile is built. */
 typedef struct wrProfileSplineDef {
     double minSpacing; /* points closer than this in y to the previous kept point are dropped,
                           m, 0 .. 1e-3 (1e-5 m = 0.01 mm: keeps every point of the usual
                           0.1-0.4 mm files, drops near-duplicates of steep ends) */
-    int internal_;     /* set by wrDefaultProfileSplineDef; do not touch */
+    int cookie;        /* set by wrDefaultProfileSplineDef; do not change */
 } wrProfileSplineDef;
 
+/* The defaults documented above, with the cookie set. */
 wrProfileSplineDef wrDefaultProfileSplineDef(void);
 
 /* Makes a profile of the given kind (WHEEL or RAIL) from n >= 4 points (y[i], z[i]) in
  * the section coordinates above (m).  y must be strictly monotonic (ascending or
- * descending; descending data are reversed).  def may be NULL (the default).  Errors:
- * WR_EINVAL for a bad kind, n < 4, a non-finite value or non-monotonic y (the message
- * names the index). */
+ * descending; descending data are reversed).  def is made by wrDefaultProfileSplineDef.
+ * Errors: WR_EINVAL for a bad def or kind, n < 4, a non-finite value or non-monotonic y (the
+ * message names the index). */
 wrStatus wrProfileCreateFromPoints(wrProfileKind kind, const double *y, const double *z, size_t n,
-                                   const wrProfileSplineDef *def, wrProfile **out, char *err);
+                                   const wrProfileSplineDef *def, wrProfile **out, char *err,
+                                   size_t errSize);
+
+/* Plausible size of a loaded profile (wrProfileLoad, after the unit conversion), m: the
+ * lateral extent of a wheel or rail profile and the height range (max z - min z).  A wheel
+ * tread with its flange is ~0.13 m wide and ~0.035 m high (S1002), a rail head ~0.07 m wide
+ * (a whole rail section 0.15 m wide and 0.17 m high); a wrong length unit scales these by
+ * 10 (cm), 25.4 (in) or 1000 (m over mm data), or by 1/1000 (mm over m data).  Every profile
+ * file of tests/data lies inside (a modelling choice). */
+#define WR_PROFILE_WIDTH_MIN 0.01
+#define WR_PROFILE_WIDTH_MAX 0.25
+#define WR_PROFILE_WHEEL_HEIGHT_MAX 0.1
+#define WR_PROFILE_RAIL_HEIGHT_MAX 0.25
 
 /* How wrProfileLoad interprets a file. */
 typedef struct wrProfileFileDef {
@@ -93,9 +108,10 @@ typedef struct wrProfileFileDef {
     int mirrorY;               /* 1: y -> -y after the file's own transformations (0) */
     int mirrorZ;               /* 1: z -> -z after the file's own transformations (0) */
     wrProfileSplineDef spline; /* spline building (wrDefaultProfileSplineDef()) */
-    int internal_;             /* set by wrDefaultProfileFileDef; do not touch */
+    int cookie;                /* set by wrDefaultProfileFileDef; do not change */
 } wrProfileFileDef;
 
+/* The defaults documented above (kind from the file, mm), with the cookie set. */
 wrProfileFileDef wrDefaultProfileFileDef(void);
 
 /* Reads a profile file.  Two formats, told apart by content:
@@ -114,13 +130,19 @@ wrProfileFileDef wrDefaultProfileFileDef(void);
  * field side, z down); use mirrorY/mirrorZ for files that differ.  Runs of equal y (the
  * vertical sides of some rail files) are collapsed to the point the other body sees (the
  * smallest z of a rail, the largest of a wheel).
- * Errors: WR_EIO (cannot open), WR_EFORMAT naming file and line (no points, a non-number,
- * NaN or infinity, fewer than two columns, non-monotonic y, unknown units, bad header
- * value, a header type contradicting def.kind), WR_EINVAL for a bad def. */
-wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile **out, char *err);
+ * Errors: WR_EIO (cannot open, a directory, a read error), WR_EFORMAT naming file and line
+ * (binary data, no points, a non-number, NaN or infinity, fewer than two columns,
+ * non-monotonic y, unknown units, bad header value, a header type contradicting def.kind,
+ * a SIMPACK block without its .end (a truncated file), a profile whose size is implausible
+ * for its kind (WR_PROFILE_WIDTH_MIN .. _MAX, *_HEIGHT_MAX: a wrong unit)), WR_EINVAL for a
+ * bad def. */
+wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile **out, char *err,
+                       size_t errSize);
 
+/* Frees a profile; NULL is a no-op. */
 void wrProfileDestroy(wrProfile *p);
 
+/* WR_PROFILE_WHEEL or WR_PROFILE_RAIL. */
 wrProfileKind wrProfileGetKind(const wrProfile *p);
 
 /* The lateral range [yMin, yMax] in m on which the profile is defined. */
@@ -129,9 +151,9 @@ void wrProfileGetRange(const wrProfile *p, double *yMin, double *yMax);
 /* A short name: "S1002", "60E1", the file's base name or "points". */
 const char *wrProfileGetName(const wrProfile *p);
 
-/* Evaluates the profile at y (m).  Returns 1 when y is inside the range, 0 outside (then
- * *out holds the value at the nearest end, continued linearly, with d2z = 0). */
-int wrProfileEval(const wrProfile *p, double y, wrProfilePoint *out);
+/* Evaluates the profile at y (m) into *out; out->inside says whether y is inside the range
+ * (outside: the nearest end's value continued linearly, with d2z = 0). */
+void wrProfileEval(const wrProfile *p, double y, wrProfilePoint *out);
 
 /* The vertical coordinate z(y) alone (m), the nearest end's value continued linearly
  * outside the range. */

@@ -4,6 +4,7 @@
  * Case: a = 6 mm, b = 3 mm, N = 100 kN, mu = 0.3, G = 82 GPa, nu = 0.28, FASTSIM 20x20. */
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "rtest.h"
 #include "wr_creep.h"
@@ -25,9 +26,9 @@ static wrCreepResult run(wrCreepMethod m, double xi, double eta, double phi) {
     c.xi = xi;
     c.eta = eta;
     c.phi = phi;
-    wrCreepResult r = {0, 0, 0, 0};
+    wrCreepResult r = {0, 0, 0, 0, 0};
     char err[WR_ERR_MAX];
-    wrStatus st = wrCreepForces(&d, &c, &r, NULL, 0, err);
+    wrStatus st = wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err);
     RT_CHECK(st == WR_OK);
     if (st != WR_OK) fprintf(stderr, "  %s\n", err);
     return r;
@@ -39,7 +40,7 @@ static void satCreep(double *xc, double *ec, double *pc) {
     wrCreepDef d = caseDef(WR_CREEP_LINEAR);
     wrKalkerCoeffs k;
     char err[WR_ERR_MAX];
-    RT_CHECK(wrKalkerCoefficients(d.a / d.b, d.nu, &k, err) == WR_OK);
+    RT_CHECK(wrKalkerCoefficients(d.a / d.b, d.nu, &k, err, sizeof err) == WR_OK);
     double muN = d.mu * d.N, ab = d.a * d.b;
     *xc = muN / (ab * d.G * k.c11);
     *ec = muN / (ab * d.G * k.c22);
@@ -136,7 +137,7 @@ static void test_polach_reduction(void) {
     c.xi = 1e-3 * xc;
     wrCreepResult r, l;
     char err[WR_ERR_MAX];
-    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err) == WR_OK);
+    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_OK);
     l = run(WR_CREEP_LINEAR, c.xi, 0, 0);
     RT_REL(r.Fx, 0.75 * l.Fx, 1e-6);
 }
@@ -190,17 +191,46 @@ static void test_interface_dispatch(void) {
     wrCreepResult r, s;
     for (int m = 0; m < 4; m++) {
         wrCreepDef d = caseDef((wrCreepMethod)m);
-        RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err) == WR_OK);
-        wrStatus st = m == 0   ? wrCreepLinear(&d, &c, &s, err)
-                      : m == 1 ? wrCreepFastsim(&d, &c, &s, NULL, 0, err)
-                      : m == 2 ? wrCreepPolach(&d, &c, &s, err)
-                               : wrCreepShe(&d, &c, &s, err);
+        RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_OK);
+        wrStatus st = m == 0   ? wrCreepLinear(&d, &c, &s, err, sizeof err)
+                      : m == 1 ? wrCreepFastsim(&d, &c, &s, NULL, 0, err, sizeof err)
+                      : m == 2 ? wrCreepPolach(&d, &c, &s, err, sizeof err)
+                               : wrCreepShe(&d, &c, &s, err, sizeof err);
         RT_CHECK(st == WR_OK);
         RT_CHECK(r.Fx == s.Fx && r.Fy == s.Fy && r.Mz == s.Mz);
         printf("  %-8s Fx = %9.1f Fy = %9.1f Mz = %8.3f\n", wrCreepMethodName((wrCreepMethod)m),
                r.Fx, r.Fy, r.Mz);
     }
     RT_CHECK(strcmp(wrCreepMethodName(WR_CREEP_SHE), "she") == 0);
+}
+
+/* The creep warning: Kalker's linear theory does not saturate, so a creepage whose linear
+ * force exceeds mu N raises WR_WARN_CREEP_BEYOND_FRICTION (slipFraction > 1); the saturating
+ * methods at the same creepage, and the linear theory at a small one, raise nothing. */
+static void test_beyond_friction_warning(void) {
+    char err[WR_ERR_MAX] = "";
+    wrCreepDef d = wrDefaultCreepDef();
+    wrCreepage c = wrDefaultCreepage();
+    c.xi = 0.01; /* ~ten times the saturation creepage of the default contact */
+    wrCreepResult r;
+    d.method = WR_CREEP_LINEAR;
+    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_OK);
+    RT_CHECK(r.slipFraction > 1.0 && r.warnings == 1u << WR_WARN_CREEP_BEYOND_FRICTION);
+    RT_CHECK(wrCreepLinear(&d, &c, &r, err, sizeof err) == WR_OK &&
+             r.warnings == 1u << WR_WARN_CREEP_BEYOND_FRICTION);
+    printf("  linear at xi = 0.01: |F| = %.2f mu N, %s\n", r.slipFraction,
+           wrWarningName(WR_WARN_CREEP_BEYOND_FRICTION));
+    RT_CHECK(
+        strcmp(wrWarningName(WR_WARN_CREEP_BEYOND_FRICTION), "WR_WARN_CREEP_BEYOND_FRICTION") == 0);
+    const wrCreepMethod sat[3] = {WR_CREEP_FASTSIM, WR_CREEP_POLACH, WR_CREEP_SHE};
+    for (int q = 0; q < 3; q++) {
+        d.method = sat[q];
+        r.warnings = 12345u;
+        RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_OK && r.warnings == 0);
+    }
+    d.method = WR_CREEP_LINEAR;
+    c.xi = 1e-5;
+    RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_OK && r.warnings == 0);
 }
 
 int main(int argc, char **argv) {
@@ -211,5 +241,6 @@ int main(int argc, char **argv) {
     RT_RUN(test_friction_limit);
     RT_RUN(test_symmetry_all_methods);
     RT_RUN(test_interface_dispatch);
+    RT_RUN(test_beyond_friction_warning);
     return rtFinish();
 }
