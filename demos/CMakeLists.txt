@@ -1,9 +1,14 @@
 # Programs.  railode_demo(name lib...) builds demos/<name>.c when it exists, so a program
-# can be added by dropping its file here and naming it below.
+# can be added by dropping its file here and naming it below.  Every program links
+# railode_cli (cli.h: option parsing, number parsing, exit codes, clock).
+add_library(railode_cli STATIC cli.c)
+target_include_directories(railode_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(railode_cli PUBLIC ${RAILODE_LIBM})
+
 function(railode_demo name)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.c)
     add_executable(${name} ${name}.c)
-    target_link_libraries(${name} PRIVATE ${ARGN})
+    target_link_libraries(${name} PRIVATE railode_cli ${ARGN})
   endif()
 endfunction()
 

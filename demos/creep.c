@@ -8,8 +8,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
+#include "cli.h"
 #include "wr_creep.h"
 #include "wr_hertz.h"
 
@@ -20,35 +20,40 @@ static const char *kHelp =
     "usage: creep [options]                       one `name value unit` line per result\n"
     "       creep --sweep xi --from 0 --to 0.01 --steps 50 [options]   a creep curve as CSV\n"
     "\n"
-    "Contact patch (either the semi-axes, or curvatures for Hertz):\n"
-    "  --a M          semi-axis along the rolling direction, m            (default 6e-3)\n"
-    "  --b M          lateral semi-axis, m; a/b must lie in [0.1, 10]      (default 4e-3)\n"
-    "  --A K --B K    principal relative curvatures, 1/m: A along the rolling direction,\n"
-    "                 B lateral (A = (1/r + rail)/2, B = (wheel + rail profile curvature)/2,\n"
-    "                 convex positive).  When given, a and b come from Hertz with N, E, nu.\n"
-    "  --E PA         Young's modulus of wheel and rail for Hertz, Pa      (default 210e9)\n"
-    "  --N NEWTON     normal force, N                                      (default 1e5)\n"
+    "Contact patch (either the semi-axes, or curvatures for Hertz; not both):\n"
+    "  --a M          semi-axis along the rolling direction, m, [1e-6, 1]   (default 6e-3)\n"
+    "  --b M          lateral semi-axis, m, [1e-6, 1]; a/b in [0.1, 10]     (default 4e-3)\n"
+    "  --A K --B K    principal relative curvatures, 1/m, [1e-4, 1e4]: A along the rolling\n"
+    "                 direction, B lateral (A = (1/r + rail)/2, B = (wheel + rail profile\n"
+    "                 curvature)/2, convex positive).  Together; then a and b come from Hertz\n"
+    "                 with N, E, nu (nu < 0.5), and must fit the ranges of --a, --b.\n"
+    "  --E PA         Young's modulus of wheel and rail for Hertz (with --A/--B only), Pa,\n"
+    "                 [2e6, 1.5e13]                                        (default 210e9)\n"
+    "  --N NEWTON     normal force, N, [0, 1e7]                            (default 1e5)\n"
     "Material and friction:\n"
-    "  --G PA         combined shear modulus, Pa                           (default 82e9)\n"
-    "  --nu NU        Poisson's ratio, 0 .. 0.5                            (default 0.28)\n"
-    "  --mu MU        friction coefficient                                  (default 0.3)\n"
+    "  --G PA         combined shear modulus, Pa, [1e6, 1e13]              (default 82e9)\n"
+    "  --nu NU        Poisson's ratio, [0, 0.5]                            (default 0.28)\n"
+    "  --mu MU        friction coefficient, [0, 10]                        (default 0.3)\n"
     "Creepages (rigid slip of the WHEEL relative to the RAIL divided by the rolling speed V):\n"
-    "  --xi X         longitudinal, (v_wheel - v_rail).t1 / V, -: > 0 when the wheel is braked\n"
-    "                 (its contact point slides forward)                  (default 0)\n"
-    "  --eta Y        lateral, (v_wheel - v_rail).t2 / V, -                (default 0)\n"
-    "  --phi P        spin, (w_wheel - w_rail).n / V, 1/m                  (default 0)\n"
+    "  --xi X         longitudinal, (v_wheel - v_rail).t1 / V, -, [-1, 1]: > 0 when the wheel\n"
+    "                 is braked (its contact point slides forward)        (default 0)\n"
+    "  --eta Y        lateral, (v_wheel - v_rail).t2 / V, -, [-1, 1]       (default 0)\n"
+    "  --phi P        spin, (w_wheel - w_rail).n / V, 1/m, [-100, 100]     (default 0)\n"
     "Method:\n"
     "  --method M     linear | fastsim | polach | she | all                 (default fastsim)\n"
     "  --nx N --ny N  FASTSIM grid: elements per strip, strips, 1 .. 1000  (default 20 20)\n"
-    "  --bound B      FASTSIM traction bound: parabolic (Kalker 1982) | elliptic (Hertz)\n"
+    "  --bound B      FASTSIM traction bound: parabolic (Kalker 1982, default) | elliptic\n"
     "  --ka K --ks K  Polach (2005) reduction factors in (0, 1]             (default 1 1)\n"
     "  --map          also print FASTSIM's adhesion (.) / slip (S) map, rolling toward the left\n"
-    "  --time         also print the cost of one call in microseconds (median of 21 batches\n"
+    "  --timing       also print the cost of one call in microseconds (median of 21 batches\n"
     "                 after a warm-up, CLOCK_MONOTONIC; a rough figure on a shared machine)\n"
-    "  Bad input prints only its error: a, b must be >= 1e-6 m (WR_CREEP_SEMI_AXIS_MIN).\n"
+    "  --nx, --ny, --bound and --map need --method fastsim or all; --ka, --ks polach or all.\n"
     "Creep curve:\n"
-    "  --sweep C      sweep creepage C = xi | eta | phi (others held) and print CSV\n"
-    "  --from X --to Y --steps N   its range and number of intervals      (default 0 .. 0.01, 40)\n"
+    "  --sweep C      sweep creepage C = xi | eta | phi (others held) and print CSV; not with\n"
+    "                 --map, --timing or the option of C itself\n"
+    "  --from X --to Y --steps N   its range, within C's range, and number of intervals,\n"
+    "                 1 .. 100000 (default 0 .. 0.01, 40); only with --sweep\n"
+    "Bad input prints only its error, before any result.\n"
     "\n"
     "Signs: t1 along the rail in the rolling direction, t2 lateral, n the contact normal into\n"
     "the wheel (t1 x t2 = n).  Forces are those of the rail ON THE WHEEL and oppose the slip:\n"
@@ -61,65 +66,245 @@ static const char *kHelp =
     "Examples:\n"
     "  creep --xi 1e-3 --method all\n"
     "  creep --A 1.086 --B 1.667 --N 1e4 --eta 3e-4 --phi 0.3 --map      (S1002/UIC60-like)\n"
-    "  creep --sweep xi --from 0 --to 0.01 --steps 40 --method all > curve.csv\n";
+    "  creep --sweep xi --from 0 --to 0.01 --steps 40 --method all > curve.csv\n"
+    "\n";
 
-static int usageError(const char *msg, const char *arg) {
-    fprintf(stderr, "creep: %s%s%s\n(see creep --help)\n", msg, arg ? ": " : "", arg ? arg : "");
-    return 2;
-}
+/* ---- options ---- */
 
-/* A finite number from text, entirely consumed. */
-static int parseNum(const char *s, double *v) {
-    char *end = NULL;
-    *v = strtod(s, &end);
-    return end != s && *end == '\0' && isfinite(*v);
-}
+enum {
+    O_A_SEMI,
+    O_B_SEMI,
+    O_A_CURV,
+    O_B_CURV,
+    O_E,
+    O_N,
+    O_G,
+    O_NU,
+    O_MU,
+    O_XI,
+    O_ETA,
+    O_PHI,
+    O_METHOD,
+    O_NX,
+    O_NY,
+    O_BOUND,
+    O_KA,
+    O_KS,
+    O_MAP,
+    O_TIMING,
+    O_SWEEP,
+    O_FROM,
+    O_TO,
+    O_STEPS,
+    O_COUNT
+};
+static const cliOption kOptions[O_COUNT] = {
+    {"a", 1},      {"b", 1},      {"A", 1},     {"B", 1},     {"E", 1},   {"N", 1},
+    {"G", 1},      {"nu", 1},     {"mu", 1},    {"xi", 1},    {"eta", 1}, {"phi", 1},
+    {"method", 1}, {"nx", 1},     {"ny", 1},    {"bound", 1}, {"ka", 1},  {"ks", 1},
+    {"map", 0},    {"timing", 0}, {"sweep", 1}, {"from", 1},  {"to", 1},  {"steps", 1}};
+
+/* Ranges of the options: the library's documented ranges (wr_creep.h, wr_hertz.h) where it
+ * gives both ends; where it leaves an end open (G > 0, N >= 0, mu >= 0, finite creepages),
+ * a bound far outside wheel-rail contact that keeps every product finite. */
+#define CREEP_AXIS_MAX 1.0  /* semi-axis, m: a contact patch of 2 m is no wheel on a rail */
+#define CREEP_CURV_MIN 1e-4 /* curvatures A, B, 1/m: B/A stays within Hertz's [1e-8, 1e8] */
+#define CREEP_CURV_MAX 1e4
+#define CREEP_N_MAX 1e7        /* normal force, N: 1000 t on one wheel */
+#define CREEP_MU_MAX 10.0      /* friction coefficient: 0.1 wet .. 0.5 dry rail */
+#define CREEP_SLIP_MAX 1.0     /* |xi|, |eta|: sliding at the rolling speed ends rolling */
+#define CREEP_SPIN_MAX 100.0   /* |phi|, 1/m: sin(gamma)/r is < 5 1/m on flanges */
+#define CREEP_STEPS_MAX 100000 /* intervals of a creep curve */
+
+static const char *const kMethodNames[] = {"linear", "fastsim", "polach", "she", "all"};
+static const wrCreepMethod kMethodOf[] = {WR_CREEP_LINEAR, WR_CREEP_FASTSIM, WR_CREEP_POLACH,
+                                          WR_CREEP_SHE, WR_CREEP_FASTSIM};
+static const char *const kBoundNames[] = {"parabolic", "elliptic"};
+static const wrTractionBound kBoundOf[] = {WR_BOUND_PARABOLIC, WR_BOUND_ELLIPTIC};
+static const char *const kSweepNames[] = {"xi", "eta", "phi"};
 
 typedef struct opts {
     wrCreepDef def;
     wrCreepage c;
     double A, B, E;
-    int haveA, haveB, all, map, time;
-    const char *sweep;
+    int haveA, all, map, time;
+    int sweep; /* -1: none, else 0 xi, 1 eta, 2 phi */
     double from, to;
     int steps;
 } opts;
 
-static double seconds(void) {
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+/* Option-level checks that involve several options; 0 when all is well (else printed). */
+static int checkCombinations(const cliParser *p, const opts *o, int method) {
+    const char *semi = "give the semi-axes --a --b or the curvatures --A --B for Hertz";
+    const char *sweepOnly = "it sets the range of a creep curve";
+    if (cliConflicts(p, O_A_SEMI, O_A_CURV, semi) || cliConflicts(p, O_A_SEMI, O_B_CURV, semi) ||
+        cliConflicts(p, O_B_SEMI, O_A_CURV, semi) || cliConflicts(p, O_B_SEMI, O_B_CURV, semi) ||
+        cliRequires(p, O_A_CURV, O_B_CURV, "Hertz needs both curvatures") ||
+        cliRequires(p, O_B_CURV, O_A_CURV, "Hertz needs both curvatures") ||
+        cliRequires(p, O_E, O_A_CURV, "Young's modulus is used only by Hertz") ||
+        cliRequires(p, O_FROM, O_SWEEP, sweepOnly) || cliRequires(p, O_TO, O_SWEEP, sweepOnly) ||
+        cliRequires(p, O_STEPS, O_SWEEP, sweepOnly) ||
+        cliConflicts(p, O_MAP, O_SWEEP, "the slip map belongs to a single evaluation") ||
+        cliConflicts(p, O_TIMING, O_SWEEP, "timing belongs to a single evaluation"))
+        return 1;
+    int fastsim = method == 1 || method == 4, polach = method == 2 || method == 4;
+    const int fastsimOnly[] = {O_MAP, O_NX, O_NY, O_BOUND}, polachOnly[] = {O_KA, O_KS};
+    for (int i = 0; i < 4; i++)
+        if (cliGiven(p, fastsimOnly[i]) && !fastsim)
+            return cliUsageError(p,
+                                 "--%s and --method %s cannot be used together: --%s is a "
+                                 "FASTSIM option (--method fastsim or all)",
+                                 kOptions[fastsimOnly[i]].name, kMethodNames[method],
+                                 kOptions[fastsimOnly[i]].name);
+    for (int i = 0; i < 2; i++)
+        if (cliGiven(p, polachOnly[i]) && !polach)
+            return cliUsageError(p,
+                                 "--%s and --method %s cannot be used together: --%s is a "
+                                 "Polach option (--method polach or all)",
+                                 kOptions[polachOnly[i]].name, kMethodNames[method],
+                                 kOptions[polachOnly[i]].name);
+    if (o->sweep >= 0 && cliGiven(p, O_XI + o->sweep))
+        return cliUsageError(p, "--%s and --sweep %s cannot be used together: the sweep sets %s",
+                             kSweepNames[o->sweep], kSweepNames[o->sweep], kSweepNames[o->sweep]);
+    if (o->haveA && !(o->def.nu < 0.5))
+        return cliUsageError(p, "--nu %g with --A/--B: Hertz needs nu in [0, 0.5)", o->def.nu);
+    if (!o->haveA && !(o->def.a / o->def.b >= 0.1 && o->def.a / o->def.b <= 10.0))
+        return cliUsageError(p,
+                             "--a %g and --b %g: a/b = %g is out of range, expected [0.1, 10] "
+                             "(Kalker's table)",
+                             o->def.a, o->def.b, o->def.a / o->def.b);
+    return 0;
 }
 
-static int cmpDouble(const void *x, const void *y) {
-    double a = *(const double *)x, b = *(const double *)y;
-    return a < b ? -1 : a > b;
+/* Parses the options into o; returns -1 to go on, else the exit code. */
+static int parseOptions(int argc, char **argv, opts *o) {
+    cliParser p;
+    cliParserInit(&p, "creep", kOptions, O_COUNT, argc, argv);
+    const char *v, *fromText = NULL, *toText = NULL;
+    const double slip = CREEP_SLIP_MAX, spin = CREEP_SPIN_MAX;
+    int method = 1, choice = 0, ok = 1;
+    for (int k; ok && (k = cliParserNext(&p, &v)) != CLI_END;) {
+        switch (k) {
+        case CLI_HELP:
+            fputs(kHelp, stdout);
+            cliPrintExitCodes(stdout);
+            return CLI_EXIT_OK;
+        case CLI_ERROR:
+            return CLI_EXIT_USAGE;
+        case O_A_SEMI:
+            ok = cliParseNumber(&p, k, v, WR_CREEP_SEMI_AXIS_MIN, CREEP_AXIS_MAX, CLI_CLOSED,
+                                &o->def.a);
+            break;
+        case O_B_SEMI:
+            ok = cliParseNumber(&p, k, v, WR_CREEP_SEMI_AXIS_MIN, CREEP_AXIS_MAX, CLI_CLOSED,
+                                &o->def.b);
+            break;
+        case O_A_CURV:
+            ok = cliParseNumber(&p, k, v, CREEP_CURV_MIN, CREEP_CURV_MAX, CLI_CLOSED, &o->A);
+            o->haveA = 1;
+            break;
+        case O_B_CURV:
+            ok = cliParseNumber(&p, k, v, CREEP_CURV_MIN, CREEP_CURV_MAX, CLI_CLOSED, &o->B);
+            break;
+        case O_E: /* keeps E* = E / (2 (1 - nu^2)) in Hertz's range for every nu in [0, 0.5) */
+            ok = cliParseNumber(&p, k, v, 2.0 * WR_HERTZ_ESTAR_MIN, 1.5 * WR_HERTZ_ESTAR_MAX,
+                                CLI_CLOSED, &o->E);
+            break;
+        case O_N:
+            ok = cliParseNumber(&p, k, v, 0.0, CREEP_N_MAX, CLI_CLOSED, &o->def.N);
+            break;
+        case O_G: /* the physical range of a contact modulus (wr_hertz.h) */
+            ok = cliParseNumber(&p, k, v, WR_HERTZ_ESTAR_MIN, WR_HERTZ_ESTAR_MAX, CLI_CLOSED,
+                                &o->def.G);
+            break;
+        case O_NU:
+            ok = cliParseNumber(&p, k, v, 0.0, 0.5, CLI_CLOSED, &o->def.nu);
+            break;
+        case O_MU:
+            ok = cliParseNumber(&p, k, v, 0.0, CREEP_MU_MAX, CLI_CLOSED, &o->def.mu);
+            break;
+        case O_XI:
+            ok = cliParseNumber(&p, k, v, -slip, slip, CLI_CLOSED, &o->c.xi);
+            break;
+        case O_ETA:
+            ok = cliParseNumber(&p, k, v, -slip, slip, CLI_CLOSED, &o->c.eta);
+            break;
+        case O_PHI:
+            ok = cliParseNumber(&p, k, v, -spin, spin, CLI_CLOSED, &o->c.phi);
+            break;
+        case O_METHOD:
+            ok = cliParseChoice(&p, k, v, kMethodNames, 5, &method);
+            if (ok) o->def.method = kMethodOf[method];
+            o->all = method == 4;
+            break;
+        case O_NX:
+            ok = cliParseInt(&p, k, v, 1, 1000, &o->def.nx);
+            break;
+        case O_NY:
+            ok = cliParseInt(&p, k, v, 1, 1000, &o->def.ny);
+            break;
+        case O_BOUND:
+            ok = cliParseChoice(&p, k, v, kBoundNames, 2, &choice);
+            if (ok) o->def.bound = kBoundOf[choice];
+            break;
+        case O_KA:
+            ok = cliParseNumber(&p, k, v, 0.0, 1.0, CLI_OPEN_LO, &o->def.polachKA);
+            break;
+        case O_KS:
+            ok = cliParseNumber(&p, k, v, 0.0, 1.0, CLI_OPEN_LO, &o->def.polachKS);
+            break;
+        case O_MAP:
+            o->map = 1;
+            break;
+        case O_TIMING:
+            o->time = 1;
+            break;
+        case O_SWEEP:
+            ok = cliParseChoice(&p, k, v, kSweepNames, 3, &o->sweep);
+            break;
+        case O_FROM:
+            fromText = v;
+            break; /* parsed below, in the swept creepage's range */
+        case O_TO:
+            toText = v;
+            break;
+        case O_STEPS:
+            ok = cliParseInt(&p, k, v, 1, CREEP_STEPS_MAX, &o->steps);
+            break;
+        }
+    }
+    if (!ok || checkCombinations(&p, o, method)) return CLI_EXIT_USAGE;
+    if (o->sweep >= 0) {
+        double lim = o->sweep == 2 ? CREEP_SPIN_MAX : CREEP_SLIP_MAX;
+        if ((fromText && !cliParseNumber(&p, O_FROM, fromText, -lim, lim, CLI_CLOSED, &o->from)) ||
+            (toText && !cliParseNumber(&p, O_TO, toText, -lim, lim, CLI_CLOSED, &o->to)))
+            return CLI_EXIT_USAGE;
+    }
+    return -1;
 }
 
-/* Median cost of one wrCreepForces call in microseconds: batches sized to ~2 ms each. */
-static double timePerCall(const wrCreepDef *d, const wrCreepage *c) {
+/* ---- timing ---- */
+
+/* One wrCreepForces call, for cliMedianMicros. */
+typedef struct timedCall {
+    wrCreepDef def;
+    wrCreepage c;
+    volatile double sink; /* keeps the results alive so the optimiser cannot drop calls */
+} timedCall;
+
+static int callCreep(void *ctx) {
+    timedCall *t = ctx;
     wrCreepResult r;
     char err[WR_ERR_MAX];
-    volatile double sink = 0.0;
-    int reps = 1;
-    double t0 = seconds();
-    while (seconds() - t0 < 2e-3 && reps < (1 << 24)) { /* warm-up, sizes the batch */
-        wrCreepForces(d, c, &r, NULL, 0, err);
-        sink += r.Fy;
-        reps++;
-    }
-    double t[21];
-    for (int s = 0; s < 21; s++) {
-        double b0 = seconds();
-        for (int i = 0; i < reps; i++) {
-            wrCreepForces(d, c, &r, NULL, 0, err);
-            sink += r.Fy;
-        }
-        t[s] = (seconds() - b0) / reps * 1e6;
-    }
-    (void)sink;
-    qsort(t, 21, sizeof t[0], cmpDouble);
-    return t[10];
+    wrCreepForces(&t->def, &t->c, &r, NULL, 0, err);
+    t->sink += r.Fy;
+    return 0;
+}
+
+/* Median cost of one wrCreepForces call in microseconds (21 batches after a warm-up). */
+static double timePerCall(const wrCreepDef *d, const wrCreepage *c) {
+    timedCall t = {*d, *c, 0.0};
+    return cliMedianMicros(callCreep, &t, 21, 0.01);
 }
 
 /* One method at one creepage; prints the error and returns nonzero on failure. */
@@ -146,99 +331,9 @@ int main(int argc, char **argv) {
     o.from = 0.0;
     o.to = 0.01;
     o.steps = 40;
-    for (int i = 1; i < argc; i++) {
-        const char *k = argv[i];
-        if (!strcmp(k, "--help") || !strcmp(k, "-h")) {
-            fputs(kHelp, stdout);
-            return 0;
-        }
-        if (!strcmp(k, "--map")) {
-            o.map = 1;
-            continue;
-        }
-        if (!strcmp(k, "--time")) {
-            o.time = 1;
-            continue;
-        }
-        if (i + 1 >= argc) return usageError("option needs a value", k);
-        const char *v = argv[++i];
-        double x = 0.0;
-        int isNum = parseNum(v, &x);
-        if (!strcmp(k, "--method")) {
-            if (!strcmp(v, "linear"))
-                o.def.method = WR_CREEP_LINEAR;
-            else if (!strcmp(v, "fastsim"))
-                o.def.method = WR_CREEP_FASTSIM;
-            else if (!strcmp(v, "polach"))
-                o.def.method = WR_CREEP_POLACH;
-            else if (!strcmp(v, "she"))
-                o.def.method = WR_CREEP_SHE;
-            else if (!strcmp(v, "all"))
-                o.all = 1;
-            else
-                return usageError("--method must be linear, fastsim, polach, she or all, not", v);
-        } else if (!strcmp(k, "--bound")) {
-            if (!strcmp(v, "parabolic"))
-                o.def.bound = WR_BOUND_PARABOLIC;
-            else if (!strcmp(v, "elliptic"))
-                o.def.bound = WR_BOUND_ELLIPTIC;
-            else
-                return usageError("--bound must be parabolic or elliptic, not", v);
-        } else if (!strcmp(k, "--sweep")) {
-            if (strcmp(v, "xi") && strcmp(v, "eta") && strcmp(v, "phi"))
-                return usageError("--sweep must be xi, eta or phi, not", v);
-            o.sweep = v;
-        } else if (!isNum) {
-            fprintf(stderr, "creep: %s needs a finite number, got '%s'\n(see creep --help)\n", k,
-                    v);
-            return 2;
-        } else if (!strcmp(k, "--a"))
-            o.def.a = x;
-        else if (!strcmp(k, "--b"))
-            o.def.b = x;
-        else if (!strcmp(k, "--A")) {
-            o.A = x;
-            o.haveA = 1;
-        } else if (!strcmp(k, "--B")) {
-            o.B = x;
-            o.haveB = 1;
-        } else if (!strcmp(k, "--E"))
-            o.E = x;
-        else if (!strcmp(k, "--N"))
-            o.def.N = x;
-        else if (!strcmp(k, "--G"))
-            o.def.G = x;
-        else if (!strcmp(k, "--nu"))
-            o.def.nu = x;
-        else if (!strcmp(k, "--mu"))
-            o.def.mu = x;
-        else if (!strcmp(k, "--xi"))
-            o.c.xi = x;
-        else if (!strcmp(k, "--eta"))
-            o.c.eta = x;
-        else if (!strcmp(k, "--phi"))
-            o.c.phi = x;
-        else if (!strcmp(k, "--ka"))
-            o.def.polachKA = x;
-        else if (!strcmp(k, "--ks"))
-            o.def.polachKS = x;
-        else if (!strcmp(k, "--from"))
-            o.from = x;
-        else if (!strcmp(k, "--to"))
-            o.to = x;
-        else if (!strcmp(k, "--nx") || !strcmp(k, "--ny") || !strcmp(k, "--steps")) {
-            if (x != floor(x) || x < 1 || x > 100000)
-                return usageError("a positive whole number is needed for", k);
-            if (!strcmp(k, "--nx"))
-                o.def.nx = (int)x;
-            else if (!strcmp(k, "--ny"))
-                o.def.ny = (int)x;
-            else
-                o.steps = (int)x;
-        } else
-            return usageError("unknown option", k);
-    }
-    if (o.haveA != o.haveB) return usageError("--A and --B go together", NULL);
+    o.sweep = -1;
+    int rc = parseOptions(argc, argv, &o);
+    if (rc >= 0) return rc;
 
     /* Everything is checked and computed first, printed last: a bad input prints nothing
      * but its error (not half a result). */
@@ -255,17 +350,29 @@ int main(int argc, char **argv) {
         if (st == WR_OK) st = wrHertzAtForce(&s, o.def.N, &hc, err);
         if (st != WR_OK) {
             fprintf(stderr, "creep: Hertz: %s: %s\n", wrStatusName(st), err);
-            return 2;
+            return st == WR_EINVAL ? CLI_EXIT_USAGE : CLI_EXIT_FAILED;
         }
         o.def.a = hc.a;
         o.def.b = hc.b;
+        if (!(hc.a >= WR_CREEP_SEMI_AXIS_MIN && hc.b >= WR_CREEP_SEMI_AXIS_MIN &&
+              hc.a / hc.b >= 0.1 && hc.a / hc.b <= 10.0)) {
+            fprintf(stderr,
+                    "creep: --A %g --B %g --N %g: the Hertz ellipse a = %g m, b = %g m is outside "
+                    "the creep theories' range, expected a, b >= %g m and a/b in [0.1, 10] "
+                    "(see creep --help)\n",
+                    o.A, o.B, o.def.N, hc.a, hc.b, WR_CREEP_SEMI_AXIS_MIN);
+            return CLI_EXIT_USAGE;
+        }
     }
     const wrCreepMethod all[4] = {WR_CREEP_LINEAR, WR_CREEP_FASTSIM, WR_CREEP_POLACH, WR_CREEP_SHE};
     int nm = o.all ? 4 : 1;
     const wrCreepMethod *ms = o.all ? all : &o.def.method;
     size_t mapSize = (size_t)o.def.nx * (size_t)o.def.ny;
     unsigned char *map = o.map ? malloc(mapSize) : NULL;
-    if (o.map && !map) return usageError("out of memory for the slip map", NULL);
+    if (o.map && !map) {
+        fprintf(stderr, "creep: out of memory for the slip map\n");
+        return CLI_EXIT_FAILED;
+    }
 
     /* check every input first, so a bad --a is named as such, not as a bad a/b */
     wrKalkerCoeffs k;
@@ -273,23 +380,23 @@ int main(int argc, char **argv) {
         wrKalkerCoefficients(o.def.a / o.def.b, o.def.nu, &k, err) != WR_OK) {
         fprintf(stderr, "creep: %s\n", err);
         free(map);
-        return 2;
+        return CLI_EXIT_USAGE;
     }
     double xiC = o.def.mu * o.def.N / (o.def.a * o.def.b * o.def.G * k.c11);
     if (!isfinite(xiC)) { /* cannot happen within wrCreepCheck's ranges; never print inf */
         fprintf(stderr, "creep: saturation creepage xi_c = %g is not finite\n", xiC);
         free(map);
-        return 2;
+        return CLI_EXIT_FAILED;
     }
 
-    if (!o.sweep) {
+    if (o.sweep < 0) {
         /* ---- single evaluation: all methods first ---- */
         wrCreepResult res[4];
         double us[4] = {0.0, 0.0, 0.0, 0.0};
         for (int q = 0; q < nm; q++) {
             if (evaluate(&o, ms[q], o.c, &res[q], map, mapSize)) {
                 free(map);
-                return 2;
+                return CLI_EXIT_FAILED;
             }
             if (o.time) {
                 wrCreepDef d = o.def;
@@ -330,14 +437,15 @@ int main(int argc, char **argv) {
         double *tab = malloc(sizeof(double) * (size_t)rows * (size_t)(3 + 3 * nm));
         if (!tab) {
             free(map);
-            return usageError("out of memory for the creep curve", NULL);
+            fprintf(stderr, "creep: out of memory for the creep curve\n");
+            return CLI_EXIT_FAILED;
         }
         for (int s = 0; s < rows; s++) {
             wrCreepage c = o.c;
             double v = o.from + (o.to - o.from) * s / o.steps;
-            if (!strcmp(o.sweep, "xi"))
+            if (o.sweep == 0)
                 c.xi = v;
-            else if (!strcmp(o.sweep, "eta"))
+            else if (o.sweep == 1)
                 c.eta = v;
             else
                 c.phi = v;
@@ -350,7 +458,7 @@ int main(int argc, char **argv) {
                 if (evaluate(&o, ms[q], c, &r, NULL, 0)) {
                     free(tab);
                     free(map);
-                    return 2;
+                    return CLI_EXIT_FAILED;
                 }
                 row[3 + 3 * q] = r.Fx + 0.0; /* + 0.0: no "-0" */
                 row[4 + 3 * q] = r.Fy + 0.0;
@@ -373,5 +481,5 @@ int main(int argc, char **argv) {
         free(tab);
     }
     free(map);
-    return 0;
+    return CLI_EXIT_OK;
 }

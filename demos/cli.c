@@ -1,0 +1,264 @@
+/* cli.c - the shared option parsing, number parsing, clock and timer of the programs in
+ * demos/ (see cli.h).  Built on glibc's getopt_long in its "+:" mode: parsing stops at the
+ * first positional argument (none of the programs takes one, so it is an error), and a
+ * missing value is reported as ':' rather than printed by getopt itself (opterr = 0: every
+ * message is ours, in one form). */
+#include "cli.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+/* getopt_long returns CLI_VAL_BASE + index for the option of that index. */
+#define CLI_VAL_BASE 256
+
+void cliParserInit(cliParser *p, const char *program, const cliOption *options, int count, int argc,
+                   char **argv) {
+    memset(p, 0, sizeof *p);
+    p->program = program;
+    p->options = options;
+    p->count = count < CLI_MAX_OPTIONS ? count : CLI_MAX_OPTIONS;
+    p->argc = argc;
+    p->argv = argv;
+    for (int i = 0; i < p->count; i++) {
+        p->longopts[i].name = options[i].name;
+        p->longopts[i].has_arg = options[i].hasValue ? required_argument : no_argument;
+        p->longopts[i].flag = NULL;
+        p->longopts[i].val = CLI_VAL_BASE + i;
+    }
+    p->longopts[p->count].name = "help";
+    p->longopts[p->count].has_arg = no_argument;
+    p->longopts[p->count].val = 'h';
+    /* the terminating zero entry is longopts[count + 1], cleared by the memset */
+    optind = 1;
+    opterr = 0;
+}
+
+static void vmessage(const cliParser *p, const char *fmt, va_list ap) {
+    fprintf(stderr, "%s: ", p->program);
+    vfprintf(stderr, fmt, ap);
+    fprintf(stderr, " (see %s --help)\n", p->program);
+}
+
+static int parserError(const cliParser *p, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+
+static int parserError(const cliParser *p, const char *fmt, ...) {
+    va_list ap;
+    va_start(ap, fmt);
+    vmessage(p, fmt, ap);
+    va_end(ap);
+    return CLI_ERROR;
+}
+
+int cliUsageError(const cliParser *p, const char *fmt, ...) {
+    va_list ap;
+    va_start(ap, fmt);
+    vmessage(p, fmt, ap);
+    va_end(ap);
+    return CLI_EXIT_USAGE;
+}
+
+/* The name written in an argument "--name" or "--name=value", as length and start. */
+static const char *writtenName(const char *arg, int *len) {
+    const char *s = arg + 2, *eq = strchr(s, '=');
+    *len = eq ? (int)(eq - s) : (int)strlen(s);
+    return s;
+}
+
+/* 1 when text starts as a number (so "-1e-3" is a value, "--out" and "-x" are not). */
+static int startsAsNumber(const char *text) {
+    char *end = NULL;
+    (void)strtod(text, &end);
+    return end != text;
+}
+
+int cliParserNext(cliParser *p, const char **value) {
+    *value = NULL;
+    int before = optind, index = -1;
+    int c = getopt_long(p->argc, p->argv, "+:h", p->longopts, &index);
+    if (c == -1) {
+        if (optind < p->argc)
+            return parserError(p, "unexpected argument '%s' (the programs take options only)",
+                               p->argv[optind]);
+        return CLI_END;
+    }
+    const char *arg = before < p->argc ? p->argv[before] : "";
+    int isLong = !strncmp(arg, "--", 2), len = 0;
+    const char *name = isLong ? writtenName(arg, &len) : arg;
+    /* the option getopt_long recognised (also when it then found a value missing or extra) */
+    int known = c == '?' || c == ':' ? optopt : c;
+    const char *full = known == 'h'            ? "help"
+                       : known >= CLI_VAL_BASE ? p->options[known - CLI_VAL_BASE].name
+                                               : NULL;
+    /* getopt_long accepts unique abbreviations; a program's options are written in full */
+    if (isLong && (!full || (int)strlen(full) != len || strncmp(full, name, (size_t)len))) {
+        if (full)
+            return parserError(p, "unknown option --%.*s (did you mean --%s?)", len, name, full);
+        return parserError(p, "unknown option --%.*s", len, name);
+    }
+    if (!full) return parserError(p, "unknown option -%c", optopt);
+    if (c == '?') return parserError(p, "option --%s takes no value", full);
+    if (c == ':') return parserError(p, "option --%s needs a value", full);
+    if (c == 'h') return CLI_HELP;
+    int i = c - CLI_VAL_BASE;
+    if (p->options[i].hasValue) {
+        if (!*optarg) return parserError(p, "option --%s needs a value, got ''", full);
+        if (optarg[0] == '-' && !startsAsNumber(optarg))
+            return parserError(p, "option --%s needs a value (got the option '%s')", full, optarg);
+    }
+    if (p->given[i]) return parserError(p, "option --%s is given twice", full);
+    p->given[i] = 1;
+    *value = optarg;
+    return i;
+}
+
+int cliGiven(const cliParser *p, int option) {
+    return option >= 0 && option < p->count && p->given[option];
+}
+
+int cliConflicts(const cliParser *p, int a, int b, const char *why) {
+    if (!cliGiven(p, a) || !cliGiven(p, b)) return 0;
+    cliUsageError(p, "--%s and --%s cannot be used together: %s", p->options[a].name,
+                  p->options[b].name, why);
+    return 1;
+}
+
+int cliRequires(const cliParser *p, int a, int b, const char *why) {
+    if (!cliGiven(p, a) || cliGiven(p, b)) return 0;
+    cliUsageError(p, "--%s needs --%s: %s", p->options[a].name, p->options[b].name, why);
+    return 1;
+}
+
+/* "[lo, hi]" with the brackets of the bounds. */
+static void rangeText(char *buf, size_t size, double lo, double hi, cliBounds b) {
+    snprintf(buf, size, "%s%g, %g%s", (b & CLI_OPEN_LO) ? "(" : "[", lo, hi,
+             (b & CLI_OPEN_HI) ? ")" : "]");
+}
+
+int cliParseNumber(const cliParser *p, int option, const char *text, double lo, double hi,
+                   cliBounds bounds, double *out) {
+    const char *name = p->options[option].name;
+    char range[96];
+    rangeText(range, sizeof range, lo, hi, bounds);
+    if (!text || !*text || isspace((unsigned char)text[0])) {
+        cliUsageError(p, "--%s '%s' is not a number, expected a number in %s", name,
+                      text ? text : "", range);
+        return 0;
+    }
+    char *end = NULL;
+    errno = 0;
+    double x = strtod(text, &end);
+    int rangeErr = errno == ERANGE;
+    if (end == text || *end) {
+        cliUsageError(p, "--%s '%s' is not a number, expected a number in %s", name, text, range);
+        return 0;
+    }
+    if (!isfinite(x) && !rangeErr) {
+        cliUsageError(p, "--%s '%s' is not a finite number, expected a number in %s", name, text,
+                      range);
+        return 0;
+    }
+    if (rangeErr && fabs(x) < 1.0) { /* underflow: to 0 or to a subnormal */
+        cliUsageError(p,
+                      "--%s '%s' underflows (below the smallest normal double), expected a "
+                      "number in %s",
+                      name, text, range);
+        return 0;
+    }
+    int loOk = (bounds & CLI_OPEN_LO) ? x > lo : x >= lo;
+    int hiOk = (bounds & CLI_OPEN_HI) ? x < hi : x <= hi;
+    if (rangeErr || !loOk || !hiOk) {
+        cliUsageError(p, "--%s %s is out of range, expected %s", name, text, range);
+        return 0;
+    }
+    *out = x;
+    return 1;
+}
+
+int cliParseInt(const cliParser *p, int option, const char *text, int lo, int hi, int *out) {
+    const char *name = p->options[option].name;
+    const char *s = text ? text : "";
+    int digits = *s != 0;
+    for (const char *c = (*s == '-' || *s == '+') ? s + 1 : s; digits && *c; c++)
+        digits = isdigit((unsigned char)*c) != 0;
+    if (!digits || ((*s == '-' || *s == '+') && !s[1])) {
+        cliUsageError(p, "--%s '%s' is not a whole number, expected a whole number in [%d, %d]",
+                      name, s, lo, hi);
+        return 0;
+    }
+    errno = 0;
+    long x = strtol(s, NULL, 10);
+    if (errno == ERANGE || x < lo || x > hi) {
+        cliUsageError(p, "--%s %s is out of range, expected a whole number in [%d, %d]", name, s,
+                      lo, hi);
+        return 0;
+    }
+    *out = (int)x;
+    return 1;
+}
+
+int cliParseChoice(const cliParser *p, int option, const char *text, const char *const *choices,
+                   int n, int *out) {
+    for (int i = 0; i < n; i++)
+        if (text && !strcmp(text, choices[i])) {
+            *out = i;
+            return 1;
+        }
+    char list[512] = "";
+    size_t used = 0;
+    for (int i = 0; i < n && used < sizeof list; i++)
+        used +=
+            (size_t)snprintf(list + used, sizeof list - used, "%s%s", i ? ", " : "", choices[i]);
+    cliUsageError(p, "--%s '%s' is not one of %s", p->options[option].name, text ? text : "", list);
+    return 0;
+}
+
+void cliPrintExitCodes(FILE *f) {
+    fprintf(f, "Exit status: 0 success; 1 the computation failed (a solver or model error, or\n"
+               "writing the results); 2 bad usage or bad input (options, files): the message on\n"
+               "stderr names the option.  Options are written in full; each may be given once.\n");
+}
+
+double cliNow(void) {
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+int cliCompareDouble(const void *a, const void *b) {
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+double cliMedianMicros(int (*fn)(void *ctx), void *ctx, int samples, double warmup) {
+    /* warm-up, then batch calibration: a batch must last >= 0.2 ms */
+    long batch = 1;
+    double t0 = cliNow();
+    do {
+        if (fn(ctx)) return -1.0;
+    } while (cliNow() - t0 < warmup);
+    for (;;) {
+        double t = cliNow();
+        for (long i = 0; i < batch; i++)
+            fn(ctx);
+        if (cliNow() - t >= 2e-4 || batch > (1L << 24)) break;
+        batch *= 2;
+    }
+    double *s = malloc(sizeof(double) * (size_t)samples);
+    if (!s) return -1.0;
+    for (int k = 0; k < samples; k++) {
+        double t = cliNow();
+        for (long i = 0; i < batch; i++)
+            fn(ctx);
+        s[k] = (cliNow() - t) / (double)batch * 1e6;
+    }
+    qsort(s, (size_t)samples, sizeof(double), cliCompareDouble);
+    double med = s[samples / 2];
+    free(s);
+    return med;
+}

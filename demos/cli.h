@@ -1,0 +1,117 @@
+/* cli.h - what every program in demos/ shares: option parsing on glibc's getopt_long with
+ * errors that name the option, number parsing that refuses what is not a finite number in
+ * range, the exit-code convention, a monotonic clock and a median timer.
+ *
+ * A program lists its options once (cliOption), then loops over cliParserNext:
+ *
+ *     enum { O_SPEED, O_OUT, O_COUNT };
+ *     static const cliOption kOptions[O_COUNT] = {{"speed", 1}, {"out", 1}};
+ *     cliParser p;
+ *     cliParserInit(&p, "catenary", kOptions, O_COUNT, argc, argv);
+ *     for (int o; (o = cliParserNext(&p, &val)) != CLI_END;) {
+ *         if (o == CLI_HELP) { usage(stdout); return CLI_EXIT_OK; }
+ *         if (o == CLI_ERROR) return CLI_EXIT_USAGE;
+ *         ...
+ *     }
+ *
+ * cliParserNext refuses, with a message on stderr that names the option: an unknown option
+ * (abbreviations of long names included), an option without its value (the next argument
+ * is never taken as the value when it is an option: `--out --static-only`), an empty value,
+ * a value given to a switch, an option given twice, and a positional argument.  A value
+ * that starts with '-' is a value only when it starts as a number (`--xi -1e-3`).
+ * -h and --help are added to every program's list.  Messages have the form
+ *     PROGRAM: WHAT IS WRONG (see PROGRAM --help)
+ */
+#ifndef RAILODE_DEMOS_CLI_H
+#define RAILODE_DEMOS_CLI_H
+
+#include <getopt.h>
+#include <stdio.h>
+
+/* Exit codes of every program (printed by cliPrintExitCodes). */
+typedef enum cliExit {
+    CLI_EXIT_OK = 0,     /* success */
+    CLI_EXIT_FAILED = 1, /* the computation failed: a solver or model error, or writing */
+    CLI_EXIT_USAGE = 2   /* bad usage or bad input: options, files */
+} cliExit;
+
+/* One option of a program. */
+typedef struct cliOption {
+    const char *name; /* long name without the leading "--" */
+    int hasValue;     /* 1: takes a value (--name VALUE or --name=VALUE); 0: a switch */
+} cliOption;
+
+/* What cliParserNext returns besides an option's index. */
+enum { CLI_END = -1, CLI_HELP = -2, CLI_ERROR = -3 };
+
+#define CLI_MAX_OPTIONS 40
+
+typedef struct cliParser {
+    const char *program;
+    const cliOption *options;
+    int count;
+    int argc;
+    char **argv;
+    struct option longopts[CLI_MAX_OPTIONS + 2];
+    int given[CLI_MAX_OPTIONS];
+} cliParser;
+
+/* Prepares parsing of argv for the count options (count <= CLI_MAX_OPTIONS; borrowed: the
+ * options and argv must outlive the parser).  Resets getopt's state. */
+void cliParserInit(cliParser *p, const char *program, const cliOption *options, int count, int argc,
+                   char **argv);
+
+/* The next option: its index in the options (>= 0) with *value its text (NULL for a
+ * switch), CLI_HELP for -h/--help, CLI_END after the last, or CLI_ERROR after printing why. */
+int cliParserNext(cliParser *p, const char **value);
+
+/* 1 when the option was given. */
+int cliGiven(const cliParser *p, int option);
+
+/* Prints "PROGRAM: message (see PROGRAM --help)" on stderr; returns CLI_EXIT_USAGE. */
+int cliUsageError(const cliParser *p, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+/* When options a and b were both given: prints "--a and --b cannot be used together: why"
+ * and returns 1; otherwise 0. */
+int cliConflicts(const cliParser *p, int a, int b, const char *why);
+
+/* When option a was given without option b: prints "--a needs --b: why" and returns 1. */
+int cliRequires(const cliParser *p, int a, int b, const char *why);
+
+/* Ends of a range: closed [lo, hi] or open at either end. */
+typedef enum cliBounds {
+    CLI_CLOSED = 0,
+    CLI_OPEN_LO = 1, /* (lo, hi] */
+    CLI_OPEN_HI = 2, /* [lo, hi) */
+    CLI_OPEN = 3     /* (lo, hi) */
+} cliBounds;
+
+/* The value of an option as a number in its range; 1 on success.  Refuses, naming the
+ * option and the range: text that is not entirely a number (trailing characters, leading
+ * blanks, empty), inf and nan, a value that overflows or underflows (1e-400 is not 0), and
+ * a value out of range. */
+int cliParseNumber(const cliParser *p, int option, const char *text, double lo, double hi,
+                   cliBounds bounds, double *out);
+
+/* A whole number (decimal digits with an optional sign) in [lo, hi]; 1 on success. */
+int cliParseInt(const cliParser *p, int option, const char *text, int lo, int hi, int *out);
+
+/* The index of text among the n choices; 1 on success, else the message lists them. */
+int cliParseChoice(const cliParser *p, int option, const char *text, const char *const *choices,
+                   int n, int *out);
+
+/* The exit-code paragraph every --help ends with. */
+void cliPrintExitCodes(FILE *f);
+
+/* Seconds on CLOCK_MONOTONIC (for differences only). */
+double cliNow(void);
+
+/* qsort comparison of doubles, ascending. */
+int cliCompareDouble(const void *a, const void *b);
+
+/* Median cost of one call of fn(ctx) in microseconds over `samples` batches, after a
+ * warm-up of `warmup` seconds; each batch is sized to last >= 0.2 ms.  -1 when fn fails
+ * (returns nonzero) during the warm-up, or when memory is short. */
+double cliMedianMicros(int (*fn)(void *ctx), void *ctx, int samples, double warmup);
+
+#endif
