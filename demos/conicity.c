@@ -7,7 +7,7 @@
  * lines.  With gnuplot on PATH it also writes a PNG of dr(y) and the contact positions.
  *
  *   conicity                                   S1002 on 60E1 1:40, 1435/1360, r0 = 460 mm
- *   conicity --wheel my.prw --rail my.prr --inclination 20 --amplitude 4
+ *   conicity --wheel my.prw --rail my.prr --inclination 20 --amplitude-mm 4
  *   conicity --help
  *
  * Sections: options, set-up, sweep, output (CSV, scalars, plot), shutdown. */
@@ -15,130 +15,161 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
+#include "cli.h"
 #include "wr_geometry.h"
 #include "wr_profile.h"
 
 typedef struct {
     const char *wheel, *rail, *plot;
-    double gauge, flangeBack, incl, radius, amplitude, ymax, step, band, search;
+    double gauge, flangeBack, incl, radius, amplitude, ymax, step, band, search; /* mm */
     int noPlot, timing;
 } options;
+
+enum {
+    O_WHEEL,
+    O_RAIL,
+    O_GAUGE,
+    O_FLANGE_BACK,
+    O_INCLINATION,
+    O_RADIUS,
+    O_AMPLITUDE,
+    O_YMAX,
+    O_STEP,
+    O_SEARCH_STEP,
+    O_BAND,
+    O_PLOT,
+    O_NO_PLOT,
+    O_TIMING,
+    O_COUNT
+};
+static const cliOption kOptions[O_COUNT] = {
+    {"wheel", 1},       {"rail", 1},           {"gauge-mm", 1},     {"flange-back-mm", 1},
+    {"inclination", 1}, {"radius-mm", 1},      {"amplitude-mm", 1}, {"ymax-mm", 1},
+    {"step-mm", 1},     {"search-step-mm", 1}, {"band-mm", 1},      {"plot", 1},
+    {"no-plot", 0},     {"timing", 0}};
 
 static void usage(FILE *f) {
     fprintf(
         f,
         "usage: conicity [options]\n"
-        "  --wheel s1002|FILE     wheel profile: analytic S1002 (default) or a .prw / two-column "
-        "file\n"
-        "  --rail 60e1|FILE       rail profile: analytic 60E1 (default) or a .prr / two-column "
-        "file (untilted)\n"
-        "  --gauge MM             track gauge, mm, 1000..1700 (1435)\n"
-        "  --flange-back MM       flange-back spacing, mm, 900..1700 (1360)\n"
-        "  --inclination N        rail inclination 1:N toward the track centre, N >= 10, 0 = none "
-        "(40)\n"
-        "  --radius MM            nominal wheel radius, mm, 200..800 (460)\n"
-        "  --amplitude MM         amplitude of the equivalent conicity, mm, 0.5..10 (3)\n"
-        "  --ymax MM              lateral shift range -ymax..ymax, mm, 1..12 (10)\n"
-        "  --step MM              shift step of the table, mm, 0.001..1 (0.05)\n"
-        "  --search-step MM       contact search grid along the wheel, mm, 0.01..2 (0.1)\n"
-        "  --band MM              contact zone band, mm, 0.0001..1 (0.02)\n"
-        "  --plot FILE.png        plot file (conicity.png); written only when gnuplot is on PATH\n"
-        "  --no-plot              do not plot\n"
-        "  --no-timing            skip the contact search timing\n"
-        "  --help                 this text\n"
+        "Contact geometry of a wheelset on its track over the lateral shift (CSV on stdout)\n"
+        "and the equivalent conicity (EN 15302).  Lengths in mm, as the option names say.\n"
+        "  --wheel s1002|FILE       wheel profile: analytic S1002 (default) or a .prw /\n"
+        "                           two-column file\n"
+        "  --rail 60e1|FILE         rail profile: analytic 60E1 (default) or a .prr / two-column\n"
+        "                           file (untilted)\n"
+        "  --gauge-mm MM            track gauge, mm, [1000, 1700] (1435)\n"
+        "  --flange-back-mm MM      flange-back spacing, mm, [900, 1700] (1360); with the gauge:\n"
+        "                           gauge - 2 taping offset (70) - 100 <= flange-back <= gauge\n"
+        "  --inclination N          rail inclination 1:N toward the track centre, 0 (none) or\n"
+        "                           [10, 1e6] (40)\n"
+        "  --radius-mm MM           nominal wheel radius, mm, [200, 800] (460)\n"
+        "  --amplitude-mm MM        amplitude of the equivalent conicity, mm, [0.5, 10] (3);\n"
+        "                           below the table's last shift, the largest multiple of\n"
+        "                           --step-mm not above --ymax-mm\n"
+        "  --ymax-mm MM             lateral shift range -ymax..ymax, mm, [1, 12] (10)\n"
+        "  --step-mm MM             shift step of the table, mm, [0.001, 1] (0.05)\n"
+        "  --search-step-mm MM      contact search grid along the wheel, mm, [0.01, 2] (0.1)\n"
+        "  --band-mm MM             contact zone band, mm, [0.0001, 1] (0.02)\n"
+        "  --plot FILE.png          plot file (conicity.png); written only when gnuplot is on "
+        "PATH\n"
+        "  --no-plot                do not plot\n"
+        "  --timing                 also print the sweep time and the contact search and\n"
+        "                           equilibrium solve times ('# ..._time' lines)\n"
+        "  -h, --help               this text\n"
         "Files in mm with the SIMPACK header honoured; see wr_profile.h for the conventions.\n"
         "Output: CSV on stdout (lengths mm, angles rad), then '# name value unit' lines;\n"
-        "flange_contact_shift is 'none -' when no flange contact occurs within --ymax;\n"
-        "dr_at_amplitude is interpolated linearly in the table.  --amplitude must not exceed\n"
-        "the table's last shift, the largest multiple of --step not above --ymax.\n");
+        "flange_contact_shift is 'none -' when no flange contact occurs within --ymax-mm;\n"
+        "dr_at_amplitude is interpolated linearly in the table.  Everything is computed\n"
+        "before anything is printed: a failure prints only its error.\n");
+    cliPrintExitCodes(f);
 }
 
-static int number(const char *opt, const char *s, double lo, double hi, double *v) {
-    char *end;
-    double x = s ? strtod(s, &end) : 0;
-    if (!s || end == s || *end || !(x >= lo && x <= hi)) {
-        fprintf(stderr, "conicity: %s needs a number in %g .. %g, got '%s'\n", opt, lo, hi,
-                s ? s : "");
-        return 0;
-    }
-    *v = x;
-    return 1;
-}
-
+/* Parses the options into o; returns -1 to go on, else the exit code. */
 static int parse(int argc, char **argv, options *o) {
     *o = (options){"s1002", "60e1", "conicity.png", 1435, 1360, 40, 460,
-                   3,       10,     0.05,           0.02, 0.1,  0,  1};
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-        int ok = 1, takes = 1;
-        if (!strcmp(a, "--help")) {
+                   3,       10,     0.05,           0.02, 0.1,  0,  0};
+    cliParser p;
+    cliParserInit(&p, "conicity", kOptions, O_COUNT, argc, argv);
+    const char *v;
+    int ok = 1;
+    for (int k; ok && (k = cliParserNext(&p, &v)) != CLI_END;) {
+        switch (k) {
+        case CLI_HELP:
             usage(stdout);
-            exit(0);
-        } else if (!strcmp(a, "--wheel")) {
-            if (v)
-                o->wheel = v;
-            else
-                ok = 0;
-        } else if (!strcmp(a, "--rail")) {
-            if (v)
-                o->rail = v;
-            else
-                ok = 0;
-        } else if (!strcmp(a, "--plot")) {
-            if (v)
-                o->plot = v;
-            else
-                ok = 0;
-        } else if (!strcmp(a, "--gauge"))
-            ok = number(a, v, 1000, 1700, &o->gauge);
-        else if (!strcmp(a, "--flange-back"))
-            ok = number(a, v, 900, 1700, &o->flangeBack);
-        else if (!strcmp(a, "--inclination"))
-            ok = number(a, v, 0, 1e6, &o->incl) && (o->incl == 0 || o->incl >= 10);
-        else if (!strcmp(a, "--radius"))
-            ok = number(a, v, 200, 800, &o->radius);
-        else if (!strcmp(a, "--amplitude"))
-            ok = number(a, v, 0.5, 10, &o->amplitude);
-        else if (!strcmp(a, "--ymax"))
-            ok = number(a, v, 1, 12, &o->ymax);
-        else if (!strcmp(a, "--step"))
-            ok = number(a, v, 0.001, 1, &o->step);
-        else if (!strcmp(a, "--search-step"))
-            ok = number(a, v, 0.01, 2, &o->search);
-        else if (!strcmp(a, "--band"))
-            ok = number(a, v, 0.0001, 1, &o->band);
-        else if (!strcmp(a, "--no-plot")) {
+            return CLI_EXIT_OK;
+        case CLI_ERROR:
+            return CLI_EXIT_USAGE;
+        case O_WHEEL:
+            o->wheel = v;
+            break;
+        case O_RAIL:
+            o->rail = v;
+            break;
+        case O_PLOT:
+            o->plot = v;
+            break;
+        case O_GAUGE:
+            ok = cliParseNumber(&p, k, v, 1000, 1700, CLI_CLOSED, &o->gauge);
+            break;
+        case O_FLANGE_BACK:
+            ok = cliParseNumber(&p, k, v, 900, 1700, CLI_CLOSED, &o->flangeBack);
+            break;
+        case O_INCLINATION:
+            ok = cliParseNumber(&p, k, v, 0, 1e6, CLI_CLOSED, &o->incl);
+            if (ok && o->incl != 0 && o->incl < 10)
+                ok = !cliUsageError(&p,
+                                    "--inclination %s is out of range, expected 0 (none) or "
+                                    "[10, 1e+06] (1:10 is 0.0997 rad, the library's 0.1 rad)",
+                                    v);
+            break;
+        case O_RADIUS:
+            ok = cliParseNumber(&p, k, v, 200, 800, CLI_CLOSED, &o->radius);
+            break;
+        case O_AMPLITUDE:
+            ok = cliParseNumber(&p, k, v, 0.5, 10, CLI_CLOSED, &o->amplitude);
+            break;
+        case O_YMAX:
+            ok = cliParseNumber(&p, k, v, 1, 12, CLI_CLOSED, &o->ymax);
+            break;
+        case O_STEP:
+            ok = cliParseNumber(&p, k, v, 0.001, 1, CLI_CLOSED, &o->step);
+            break;
+        case O_SEARCH_STEP:
+            ok = cliParseNumber(&p, k, v, 0.01, 2, CLI_CLOSED, &o->search);
+            break;
+        case O_BAND:
+            ok = cliParseNumber(&p, k, v, 0.0001, 1, CLI_CLOSED, &o->band);
+            break;
+        case O_NO_PLOT:
             o->noPlot = 1;
-            takes = 0;
-        } else if (!strcmp(a, "--no-timing")) {
-            o->timing = 0;
-            takes = 0;
-        } else {
-            fprintf(stderr, "conicity: unknown option '%s' (see --help)\n", a);
-            return 0;
+            break;
+        case O_TIMING:
+            o->timing = 1;
+            break;
         }
-        if (!ok) {
-            if (!v)
-                fprintf(stderr, "conicity: %s needs a value\n", a);
-            else if (!strcmp(a, "--inclination"))
-                fprintf(stderr, "conicity: --inclination N needs N >= 10 or 0\n");
-            return 0;
-        }
-        i += takes;
     }
-    /* the table ends at its last whole step (the sweep's `half`), which may lie below ymax */
+    if (!ok || cliConflicts(&p, O_PLOT, O_NO_PLOT, "--plot names the plot --no-plot skips"))
+        return CLI_EXIT_USAGE;
+    /* the flange backs must sit inside the gauge with the treads on the rails: the check of
+     * wrGeometryDef (geometry.c) in the options' terms, with its default taping offset */
+    double taping = wrDefaultGeometryDef().tapingOffset * 1e3;
+    if (o->flangeBack + 2.0 * taping < o->gauge - 100.0 || o->flangeBack > o->gauge)
+        return cliUsageError(&p,
+                             "--flange-back-mm %g does not fit --gauge-mm %g: expected gauge - "
+                             "%g <= flange-back <= gauge (taping offset %g mm at each wheel)",
+                             o->flangeBack, o->gauge, 2.0 * taping + 100.0, taping);
+    /* the table ends at its last whole step (the sweep's `half`), which may lie below ymax;
+     * the conicity's motion turns at -amplitude, which must lie inside the table */
     double yEnd = floor(o->ymax / o->step + 1e-9) * o->step;
-    if (o->amplitude > yEnd) {
-        fprintf(stderr,
-                "conicity: --amplitude %g mm exceeds the table's last shift %g mm (--ymax %g mm "
-                "in whole --step %g mm)\n",
-                o->amplitude, yEnd, o->ymax, o->step);
-        return 0;
-    }
-    return 1;
+    if (o->amplitude >= yEnd)
+        return cliUsageError(&p,
+                             "--amplitude-mm %g is not below the table's last shift %g mm "
+                             "(--ymax-mm %g in whole --step-mm %g)",
+                             o->amplitude, yEnd, o->ymax, o->step);
+    return -1;
 }
 
 static wrProfile *profile(const char *name, wrProfileKind kind) {
@@ -171,23 +202,19 @@ static int onPath(const char *prog) {
     return 0;
 }
 
-static double now(void) {
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-
 int main(int argc, char **argv) {
     /* options */
     options o;
-    if (!parse(argc, argv, &o)) return 2;
+    int rc = parse(argc, argv, &o);
+    if (rc >= 0) return rc;
+    rc = CLI_EXIT_OK;
 
     /* set-up */
     wrProfile *wheel = profile(o.wheel, WR_PROFILE_WHEEL), *rail = profile(o.rail, WR_PROFILE_RAIL);
     if (!wheel || !rail) { /* a bad --wheel / --rail value */
         wrProfileDestroy(wheel);
         wrProfileDestroy(rail);
-        return 2;
+        return CLI_EXIT_USAGE;
     }
     wrGeometryDef def = wrDefaultGeometryDef();
     def.gauge = o.gauge * 1e-3;
@@ -198,11 +225,12 @@ int main(int argc, char **argv) {
     def.contactBand = o.band * 1e-3;
     char err[WR_ERR_MAX] = "";
     wrWheelset *ws = NULL;
-    if (wrWheelsetCreate(&def, wheel, wheel, rail, rail, &ws, err) != WR_OK) {
+    wrStatus st = wrWheelsetCreate(&def, wheel, wheel, rail, rail, &ws, err);
+    if (st != WR_OK) { /* the options are checked: a bad def here comes from the profiles */
         fprintf(stderr, "conicity: %s\n", err);
         wrProfileDestroy(wheel);
         wrProfileDestroy(rail);
-        return 1;
+        return st == WR_EINVAL ? CLI_EXIT_USAGE : CLI_EXIT_FAILED;
     }
 
     /* sweep: from 0 outward on each side so that each solution starts from its neighbour */
@@ -211,29 +239,38 @@ int main(int argc, char **argv) {
     wrGeometryRow *rows = malloc(n * sizeof *rows);
     double *yneg = malloc((half + 1) * sizeof *yneg);
     wrGeometryRow *rneg = malloc((half + 1) * sizeof *rneg);
-    wrStatus st = WR_OK;
-    int rc = 0;
     if (!y || !dr || !rows || !yneg || !rneg) {
         fprintf(stderr, "conicity: out of memory\n");
-        rc = 1;
+        rc = CLI_EXIT_FAILED;
         goto shutdown;
     }
     for (size_t i = 0; i < n; i++)
         y[i] = ((double)i - (double)half) * o.step * 1e-3;
     for (size_t k = 0; k <= half; k++)
         yneg[k] = -y[half + k];
-    double t0 = now();
+    double t0 = cliNow();
     if (wrWheelsetGeometryFunctions(ws, y + half, half + 1, rows + half, err) != WR_OK ||
         wrWheelsetGeometryFunctions(ws, yneg, half + 1, rneg, err) != WR_OK) {
         fprintf(stderr, "conicity: %s\n", err);
-        rc = 1;
+        rc = CLI_EXIT_FAILED;
         goto shutdown;
     }
     for (size_t k = 1; k <= half; k++)
         rows[half - k] = rneg[k];
-    double tSweep = now() - t0;
+    double tSweep = cliNow() - t0;
     for (size_t i = 0; i < n; i++)
         dr[i] = rows[i].dr;
+
+    /* the equivalent conicity before any output: a failure prints only its error */
+    double lambda = NAN, L = NAN;
+    st = wrEquivalentConicity(y, dr, n, o.amplitude * 1e-3, def.wheelRadius,
+                              wrWheelsetHalfTapingDistance(ws), &lambda, &L, err);
+    if (st != WR_OK) {
+        fprintf(stderr, "conicity: equivalent conicity at --amplitude-mm %g: %s\n", o.amplitude,
+                err);
+        rc = CLI_EXIT_FAILED;
+        goto shutdown;
+    }
 
     /* output: CSV */
     printf("y_mm,z_mm,roll_mrad,dr_mm,rL_mm,rR_mm,gammaL_rad,gammaR_rad,yL_mm,yR_mm,sL_mm,sR_mm,"
@@ -248,10 +285,6 @@ int main(int argc, char **argv) {
     }
 
     /* output: scalars */
-    double lambda = NAN, L = NAN;
-    st = wrEquivalentConicity(y, dr, n, o.amplitude * 1e-3, def.wheelRadius,
-                              wrWheelsetHalfTapingDistance(ws), &lambda, &L, err);
-    if (st != WR_OK) fprintf(stderr, "conicity: equivalent conicity: %s\n", err);
     double yFlange = NAN;
     for (size_t k = 0; k <= half; k++)
         if (rows[half + k].flangeL) {
@@ -281,29 +314,30 @@ int main(int argc, char **argv) {
         printf("# dr_at_amplitude %.5f mm\n",
                ((1.0 - t) * rows[half + ka].dr + t * rows[half + ka + 1].dr) * 1e3);
     }
-    printf("# sweep_time %.3f s\n# rows %zu -\n", tSweep, n);
+    if (o.timing) printf("# sweep_time %.3f s\n", tSweep);
+    printf("# rows %zu -\n", n);
 
     /* timing of the single-wheel contact search (the dynamics path) */
     if (o.timing) {
         wrWheelsetPose p = {0.003, 0, 0, 0.002};
         wrContactSet Ls, Rs;
         int reps = 2000;
-        double t1 = now();
+        double t1 = cliNow();
         for (int r = 0; r < reps; r++) {
             p.y = 0.003 + 1e-6 * (r % 100);
             wrWheelsetContact(ws, &p, &Ls, &Rs, err);
         }
-        double per = (now() - t1) / (2.0 * reps);
+        double per = (cliNow() - t1) / (2.0 * reps);
         printf("# contact_search_time_per_wheel %.2f us\n", per * 1e6);
         p.y = 0.003;
         p.yaw = 0;
         p.z = 0;
-        t1 = now();
+        t1 = cliNow();
         for (int r = 0; r < 50; r++) {
             p.y = 0.003 + 1e-6 * r;
             wrWheelsetEquilibrium(ws, &p, NULL, NULL, err);
         }
-        printf("# equilibrium_solve_time %.1f us\n", (now() - t1) / 50 * 1e6);
+        printf("# equilibrium_solve_time %.1f us\n", (cliNow() - t1) / 50 * 1e6);
     }
 
     /* output: plot */
@@ -334,8 +368,6 @@ int main(int argc, char **argv) {
             remove(dat);
         }
     }
-
-    if (st != WR_OK) rc = 1;
 
 shutdown:
     free(y);
