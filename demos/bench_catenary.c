@@ -8,69 +8,87 @@
  * the real-time factor (simulated time / wall time; > 1 is faster than real time).
  *
  *   bench_catenary [--steps N] [--tol-residual N] [--refactor every-iteration|every-step|
- *                  when-slow] [--slow-iterations N]
+ *                  when-slow] [--slow-iterations N] [--tol-displacement M]   (see --help)
  *
  * Timings are of this machine and this build; compare runs on the same machine. */
 #include "ancf_catenary.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/resource.h>
-#include <time.h>
 
-static double now(void) {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
+#include "cli.h"
 
-static int cmpDouble(const void *a, const void *b) {
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
+enum { O_STEPS, O_TOL_RESIDUAL, O_REFACTOR, O_SLOW_ITERATIONS, O_TOL_DISPLACEMENT, O_COUNT };
+static const cliOption kOptions[O_COUNT] = {{"steps", 1},
+                                            {"tol-residual", 1},
+                                            {"refactor", 1},
+                                            {"slow-iterations", 1},
+                                            {"tol-displacement", 1}};
+static const char *const kRefactorNames[] = {"every-iteration", "every-step", "when-slow"};
+static const ancfRefactor kRefactorOf[] = {ANCF_REFACTOR_EVERY_ITERATION, ANCF_REFACTOR_EVERY_STEP,
+                                           ANCF_REFACTOR_WHEN_SLOW};
 
 static void usage(FILE *f) {
     fprintf(f, "usage: bench_catenary [--steps N] [--tol-residual N] [--refactor POLICY] "
                "[--slow-iterations N] [--tol-displacement M]\n"
                "  --steps N            macro steps of 1 ms, 1..8640 (default 8640 = 600 m at "
                "250 km/h)\n"
-               "  --tol-residual N     Newton residual tolerance [N], > 0 (default: the "
+               "  --tol-residual N     Newton residual tolerance [N], (0, 1000] (default: the "
                "library's)\n"
                "  --refactor POLICY    every-iteration, every-step or when-slow (default)\n"
-               "  --slow-iterations N  when-slow: renew the factor after a step needing more "
-               "(default: the library's)\n"
-               "  --tol-displacement M scaled convergence test: last correction below M [m]; "
-               "0 = off,\n"
-               "                       the tight reference (default: the library's, 2e-6)\n");
+               "  --slow-iterations N  when-slow only: renew the factor after a step needing "
+               "more, 1..100\n"
+               "                       (default: the library's)\n"
+               "  --tol-displacement M scaled convergence test: last correction below M [m], "
+               "[0, 0.01];\n"
+               "                       0 = off, the tight reference (default: the library's, "
+               "2e-6)\n"
+               "  -h, --help           this text\n"
+               "A benchmark: it always prints its timings.\n");
+    cliPrintExitCodes(f);
 }
 
-static int parsePositive(const char *opt, const char *text, double hi, double *v) {
-    char *end = NULL;
-    errno = 0;
-    double x = text ? strtod(text, &end) : NAN;
-    if (!text || end == text || *end || errno || !(x > 0) || !(x <= hi)) {
-        fprintf(stderr, "bench_catenary: %s '%s': expected a number in (0, %g]\n", opt,
-                text ? text : "(missing)", hi);
-        return 0;
+/* Parses the options into dd and steps; returns -1 to go on, else the exit code. */
+static int parseOptions(int argc, char **argv, ancfDynamicsDef *dd, int *steps) {
+    cliParser p;
+    cliParserInit(&p, "bench_catenary", kOptions, O_COUNT, argc, argv);
+    const char *v;
+    int ok = 1, policy = 2;
+    for (int k; ok && (k = cliParserNext(&p, &v)) != CLI_END;) {
+        switch (k) {
+        case CLI_HELP:
+            usage(stdout);
+            return CLI_EXIT_OK;
+        case CLI_ERROR:
+            return CLI_EXIT_USAGE;
+        case O_STEPS:
+            ok = cliParseInt(&p, k, v, 1, 8640, steps);
+            break;
+        case O_TOL_RESIDUAL:
+            ok = cliParseNumber(&p, k, v, 0.0, 1e3, CLI_OPEN_LO, &dd->tolResidual);
+            break;
+        case O_SLOW_ITERATIONS:
+            ok = cliParseInt(&p, k, v, 1, 100, &dd->slowIterations);
+            break;
+        case O_TOL_DISPLACEMENT: /* 0 switches the scaled convergence test off */
+            ok = cliParseNumber(&p, k, v, 0.0, 1e-2, CLI_CLOSED, &dd->tolDisplacement);
+            break;
+        case O_REFACTOR:
+            ok = cliParseChoice(&p, k, v, kRefactorNames, 3, &policy);
+            if (ok) dd->refactor = kRefactorOf[policy];
+            break;
+        }
     }
-    *v = x;
-    return 1;
-}
-
-static int parseWhole(const char *opt, const char *text, int lo, int hi, int *v) {
-    char *end = NULL;
-    errno = 0;
-    long x = text ? strtol(text, &end, 10) : 0;
-    if (!text || end == text || *end || errno || x < lo || x > hi) {
-        fprintf(stderr, "bench_catenary: %s '%s': expected a whole number in %d..%d\n", opt,
-                text ? text : "(missing)", lo, hi);
-        return 0;
-    }
-    *v = (int)x;
-    return 1;
+    if (!ok) return CLI_EXIT_USAGE;
+    if (cliGiven(&p, O_SLOW_ITERATIONS) && policy != 2)
+        return cliUsageError(&p,
+                             "--slow-iterations and --refactor %s cannot be used together: "
+                             "--slow-iterations applies to --refactor when-slow only",
+                             kRefactorNames[policy]);
+    return -1;
 }
 
 int main(int argc, char **argv) {
@@ -78,75 +96,36 @@ int main(int argc, char **argv) {
     int steps = 8640;
     ancfDynamicsDef dd = ancfDefaultDynamicsDef();
     dd.h = h;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
-        if (!strcmp(a, "--help")) {
-            usage(stdout);
-            return 0;
-        } else if (!strcmp(a, "--steps")) {
-            if (!parseWhole(a, val, 1, 8640, &steps)) return 2;
-            i++;
-        } else if (!strcmp(a, "--tol-residual")) {
-            if (!parsePositive(a, val, 1e3, &dd.tolResidual)) return 2;
-            i++;
-        } else if (!strcmp(a, "--slow-iterations")) {
-            if (!parseWhole(a, val, 1, 100, &dd.slowIterations)) return 2;
-            i++;
-        } else if (!strcmp(a, "--tol-displacement")) {
-            /* 0 switches the scaled convergence test off (the tight reference) */
-            if (val && !strcmp(val, "0"))
-                dd.tolDisplacement = 0.0;
-            else if (!parsePositive(a, val, 1e-2, &dd.tolDisplacement))
-                return 2;
-            i++;
-        } else if (!strcmp(a, "--refactor")) {
-            if (val && !strcmp(val, "every-iteration"))
-                dd.refactor = ANCF_REFACTOR_EVERY_ITERATION;
-            else if (val && !strcmp(val, "every-step"))
-                dd.refactor = ANCF_REFACTOR_EVERY_STEP;
-            else if (val && !strcmp(val, "when-slow"))
-                dd.refactor = ANCF_REFACTOR_WHEN_SLOW;
-            else {
-                fprintf(stderr,
-                        "bench_catenary: --refactor '%s': expected every-iteration, "
-                        "every-step or when-slow\n",
-                        val ? val : "(missing)");
-                return 2;
-            }
-            i++;
-        } else {
-            fprintf(stderr, "bench_catenary: unknown option '%s' (try --help)\n", a);
-            return 2;
-        }
-    }
+    int rc = parseOptions(argc, argv, &dd, &steps);
+    if (rc >= 0) return rc;
 
     char err[ANCF_ERR_MAX];
     ancfCatenaryDef def = ancfDefaultCatenaryDef();
     ancfCatenary *cat = NULL;
-    double t0 = now();
+    double t0 = cliNow();
     ancfStatus s = ancfCatenaryCreate(&def, &cat, err);
-    double tForm = now() - t0;
+    double tForm = cliNow() - t0;
     if (s != ANCF_OK) {
         fprintf(stderr, "bench_catenary: %s: %s\n", ancfStatusName(s), err);
-        return 1;
+        return CLI_EXIT_FAILED;
     }
     ancfMesh *m = ancfCatenaryMesh(cat);
     int cw = ancfCatenaryContactWire(cat);
-    t0 = now();
+    t0 = cliNow();
     ancfDynamics *dyn = ancfDynamicsCreate(m, &dd, err);
-    double tCreate = now() - t0;
+    double tCreate = cliNow() - t0;
     double *wall = malloc(sizeof(double) * steps);
     if (!dyn || !wall) {
         fprintf(stderr, "bench_catenary: ancfDynamicsCreate: %s\n", dyn ? "out of memory" : err);
         free(wall);
         ancfDynamicsDestroy(dyn);
         ancfCatenaryDestroy(cat);
-        return 1;
+        return CLI_EXIT_FAILED;
     }
 
     long iters = 0, facts = 0;
     int maxIters = 0, done = 0;
-    double tRun = now();
+    double tRun = cliNow();
     for (int k = 0; k < steps; k++) {
         ancfPointLoad load;
         load.p.wire = cw;
@@ -154,9 +133,9 @@ int main(int argc, char **argv) {
         load.fx = 0.0;
         load.fz = force;
         ancfStepReport sr;
-        double ts = now();
+        double ts = cliNow();
         s = ancfDynamicsStep(dyn, &load, 1, &sr, err);
-        wall[k] = now() - ts;
+        wall[k] = cliNow() - ts;
         if (s != ANCF_OK) {
             fprintf(stderr, "bench_catenary: step %d: %s: %s\n", k, ancfStatusName(s), err);
             break;
@@ -166,11 +145,11 @@ int main(int argc, char **argv) {
         if (sr.iterations > maxIters) maxIters = sr.iterations;
         done++;
     }
-    double total = now() - tRun;
+    double total = cliNow() - tRun;
     struct rusage ru;
     getrusage(RUSAGE_SELF, &ru);
 
-    qsort(wall, done, sizeof(double), cmpDouble);
+    qsort(wall, done, sizeof(double), cliCompareDouble);
     double simT = done * h;
     printf("bench_catenary: EN 50318:2002 catenary, 120 N moving at 250 km/h, h = %g s, "
            "rhoInf = %g, refactor policy %d, tolResidual %g N, tolDisplacement %g m\n",
@@ -193,5 +172,5 @@ int main(int argc, char **argv) {
     free(wall);
     ancfDynamicsDestroy(dyn);
     ancfCatenaryDestroy(cat);
-    return done == steps ? 0 : 1;
+    return done == steps ? CLI_EXIT_OK : CLI_EXIT_FAILED;
 }

@@ -26,13 +26,13 @@
  * sample a batch of calls lasting >= 0.2 ms (batch size calibrated first), after a warm-up
  * of 0.05 s.  Results are machine figures; run on an idle machine.
  *
- * Usage: bench_contact [--quick] [--help]   (--quick: 21 samples, for a smoke run) */
+ * Usage: bench_contact [--quick] [-h|--help]   (--quick: 21 samples, for a smoke run) */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
+#include "cli.h"
 #include "wr_creep.h"
 #include "wr_geometry.h"
 #include "wr_hertz.h"
@@ -40,48 +40,12 @@
 
 /* ------------------------------------------------------------------ timing */
 
-static double nowSec(void) {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int cmpDouble(const void *a, const void *b) {
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x > y) - (x < y);
-}
-
-typedef int (*benchFn)(void *ctx); /* returns 0 on success */
-
 static int gSamples = 101;
 static volatile double gSink; /* keeps results alive so the optimiser cannot drop calls */
 
 /* Median cost of one call of fn in microseconds, or -1 when fn fails. */
-static double medianMicros(benchFn fn, void *ctx) {
-    /* warm-up and batch calibration: a batch must last >= 0.2 ms */
-    long batch = 1;
-    double t0 = nowSec();
-    while (nowSec() - t0 < 0.05)
-        if (fn(ctx)) return -1.0;
-    for (;;) {
-        double t = nowSec();
-        for (long i = 0; i < batch; i++)
-            fn(ctx);
-        if (nowSec() - t >= 2e-4 || batch > (1L << 24)) break;
-        batch *= 2;
-    }
-    double *s = malloc(sizeof(double) * (size_t)gSamples);
-    if (!s) return -1.0;
-    for (int k = 0; k < gSamples; k++) {
-        double t = nowSec();
-        for (long i = 0; i < batch; i++)
-            fn(ctx);
-        s[k] = (nowSec() - t) / (double)batch * 1e6;
-    }
-    qsort(s, (size_t)gSamples, sizeof(double), cmpDouble);
-    double med = s[gSamples / 2];
-    free(s);
-    return med;
+static double medianMicros(int (*fn)(void *), void *ctx) {
+    return cliMedianMicros(fn, ctx, gSamples, 0.05);
 }
 
 /* ------------------------------------------------------------------ the methods */
@@ -264,19 +228,25 @@ static int setupChain(chainCtx *k, wrProfile **wheel, wrProfile **rail, char *er
 }
 
 int main(int argc, char **argv) {
-    for (int i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--quick") == 0) {
-            gSamples = 21;
-        } else if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
+    enum { O_QUICK, O_COUNT };
+    static const cliOption options[O_COUNT] = {{"quick", 0}};
+    cliParser p;
+    cliParserInit(&p, "bench_contact", options, O_COUNT, argc, argv);
+    const char *v;
+    for (int k; (k = cliParserNext(&p, &v)) != CLI_END;) {
+        if (k == CLI_ERROR) return CLI_EXIT_USAGE;
+        if (k == CLI_HELP) {
             printf("usage: bench_contact [--quick]\n"
                    "Prints the cost (median microseconds) of one wheel-rail contact evaluation\n"
                    "per creep method, the real-time fraction of an integrated run, and each\n"
-                   "method's error against a 200x200 FASTSIM on a spin-heavy case.\n");
-            return 0;
-        } else {
-            fprintf(stderr, "bench_contact: unknown option '%s' (try --help)\n", argv[i]);
-            return 2;
+                   "method's error against a 200x200 FASTSIM on a spin-heavy case.\n"
+                   "  --quick     21 timing samples instead of 101, for a smoke run\n"
+                   "  -h, --help  this text\n"
+                   "A benchmark: it always prints its timings.\n");
+            cliPrintExitCodes(stdout);
+            return CLI_EXIT_OK;
         }
+        if (k == O_QUICK) gSamples = 21;
     }
     char err[WR_ERR_MAX] = "";
 
@@ -285,7 +255,7 @@ int main(int argc, char **argv) {
     creepCtx ref = {spinCaseDef(&refSpec), spinCaseCreepage(), {0, 0, 0, 0}};
     if (wrCreepForces(&ref.def, &ref.c, &ref.r, NULL, 0, err) != WR_OK) {
         fprintf(stderr, "bench_contact: reference FASTSIM failed: %s\n", err);
-        return 1;
+        return CLI_EXIT_FAILED;
     }
     double muN = ref.def.mu * ref.def.N;
     printf("spin-heavy case: a = 8 mm, b = 4 mm, N = 100 kN, mu = 0.3, xi = 0, eta = 1e-3, phi = "
@@ -297,7 +267,7 @@ int main(int argc, char **argv) {
         creepCtx k = {spinCaseDef(&kMethods[m]), spinCaseCreepage(), {0, 0, 0, 0}};
         if (wrCreepForces(&k.def, &k.c, &k.r, NULL, 0, err) != WR_OK) {
             fprintf(stderr, "bench_contact: %s failed: %s\n", kMethods[m].name, err);
-            return 1;
+            return CLI_EXIT_FAILED;
         }
         errF[m] = hypot(k.r.Fx - ref.r.Fx, k.r.Fy - ref.r.Fy) / muN;
         errM[m] = (k.r.Mz - ref.r.Mz) / fabs(ref.r.Mz);
@@ -309,13 +279,13 @@ int main(int argc, char **argv) {
     wrProfile *wheel = NULL, *rail = NULL;
     if (setupChain(&chain, &wheel, &rail, err)) {
         fprintf(stderr, "bench_contact: contact scenario setup failed: %s\n", err);
-        return 1;
+        return CLI_EXIT_FAILED;
     }
     const wrContactPoint *cp = &chain.set.pt[chain.set.main];
     chain.creep = wrDefaultCreepDef();
     if (chainAfterSearch(&chain)) {
         fprintf(stderr, "bench_contact: the contact chain failed on the scenario\n");
-        return 1;
+        return CLI_EXIT_FAILED;
     }
     printf("\ntread scenario: S1002 on 60E1 1:40, left wheel, shift %.0f mm, yaw %.0f mrad, "
            "%.0f km/h:\n  %d contact point(s); main: contact angle %.4f rad, r = %.5f m, "
@@ -344,7 +314,7 @@ int main(int argc, char **argv) {
         usChain[m] = medianMicros(runChain, &chain);
         if (usNo < 0 || usChain[m] < 0) {
             fprintf(stderr, "bench_contact: %s failed in the chain\n", kMethods[m].name);
-            return 1;
+            return CLI_EXIT_FAILED;
         }
         double fracNo = usNo * 1e-6 * evals / simTime, frac = usChain[m] * 1e-6 * evals / simTime;
         printf("%-15s %9.3f %9.3f %9.1f %9.3f %9.1f %9.4f %+9.4f\n", kMethods[m].name, usCreep[m],
@@ -391,5 +361,5 @@ int main(int argc, char **argv) {
     wrWheelRailDestroy(chain.wr);
     wrProfileDestroy(wheel);
     wrProfileDestroy(rail);
-    return 0;
+    return CLI_EXIT_OK;
 }

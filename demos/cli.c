@@ -82,10 +82,15 @@ int cliParserNext(cliParser *p, const char **value) {
     int before = optind, index = -1;
     int c = getopt_long(p->argc, p->argv, "+:h", p->longopts, &index);
     if (c == -1) {
-        if (optind < p->argc)
-            return parserError(p, "unexpected argument '%s' (the programs take options only)",
-                               p->argv[optind]);
-        return CLI_END;
+        if (optind >= p->argc) return CLI_END;
+        const char *prev = optind > 1 ? p->argv[optind - 1] : "";
+        for (int i = 0; i < p->count; i++)
+            if (!p->options[i].hasValue && !strncmp(prev, "--", 2) &&
+                !strcmp(prev + 2, p->options[i].name))
+                return parserError(p, "unexpected argument '%s' (--%s takes no value)",
+                                   p->argv[optind], p->options[i].name);
+        return parserError(p, "unexpected argument '%s' (the program takes options only)",
+                           p->argv[optind]);
     }
     const char *arg = before < p->argc ? p->argv[before] : "";
     int isLong = !strncmp(arg, "--", 2), len = 0;
