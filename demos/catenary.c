@@ -8,38 +8,67 @@
  * pantograph passage, a constant upward force (120 N, the pantograph's static uplift force)
  * moving at 250 km/h over the whole line, integrated with the implicit wire dynamics.
  *
- * Output folder (--out, default out/catenary):
+ * Output folder (--out, default out/catenary-YYYYmmdd-HHMMSS, a new one per run):
  *   parameters.json  the resolved parameters of the run (not with --static-only)
  *   droppers.csv     the static state at every dropper
  *   uplift.csv       time series: load position, uplift under the load and at the supports of
  *                    the analysis section (spans 5 and 6 of 10, en50318.md)
- * Each file is written under a temporary name and renamed when complete, so an interrupted
- * run never replaces an earlier result with a partial one.
+ * A run never overwrites an earlier one: the files are written into a temporary folder next
+ * to the output folder (OUT.PID.partial), which is renamed to OUT only when the run is
+ * complete.  An existing OUT stops the run before it starts, unless --force is given; then
+ * the earlier folder is replaced only after the new run completed, and only when it holds
+ * nothing but catenary's own files.  SIGINT, SIGTERM and SIGHUP remove the temporary folder
+ * and end the program by that signal: OUT is never left half-written.
  *
- * Sections: options, initialisation (build + form finding), static report, moving load,
- * shutdown.  Exit status: 0 success, 1 a failure of the model or of writing, 2 bad options. */
+ * Sections: options, output folder, initialisation (build + form finding), static report,
+ * moving load, shutdown.  Exit status: 0 success, 1 a failure of the model or of writing,
+ * 2 bad options (cli.h). */
 #include "ancf_catenary.h"
 
+#include <dirent.h>
 #include <errno.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
+#include <unistd.h>
+
+#include "cli.h"
 
 /* --- options --------------------------------------------------------------------------- */
 
 typedef struct Options {
     double speedKmh;      /* load speed [km/h] */
-    double force;         /* upward load [N] */
+    double load;          /* upward load [N] */
     double dt;            /* macro step [s] */
     double elementLength; /* target element length [m] */
     int spans;
     int extraSpans;
-    const char *out;
+    const char *out; /* NULL: a fresh out/catenary-YYYYmmdd-HHMMSS */
+    int force;       /* replace an existing --out folder at the end of a complete run */
     int staticOnly;
+    int timing;
 } Options;
+
+enum {
+    O_SPEED,
+    O_LOAD,
+    O_DT,
+    O_ELEMENT_LENGTH,
+    O_SPANS,
+    O_EXTRA_SPANS,
+    O_OUT,
+    O_FORCE,
+    O_STATIC_ONLY,
+    O_TIMING,
+    O_COUNT
+};
+static const cliOption kOptions[O_COUNT] = {
+    {"speed", 1},       {"load", 1}, {"dt", 1},    {"element-length", 1}, {"spans", 1},
+    {"extra-spans", 1}, {"out", 1},  {"force", 0}, {"static-only", 0},    {"timing", 0}};
 
 static void usage(FILE *f) {
     fprintf(f, "usage: catenary [options]\n"
@@ -47,104 +76,147 @@ static void usage(FILE *f) {
                "checks and the static elasticity, then moves a constant uplift force along the\n"
                "contact wire and writes the response as CSV.\n"
                "  --speed KMH           load speed [km/h], (0, 1000] (default 250)\n"
-               "  --force N             upward load [N], [0, 10000] (default 120, the static\n"
+               "  --load N              upward load [N], [0, 10000] (default 120, the static\n"
                "                        uplift force of the EN 50318 pantograph)\n"
-               "  --dt S                macro time step [s], [1e-5, 0.01] (default 0.001)\n"
+               "  --dt S                macro time step [s], [1e-5, 0.01] (default 0.001); the\n"
+               "                        run takes 1 .. 1e8 steps\n"
                "  --element-length M    target element length [m], (0, 10] (default 0.5)\n"
                "  --spans N             number of spans, 1..1000 (default 10)\n"
                "  --extra-spans N       further spans at each end, 0..100 (default 0)\n"
-               "  --out DIR             output folder (default out/catenary), created if missing\n"
-               "  --static-only         stop after the static report\n"
-               "  --help                this text\n");
+               "  --out DIR             output folder, must not exist (default: a new\n"
+               "                        out/catenary-YYYYmmdd-HHMMSS, with -2, -3 .. appended\n"
+               "                        when that exists); its parent folders are created\n"
+               "  --force               with --out: replace an existing DIR, at the end of a\n"
+               "                        complete run, if it holds only catenary's files\n"
+               "  --static-only         stop after the static report (writes droppers.csv);\n"
+               "                        not with --speed, --load, --dt\n"
+               "  --timing              also print wall times (form finding, dynamics, progress)\n"
+               "  -h, --help            this text\n"
+               "The files are written into DIR.PID.partial, renamed to DIR when the run is\n"
+               "complete; SIGINT/SIGTERM/SIGHUP remove it, leave DIR as it was, and end the\n"
+               "program by that signal (shell status 128 + signal number).\n");
+    cliPrintExitCodes(f);
 }
 
-static int parseNumber(const char *opt, const char *text, double lo, double hi, int loOpen,
-                       double *v) {
-    char *end = NULL;
-    errno = 0;
-    double x = text ? strtod(text, &end) : NAN;
-    if (!text || end == text || *end != 0 || errno != 0 || !isfinite(x) ||
-        (loOpen ? !(x > lo) : !(x >= lo)) || !(x <= hi)) {
-        fprintf(stderr, "catenary: %s '%s': expected a number in %s%g, %g]\n", opt,
-                text ? text : "(missing)", loOpen ? "(" : "[", lo, hi);
-        return 0;
-    }
-    *v = x;
-    return 1;
-}
-
-/* Returns 1 to run, 0 after --help, -1 on a bad option. */
+/* Returns -1 to run, else the exit code (after --help or a bad option). */
 static int parseOptions(int argc, char **argv, Options *o) {
     o->speedKmh = 250.0;
-    o->force = 120.0;
+    o->load = 120.0;
     o->dt = 1e-3;
     o->elementLength = 0.5;
     o->spans = 10;
     o->extraSpans = 0;
-    o->out = "out/catenary";
+    o->out = NULL;
+    o->force = 0;
     o->staticOnly = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i], *val = i + 1 < argc ? argv[i + 1] : NULL;
-        double x;
-        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+    o->timing = 0;
+    cliParser p;
+    cliParserInit(&p, "catenary", kOptions, O_COUNT, argc, argv);
+    const char *v;
+    int ok = 1;
+    for (int k; ok && (k = cliParserNext(&p, &v)) != CLI_END;) {
+        switch (k) {
+        case CLI_HELP:
             usage(stdout);
-            return 0;
-        } else if (!strcmp(a, "--static-only")) {
+            return CLI_EXIT_OK;
+        case CLI_ERROR:
+            return CLI_EXIT_USAGE;
+        case O_SPEED:
+            ok = cliParseNumber(&p, k, v, 0, 1000, CLI_OPEN_LO, &o->speedKmh);
+            break;
+        case O_LOAD:
+            ok = cliParseNumber(&p, k, v, 0, 1e4, CLI_CLOSED, &o->load);
+            break;
+        case O_DT:
+            ok = cliParseNumber(&p, k, v, 1e-5, 0.01, CLI_CLOSED, &o->dt);
+            break;
+        case O_ELEMENT_LENGTH:
+            ok = cliParseNumber(&p, k, v, 0, 10, CLI_OPEN_LO, &o->elementLength);
+            break;
+        case O_SPANS:
+            ok = cliParseInt(&p, k, v, 1, 1000, &o->spans);
+            break;
+        case O_EXTRA_SPANS:
+            ok = cliParseInt(&p, k, v, 0, 100, &o->extraSpans);
+            break;
+        case O_OUT:
+            o->out = v;
+            break;
+        case O_FORCE:
+            o->force = 1;
+            break;
+        case O_STATIC_ONLY:
             o->staticOnly = 1;
-        } else if (!strcmp(a, "--speed")) {
-            if (!parseNumber(a, val, 0, 1000, 1, &o->speedKmh)) return -1;
-            i++;
-        } else if (!strcmp(a, "--force")) {
-            if (!parseNumber(a, val, 0, 1e4, 0, &o->force)) return -1;
-            i++;
-        } else if (!strcmp(a, "--dt")) {
-            if (!parseNumber(a, val, 1e-5, 0.01, 0, &o->dt)) return -1;
-            i++;
-        } else if (!strcmp(a, "--element-length")) {
-            if (!parseNumber(a, val, 0, 10, 1, &o->elementLength)) return -1;
-            i++;
-        } else if (!strcmp(a, "--spans")) {
-            if (!parseNumber(a, val, 1, 1000, 0, &x)) return -1;
-            if (x != floor(x)) {
-                fprintf(stderr, "catenary: --spans '%s': expected a whole number\n", val);
-                return -1;
-            }
-            o->spans = (int)x;
-            i++;
-        } else if (!strcmp(a, "--extra-spans")) {
-            if (!parseNumber(a, val, 0, 100, 0, &x)) return -1;
-            if (x != floor(x)) {
-                fprintf(stderr, "catenary: --extra-spans '%s': expected a whole number\n", val);
-                return -1;
-            }
-            o->extraSpans = (int)x;
-            i++;
-        } else if (!strcmp(a, "--out")) {
-            if (!val || !*val) {
-                fprintf(stderr, "catenary: --out: expected a folder name\n");
-                return -1;
-            }
-            o->out = val;
-            i++;
-        } else {
-            fprintf(stderr, "catenary: unknown option '%s' (try --help)\n", a);
-            return -1;
+            break;
+        case O_TIMING:
+            o->timing = 1;
+            break;
         }
     }
-    return 1;
+    const char *unused = "the moving load is not run with --static-only";
+    if (!ok || cliRequires(&p, O_FORCE, O_OUT, "it replaces an existing --out folder") ||
+        cliConflicts(&p, O_SPEED, O_STATIC_ONLY, unused) ||
+        cliConflicts(&p, O_LOAD, O_STATIC_ONLY, unused) ||
+        cliConflicts(&p, O_DT, O_STATIC_ONLY, unused))
+        return CLI_EXIT_USAGE;
+    return -1;
 }
 
-/* --- helpers --------------------------------------------------------------------------- */
+/* --- output folder --------------------------------------------------------------------- */
 
-static double now(void) {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+#define PATH_SIZE 4096
+enum { F_PARAMS, F_DROPPERS, F_UPLIFT, RUN_FILES };
+static const char *const kRunFiles[RUN_FILES] = {"parameters.json", "droppers.csv", "uplift.csv"};
+
+/* The folder being written and what the signal handler needs to remove it: paths and the
+ * message are prepared before the handler is installed (it calls only unlink, rmdir,
+ * write, sigaction and raise, which are async-signal-safe). */
+static char gTmpDir[PATH_SIZE];
+static char gTmpFile[RUN_FILES][PATH_SIZE + 32];
+static char gSignalMessage[2 * PATH_SIZE + 160];
+static size_t gSignalMessageLength;
+
+static void removeTmpFolder(void) {
+    for (int i = 0; i < RUN_FILES; i++)
+        unlink(gTmpFile[i]);
+    rmdir(gTmpDir);
+}
+
+static void onSignal(int sig) {
+    removeTmpFolder();
+    ssize_t w = write(STDERR_FILENO, gSignalMessage, gSignalMessageLength);
+    (void)w;
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = SIG_DFL;
+    sigaction(sig, &sa, NULL);
+    raise(sig); /* ends the program by the signal, as the caller expects */
+}
+
+static const int kSignals[3] = {SIGINT, SIGTERM, SIGHUP};
+
+static void setSignals(void (*handler)(int)) {
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = handler;
+    sigemptyset(&sa.sa_mask);
+    for (int i = 0; i < 3; i++)
+        sigaddset(&sa.sa_mask, kSignals[i]);
+    for (int i = 0; i < 3; i++)
+        sigaction(kSignals[i], &sa, NULL);
+}
+
+static void blockSignals(int how) {
+    sigset_t s;
+    sigemptyset(&s);
+    for (int i = 0; i < 3; i++)
+        sigaddset(&s, kSignals[i]);
+    sigprocmask(how, &s, NULL);
 }
 
 /* mkdir -p */
 static int makeDirs(const char *path) {
-    char buf[4096];
+    char buf[PATH_SIZE];
     if (snprintf(buf, sizeof buf, "%s", path) >= (int)sizeof buf) return -1;
     for (char *p = buf + 1; *p; p++) {
         if (*p != '/') continue;
@@ -156,72 +228,189 @@ static int makeDirs(const char *path) {
     return 0;
 }
 
-/* A file written as NAME.partial, closed by closeFile and renamed to NAME by commitFile. */
-typedef struct OutFile {
-    FILE *f;
-    char path[4096], tmp[4200];
-} OutFile;
-
-static int openFile(OutFile *o, const char *dir, const char *name) {
-    snprintf(o->path, sizeof o->path, "%s/%s", dir, name);
-    snprintf(o->tmp, sizeof o->tmp, "%s.partial", o->path);
-    o->f = fopen(o->tmp, "w");
-    if (!o->f) fprintf(stderr, "catenary: cannot write %s: %s\n", o->tmp, strerror(errno));
-    return o->f != NULL;
+/* 1 when path is a folder holding nothing but catenary's files, so that --force may
+ * replace it; else 0 with the reason in why. */
+static int isRunFolder(const char *path, char *why, size_t whySize) {
+    DIR *d = opendir(path);
+    if (!d) {
+        snprintf(why, whySize, "it is not a readable folder (%s)", strerror(errno));
+        return 0;
+    }
+    int ok = 1;
+    for (struct dirent *e; ok && (e = readdir(d)) != NULL;) {
+        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..")) continue;
+        int known = 0;
+        for (int i = 0; i < RUN_FILES; i++)
+            known |= !strcmp(e->d_name, kRunFiles[i]);
+        if (!known) {
+            snprintf(why, whySize, "it holds '%s', which catenary does not write", e->d_name);
+            ok = 0;
+        }
+    }
+    closedir(d);
+    return ok;
 }
 
-/* Closes the temporary file; the result becomes visible only with commitFile. */
-static int closeFile(OutFile *o) {
-    int bad = ferror(o->f);
-    int closed = fclose(o->f) == 0;
-    o->f = NULL;
+/* Chooses the output folder and creates the temporary folder next to it; returns -1 to
+ * go on, else the exit code. */
+static int prepareOutput(const Options *o, char *dir) {
+    struct stat st;
+    if (o->out) {
+        if (snprintf(dir, PATH_SIZE, "%s", o->out) >= PATH_SIZE) {
+            fprintf(stderr, "catenary: --out: the folder name is too long\n");
+            return CLI_EXIT_USAGE;
+        }
+        size_t n = strlen(dir);
+        while (n > 1 && dir[n - 1] == '/') /* "DIR/" names DIR: the partial folder goes next */
+            dir[--n] = 0;
+        if (lstat(dir, &st) == 0) {
+            char why[PATH_SIZE + 80];
+            if (!o->force) {
+                fprintf(stderr,
+                        "catenary: --out %s exists: a run never overwrites an earlier one; give "
+                        "a new folder, or --force to replace it after the new run completed\n",
+                        dir);
+                return CLI_EXIT_USAGE;
+            }
+            if (!isRunFolder(dir, why, sizeof why)) {
+                fprintf(stderr, "catenary: --out %s --force: cannot replace it: %s\n", dir, why);
+                return CLI_EXIT_USAGE;
+            }
+        }
+    } else { /* a fresh name: out/catenary-YYYYmmdd-HHMMSS, then -2, -3 .. */
+        time_t now = time(NULL);
+        char stamp[32];
+        strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", localtime(&now));
+        snprintf(dir, PATH_SIZE, "out/catenary-%s", stamp);
+        for (int k = 2; lstat(dir, &st) == 0 && k < 1000; k++)
+            snprintf(dir, PATH_SIZE, "out/catenary-%s-%d", stamp, k);
+    }
+    char parent[PATH_SIZE];
+    snprintf(parent, sizeof parent, "%s", dir);
+    char *slash = strrchr(parent, '/');
+    if (slash && slash != parent) {
+        *slash = 0;
+        if (makeDirs(parent) != 0) {
+            fprintf(stderr, "catenary: cannot create the folder %s: %s\n", parent, strerror(errno));
+            return CLI_EXIT_FAILED;
+        }
+    }
+    int made = 0;
+    for (int k = 0; !made && k < 100; k++) {
+        if (k == 0)
+            snprintf(gTmpDir, sizeof gTmpDir, "%s.%ld.partial", dir, (long)getpid());
+        else
+            snprintf(gTmpDir, sizeof gTmpDir, "%s.%ld-%d.partial", dir, (long)getpid(), k);
+        made = mkdir(gTmpDir, 0777) == 0;
+        if (!made && errno != EEXIST) break;
+    }
+    if (!made) {
+        fprintf(stderr, "catenary: cannot create the folder %s: %s\n", gTmpDir, strerror(errno));
+        return CLI_EXIT_FAILED;
+    }
+    for (int i = 0; i < RUN_FILES; i++)
+        snprintf(gTmpFile[i], sizeof gTmpFile[i], "%s/%s", gTmpDir, kRunFiles[i]);
+    snprintf(gSignalMessage, sizeof gSignalMessage,
+             "\ncatenary: interrupted: removed the unfinished %s; %s is as it was\n", gTmpDir, dir);
+    gSignalMessageLength = strlen(gSignalMessage);
+    setSignals(onSignal);
+    return -1;
+}
+
+/* Opens run file i of the temporary folder. */
+static FILE *openRunFile(int i) {
+    FILE *f = fopen(gTmpFile[i], "w");
+    if (!f) fprintf(stderr, "catenary: cannot write %s: %s\n", gTmpFile[i], strerror(errno));
+    return f;
+}
+
+/* Closes a run file; 0 (with the message printed) when anything of it failed. */
+static int closeRunFile(FILE **f, int i) {
+    if (!*f) return 1;
+    int bad = ferror(*f), closed = fclose(*f) == 0;
+    *f = NULL;
     if (bad || !closed) {
-        fprintf(stderr, "catenary: writing %s failed: %s\n", o->tmp, strerror(errno));
-        remove(o->tmp);
+        fprintf(stderr, "catenary: writing %s failed: %s\n", gTmpFile[i], strerror(errno));
         return 0;
     }
     return 1;
 }
 
-static int commitFile(OutFile *o) {
-    if (rename(o->tmp, o->path) != 0) {
-        fprintf(stderr, "catenary: cannot rename %s to %s: %s\n", o->tmp, o->path, strerror(errno));
-        remove(o->tmp);
-        return 0;
+/* The run is complete: the temporary folder becomes dir (replacing an earlier run's
+ * folder with --force).  Signals wait until this is done.  0 on failure (printed). */
+static int commitOutput(const char *dir, int force) {
+    char old[PATH_SIZE + 32], why[PATH_SIZE + 80];
+    struct stat st;
+    int ok = 1, replaced = 0;
+    blockSignals(SIG_BLOCK);
+    if (lstat(dir, &st) == 0) {
+        if (!force || !isRunFolder(dir, why, sizeof why)) {
+            fprintf(stderr, "catenary: %s appeared during the run%s%s; the results stay in %s\n",
+                    dir, force ? ": " : "", force ? why : "", gTmpDir);
+            blockSignals(SIG_UNBLOCK);
+            return 0;
+        }
+        snprintf(old, sizeof old, "%s.%ld.old", dir, (long)getpid());
+        if (rename(dir, old) != 0) {
+            fprintf(stderr, "catenary: cannot move %s aside: %s; the results stay in %s\n", dir,
+                    strerror(errno), gTmpDir);
+            blockSignals(SIG_UNBLOCK);
+            return 0;
+        }
+        replaced = 1;
     }
-    printf("wrote %s\n", o->path);
-    return 1;
+    if (rename(gTmpDir, dir) != 0) {
+        fprintf(stderr, "catenary: cannot rename %s to %s: %s; the results stay in %s\n", gTmpDir,
+                dir, strerror(errno), gTmpDir);
+        if (replaced) rename(old, dir);
+        ok = 0;
+    } else if (replaced) { /* the earlier run's files, then its folder */
+        for (int i = 0; i < RUN_FILES; i++) {
+            char f[sizeof old + 32];
+            snprintf(f, sizeof f, "%s/%s", old, kRunFiles[i]);
+            unlink(f);
+        }
+        if (rmdir(old) != 0)
+            fprintf(stderr, "catenary: could not remove the replaced run's folder %s: %s\n", old,
+                    strerror(errno));
+    }
+    if (ok) setSignals(SIG_DFL); /* nothing of ours to clean up any more */
+    blockSignals(SIG_UNBLOCK);
+    return ok;
 }
 
-static void abandonFile(OutFile *o) {
-    if (o->f) fclose(o->f);
-    o->f = NULL;
-    remove(o->tmp);
+/* A failed run: its temporary folder goes. */
+static void abandonOutput(FILE **files) {
+    for (int i = 0; i < RUN_FILES; i++)
+        if (files[i]) fclose(files[i]);
+    blockSignals(SIG_BLOCK);
+    removeTmpFolder();
+    setSignals(SIG_DFL);
+    blockSignals(SIG_UNBLOCK);
 }
 
 /* The resolved parameters of the run, as JSON. */
-static int writeParams(OutFile *fp, const char *dir, const Options *o, const ancfCatenaryDef *d,
+static int writeParams(FILE **fp, const Options *o, const ancfCatenaryDef *d,
                        const ancfDynamicsDef *dd) {
-    OutFile f;
-    if (!openFile(&f, dir, "parameters.json")) return 0;
-    fprintf(f.f,
+    FILE *f = *fp = openRunFile(F_PARAMS);
+    if (!f) return 0;
+    fprintf(f,
             "{\n  \"program\": \"catenary\",\n  \"case\": \"EN 50318:2002 reference catenary\",\n");
-    fprintf(f.f, "  \"load\": {\"force_N\": %.15g, \"speed_km_h\": %.15g},\n", o->force,
-            o->speedKmh);
-    fprintf(f.f,
+    fprintf(f, "  \"load\": {\"force_N\": %.15g, \"speed_km_h\": %.15g},\n", o->load, o->speedKmh);
+    fprintf(f,
             "  \"dynamics\": {\"dt_s\": %.15g, \"rhoInf\": %.15g, \"maxIterations\": %d, "
             "\"tolResidual_N\": %.15g, \"refactor\": %d},\n",
             dd->h, dd->rhoInf, dd->maxIterations, dd->tolResidual, (int)dd->refactor);
-    fprintf(f.f,
+    fprintf(f,
             "  \"catenary\": {\"spanCount\": %d, \"extraSpans\": %d, \"spanLength_m\": %.15g, "
             "\"encumbrance_m\": %.15g, \"contactWireHeight_m\": %.15g, \"presag_m\": %.15g,\n",
             d->spanCount, d->extraSpans, d->spanLength, d->encumbrance, d->contactWireHeight,
             d->presag);
-    fprintf(f.f, "    \"droppersPerSpan\": %d, \"dropperX_m\": [", d->droppersPerSpan);
+    fprintf(f, "    \"droppersPerSpan\": %d, \"dropperX_m\": [", d->droppersPerSpan);
     for (int k = 0; k < d->droppersPerSpan; k++)
-        fprintf(f.f, "%s%.15g", k ? ", " : "", d->dropperX[k]);
+        fprintf(f, "%s%.15g", k ? ", " : "", d->dropperX[k]);
     fprintf(
-        f.f,
+        f,
         "],\n    \"dropperStiffness_N_m\": %.15g, \"dropperLaw\": %d, \"dropperMass_kg\": %.15g, "
         "\"contactClampMass_kg\": %.15g, \"messengerClampMass_kg\": %.15g,\n",
         d->dropperStiffness, (int)d->dropperLaw, d->dropperMass, d->contactClampMass,
@@ -229,21 +418,20 @@ static int writeParams(OutFile *fp, const char *dir, const Options *o, const anc
     const ancfCatenaryWireDef *w[2] = {&d->contactWire, &d->messengerWire};
     const char *wn[2] = {"contactWire", "messengerWire"};
     for (int i = 0; i < 2; i++)
-        fprintf(f.f,
+        fprintf(f,
                 "    \"%s\": {\"tension_N\": %.15g, \"rhoA_kg_m\": %.15g, \"EA_N\": %.15g, "
                 "\"EI_N_m2\": %.15g, \"alpha_1_s\": %.15g, \"beta_s\": %.15g},\n",
                 wn[i], w[i]->tension, w[i]->rhoA, w[i]->EA, w[i]->EI, w[i]->alpha, w[i]->beta);
-    fprintf(f.f,
+    fprintf(f,
             "    \"messengerSupport\": %d, \"messengerSupportStiffness_N_m\": %.15g, "
             "\"steadyArmStiffness_N_m\": %.15g, \"steadyArmMass_kg\": %.15g, \"ends\": %d,\n",
             (int)d->messengerSupport, d->messengerSupportStiffness, d->steadyArmStiffness,
             d->steadyArmMass, (int)d->ends);
     fprintf(
-        f.f,
+        f,
         "    \"elementLength_m\": %.15g, \"gravity_m_s2\": %.15g, \"formTolerance_m\": %.15g}\n}\n",
         d->elementLength, d->gravity, d->formTolerance);
-    *fp = f;
-    return closeFile(fp);
+    return closeRunFile(fp, F_PARAMS);
 }
 
 /* --- main ------------------------------------------------------------------------------ */
@@ -251,7 +439,7 @@ static int writeParams(OutFile *fp, const char *dir, const Options *o, const anc
 int main(int argc, char **argv) {
     Options opt;
     int r = parseOptions(argc, argv, &opt);
-    if (r <= 0) return r == 0 ? 0 : 2;
+    if (r >= 0) return r;
     char err[ANCF_ERR_MAX];
 
     /* initialisation: the EN 50318 default with the chosen mesh and line length */
@@ -259,13 +447,31 @@ int main(int argc, char **argv) {
     def.spanCount = opt.spans;
     def.extraSpans = opt.extraSpans;
     def.elementLength = opt.elementLength;
+    if (!opt.staticOnly) { /* the moving load's steps, over a line as long as its spans */
+        double lineLength = def.spanLength * (def.spanCount + 2 * def.extraSpans);
+        double steps = floor(lineLength / (opt.speedKmh / 3.6 * opt.dt));
+        if (!(steps >= 1.0 && steps <= 1e8)) {
+            fprintf(stderr,
+                    "catenary: --speed %g --dt %g over %.1f m (--spans %d, --extra-spans %d): "
+                    "%.3g macro steps, expected 1 .. 1e8 (raise --speed or --dt) (see catenary "
+                    "--help)\n",
+                    opt.speedKmh, opt.dt, lineLength, opt.spans, opt.extraSpans, steps);
+            return CLI_EXIT_USAGE;
+        }
+    }
+    char dir[PATH_SIZE];
+    r = prepareOutput(&opt, dir);
+    if (r >= 0) return r;
+    FILE *files[RUN_FILES] = {NULL, NULL, NULL};
+
     ancfCatenary *cat = NULL;
-    double t0 = now();
+    double t0 = cliNow();
     ancfStatus s = ancfCatenaryCreate(&def, &cat, err);
-    double tForm = now() - t0;
+    double tForm = cliNow() - t0;
     if (s != ANCF_OK) {
         fprintf(stderr, "catenary: %s: %s\n", ancfStatusName(s), err);
-        return s == ANCF_EINVAL ? 2 : 1;
+        abandonOutput(files);
+        return s == ANCF_EINVAL ? CLI_EXIT_USAGE : CLI_EXIT_FAILED;
     }
     ancfMesh *m = ancfCatenaryMesh(cat);
     int cw = ancfCatenaryContactWire(cat), mw = ancfCatenaryMessengerWire(cat);
@@ -281,9 +487,10 @@ int main(int argc, char **argv) {
     printf("mesh: %d elements (target %g m), %d nodes, %d free coordinates, %d springs\n",
            ancfMeshElementCount(m), def.elementLength, ancfMeshNodeCount(m), ancfMeshDofCount(m),
            ancfMeshSpringCount(m));
-    printf("form finding: %.3f s, %d correction passes, %d Newton iterations, %s\n", tForm,
-           rep->iterations, rep->staticIterations,
-           rep->converged ? "converged" : "NOT converged to formTolerance");
+    printf("form finding: ");
+    if (opt.timing) printf("%.3f s, ", tForm);
+    printf("%d correction passes, %d Newton iterations, %s\n", rep->iterations,
+           rep->staticIterations, rep->converged ? "converged" : "NOT converged to formTolerance");
     printf("static checks:\n");
     printf(
         "  max height error of the contact wire (droppers, supports): %.4f mm (target %.3f mm)\n",
@@ -309,26 +516,22 @@ int main(int argc, char **argv) {
         s = ancfCatenaryElasticity(cat, x, 100.0, &elast[i], err);
         if (s != ANCF_OK) {
             fprintf(stderr, "catenary: %s: %s\n", ancfStatusName(s), err);
+            abandonOutput(files);
             ancfCatenaryDestroy(cat);
-            return 1;
+            return CLI_EXIT_FAILED;
         }
         printf("  %-13s x = %7.2f m: %.4f mm/N (%.0f N/m)\n", what[i], xe[i], elast[i] * 1e3,
                1.0 / elast[i]);
     }
 
-    if (makeDirs(opt.out) != 0) {
-        fprintf(stderr, "catenary: cannot create the output folder %s: %s\n", opt.out,
-                strerror(errno));
+    FILE *fd = files[F_DROPPERS] = openRunFile(F_DROPPERS);
+    if (!fd) {
+        abandonOutput(files);
         ancfCatenaryDestroy(cat);
-        return 1;
+        return CLI_EXIT_FAILED;
     }
-    OutFile fd;
-    if (!openFile(&fd, opt.out, "droppers.csv")) {
-        ancfCatenaryDestroy(cat);
-        return 1;
-    }
-    fprintf(fd.f, "dropper,span,x_m,design_height_m,contact_wire_z_m,messenger_z_m,tilt_m,"
-                  "free_length_m,force_N\n");
+    fprintf(fd, "dropper,span,x_m,design_height_m,contact_wire_z_m,messenger_z_m,tilt_m,"
+                "free_length_m,force_N\n");
     for (int k = 0; k < ancfCatenaryDropperCount(cat); k++) {
         ancfCatenaryDropper d;
         ancfCatenaryGetDropper(cat, k, &d);
@@ -336,17 +539,19 @@ int main(int argc, char **argv) {
         double rc[2], rm[2];
         ancfWireEval(m, pc, rc, NULL, NULL);
         ancfWireEval(m, pm, rm, NULL, NULL);
-        fprintf(fd.f, "%d,%d,%.6f,%.6f,%.9f,%.9f,%.3e,%.9f,%.6f\n", k, d.span + 1, d.x,
+        fprintf(fd, "%d,%d,%.6f,%.6f,%.9f,%.9f,%.3e,%.9f,%.6f\n", k, d.span + 1, d.x,
                 d.designHeight, rc[1], rm[1], rm[0] - rc[0], d.freeLength, d.staticForce);
     }
-    if (!closeFile(&fd)) {
+    if (!closeRunFile(&files[F_DROPPERS], F_DROPPERS)) {
+        abandonOutput(files);
         ancfCatenaryDestroy(cat);
-        return 1;
+        return CLI_EXIT_FAILED;
     }
     if (opt.staticOnly) {
-        int done = commitFile(&fd);
+        int done = commitOutput(dir, opt.force);
+        if (done) printf("wrote %s/%s\n", dir, kRunFiles[F_DROPPERS]);
         ancfCatenaryDestroy(cat);
-        return done ? 0 : 1;
+        return done ? CLI_EXIT_OK : CLI_EXIT_FAILED;
     }
 
     /* moving load: a constant upward force at x = v t over the whole line, held over each
@@ -358,9 +563,9 @@ int main(int argc, char **argv) {
                 "catenary: %.3g macro steps for %.1f m at %g km/h with --dt %g s: expected "
                 "1 .. 1e8 (raise --speed or --dt)\n",
                 stepsWanted, length, opt.speedKmh, opt.dt);
-        abandonFile(&fd);
+        abandonOutput(files);
         ancfCatenaryDestroy(cat);
-        return 2;
+        return CLI_EXIT_USAGE;
     }
     int nSteps = (int)stepsWanted;
     int nSup = a1 - a0 + 2; /* supports of the analysis section */
@@ -375,32 +580,29 @@ int main(int argc, char **argv) {
     }
     ancfDynamicsDef dd = ancfDefaultDynamicsDef();
     dd.h = opt.dt;
-    OutFile fp;
-    if (!writeParams(&fp, opt.out, &opt, &def, &dd)) {
-        abandonFile(&fd);
+    if (!writeParams(&files[F_PARAMS], &opt, &def, &dd)) {
+        abandonOutput(files);
         ancfCatenaryDestroy(cat);
-        return 1;
+        return CLI_EXIT_FAILED;
     }
     ancfDynamics *dyn = ancfDynamicsCreate(m, &dd, err);
-    OutFile fu;
-    fu.f = NULL;
     if (!dyn) fprintf(stderr, "catenary: ancfDynamicsCreate: %s\n", err);
-    if (!dyn || !openFile(&fu, opt.out, "uplift.csv")) {
-        abandonFile(&fd);
-        abandonFile(&fp);
+    FILE *fu = dyn ? (files[F_UPLIFT] = openRunFile(F_UPLIFT)) : NULL;
+    if (!fu) {
+        abandonOutput(files);
         ancfDynamicsDestroy(dyn);
         ancfCatenaryDestroy(cat);
-        return 1;
+        return CLI_EXIT_FAILED;
     }
-    fprintf(fu.f, "t_s,x_load_m,uplift_load_m");
+    fprintf(fu, "t_s,x_load_m,uplift_load_m");
     for (int i = 0; i < nSup; i++)
-        fprintf(fu.f, ",uplift_support%d_x%.0fm_m", a0 + i, ancfCatenarySupportX(cat, a0 + i));
-    fprintf(fu.f, "\n");
-    printf("moving load: %g N up at %g km/h over %.1f m: %d steps of %g s\n", opt.force,
+        fprintf(fu, ",uplift_support%d_x%.0fm_m", a0 + i, ancfCatenarySupportX(cat, a0 + i));
+    fprintf(fu, "\n");
+    printf("moving load: %g N up at %g km/h over %.1f m: %d steps of %g s\n", opt.load,
            opt.speedKmh, length, nSteps, opt.dt);
     fflush(stdout);
 
-    double tRun = now(), maxLoadUplift = 0.0;
+    double tRun = cliNow(), maxLoadUplift = 0.0;
     long iters = 0, facts = 0;
     int ok = 1, every = nSteps / 10 > 0 ? nSteps / 10 : 1;
     for (int k = 0; k < nSteps; k++) {
@@ -409,7 +611,7 @@ int main(int argc, char **argv) {
         load.p.wire = cw;
         if (ancfWireLocateX(m, cw, x, &load.p.s) != ANCF_OK) break; /* past the wire's end */
         load.fx = 0.0;
-        load.fz = opt.force;
+        load.fz = opt.load;
         ancfStepReport sr;
         s = ancfDynamicsStep(dyn, &load, 1, &sr, err);
         if (s != ANCF_OK) {
@@ -424,7 +626,7 @@ int main(int argc, char **argv) {
         ancfWireEval(m, load.p, r2, NULL, NULL);
         ancfCatenaryStaticHeight(cat, x, &z0, NULL);
         double up = r2[1] - z0;
-        fprintf(fu.f, "%.6f,%.4f,%.6e", ancfDynamicsTime(dyn), x, up);
+        fprintf(fu, "%.6f,%.4f,%.6e", ancfDynamicsTime(dyn), x, up);
         if (x >= xs0 && x <= ancfCatenarySupportX(cat, a1 + 1) && up > maxLoadUplift)
             maxLoadUplift = up;
         for (int i = 0; i < nSup; i++) {
@@ -432,28 +634,38 @@ int main(int argc, char **argv) {
             ancfWireEval(m, p, r2, NULL, NULL);
             double us = r2[1] - zSup0[i];
             if (us > maxSup[i]) maxSup[i] = us;
-            fprintf(fu.f, ",%.6e", us);
+            fprintf(fu, ",%.6e", us);
         }
-        fprintf(fu.f, "\n");
-        if ((k + 1) % every == 0)
-            fprintf(stderr, "catenary: %3d %% (t = %.2f s, %.1f s wall)\n",
-                    (int)(100.0 * (k + 1) / nSteps), (k + 1) * opt.dt, now() - tRun);
+        fprintf(fu, "\n");
+        if ((k + 1) % every == 0) {
+            fprintf(stderr, "catenary: %3d %% (t = %.2f s", (int)(100.0 * (k + 1) / nSteps),
+                    (k + 1) * opt.dt);
+            if (opt.timing) fprintf(stderr, ", %.1f s wall", cliNow() - tRun);
+            fprintf(stderr, ")\n");
+        }
     }
-    double wall = now() - tRun, simT = ancfDynamicsTime(dyn);
-    /* all or nothing: the run's files replace earlier ones only when all are complete */
-    if (!ok || !closeFile(&fu) || !commitFile(&fd) || !commitFile(&fp) || !commitFile(&fu)) {
-        abandonFile(&fu);
-        abandonFile(&fd);
-        abandonFile(&fp);
+    double wall = cliNow() - tRun, simT = ancfDynamicsTime(dyn);
+    /* all or nothing: the folder appears only when all its files are complete */
+    if (!ok || !closeRunFile(&files[F_UPLIFT], F_UPLIFT)) {
+        abandonOutput(files);
         ancfDynamicsDestroy(dyn);
         ancfCatenaryDestroy(cat);
-        return 1;
+        return CLI_EXIT_FAILED;
     }
+    if (!commitOutput(dir, opt.force)) {
+        ancfDynamicsDestroy(dyn);
+        ancfCatenaryDestroy(cat);
+        return CLI_EXIT_FAILED;
+    }
+    const int order[RUN_FILES] = {F_DROPPERS, F_PARAMS, F_UPLIFT};
+    for (int i = 0; i < RUN_FILES; i++)
+        printf("wrote %s/%s\n", dir, kRunFiles[order[i]]);
 
     /* summary */
-    printf("dynamics: %.3f s simulated in %.2f s wall (real-time factor %.2f), %.2f Newton "
-           "iterations and %.3f factorisations per step\n",
-           simT, wall, simT / wall, (double)iters / nSteps, (double)facts / nSteps);
+    printf("dynamics: %.3f s simulated", simT);
+    if (opt.timing) printf(" in %.2f s wall (real-time factor %.2f)", wall, simT / wall);
+    printf(", %.2f Newton iterations and %.3f factorisations per step\n", (double)iters / nSteps,
+           (double)facts / nSteps);
     printf("max uplift under the load in spans %d-%d: %.2f mm\n", a0 + 1, a1 + 1,
            maxLoadUplift * 1e3);
     for (int i = 0; i < nSup; i++)
@@ -463,5 +675,5 @@ int main(int argc, char **argv) {
     /* shutdown */
     ancfDynamicsDestroy(dyn);
     ancfCatenaryDestroy(cat);
-    return 0;
+    return CLI_EXIT_OK;
 }
