@@ -25,3 +25,15 @@ endfunction()
 railode_tests(ancf ancf)
 railode_tests(contact wrcontact)
 railode_tests(plugin railode)
+
+# The programs' command lines (tests/demos/test_cli.sh), one test per class of bad input;
+# only when the programs are built.
+if(RAILODE_BUILD_DEMOS)
+  foreach(class help unknown missing_value repeated conflicts range underflow non_numeric
+                out_exists out_force out_default out_interrupt)
+    add_test(NAME demos.cli_${class}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demos/test_cli.sh
+                     $<TARGET_FILE_DIR:catenary> ${class})
+    set_tests_properties(demos.cli_${class} PROPERTIES LABELS unit TIMEOUT 120)
+  endforeach()
+endif()

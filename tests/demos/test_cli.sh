@@ -1,0 +1,324 @@
+#!/usr/bin/env bash
+# tests/demos/test_cli.sh - the programs' command lines under bad input, one class per run:
+#   test_cli.sh BINDIR CLASS
+# BINDIR holds the five programs (build/demos); CLASS is one of the functions below
+# (help unknown missing_value repeated conflicts range underflow non_numeric out_exists
+# out_force out_default out_interrupt).  Every check asserts the exit code AND that stderr
+# names the option (or, for the output folder, what is on disk afterwards).  The programs
+# run in a scratch folder, each under a time limit, so that a check that wrongly lets a
+# program run cannot write into the tree or hang the suite.
+set -u
+bin=$(cd "$1" && pwd)
+class=$2
+scratch=$(mktemp -d "${TMPDIR:-/tmp}/railode_cli.XXXXXX")
+trap 'rm -rf "$scratch"' EXIT
+cd "$scratch" || exit 1
+failures=0
+checks=0
+
+fail() {
+    echo "FAIL: $*" >&2
+    failures=$((failures + 1))
+}
+
+# expect CODE NEEDLE PROGRAM ARGS...: PROGRAM exits with CODE and its stderr contains NEEDLE.
+expect() {
+    local code=$1 needle=$2 prog=$3
+    shift 3
+    local err rc
+    checks=$((checks + 1))
+    err=$(timeout 60 "$bin/$prog" "$@" 2>&1 >/dev/null)
+    rc=$?
+    if [ "$rc" -ne "$code" ]; then
+        fail "$prog $*: exit $rc, expected $code (stderr: $err)"
+    elif [[ "$err" != *"$needle"* ]]; then
+        fail "$prog $*: stderr does not contain '$needle': $err"
+    fi
+}
+
+# expect_quiet CODE NEEDLE PROGRAM ARGS...: as expect, and nothing at all on stdout.
+expect_quiet() {
+    local code=$1 needle=$2 prog=$3
+    shift 3
+    local out
+    expect "$code" "$needle" "$prog" "$@"
+    out=$(timeout 60 "$bin/$prog" "$@" 2>/dev/null)
+    [ -z "$out" ] || fail "$prog $*: printed output before failing: $(head -c 200 <<<"$out")"
+}
+
+programs=(catenary bench_catenary creep conicity bench_contact)
+
+help() {
+    for p in "${programs[@]}"; do
+        for h in -h --help; do
+            checks=$((checks + 1))
+            local out rc
+            out=$(timeout 60 "$bin/$p" "$h" 2>&1)
+            rc=$?
+            [ "$rc" -eq 0 ] || fail "$p $h: exit $rc"
+            [[ "$out" == *usage:* ]] || fail "$p $h: no usage line"
+            [[ "$out" == *"Exit status: 0 success; 1 the computation failed"* ]] ||
+                fail "$p $h: the exit codes are not documented"
+            [[ "$out" == *"2 bad usage or bad input"* ]] || fail "$p $h: exit code 2 missing"
+        done
+        expect 2 "option --help takes no value" "$p" --help=yes
+    done
+}
+
+unknown() {
+    for p in "${programs[@]}"; do
+        expect 2 "unknown option --bogus" "$p" --bogus
+        expect 2 "unknown option --bogus" "$p" --bogus 3
+        expect 2 "unknown option --bogus" "$p" --bogus word
+        expect 2 "unknown option -x" "$p" -x
+        expect 2 "unexpected argument 'stray'" "$p" stray
+    done
+    # abbreviations of real options are unknown options, with the full name suggested
+    expect 2 "unknown option --spe (did you mean --speed?)" catenary --spe 300
+    expect 2 "unknown option --x (did you mean --xi?)" creep --x 1e-3
+    expect 2 "unknown option --x (did you mean --xi?)" creep --x
+    # the names the tools had before the conventions
+    expect 2 "unknown option --time" creep --time
+    expect 2 "unknown option --no-timing" conicity --no-timing
+    expect 2 "unknown option --gauge (did you mean --gauge-mm?)" conicity --gauge 1435
+    expect 2 "unknown option --amplitude (did you mean --amplitude-mm?)" conicity --amplitude 3
+    # a switch followed by a word
+    expect 2 "unexpected argument '3' (--quick takes no value)" bench_contact --quick 3
+    expect 2 "unexpected argument '200' (--force takes no value)" catenary --out x --force 200
+}
+
+missing_value() {
+    expect 2 "option --out needs a value (got the option '--static-only')" catenary --out \
+        --static-only
+    [ ! -e ./--static-only ] || fail "catenary made a folder named --static-only"
+    [ ! -e out ] || fail "catenary ran although --out had no value"
+    expect 2 "option --speed needs a value" catenary --speed
+    expect 2 "option --out needs a value, got ''" catenary --out ""
+    expect 2 "option --steps needs a value (got the option '--refactor')" bench_catenary \
+        --steps --refactor every-step
+    expect 2 "option --a needs a value (got the option '--b')" creep --a --b 3e-3
+    expect 2 "option --method needs a value" creep --method
+    expect 2 "option --a needs a value, got ''" creep --a=
+    expect 2 "option --wheel needs a value (got the option '--no-plot')" conicity --wheel \
+        --no-plot
+    expect 2 "option --static-only takes no value" catenary --static-only=1
+    expect 2 "option --map takes no value" creep --map=yes
+    # a negative number is a value, not an option
+    expect 0 "" creep --xi -1e-3 --eta -.5e-3
+}
+
+repeated() {
+    expect 2 "option --spans is given twice" catenary --spans 1 --spans 2 --static-only
+    expect 2 "option --static-only is given twice" catenary --static-only --static-only
+    expect 2 "option --steps is given twice" bench_catenary --steps 1 --steps 2
+    expect 2 "option --a is given twice" creep --a 5e-3 --a 6e-3
+    expect 2 "option --a is given twice" creep --a=5e-3 --a 5e-3
+    expect 2 "option --no-plot is given twice" conicity --no-plot --no-plot
+    expect 2 "option --gauge-mm is given twice" conicity --gauge-mm 1435 --gauge-mm 1435
+    expect 2 "option --quick is given twice" bench_contact --quick --quick
+}
+
+conflicts() {
+    expect 2 "--a and --A cannot be used together" creep --a 6e-3 --A 1 --B 1
+    expect 2 "--b and --A cannot be used together" creep --b 4e-3 --A 1 --B 1
+    expect 2 "--A needs --B" creep --A 1
+    expect 2 "--B needs --A" creep --B 1
+    expect 2 "--E needs --A" creep --E 1e11
+    expect 2 "--map and --method polach cannot be used together" creep --map --method polach
+    expect 2 "--nx and --method linear cannot be used together" creep --nx 10 --method linear
+    expect 2 "--bound and --method she cannot be used together" creep --bound elliptic \
+        --method she
+    expect 2 "--ka and --method fastsim cannot be used together" creep --ka 0.5 --method fastsim
+    expect 2 "--from needs --sweep" creep --from 0
+    expect 2 "--to needs --sweep" creep --to 1e-3
+    expect 2 "--steps needs --sweep" creep --steps 10
+    expect 2 "--xi and --sweep xi cannot be used together" creep --sweep xi --xi 1e-3
+    expect 2 "--map and --sweep cannot be used together" creep --sweep eta --map
+    expect 2 "--timing and --sweep cannot be used together" creep --sweep eta --timing
+    expect 2 "--nu 0.5 with --A/--B" creep --A 1 --B 1 --nu 0.5
+    expect 2 "--a 0.01 and --b 0.0005: a/b = 20 is out of range" creep --a 0.01 --b 0.0005
+    expect 2 "--A 1 --B 1000 --N 100000: the Hertz ellipse" creep --A 1 --B 1000
+    expect 2 "--slow-iterations and --refactor every-step cannot be used together" \
+        bench_catenary --refactor every-step --slow-iterations 3
+    expect 2 "--slow-iterations and --refactor every-iteration cannot be used together" \
+        bench_catenary --slow-iterations 3 --refactor every-iteration
+    expect 2 "--plot and --no-plot cannot be used together" conicity --plot a.png --no-plot
+    expect_quiet 2 "--flange-back-mm 1360 does not fit --gauge-mm 1000" conicity --no-plot \
+        --gauge-mm 1000
+    expect_quiet 2 "--flange-back-mm 1450 does not fit --gauge-mm 1435" conicity --no-plot \
+        --flange-back-mm 1450
+    expect_quiet 2 "--amplitude-mm 10 is not below the table's last shift 10 mm" conicity \
+        --no-plot --amplitude-mm 10
+    expect_quiet 2 "--amplitude-mm 3 is not below the table's last shift 2.8 mm" conicity \
+        --no-plot --ymax-mm 3 --step-mm 0.7
+    expect 2 "--force needs --out" catenary --force --static-only
+    expect 2 "--speed and --static-only cannot be used together" catenary --static-only \
+        --speed 300
+    expect 2 "--load and --static-only cannot be used together" catenary --load 100 --static-only
+    expect 2 "--dt and --static-only cannot be used together" catenary --dt 1e-4 --static-only
+    [ ! -e out ] || fail "a refused catenary run wrote out/"
+}
+
+range() {
+    expect 2 "--G 1e308 is out of range, expected [1e+06, 1e+13]" creep --G 1e308
+    expect 2 "--mu 1e308 is out of range, expected [0, 10]" creep --mu 1e308
+    expect 2 "--N 1e308 is out of range, expected [0, 1e+07]" creep --N 1e308
+    expect 2 "--xi 1e308 is out of range, expected [-1, 1]" creep --xi 1e308
+    expect 2 "--phi -1e3 is out of range, expected [-100, 100]" creep --phi -1e3
+    expect 2 "--a 1e400 is out of range" creep --a 1e400
+    expect 2 "--a 1e-7 is out of range, expected [1e-06, 1]" creep --a 1e-7
+    expect 2 "--E 1e308 is out of range" creep --A 1 --B 1 --E 1e308
+    expect 2 "--nx 1001 is out of range, expected a whole number in [1, 1000]" creep --nx 1001
+    expect 2 "--steps 99999999999 is out of range" creep --sweep xi --steps 99999999999
+    expect 2 "--to 200 is out of range, expected [-100, 100]" creep --sweep phi --to 200
+    expect 2 "--ka 0 is out of range, expected (0, 1]" creep --ka 0 --method polach
+    expect 2 "--speed 0 is out of range, expected (0, 1000]" catenary --speed 0
+    expect 2 "--load -1 is out of range, expected [0, 10000]" catenary --load -1
+    expect 2 "--spans 0 is out of range, expected a whole number in [1, 1000]" catenary --spans 0
+    expect 2 "--extra-spans 101 is out of range" catenary --extra-spans 101
+    expect 2 "--dt 1 is out of range, expected [1e-05, 0.01]" catenary --dt 1
+    expect 2 "--speed 1e-06 --dt 1e-05" catenary --speed 1e-6 --dt 1e-5
+    expect 2 "--steps 0 is out of range" bench_catenary --steps 0
+    expect 2 "--tol-residual 0 is out of range, expected (0, 1000]" bench_catenary \
+        --tol-residual 0
+    expect 2 "--tol-displacement 1 is out of range, expected [0, 0.01]" bench_catenary \
+        --tol-displacement 1
+    expect 2 "--slow-iterations 101 is out of range" bench_catenary --slow-iterations 101
+    expect 2 "--gauge-mm 999 is out of range, expected [1000, 1700]" conicity --gauge-mm 999
+    expect 2 "--radius-mm 1e308 is out of range, expected [200, 800]" conicity --radius-mm 1e308
+    expect 2 "--inclination 5 is out of range, expected 0 (none) or [10, 1e+06]" conicity \
+        --inclination 5
+    expect 2 "--step-mm 2 is out of range" conicity --step-mm 2
+}
+
+underflow() {
+    expect 2 "--a '1e-400' underflows" creep --a 1e-400
+    expect 2 "--xi '-1e-400' underflows" creep --xi -1e-400
+    expect 2 "--eta '4e-320' underflows" creep --eta 4e-320
+    expect 2 "--dt '1e-400' underflows" catenary --dt 1e-400
+    expect 2 "--tol-displacement '1e-400' underflows" bench_catenary --tol-displacement 1e-400
+    expect 2 "--band-mm '1e-400' underflows" conicity --band-mm 1e-400
+}
+
+non_numeric() {
+    expect 2 "--a 'abc' is not a number, expected a number in [1e-06, 1]" creep --a abc
+    expect 2 "--a '3x' is not a number" creep --a 3x
+    expect 2 "--a ' 5e-3' is not a number" creep --a " 5e-3"
+    expect 2 "--a 'inf' is not a finite number" creep --a inf
+    expect 2 "--a 'nan' is not a finite number" creep --a nan
+    expect 2 "--xi '-inf' is not a finite number" creep --xi -inf
+    expect 2 "--method 'foo' is not one of linear, fastsim, polach, she, all" creep --method foo
+    expect 2 "--sweep 'mu' is not one of xi, eta, phi" creep --sweep mu
+    expect 2 "--spans '2.5' is not a whole number" catenary --spans 2.5
+    expect 2 "--spans '1e1' is not a whole number" catenary --spans 1e1
+    expect 2 "--steps 'ten' is not a whole number" bench_catenary --steps ten
+    expect 2 "--refactor 'never' is not one of every-iteration, every-step, when-slow" \
+        bench_catenary --refactor never
+    expect 2 "--gauge-mm '1435mm' is not a number" conicity --gauge-mm 1435mm
+}
+
+# the droppers.csv of a --static-only run in folder $1 (exit code checked)
+static_run() {
+    checks=$((checks + 1))
+    timeout 60 "$bin/catenary" --static-only --out "$@" >/dev/null 2>"$scratch/err"
+    local rc=$?
+    [ "$rc" -eq 0 ] || fail "catenary --static-only --out $*: exit $rc: $(cat "$scratch/err")"
+}
+
+no_leftovers() {
+    local left
+    left=$(find "$scratch" -maxdepth 1 \( -name "*.partial" -o -name "*.old" \) | head -5)
+    [ -z "$left" ] || fail "left behind: $left"
+}
+
+out_exists() {
+    mkdir run1
+    echo "an earlier result" >run1/droppers.csv
+    expect 2 "--out $scratch/run1 exists" catenary --static-only --out "$scratch/run1"
+    expect 2 "--out $scratch/run1 exists" catenary --static-only --out "$scratch/run1/"
+    [ "$(cat run1/droppers.csv)" = "an earlier result" ] || fail "run1/droppers.csv was changed"
+    [ "$(ls run1)" = "droppers.csv" ] || fail "run1 holds more than before: $(ls run1)"
+    echo "notes" >run1/notes.txt
+    expect 2 "holds 'notes.txt', which catenary does not write" catenary --static-only \
+        --out "$scratch/run1" --force
+    [ -e run1/notes.txt ] || fail "--force removed a folder with a foreign file"
+    touch plainfile
+    expect 2 "--out $scratch/plainfile --force: cannot replace it" catenary --static-only \
+        --out "$scratch/plainfile" --force
+    no_leftovers
+}
+
+out_force() {
+    static_run "$scratch/a"
+    [ -s a/droppers.csv ] || fail "the first run wrote no a/droppers.csv"
+    cp a/droppers.csv fresh.csv
+    echo "marker of the earlier run" >>a/droppers.csv
+    static_run "$scratch/a" --force
+    cmp -s a/droppers.csv fresh.csv || fail "--force did not replace a/droppers.csv by the new run's"
+    [ "$(ls a)" = "droppers.csv" ] || fail "a holds more than one run's files: $(ls a)"
+    no_leftovers
+}
+
+out_default() {
+    # the default: a new folder per run, never the same one
+    checks=$((checks + 2))
+    timeout 60 "$bin/catenary" --static-only >/dev/null 2>&1 || fail "default run 1 failed"
+    timeout 60 "$bin/catenary" --static-only >/dev/null 2>&1 || fail "default run 2 failed"
+    local n
+    n=$(find out -mindepth 1 -maxdepth 1 -type d -name "catenary-*" | wc -l)
+    [ "$n" -eq 2 ] || fail "two default runs made $n folders under out/: $(ls out)"
+    for d in out/catenary-*; do
+        [ -s "$d/droppers.csv" ] || fail "$d has no droppers.csv"
+    done
+    no_leftovers
+}
+
+# interrupt SIGNAL STATUS DIR ARGS...: starts a full run into DIR, sends SIGNAL once the
+# dynamics are under way, and checks the exit status, the message and that no partial
+# folder is left.
+interrupt() {
+    local sig=$1 status=$2 dir=$3
+    shift 3
+    checks=$((checks + 1))
+    "$bin/catenary" --out "$dir" "$@" >/dev/null 2>"$scratch/int.err" &
+    local pid=$! k
+    for k in $(seq 1 400); do # up to 20 s for the moving load to start writing
+        compgen -G "$dir.*.partial/uplift.csv" >/dev/null && break
+        sleep 0.05
+    done
+    compgen -G "$dir.*.partial/uplift.csv" >/dev/null || fail "the run never started writing"
+    kill "-$sig" "$pid"
+    wait "$pid"
+    local rc=$?
+    [ "$rc" -eq "$status" ] || fail "catenary killed by SIG$sig: exit $rc, expected $status"
+    grep -q "interrupted: removed the unfinished $dir" "$scratch/int.err" ||
+        fail "no message of the interruption: $(cat "$scratch/int.err")"
+    no_leftovers
+}
+
+out_interrupt() {
+    interrupt INT 130 "$scratch/i"
+    [ ! -e i ] || fail "an interrupted run left $scratch/i"
+    interrupt TERM 143 "$scratch/t"
+    [ ! -e t ] || fail "an interrupted run left $scratch/t"
+    # an earlier run with --force: interrupted, the earlier folder stays as it was
+    static_run "$scratch/e"
+    cp e/droppers.csv before.csv
+    interrupt INT 130 "$scratch/e" --force
+    cmp -s e/droppers.csv before.csv || fail "the interrupted --force run changed e/droppers.csv"
+    [ "$(ls e)" = "droppers.csv" ] || fail "the interrupted --force run changed e: $(ls e)"
+}
+
+case "$class" in
+help | unknown | missing_value | repeated | conflicts | range | underflow | non_numeric | \
+    out_exists | out_force | out_default | out_interrupt) "$class" ;;
+*)
+    echo "test_cli.sh: unknown class '$class'" >&2
+    exit 2
+    ;;
+esac
+if [ "$failures" -gt 0 ]; then
+    echo "$class: $failures failures in $checks checks" >&2
+    exit 1
+fi
+echo "$class: $checks checks passed"
