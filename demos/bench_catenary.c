@@ -48,22 +48,17 @@ static void usage(FILE *f) {
                "2e-6)\n"
                "  -h, --help           this text\n"
                "A benchmark: it always prints its timings.\n");
-    cliPrintExitCodes(f);
 }
 
 /* Parses the options into dd and steps; returns -1 to go on, else the exit code. */
 static int parseOptions(int argc, char **argv, ancfDynamicsDef *dd, int *steps) {
     cliParser p;
-    cliParserInit(&p, "bench_catenary", kOptions, O_COUNT, argc, argv);
+    cliParserInit(&p, "bench_catenary", usage, kOptions, O_COUNT, argc, argv);
     const char *v;
     int ok = 1, policy = 2;
     for (int k; ok && (k = cliParserNext(&p, &v)) != CLI_END;) {
+        if (k < 0) return cliExitCode(k); /* after --help, or a bad option */
         switch (k) {
-        case CLI_HELP:
-            usage(stdout);
-            return CLI_EXIT_OK;
-        case CLI_ERROR:
-            return CLI_EXIT_USAGE;
         case O_STEPS:
             ok = cliParseInt(&p, k, v, 1, 8640, steps);
             break;

@@ -29,7 +29,6 @@
  * Usage: bench_contact [--quick] [-h|--help]   (--quick: 21 samples, for a smoke run) */
 #include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
@@ -227,25 +226,24 @@ static int setupChain(chainCtx *k, wrProfile **wheel, wrProfile **rail, char *er
     return 0;
 }
 
+static void usage(FILE *f) {
+    fprintf(f, "usage: bench_contact [--quick]\n"
+               "Prints the cost (median microseconds) of one wheel-rail contact evaluation\n"
+               "per creep method, the real-time fraction of an integrated run, and each\n"
+               "method's error against a 200x200 FASTSIM on a spin-heavy case.\n"
+               "  --quick     21 timing samples instead of 101, for a smoke run\n"
+               "  -h, --help  this text\n"
+               "A benchmark: it always prints its timings.\n");
+}
+
 int main(int argc, char **argv) {
     enum { O_QUICK, O_COUNT };
     static const cliOption options[O_COUNT] = {{"quick", 0}};
     cliParser p;
-    cliParserInit(&p, "bench_contact", options, O_COUNT, argc, argv);
+    cliParserInit(&p, "bench_contact", usage, options, O_COUNT, argc, argv);
     const char *v;
     for (int k; (k = cliParserNext(&p, &v)) != CLI_END;) {
-        if (k == CLI_ERROR) return CLI_EXIT_USAGE;
-        if (k == CLI_HELP) {
-            printf("usage: bench_contact [--quick]\n"
-                   "Prints the cost (median microseconds) of one wheel-rail contact evaluation\n"
-                   "per creep method, the real-time fraction of an integrated run, and each\n"
-                   "method's error against a 200x200 FASTSIM on a spin-heavy case.\n"
-                   "  --quick     21 timing samples instead of 101, for a smoke run\n"
-                   "  -h, --help  this text\n"
-                   "A benchmark: it always prints its timings.\n");
-            cliPrintExitCodes(stdout);
-            return CLI_EXIT_OK;
-        }
+        if (k < 0) return cliExitCode(k); /* after --help, or a bad option */
         if (k == O_QUICK) gSamples = 21;
     }
     char err[WR_ERR_MAX] = "";

@@ -95,7 +95,6 @@ static void usage(FILE *f) {
                "The files are written into DIR.PID.partial, renamed to DIR when the run is\n"
                "complete; SIGINT/SIGTERM/SIGHUP remove it, leave DIR as it was, and end the\n"
                "program by that signal (shell status 128 + signal number).\n");
-    cliPrintExitCodes(f);
 }
 
 /* Returns -1 to run, else the exit code (after --help or a bad option). */
@@ -111,16 +110,12 @@ static int parseOptions(int argc, char **argv, Options *o) {
     o->staticOnly = 0;
     o->timing = 0;
     cliParser p;
-    cliParserInit(&p, "catenary", kOptions, O_COUNT, argc, argv);
+    cliParserInit(&p, "catenary", usage, kOptions, O_COUNT, argc, argv);
     const char *v;
     int ok = 1;
     for (int k; ok && (k = cliParserNext(&p, &v)) != CLI_END;) {
+        if (k < 0) return cliExitCode(k); /* after --help, or a bad option */
         switch (k) {
-        case CLI_HELP:
-            usage(stdout);
-            return CLI_EXIT_OK;
-        case CLI_ERROR:
-            return CLI_EXIT_USAGE;
         case O_SPEED:
             ok = cliParseNumber(&p, k, v, 0, 1000, CLI_OPEN_LO, &o->speedKmh);
             break;

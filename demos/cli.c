@@ -16,10 +16,11 @@
 /* getopt_long returns CLI_VAL_BASE + index for the option of that index. */
 #define CLI_VAL_BASE 256
 
-void cliParserInit(cliParser *p, const char *program, const cliOption *options, int count, int argc,
-                   char **argv) {
+void cliParserInit(cliParser *p, const char *program, void (*usage)(FILE *f),
+                   const cliOption *options, int count, int argc, char **argv) {
     memset(p, 0, sizeof *p);
     p->program = program;
+    p->usage = usage;
     p->options = options;
     p->count = count < CLI_MAX_OPTIONS ? count : CLI_MAX_OPTIONS;
     p->argc = argc;
@@ -109,7 +110,11 @@ int cliParserNext(cliParser *p, const char **value) {
     if (!full) return parserError(p, "unknown option -%c", optopt);
     if (c == '?') return parserError(p, "option --%s takes no value", full);
     if (c == ':') return parserError(p, "option --%s needs a value", full);
-    if (c == 'h') return CLI_HELP;
+    if (c == 'h') {
+        p->usage(stdout);
+        cliPrintExitCodes(stdout);
+        return CLI_HELP;
+    }
     int i = c - CLI_VAL_BASE;
     if (p->options[i].hasValue) {
         if (!*optarg) return parserError(p, "option --%s needs a value, got ''", full);
@@ -121,6 +126,8 @@ int cliParserNext(cliParser *p, const char **value) {
     *value = optarg;
     return i;
 }
+
+int cliExitCode(int next) { return next == CLI_HELP ? CLI_EXIT_OK : CLI_EXIT_USAGE; }
 
 int cliGiven(const cliParser *p, int option) {
     return option >= 0 && option < p->count && p->given[option];

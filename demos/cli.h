@@ -7,10 +7,9 @@
  *     enum { O_SPEED, O_OUT, O_COUNT };
  *     static const cliOption kOptions[O_COUNT] = {{"speed", 1}, {"out", 1}};
  *     cliParser p;
- *     cliParserInit(&p, "catenary", kOptions, O_COUNT, argc, argv);
+ *     cliParserInit(&p, "catenary", usage, kOptions, O_COUNT, argc, argv);
  *     for (int o; (o = cliParserNext(&p, &val)) != CLI_END;) {
- *         if (o == CLI_HELP) { usage(stdout); return CLI_EXIT_OK; }
- *         if (o == CLI_ERROR) return CLI_EXIT_USAGE;
+ *         if (o < 0) return cliExitCode(o); // after --help (0) or a bad option (2)
  *         ...
  *     }
  *
@@ -19,7 +18,8 @@
  * is never taken as the value when it is an option: `--out --static-only`), an empty value,
  * a value given to a switch, an option given twice, and a positional argument.  A value
  * that starts with '-' is a value only when it starts as a number (`--xi -1e-3`).
- * -h and --help are added to every program's list.  Messages have the form
+ * -h and --help are added to every program's list: they print the program's usage text
+ * followed by the exit codes (cliPrintExitCodes) on stdout.  Messages have the form
  *     PROGRAM: WHAT IS WRONG (see PROGRAM --help)
  */
 #ifndef RAILODE_DEMOS_CLI_H
@@ -48,6 +48,7 @@ enum { CLI_END = -1, CLI_HELP = -2, CLI_ERROR = -3 };
 
 typedef struct cliParser {
     const char *program;
+    void (*usage)(FILE *f);
     const cliOption *options;
     int count;
     int argc;
@@ -57,13 +58,18 @@ typedef struct cliParser {
 } cliParser;
 
 /* Prepares parsing of argv for the count options (count <= CLI_MAX_OPTIONS; borrowed: the
- * options and argv must outlive the parser).  Resets getopt's state. */
-void cliParserInit(cliParser *p, const char *program, const cliOption *options, int count, int argc,
-                   char **argv);
+ * options and argv must outlive the parser); usage prints the program's help text.  Resets
+ * getopt's state. */
+void cliParserInit(cliParser *p, const char *program, void (*usage)(FILE *f),
+                   const cliOption *options, int count, int argc, char **argv);
 
 /* The next option: its index in the options (>= 0) with *value its text (NULL for a
- * switch), CLI_HELP for -h/--help, CLI_END after the last, or CLI_ERROR after printing why. */
+ * switch), CLI_END after the last, CLI_HELP after printing the help (-h/--help), or
+ * CLI_ERROR after printing why the arguments are bad. */
 int cliParserNext(cliParser *p, const char **value);
+
+/* The exit code after CLI_HELP (CLI_EXIT_OK) or CLI_ERROR (CLI_EXIT_USAGE). */
+int cliExitCode(int next);
 
 /* 1 when the option was given. */
 int cliGiven(const cliParser *p, int option);

@@ -84,7 +84,6 @@ static void usage(FILE *f) {
         "flange_contact_shift is 'none -' when no flange contact occurs within --ymax-mm;\n"
         "dr_at_amplitude is interpolated linearly in the table.  Everything is computed\n"
         "before anything is printed: a failure prints only its error.\n");
-    cliPrintExitCodes(f);
 }
 
 /* Parses the options into o; returns -1 to go on, else the exit code. */
@@ -92,16 +91,12 @@ static int parse(int argc, char **argv, options *o) {
     *o = (options){"s1002", "60e1", "conicity.png", 1435, 1360, 40, 460,
                    3,       10,     0.05,           0.02, 0.1,  0,  0};
     cliParser p;
-    cliParserInit(&p, "conicity", kOptions, O_COUNT, argc, argv);
+    cliParserInit(&p, "conicity", usage, kOptions, O_COUNT, argc, argv);
     const char *v;
     int ok = 1;
     for (int k; ok && (k = cliParserNext(&p, &v)) != CLI_END;) {
+        if (k < 0) return cliExitCode(k); /* after --help, or a bad option */
         switch (k) {
-        case CLI_HELP:
-            usage(stdout);
-            return CLI_EXIT_OK;
-        case CLI_ERROR:
-            return CLI_EXIT_USAGE;
         case O_WHEEL:
             o->wheel = v;
             break;

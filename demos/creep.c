@@ -69,6 +69,8 @@ static const char *kHelp =
     "  creep --sweep xi --from 0 --to 0.01 --steps 40 --method all > curve.csv\n"
     "\n";
 
+static void usage(FILE *f) { fputs(kHelp, f); }
+
 /* ---- options ---- */
 
 enum {
@@ -179,18 +181,13 @@ static int checkCombinations(const cliParser *p, const opts *o, int method) {
 /* Parses the options into o; returns -1 to go on, else the exit code. */
 static int parseOptions(int argc, char **argv, opts *o) {
     cliParser p;
-    cliParserInit(&p, "creep", kOptions, O_COUNT, argc, argv);
+    cliParserInit(&p, "creep", usage, kOptions, O_COUNT, argc, argv);
     const char *v, *fromText = NULL, *toText = NULL;
     const double slip = CREEP_SLIP_MAX, spin = CREEP_SPIN_MAX;
     int method = 1, choice = 0, ok = 1;
     for (int k; ok && (k = cliParserNext(&p, &v)) != CLI_END;) {
+        if (k < 0) return cliExitCode(k); /* after --help, or a bad option */
         switch (k) {
-        case CLI_HELP:
-            fputs(kHelp, stdout);
-            cliPrintExitCodes(stdout);
-            return CLI_EXIT_OK;
-        case CLI_ERROR:
-            return CLI_EXIT_USAGE;
         case O_A_SEMI:
             ok = cliParseNumber(&p, k, v, WR_CREEP_SEMI_AXIS_MIN, CREEP_AXIS_MAX, CLI_CLOSED,
                                 &o->def.a);
