@@ -80,7 +80,8 @@ static void usage(FILE *f) {
                "                        uplift force of the EN 50318 pantograph)\n"
                "  --dt S                macro time step [s], [1e-5, 0.01] (default 0.001); the\n"
                "                        run takes 1 .. 1e8 steps\n"
-               "  --element-length M    target element length [m], (0, 10] (default 0.5)\n"
+               "  --element-length M    target element length [m], (0, 10] (default 0.5), at\n"
+               "                        most 1e6 elements per wire\n"
                "  --spans N             number of spans, 1..1000 (default 10)\n"
                "  --extra-spans N       further spans at each end, 0..100 (default 0)\n"
                "  --out DIR             output folder, must not exist (default: a new\n"
@@ -156,6 +157,10 @@ static int parseOptions(int argc, char **argv, Options *o) {
         return CLI_EXIT_USAGE;
     return -1;
 }
+
+/* Elements per wire: a program choice below the library's own guard against absurd meshes
+ * (2e6 per wire); 1e6 elements of 0.5 m are 500 km of line. */
+#define CATENARY_MAX_ELEMENTS 1e6
 
 /* --- output folder --------------------------------------------------------------------- */
 
@@ -442,8 +447,17 @@ int main(int argc, char **argv) {
     def.spanCount = opt.spans;
     def.extraSpans = opt.extraSpans;
     def.elementLength = opt.elementLength;
-    if (!opt.staticOnly) { /* the moving load's steps, over a line as long as its spans */
-        double lineLength = def.spanLength * (def.spanCount + 2 * def.extraSpans);
+    /* the run's size, checked before anything runs: a line as long as its spans */
+    double lineLength = def.spanLength * (def.spanCount + 2 * def.extraSpans);
+    if (lineLength / opt.elementLength > CATENARY_MAX_ELEMENTS) {
+        fprintf(stderr,
+                "catenary: --element-length %g over %.1f m (--spans %d, --extra-spans %d): "
+                "%.3g elements per wire, expected at most %g (see catenary --help)\n",
+                opt.elementLength, lineLength, opt.spans, opt.extraSpans,
+                lineLength / opt.elementLength, CATENARY_MAX_ELEMENTS);
+        return CLI_EXIT_USAGE;
+    }
+    if (!opt.staticOnly) { /* the moving load's steps */
         double steps = floor(lineLength / (opt.speedKmh / 3.6 * opt.dt));
         if (!(steps >= 1.0 && steps <= 1e8)) {
             fprintf(stderr,

@@ -178,6 +178,7 @@ range() {
     expect 2 "--extra-spans 101 is out of range" catenary --extra-spans 101
     expect 2 "--dt 1 is out of range, expected [1e-05, 0.01]" catenary --dt 1
     expect 2 "--speed 1e-06 --dt 1e-05" catenary --speed 1e-6 --dt 1e-5
+    expect 2 "--element-length 1e-06 over 600.0 m" catenary --static-only --element-length 1e-6
     expect 2 "--steps 0 is out of range" bench_catenary --steps 0
     expect 2 "--tol-residual 0 is out of range, expected (0, 1000]" bench_catenary \
         --tol-residual 0
