@@ -4,7 +4,9 @@
  * profile over the lateral shift, printed as CSV (rolling radius difference, contact
  * angles, contact positions, roll), and the equivalent conicity (EN 15302 via Klingel's
  * wavelength) at an amplitude.  Scalar results follow the table as "# name value unit"
- * lines.  With gnuplot on PATH it also writes a PNG of dr(y) and the contact positions.
+ * lines.  With --plot FILE.png (and gnuplot on PATH) it also writes a PNG of dr(y) and the
+ * contact positions, under a temporary name renamed to FILE.png when complete; an existing
+ * FILE.png is replaced only with --force.
  *
  *   conicity                                   S1002 on 60E1 1:40, 1435/1360, r0 = 460 mm
  *   conicity --wheel my.prw --rail my.prr --inclination 20 --amplitude-mm 4
@@ -15,6 +17,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "cli.h"
@@ -24,7 +27,7 @@
 typedef struct {
     const char *wheel, *rail, *plot;
     double gauge, flangeBack, incl, radius, amplitude, ymax, step, band, search; /* mm */
-    int noPlot, timing;
+    int force, timing;
 } options;
 
 enum {
@@ -40,7 +43,7 @@ enum {
     O_SEARCH_STEP,
     O_BAND,
     O_PLOT,
-    O_NO_PLOT,
+    O_FORCE,
     O_TIMING,
     O_COUNT
 };
@@ -48,7 +51,7 @@ static const cliOption kOptions[O_COUNT] = {
     {"wheel", 1},       {"rail", 1},           {"gauge-mm", 1},     {"flange-back-mm", 1},
     {"inclination", 1}, {"radius-mm", 1},      {"amplitude-mm", 1}, {"ymax-mm", 1},
     {"step-mm", 1},     {"search-step-mm", 1}, {"band-mm", 1},      {"plot", 1},
-    {"no-plot", 0},     {"timing", 0}};
+    {"force", 0},       {"timing", 0}};
 
 static void usage(FILE *f) {
     fprintf(
@@ -73,9 +76,9 @@ static void usage(FILE *f) {
         "  --step-mm MM             shift step of the table, mm, [0.001, 1] (0.05)\n"
         "  --search-step-mm MM      contact search grid along the wheel, mm, [0.01, 2] (0.1)\n"
         "  --band-mm MM             contact zone band, mm, [0.0001, 1] (0.02)\n"
-        "  --plot FILE.png          plot file (conicity.png); written only when gnuplot is on "
-        "PATH\n"
-        "  --no-plot                do not plot\n"
+        "  --plot FILE.png          also plot dr(y) and the contact positions into FILE.png\n"
+        "                           (needs gnuplot on PATH); FILE.png must not exist\n"
+        "  --force                  with --plot: replace an existing FILE.png\n"
         "  --timing                 also print the sweep time and the contact search and\n"
         "                           equilibrium solve times ('# ..._time' lines)\n"
         "  -h, --help               this text\n"
@@ -86,10 +89,22 @@ static void usage(FILE *f) {
         "before anything is printed: a failure prints only its error.\n");
 }
 
+static int onPath(const char *prog) {
+    const char *path = getenv("PATH");
+    char buf[4096];
+    while (path && *path) {
+        const char *c = strchr(path, ':');
+        size_t n = c ? (size_t)(c - path) : strlen(path);
+        snprintf(buf, sizeof buf, "%.*s/%s", (int)n, path, prog);
+        if (access(buf, X_OK) == 0) return 1;
+        path = c ? c + 1 : NULL;
+    }
+    return 0;
+}
+
 /* Parses the options into o; returns -1 to go on, else the exit code. */
 static int parse(int argc, char **argv, options *o) {
-    *o = (options){"s1002", "60e1", "conicity.png", 1435, 1360, 40, 460,
-                   3,       10,     0.05,           0.02, 0.1,  0,  0};
+    *o = (options){"s1002", "60e1", NULL, 1435, 1360, 40, 460, 3, 10, 0.05, 0.02, 0.1, 0, 0};
     cliParser p;
     cliParserInit(&p, "conicity", usage, kOptions, O_COUNT, argc, argv);
     const char *v;
@@ -138,16 +153,25 @@ static int parse(int argc, char **argv, options *o) {
         case O_BAND:
             ok = cliParseNumber(&p, k, v, 0.0001, 1, CLI_CLOSED, &o->band);
             break;
-        case O_NO_PLOT:
-            o->noPlot = 1;
+        case O_FORCE:
+            o->force = 1;
             break;
         case O_TIMING:
             o->timing = 1;
             break;
         }
     }
-    if (!ok || cliConflicts(&p, O_PLOT, O_NO_PLOT, "--plot names the plot --no-plot skips"))
+    if (!ok || cliRequires(&p, O_FORCE, O_PLOT, "it replaces an existing plot file"))
         return CLI_EXIT_USAGE;
+    struct stat st;
+    if (o->plot && strchr(o->plot, '\''))
+        return cliUsageError(&p, "--plot '%s': the name must not contain a quote (')", o->plot);
+    if (o->plot && lstat(o->plot, &st) == 0 && (!o->force || !S_ISREG(st.st_mode)))
+        return cliUsageError(&p, "--plot %s exists: %s", o->plot,
+                             S_ISREG(st.st_mode) ? "give a new name, or --force to replace it"
+                                                 : "it is not a file");
+    if (o->plot && !onPath("gnuplot"))
+        return cliUsageError(&p, "--plot %s: gnuplot is not on PATH", o->plot);
     /* the flange backs must sit inside the gauge with the treads on the rails: the check of
      * wrGeometryDef (geometry.c) in the options' terms, with its default taping offset */
     double taping = wrDefaultGeometryDef().tapingOffset * 1e3;
@@ -182,19 +206,6 @@ static wrProfile *profile(const char *name, wrProfileKind kind) {
     }
     if (st != WR_OK) fprintf(stderr, "conicity: %s\n", err);
     return p;
-}
-
-static int onPath(const char *prog) {
-    const char *path = getenv("PATH");
-    char buf[4096];
-    while (path && *path) {
-        const char *c = strchr(path, ':');
-        size_t n = c ? (size_t)(c - path) : strlen(path);
-        snprintf(buf, sizeof buf, "%.*s/%s", (int)n, path, prog);
-        if (access(buf, X_OK) == 0) return 1;
-        path = c ? c + 1 : NULL;
-    }
-    return 0;
 }
 
 int main(int argc, char **argv) {
@@ -335,11 +346,14 @@ int main(int argc, char **argv) {
         printf("# equilibrium_solve_time %.1f us\n", (cliNow() - t1) / 50 * 1e6);
     }
 
-    /* output: plot */
-    if (!o.noPlot && onPath("gnuplot")) {
+    /* output: plot, into a temporary file renamed when gnuplot succeeded */
+    if (o.plot) {
+        char tmp[4200];
+        snprintf(tmp, sizeof tmp, "%s.%ld.partial", o.plot, (long)getpid());
         char dat[] = "/tmp/conicity_XXXXXX";
         int fd = mkstemp(dat);
         FILE *f = fd >= 0 ? fdopen(fd, "w") : NULL;
+        int plotted = 0;
         if (f) {
             for (size_t i = 0; i < n; i++)
                 fprintf(f, "%g %g %g %g\n", rows[i].y * 1e3, rows[i].dr * 1e3, rows[i].sL * 1e3,
@@ -356,11 +370,17 @@ int main(int argc, char **argv) {
                         "set ylabel 'wheel profile coordinate [mm]'\nset title ''\n"
                         "plot '%s' u 1:3 w l t 'left wheel', '' u 1:4 w l t 'right wheel'\n"
                         "unset multiplot\n",
-                        o.plot, wrProfileGetName(wheel), wrProfileGetName(rail), lambda,
-                        o.amplitude, dat, dat);
-                if (pclose(g) == 0) printf("# plot %s -\n", o.plot);
+                        tmp, wrProfileGetName(wheel), wrProfileGetName(rail), lambda, o.amplitude,
+                        dat, dat);
+                plotted = pclose(g) == 0 && rename(tmp, o.plot) == 0;
+                if (plotted) printf("# plot %s -\n", o.plot);
             }
             remove(dat);
+        }
+        if (!plotted) {
+            fprintf(stderr, "conicity: --plot %s: gnuplot did not write the plot\n", o.plot);
+            remove(tmp);
+            rc = CLI_EXIT_FAILED;
         }
     }
 

@@ -3,7 +3,7 @@
 #   test_cli.sh BINDIR CLASS
 # BINDIR holds the five programs (build/demos); CLASS is one of the functions below
 # (help unknown missing_value repeated conflicts range underflow non_numeric out_exists
-# out_force out_default out_interrupt).  Every check asserts the exit code AND that stderr
+# out_force out_default out_interrupt plot_file).  Every check asserts the exit code AND that stderr
 # names the option (or, for the output folder, what is on disk afterwards).  The programs
 # run in a scratch folder, each under a time limit, so that a check that wrongly lets a
 # program run cannot write into the tree or hang the suite.
@@ -80,6 +80,7 @@ unknown() {
     # the names the tools had before the conventions
     expect 2 "unknown option --time" creep --time
     expect 2 "unknown option --no-timing" conicity --no-timing
+    expect 2 "unknown option --no-plot" conicity --no-plot
     expect 2 "unknown option --gauge (did you mean --gauge-mm?)" conicity --gauge 1435
     expect 2 "unknown option --amplitude (did you mean --amplitude-mm?)" conicity --amplitude 3
     # a switch followed by a word
@@ -99,8 +100,8 @@ missing_value() {
     expect 2 "option --a needs a value (got the option '--b')" creep --a --b 3e-3
     expect 2 "option --method needs a value" creep --method
     expect 2 "option --a needs a value, got ''" creep --a=
-    expect 2 "option --wheel needs a value (got the option '--no-plot')" conicity --wheel \
-        --no-plot
+    expect 2 "option --wheel needs a value (got the option '--timing')" conicity --wheel \
+        --timing
     expect 2 "option --static-only takes no value" catenary --static-only=1
     expect 2 "option --map takes no value" creep --map=yes
     # a negative number is a value, not an option
@@ -113,7 +114,7 @@ repeated() {
     expect 2 "option --steps is given twice" bench_catenary --steps 1 --steps 2
     expect 2 "option --a is given twice" creep --a 5e-3 --a 6e-3
     expect 2 "option --a is given twice" creep --a=5e-3 --a 5e-3
-    expect 2 "option --no-plot is given twice" conicity --no-plot --no-plot
+    expect 2 "option --timing is given twice" conicity --timing --timing
     expect 2 "option --gauge-mm is given twice" conicity --gauge-mm 1435 --gauge-mm 1435
     expect 2 "option --quick is given twice" bench_contact --quick --quick
 }
@@ -142,15 +143,14 @@ conflicts() {
         bench_catenary --refactor every-step --slow-iterations 3
     expect 2 "--slow-iterations and --refactor every-iteration cannot be used together" \
         bench_catenary --slow-iterations 3 --refactor every-iteration
-    expect 2 "--plot and --no-plot cannot be used together" conicity --plot a.png --no-plot
-    expect_quiet 2 "--flange-back-mm 1360 does not fit --gauge-mm 1000" conicity --no-plot \
-        --gauge-mm 1000
-    expect_quiet 2 "--flange-back-mm 1450 does not fit --gauge-mm 1435" conicity --no-plot \
+    expect 2 "--force needs --plot" conicity --force
+    expect_quiet 2 "--flange-back-mm 1360 does not fit --gauge-mm 1000" conicity --gauge-mm 1000
+    expect_quiet 2 "--flange-back-mm 1450 does not fit --gauge-mm 1435" conicity \
         --flange-back-mm 1450
     expect_quiet 2 "--amplitude-mm 10 is not below the table's last shift 10 mm" conicity \
-        --no-plot --amplitude-mm 10
+        --amplitude-mm 10
     expect_quiet 2 "--amplitude-mm 3 is not below the table's last shift 2.8 mm" conicity \
-        --no-plot --ymax-mm 3 --step-mm 0.7
+        --ymax-mm 3 --step-mm 0.7
     expect 2 "--force needs --out" catenary --force --static-only
     expect 2 "--speed and --static-only cannot be used together" catenary --static-only \
         --speed 300
@@ -310,9 +310,43 @@ out_interrupt() {
     [ "$(ls e)" = "droppers.csv" ] || fail "the interrupted --force run changed e: $(ls e)"
 }
 
+# conicity --plot: written under a temporary name, never over an existing file without
+# --force.  A stand-in gnuplot (it writes "PNG" into the file of `set output`, or fails)
+# makes the check independent of gnuplot being installed.
+plot_file() {
+    mkdir fakebin failbin
+    cat >fakebin/gnuplot <<'END'
+#!/bin/sh
+out=$(sed -n "s/^set output '\(.*\)'$/\1/p")
+echo PNG >"$out"
+END
+    cat >failbin/gnuplot <<'END'
+#!/bin/sh
+cat >/dev/null
+exit 1
+END
+    chmod +x fakebin/gnuplot failbin/gnuplot
+    PATH="$scratch/fakebin:$PATH" expect 0 "" conicity --plot p.png
+    [ "$(cat p.png 2>/dev/null)" = "PNG" ] || fail "conicity --plot p.png wrote no p.png"
+    PATH="$scratch/fakebin:$PATH" expect_quiet 2 "--plot p.png exists" conicity --plot p.png
+    echo "earlier" >p.png
+    PATH="$scratch/fakebin:$PATH" expect 0 "" conicity --plot p.png --force
+    [ "$(cat p.png)" = "PNG" ] || fail "conicity --plot p.png --force did not replace p.png"
+    PATH="$scratch/failbin:$PATH" expect 1 "--plot q.png: gnuplot did not write the plot" \
+        conicity --plot q.png
+    [ ! -e q.png ] || fail "a failed plot left q.png"
+    PATH="$scratch/fakebin:$PATH" expect_quiet 2 "--plot $scratch exists: it is not a file" conicity \
+        --plot "$scratch" --force
+    if ! PATH=/usr/bin:/bin command -v gnuplot >/dev/null; then
+        PATH=/usr/bin:/bin expect_quiet 2 "--plot r.png: gnuplot is not on PATH" conicity \
+            --plot r.png
+    fi
+    no_leftovers
+}
+
 case "$class" in
 help | unknown | missing_value | repeated | conflicts | range | underflow | non_numeric | \
-    out_exists | out_force | out_default | out_interrupt) "$class" ;;
+    out_exists | out_force | out_default | out_interrupt | plot_file) "$class" ;;
 *)
     echo "test_cli.sh: unknown class '$class'" >&2
     exit 2
