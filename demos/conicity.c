@@ -204,7 +204,9 @@ static wrProfile *profile(const char *name, wrProfileKind kind) {
         d.kind = kind;
         st = wrProfileLoad(name, &d, &p, err);
     }
-    if (st != WR_OK) fprintf(stderr, "conicity: %s\n", err);
+    if (st != WR_OK)
+        fprintf(stderr, "conicity: --%s %s: %s\n", kind == WR_PROFILE_WHEEL ? "wheel" : "rail",
+                name, err);
     return p;
 }
 

@@ -216,6 +216,9 @@ non_numeric() {
     expect 2 "--refactor 'never' is not one of every-iteration, every-step, when-slow" \
         bench_catenary --refactor never
     expect 2 "--gauge-mm '1435mm' is not a number" conicity --gauge-mm 1435mm
+    # a file that is not there is bad input too, named by its option
+    expect_quiet 2 "--wheel $scratch/none.prw: " conicity --wheel "$scratch/none.prw"
+    expect_quiet 2 "--rail $scratch/none.prr: " conicity --rail "$scratch/none.prr"
 }
 
 # the droppers.csv of a --static-only run in folder $1 (exit code checked)
@@ -255,7 +258,7 @@ out_force() {
     cp a/droppers.csv fresh.csv
     echo "marker of the earlier run" >>a/droppers.csv
     static_run "$scratch/a" --force
-    cmp -s a/droppers.csv fresh.csv || fail "--force did not replace a/droppers.csv by the new run's"
+    cmp -s a/droppers.csv fresh.csv || fail "--force did not replace a/droppers.csv by the new one"
     [ "$(ls a)" = "droppers.csv" ] || fail "a holds more than one run's files: $(ls a)"
     no_leftovers
 }
@@ -282,8 +285,8 @@ interrupt() {
     shift 3
     checks=$((checks + 1))
     "$bin/catenary" --out "$dir" "$@" >/dev/null 2>"$scratch/int.err" &
-    local pid=$! k
-    for k in $(seq 1 400); do # up to 20 s for the moving load to start writing
+    local pid=$! _
+    for _ in $(seq 1 400); do # up to 20 s for the moving load to start writing
         compgen -G "$dir.*.partial/uplift.csv" >/dev/null && break
         sleep 0.05
     done
@@ -335,8 +338,8 @@ END
     PATH="$scratch/failbin:$PATH" expect 1 "--plot q.png: gnuplot did not write the plot" \
         conicity --plot q.png
     [ ! -e q.png ] || fail "a failed plot left q.png"
-    PATH="$scratch/fakebin:$PATH" expect_quiet 2 "--plot $scratch exists: it is not a file" conicity \
-        --plot "$scratch" --force
+    PATH="$scratch/fakebin:$PATH" expect_quiet 2 "--plot $scratch exists: it is not a file" \
+        conicity --plot "$scratch" --force
     if ! PATH=/usr/bin:/bin command -v gnuplot >/dev/null; then
         PATH=/usr/bin:/bin expect_quiet 2 "--plot r.png: gnuplot is not on PATH" conicity \
             --plot r.png
