@@ -231,6 +231,11 @@ static int makeDirs(const char *path) {
 /* 1 when path is a folder holding nothing but catenary's files, so that --force may
  * replace it; else 0 with the reason in why. */
 static int isRunFolder(const char *path, char *why, size_t whySize) {
+    struct stat st;
+    if (lstat(path, &st) != 0 || !S_ISDIR(st.st_mode)) { /* a link is not replaced either */
+        snprintf(why, whySize, "it is not a folder");
+        return 0;
+    }
     DIR *d = opendir(path);
     if (!d) {
         snprintf(why, whySize, "it is not a readable folder (%s)", strerror(errno));

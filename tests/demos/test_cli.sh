@@ -247,8 +247,13 @@ out_exists() {
         --out "$scratch/run1" --force
     [ -e run1/notes.txt ] || fail "--force removed a folder with a foreign file"
     touch plainfile
-    expect 2 "--out $scratch/plainfile --force: cannot replace it" catenary --static-only \
-        --out "$scratch/plainfile" --force
+    expect 2 "--out $scratch/plainfile --force: cannot replace it: it is not a folder" \
+        catenary --static-only --out "$scratch/plainfile" --force
+    mkdir linked
+    ln -s linked link
+    expect 2 "--out $scratch/link --force: cannot replace it: it is not a folder" catenary \
+        --static-only --out "$scratch/link" --force
+    [ -L link ] || fail "--force replaced a symbolic link"
     no_leftovers
 }
 
