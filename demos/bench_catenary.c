@@ -102,7 +102,7 @@ int main(int argc, char **argv) {
     double tForm = cliNow() - t0;
     if (s != ANCF_OK) {
         fprintf(stderr, "bench_catenary: %s: %s\n", ancfStatusName(s), err);
-        return CLI_EXIT_FAILED;
+        return 1;
     }
     ancfMesh *m = ancfCatenaryMesh(cat);
     int cw = ancfCatenaryContactWire(cat);
@@ -115,7 +115,7 @@ int main(int argc, char **argv) {
         free(wall);
         ancfDynamicsDestroy(dyn);
         ancfCatenaryDestroy(cat);
-        return CLI_EXIT_FAILED;
+        return 1;
     }
 
     long iters = 0, facts = 0;

@@ -253,7 +253,7 @@ int main(int argc, char **argv) {
     creepCtx ref = {spinCaseDef(&refSpec), spinCaseCreepage(), {0, 0, 0, 0}};
     if (wrCreepForces(&ref.def, &ref.c, &ref.r, NULL, 0, err) != WR_OK) {
         fprintf(stderr, "bench_contact: reference FASTSIM failed: %s\n", err);
-        return CLI_EXIT_FAILED;
+        return 1;
     }
     double muN = ref.def.mu * ref.def.N;
     printf("spin-heavy case: a = 8 mm, b = 4 mm, N = 100 kN, mu = 0.3, xi = 0, eta = 1e-3, phi = "
@@ -265,7 +265,7 @@ int main(int argc, char **argv) {
         creepCtx k = {spinCaseDef(&kMethods[m]), spinCaseCreepage(), {0, 0, 0, 0}};
         if (wrCreepForces(&k.def, &k.c, &k.r, NULL, 0, err) != WR_OK) {
             fprintf(stderr, "bench_contact: %s failed: %s\n", kMethods[m].name, err);
-            return CLI_EXIT_FAILED;
+            return 1;
         }
         errF[m] = hypot(k.r.Fx - ref.r.Fx, k.r.Fy - ref.r.Fy) / muN;
         errM[m] = (k.r.Mz - ref.r.Mz) / fabs(ref.r.Mz);
@@ -277,13 +277,13 @@ int main(int argc, char **argv) {
     wrProfile *wheel = NULL, *rail = NULL;
     if (setupChain(&chain, &wheel, &rail, err)) {
         fprintf(stderr, "bench_contact: contact scenario setup failed: %s\n", err);
-        return CLI_EXIT_FAILED;
+        return 1;
     }
     const wrContactPoint *cp = &chain.set.pt[chain.set.main];
     chain.creep = wrDefaultCreepDef();
     if (chainAfterSearch(&chain)) {
         fprintf(stderr, "bench_contact: the contact chain failed on the scenario\n");
-        return CLI_EXIT_FAILED;
+        return 1;
     }
     printf("\ntread scenario: S1002 on 60E1 1:40, left wheel, shift %.0f mm, yaw %.0f mrad, "
            "%.0f km/h:\n  %d contact point(s); main: contact angle %.4f rad, r = %.5f m, "
@@ -312,7 +312,7 @@ int main(int argc, char **argv) {
         usChain[m] = medianMicros(runChain, &chain);
         if (usNo < 0 || usChain[m] < 0) {
             fprintf(stderr, "bench_contact: %s failed in the chain\n", kMethods[m].name);
-            return CLI_EXIT_FAILED;
+            return 1;
         }
         double fracNo = usNo * 1e-6 * evals / simTime, frac = usChain[m] * 1e-6 * evals / simTime;
         printf("%-15s %9.3f %9.3f %9.1f %9.3f %9.1f %9.4f %+9.4f\n", kMethods[m].name, usCreep[m],

@@ -233,12 +233,11 @@ int main(int argc, char **argv) {
     def.contactBand = o.band * 1e-3;
     char err[WR_ERR_MAX] = "";
     wrWheelset *ws = NULL;
-    wrStatus st = wrWheelsetCreate(&def, wheel, wheel, rail, rail, &ws, err);
-    if (st != WR_OK) { /* the options are checked: a bad def here comes from the profiles */
+    if (wrWheelsetCreate(&def, wheel, wheel, rail, rail, &ws, err) != WR_OK) {
         fprintf(stderr, "conicity: %s\n", err);
         wrProfileDestroy(wheel);
         wrProfileDestroy(rail);
-        return st == WR_EINVAL ? CLI_EXIT_USAGE : CLI_EXIT_FAILED;
+        return 1; /* the options are checked: what fails here is the profiles' geometry */
     }
 
     /* sweep: from 0 outward on each side so that each solution starts from its neighbour */
@@ -247,9 +246,10 @@ int main(int argc, char **argv) {
     wrGeometryRow *rows = malloc(n * sizeof *rows);
     double *yneg = malloc((half + 1) * sizeof *yneg);
     wrGeometryRow *rneg = malloc((half + 1) * sizeof *rneg);
+    wrStatus st = WR_OK;
     if (!y || !dr || !rows || !yneg || !rneg) {
         fprintf(stderr, "conicity: out of memory\n");
-        rc = CLI_EXIT_FAILED;
+        rc = 1;
         goto shutdown;
     }
     for (size_t i = 0; i < n; i++)
@@ -260,7 +260,7 @@ int main(int argc, char **argv) {
     if (wrWheelsetGeometryFunctions(ws, y + half, half + 1, rows + half, err) != WR_OK ||
         wrWheelsetGeometryFunctions(ws, yneg, half + 1, rneg, err) != WR_OK) {
         fprintf(stderr, "conicity: %s\n", err);
-        rc = CLI_EXIT_FAILED;
+        rc = 1;
         goto shutdown;
     }
     for (size_t k = 1; k <= half; k++)
