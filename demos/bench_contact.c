@@ -178,8 +178,7 @@ static int chainAfterSearch(chainCtx *k) {
 
 static int runChain(void *p) {
     chainCtx *k = p;
-    if (k->withSearch && wrWheelRailContact(k->wr, &k->pose, &k->set, NULL, 0) != WR_OK)
-        return 1;
+    if (k->withSearch && wrWheelRailContact(k->wr, &k->pose, &k->set, NULL, 0) != WR_OK) return 1;
     return chainAfterSearch(k);
 }
 
@@ -338,9 +337,9 @@ int main(int argc, char **argv) {
             sw.z -= set.minGap + (pressed ? 1e-4 : 0.0);
             ok = ok && wrWheelRailContact(chain.wr, &sw, &set, err, sizeof err) == WR_OK;
             const wrContactPoint *q = &set.pt[set.main];
-            printf(" %s", !ok ? "err"
-                              : (q->wheelProfileCurvature + q->railProfileCurvature > 0.0 ? "+"
-                                                                                           : "-"));
+            printf(" %s",
+                   !ok ? "err"
+                       : (q->wheelProfileCurvature + q->railProfileCurvature > 0.0 ? "+" : "-"));
         }
         printf("\n");
     }

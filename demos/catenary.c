@@ -624,7 +624,8 @@ int main(int argc, char **argv) {
         ancfPointLoad load;
         double x = v * (k + 0.5) * opt.dt;
         load.p.wire = cw;
-        if (ancfWireLocateX(m, cw, x, &load.p.s, NULL, 0) != ANCF_OK) break; /* past the wire's end */
+        if (ancfWireLocateX(m, cw, x, &load.p.s, NULL, 0) != ANCF_OK)
+            break; /* past the wire's end */
         load.fx = 0.0;
         load.fz = opt.load;
         ancfStepReport sr;

@@ -261,7 +261,8 @@ int main(int argc, char **argv) {
     for (size_t k = 0; k <= half; k++)
         yneg[k] = -y[half + k];
     double t0 = cliNow();
-    if (wrWheelsetGeometryFunctions(ws, y + half, half + 1, rows + half, err, sizeof err) != WR_OK ||
+    if (wrWheelsetGeometryFunctions(ws, y + half, half + 1, rows + half, err, sizeof err) !=
+            WR_OK ||
         wrWheelsetGeometryFunctions(ws, yneg, half + 1, rneg, err, sizeof err) != WR_OK) {
         fprintf(stderr, "conicity: %s\n", err);
         rc = 1;
@@ -363,8 +364,8 @@ int main(int argc, char **argv) {
         int plotted = 0;
         if (f) {
             for (size_t i = 0; i < n; i++)
-                fprintf(f, "%g %g %g %g\n", rows[i].y * 1e3, rows[i].dr * 1e3, rows[i].wheelSL * 1e3,
-                        rows[i].wheelSR * 1e3);
+                fprintf(f, "%g %g %g %g\n", rows[i].y * 1e3, rows[i].dr * 1e3,
+                        rows[i].wheelSL * 1e3, rows[i].wheelSR * 1e3);
             fclose(f);
             FILE *g = popen("gnuplot", "w");
             if (g) {

@@ -310,7 +310,8 @@ static int evaluate(const opts *o, wrCreepMethod m, wrCreepage c, wrCreepResult 
     char err[WR_ERR_MAX];
     wrCreepDef d = o->def;
     d.method = m;
-    wrStatus st = wrCreepForces(&d, &c, r, m == WR_CREEP_FASTSIM ? map : NULL, mapSize, err, sizeof err);
+    wrStatus st =
+        wrCreepForces(&d, &c, r, m == WR_CREEP_FASTSIM ? map : NULL, mapSize, err, sizeof err);
     if (st != WR_OK) {
         fprintf(stderr, "creep: %s: %s\n", wrStatusName(st), err);
         return 1;

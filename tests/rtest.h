@@ -25,51 +25,56 @@ static int rt_argc_ = 0;
 static char **rt_argv_ = NULL;
 
 /* Fails when cond is false. */
-#define RT_CHECK(cond)                                                                    \
-    do {                                                                                  \
-        rt_checks_++;                                                                     \
-        if (!(cond)) {                                                                    \
-            rt_failures_++;                                                               \
-            fprintf(stderr, "%s:%d: FAILED: %s\n", __FILE__, __LINE__, #cond);            \
-        }                                                                                 \
+#define RT_CHECK(cond)                                                                             \
+    do {                                                                                           \
+        rt_checks_++;                                                                              \
+        if (!(cond)) {                                                                             \
+            rt_failures_++;                                                                        \
+            fprintf(stderr, "%s:%d: FAILED: %s\n", __FILE__, __LINE__, #cond);                     \
+        }                                                                                          \
     } while (0)
 
 /* Fails when |got - want| > tol (absolute); prints both values. */
-#define RT_NEAR(got, want, tol)                                                           \
-    do {                                                                                  \
-        double rt_g_ = (double)(got), rt_w_ = (double)(want), rt_t_ = (double)(tol);      \
-        rt_checks_++;                                                                     \
-        if (!(fabs(rt_g_ - rt_w_) <= rt_t_)) {                                            \
-            rt_failures_++;                                                               \
-            fprintf(stderr, "%s:%d: FAILED: %s = %.12g, want %.12g +- %.3g (off by %.3g)\n", \
-                    __FILE__, __LINE__, #got, rt_g_, rt_w_, rt_t_, rt_g_ - rt_w_);        \
-        }                                                                                 \
+#define RT_NEAR(got, want, tol)                                                                    \
+    do {                                                                                           \
+        double rt_g_ = (double)(got), rt_w_ = (double)(want), rt_t_ = (double)(tol);               \
+        rt_checks_++;                                                                              \
+        if (!(fabs(rt_g_ - rt_w_) <= rt_t_)) {                                                     \
+            rt_failures_++;                                                                        \
+            fprintf(stderr, "%s:%d: FAILED: %s = %.12g, want %.12g +- %.3g (off by %.3g)\n",       \
+                    __FILE__, __LINE__, #got, rt_g_, rt_w_, rt_t_, rt_g_ - rt_w_);                 \
+        }                                                                                          \
     } while (0)
 
 /* Fails when |got - want| > rel * |want| (relative). */
-#define RT_REL(got, want, rel)                                                            \
-    do {                                                                                  \
-        double rt_g_ = (double)(got), rt_w_ = (double)(want), rt_r_ = (double)(rel);      \
-        rt_checks_++;                                                                     \
-        if (!(fabs(rt_g_ - rt_w_) <= rt_r_ * fabs(rt_w_))) {                              \
-            rt_failures_++;                                                               \
-            fprintf(stderr, "%s:%d: FAILED: %s = %.12g, want %.12g within %.3g relative (is %.3g)\n", \
-                    __FILE__, __LINE__, #got, rt_g_, rt_w_, rt_r_,                        \
-                    rt_w_ != 0.0 ? (rt_g_ - rt_w_) / fabs(rt_w_) : rt_g_);               \
-        }                                                                                 \
+#define RT_REL(got, want, rel)                                                                     \
+    do {                                                                                           \
+        double rt_g_ = (double)(got), rt_w_ = (double)(want), rt_r_ = (double)(rel);               \
+        rt_checks_++;                                                                              \
+        if (!(fabs(rt_g_ - rt_w_) <= rt_r_ * fabs(rt_w_))) {                                       \
+            rt_failures_++;                                                                        \
+            fprintf(stderr,                                                                        \
+                    "%s:%d: FAILED: %s = %.12g, want %.12g within %.3g relative (is %.3g)\n",      \
+                    __FILE__, __LINE__, #got, rt_g_, rt_w_, rt_r_,                                 \
+                    rt_w_ != 0.0 ? (rt_g_ - rt_w_) / fabs(rt_w_) : rt_g_);                         \
+        }                                                                                          \
     } while (0)
 
 /* Runs a test function unless a filter was given on the command line that it does not match. */
-#define RT_RUN(fn)                                                                        \
-    do {                                                                                  \
-        if (rt_argc_ == 0) { rt_argc_ = argc; rt_argv_ = argv; rt_filter_ = argc > 1 ? argv[1] : NULL; } \
-        if (!rt_filter_ || strstr(#fn, rt_filter_)) {                                     \
-            int rt_before_ = rt_failures_;                                                \
-            rt_tests_++;                                                                  \
-            fn();                                                                         \
-            printf("%-48s %s\n", #fn, rt_failures_ == rt_before_ ? "ok" : "FAILED");      \
-            fflush(stdout);                                                               \
-        }                                                                                 \
+#define RT_RUN(fn)                                                                                 \
+    do {                                                                                           \
+        if (rt_argc_ == 0) {                                                                       \
+            rt_argc_ = argc;                                                                       \
+            rt_argv_ = argv;                                                                       \
+            rt_filter_ = argc > 1 ? argv[1] : NULL;                                                \
+        }                                                                                          \
+        if (!rt_filter_ || strstr(#fn, rt_filter_)) {                                              \
+            int rt_before_ = rt_failures_;                                                         \
+            rt_tests_++;                                                                           \
+            fn();                                                                                  \
+            printf("%-48s %s\n", #fn, rt_failures_ == rt_before_ ? "ok" : "FAILED");               \
+            fflush(stdout);                                                                        \
+        }                                                                                          \
     } while (0)
 
 static inline int rtFinish(void) {
