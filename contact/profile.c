@@ -213,9 +213,9 @@ wrStatus wrProfileCreate60E1(wrProfile **out, char *err, size_t errSize) {
     return WR_OK;
 }
 
-wrStatus wrProfileCreateFromPoints(wrProfileKind kind, const double *y, const double *z, size_t n,
-                                   const wrProfileSplineDef *def, wrProfile **out, char *err,
-                                   size_t errSize) {
+wrStatus wrProfileCreateFromPoints(const wrProfileSplineDef *def, wrProfileKind kind,
+                                   const double *y, const double *z, size_t n, wrProfile **out,
+                                   char *err, size_t errSize) {
     if (!out || !y || !z) {
         wr_set_error(err, errSize, "wrProfileCreateFromPoints: y, z or out is NULL");
         return WR_EINVAL;

@@ -503,7 +503,7 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
     wrProfileSplineDef sd = d.spline;
     if (h.distMin * toM > sd.minSpacing) sd.minSpacing = h.distMin * toM;
     char sub[WR_ERR_MAX];
-    st = wrProfileCreateFromPoints(kind, pts.y, pts.z, pts.n, &sd, out, sub, sizeof sub);
+    st = wrProfileCreateFromPoints(&sd, kind, pts.y, pts.z, pts.n, out, sub, sizeof sub);
     if (st != WR_OK) {
         wr_set_error(err, errSize, "%s: %s", path, sub);
         goto done;

@@ -82,9 +82,9 @@ wrProfileSplineDef wrDefaultProfileSplineDef(void);
  * descending; descending data are reversed).  def is made by wrDefaultProfileSplineDef.
  * Errors: WR_EINVAL for a bad def or kind, n < 4, a non-finite value or non-monotonic y (the
  * message names the index). */
-wrStatus wrProfileCreateFromPoints(wrProfileKind kind, const double *y, const double *z, size_t n,
-                                   const wrProfileSplineDef *def, wrProfile **out, char *err,
-                                   size_t errSize);
+wrStatus wrProfileCreateFromPoints(const wrProfileSplineDef *def, wrProfileKind kind,
+                                   const double *y, const double *z, size_t n, wrProfile **out,
+                                   char *err, size_t errSize);
 
 /* Plausible size of a loaded profile (wrProfileLoad, after the unit conversion), m: the
  * lateral extent of a wheel or rail profile and the height range (max z - min z).  A wheel

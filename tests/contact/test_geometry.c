@@ -586,7 +586,7 @@ static void test_many_zones(void) {
     char err[WR_ERR_MAX] = "";
     wrProfile *wheel = NULL;
     wrProfileSplineDef sd = wrDefaultProfileSplineDef();
-    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_WHEEL, ys, zs, NP, &sd, &wheel, err,
+    RT_CHECK(wrProfileCreateFromPoints(&sd, WR_PROFILE_WHEEL, ys, zs, NP, &wheel, err,
                                        sizeof err) == WR_OK);
     if (!wheel) {
         fprintf(stderr, "%s\n", err);

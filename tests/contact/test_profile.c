@@ -236,7 +236,7 @@ static void test_spline_circle(void) {
     wrProfile *p = NULL;
     char err[WR_ERR_MAX];
     wrProfileSplineDef sd = wrDefaultProfileSplineDef();
-    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_RAIL, y, z, N, &sd, &p, err, sizeof err) ==
+    RT_CHECK(wrProfileCreateFromPoints(&sd, WR_PROFILE_RAIL, y, z, N, &p, err, sizeof err) ==
              WR_OK);
     if (!p) return;
     for (double t = -0.010; t <= 0.010; t += 0.00037) {
@@ -263,38 +263,38 @@ static void test_points_bad_input(void) {
     char err[WR_ERR_MAX] = "";
     wrProfileSplineDef sd = wrDefaultProfileSplineDef();
     /* no def: refused, naming the def type */
-    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_RAIL, y, z, 5, NULL, &p, err, sizeof err) ==
+    RT_CHECK(wrProfileCreateFromPoints(NULL, WR_PROFILE_RAIL, y, z, 5, &p, err, sizeof err) ==
                  WR_EINVAL &&
              !p && strstr(err, "wrProfileSplineDef") != NULL);
-    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_RAIL, y, z, 3, &sd, &p, err, sizeof err) ==
+    RT_CHECK(wrProfileCreateFromPoints(&sd, WR_PROFILE_RAIL, y, z, 3, &p, err, sizeof err) ==
                  WR_EINVAL &&
              !p);
-    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_RAIL, y, z, 5, &sd, &p, err, sizeof err) ==
+    RT_CHECK(wrProfileCreateFromPoints(&sd, WR_PROFILE_RAIL, y, z, 5, &p, err, sizeof err) ==
                  WR_EINVAL &&
              !p);
     RT_CHECK(strstr(err, "point 3") != NULL);
     y[3] = 3e-3;
     z[2] = NAN;
-    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_RAIL, y, z, 5, &sd, &p, err, sizeof err) ==
+    RT_CHECK(wrProfileCreateFromPoints(&sd, WR_PROFILE_RAIL, y, z, 5, &p, err, sizeof err) ==
                  WR_EINVAL &&
              !p);
     RT_CHECK(strstr(err, "point 2") != NULL);
     z[2] = 0;
-    RT_CHECK(wrProfileCreateFromPoints((wrProfileKind)7, y, z, 5, &sd, &p, err, sizeof err) ==
+    RT_CHECK(wrProfileCreateFromPoints(&sd, (wrProfileKind)7, y, z, 5, &p, err, sizeof err) ==
                  WR_EINVAL &&
              !p);
     wrProfileSplineDef d = {1e-5, 0};
-    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_RAIL, y, z, 5, &d, &p, err, sizeof err) ==
+    RT_CHECK(wrProfileCreateFromPoints(&d, WR_PROFILE_RAIL, y, z, 5, &p, err, sizeof err) ==
                  WR_EINVAL &&
              !p);
     RT_CHECK(strstr(err, "was not made by wrDefaultProfileSplineDef()") != NULL);
     d = wrDefaultProfileSplineDef();
     d.minSpacing = -1;
-    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_RAIL, y, z, 5, &d, &p, err, sizeof err) ==
+    RT_CHECK(wrProfileCreateFromPoints(&d, WR_PROFILE_RAIL, y, z, 5, &p, err, sizeof err) ==
                  WR_EINVAL &&
              !p);
     RT_CHECK(strstr(err, "minSpacing") != NULL);
-    RT_CHECK(wrProfileCreateFromPoints(WR_PROFILE_WHEEL, y, z, 5, &sd, &p, err, sizeof err) ==
+    RT_CHECK(wrProfileCreateFromPoints(&sd, WR_PROFILE_WHEEL, y, z, 5, &p, err, sizeof err) ==
                  WR_OK &&
              p);
     wrProfileDestroy(p);
