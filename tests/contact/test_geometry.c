@@ -20,6 +20,17 @@ static int railHeight(const wrWheelRail *wr, double railY, double *z) {
     return h.inside;
 }
 
+/* Tests fail on a warning they do not expect (CONTRIBUTING.md): none of these scenarios
+ * drops a contact zone or leaves the second-order yaw range. */
+static void checkNoWarnings(const wrWheelRail *wr, const wrWheelset *ws) {
+    for (int w = 0; w < WR_WARN_COUNT; w++) {
+        long n = wr ? wrWheelRailWarningCount(wr, (wrWarning)w)
+                    : wrWheelsetWarningCount(ws, (wrWarning)w);
+        if (n != 0) fprintf(stderr, "unexpected warning %s x %ld\n", wrWarningName(w), n);
+        RT_CHECK(n == 0);
+    }
+}
+
 static wrWheelset *standardWheelset(double band) {
     wrGeometryDef d = wrDefaultGeometryDef();
     d.contactBand = band;
@@ -77,6 +88,7 @@ static void test_symmetry(void) {
         RT_NEAR(r[i].wheelSL, r[i + 1].wheelSR, 1e-7);
         RT_CHECK(r[i].dr > 0);
     }
+    checkNoWarnings(NULL, ws);
     wrWheelsetDestroy(ws);
 }
 
@@ -133,6 +145,7 @@ static void test_dr_and_flange(void) {
                q->wheelSL * 1e3, q->nL);
     }
     free(r);
+    checkNoWarnings(NULL, ws);
     wrWheelsetDestroy(ws);
 }
 
@@ -169,6 +182,7 @@ static void test_equivalent_conicity_s1002_uic60(void) {
     /* tighter: the reference note's expectation for new S1002 on 60E1 1:40 (wheel_rail.md,
        "Expected contact geometry": about 0.15 .. 0.25) */
     RT_CHECK(lam >= 0.15 && lam <= 0.25);
+    checkNoWarnings(NULL, ws);
     wrWheelsetDestroy(ws);
 }
 
@@ -256,6 +270,7 @@ static void sweep(double band, double y0, double h, int n, double *maxStep, doub
         prev = s;
     }
     *range = hi - lo;
+    checkNoWarnings(NULL, ws);
     wrWheelsetDestroy(ws);
 }
 
@@ -368,7 +383,9 @@ static void test_single_wheel(void) {
     pose.yaw = 0.5;
     RT_CHECK(wrWheelRailContact(wr, &pose, &Yp, err, sizeof err) == WR_EINVAL);
     RT_CHECK(strstr(err, "yaw") != NULL);
+    checkNoWarnings(wr, NULL);
     wrWheelRailDestroy(wr);
+    checkNoWarnings(NULL, ws);
     wrWheelsetDestroy(ws);
 }
 
@@ -487,6 +504,7 @@ static void test_yaw_brute_force(void) {
     printf("  centroid - minimum along the wheel: %.4f mm at yaw 0, %.4f mm at yaw 0.02\n",
            offs[0] * 1e3, offs[1] * 1e3);
     RT_NEAR(offs[1], offs[0], 5e-6);
+    checkNoWarnings(wr, NULL);
     wrWheelRailDestroy(wr);
 }
 
@@ -525,7 +543,9 @@ static void test_coarse_equals_full(void) {
                 }
             }
         }
+        checkNoWarnings(a, NULL);
         wrWheelRailDestroy(a);
+        checkNoWarnings(b, NULL);
         wrWheelRailDestroy(b);
     }
     printf("  %d poses, %d differ between the coarse-to-fine and the full grid\n", cases, mismatch);
@@ -559,6 +579,7 @@ static void test_two_points(void) {
         }
     }
     RT_CHECK(found);
+    checkNoWarnings(NULL, ws);
     wrWheelsetDestroy(ws);
 }
 
