@@ -44,8 +44,8 @@
 #include "wr_internal.h"
 #include "wr_track.h"
 
-#define IRR_DEF_MAGIC 0x49525231  /* "IRR1" */
-#define IRR_LOAD_MAGIC 0x4952524c /* "IRRL" */
+#define WR_IRREGULARITY_DEF_MAGIC 0x49525231      /* "IRR1" */
+#define WR_IRREGULARITY_LOAD_DEF_MAGIC 0x4952524c /* "IRRL" */
 #define IRR_MAX_SAMPLES 200000000 /* 20 000 km at 0.1 m: beyond this the def is a mistake */
 #define IRR_LINE_MAX 4096
 
@@ -131,14 +131,14 @@ wrIrregularityDef wrDefaultIrregularityDef(void) {
     d.length = 1000.0; /* modelling choice: longer than any run of the demos' scenarios */
     d.dx = 0.1;        /* lambdaMin/10: spline amplitude error < 0.2 % at 1 m */
     d.seed = 1;
-    d.cookie = IRR_DEF_MAGIC;
+    d.cookie = WR_IRREGULARITY_DEF_MAGIC;
     return d;
 }
 
 wrIrregularityLoadDef wrDefaultIrregularityLoadDef(void) {
     wrIrregularityLoadDef d;
     d.unitScale = 0.0;
-    d.cookie = IRR_LOAD_MAGIC;
+    d.cookie = WR_IRREGULARITY_LOAD_DEF_MAGIC;
     return d;
 }
 
@@ -338,7 +338,7 @@ static long smooth235(long n) {
 }
 
 static wrStatus checkDef(const wrIrregularityDef *d, char *err, size_t errSize) {
-    if (!wr_check_cookie(d ? &d->cookie : NULL, IRR_DEF_MAGIC, "wrIrregularityDef",
+    if (!wr_check_cookie(d ? &d->cookie : NULL, WR_IRREGULARITY_DEF_MAGIC, "wrIrregularityDef",
                          "wrDefaultIrregularityDef", err, errSize))
         return WR_EINVAL;
     if (d->spectrum < WR_SPECTRUM_GERMAN_LOW || d->spectrum > WR_SPECTRUM_CUSTOM) {
@@ -532,8 +532,8 @@ wrStatus wrIrregularityLoad(const char *path, const wrIrregularityLoadDef *def,
         return WR_EINVAL;
     }
     *out = NULL;
-    if (!wr_check_cookie(def ? &def->cookie : NULL, IRR_LOAD_MAGIC, "wrIrregularityLoadDef",
-                         "wrDefaultIrregularityLoadDef", err, errSize) ||
+    if (!wr_check_cookie(def ? &def->cookie : NULL, WR_IRREGULARITY_LOAD_DEF_MAGIC,
+                         "wrIrregularityLoadDef", "wrDefaultIrregularityLoadDef", err, errSize) ||
         !wr_check_range("wrIrregularityLoadDef.unitScale (0: from the file)", def->unitScale, 0.0,
                         WR_CLOSED, INFINITY, WR_OPEN, err, errSize))
         return WR_EINVAL;

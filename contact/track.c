@@ -20,10 +20,9 @@
 #include "wr_profile.h"
 #include "wr_track.h"
 
-#define TRACK_DEF_MAGIC 0x54524b31 /* "TRK1" */
-#define WR_GAUGE_OFFSET_STEP                                                                       \
-    5e-5 /* sampling of wrRailGaugeOffset, m (the default                                          \
-            wrGeometryDef.railSampleStep) */
+#define WR_TRACK_DEF_MAGIC 0x54524b31 /* "TRK1" */
+/* Sampling step of wrRailGaugeOffset, m (the default wrGeometryDef.railSampleStep). */
+#define WR_GAUGE_OFFSET_STEP 5e-5
 
 struct wrTrack {
     wrTrackDef def;
@@ -38,7 +37,7 @@ wrTrackDef wrDefaultTrackDef(void) {
     d.railInclination = atan(1.0 / 40.0); /* 1:40 (wheel_rail.md, European track) */
     d.gaugeDepth = 0.014;                 /* EN 13848-1 */
     d.irregularity = NULL;
-    d.cookie = TRACK_DEF_MAGIC;
+    d.cookie = WR_TRACK_DEF_MAGIC;
     return d;
 }
 
@@ -48,7 +47,7 @@ wrStatus wrTrackCreate(const wrTrackDef *def, wrTrack **out, char *err, size_t e
         return WR_EINVAL;
     }
     *out = NULL;
-    if (!wr_check_cookie(def ? &def->cookie : NULL, TRACK_DEF_MAGIC, "wrTrackDef",
+    if (!wr_check_cookie(def ? &def->cookie : NULL, WR_TRACK_DEF_MAGIC, "wrTrackDef",
                          "wrDefaultTrackDef", err, errSize))
         return WR_EINVAL;
     if (def->alignment != WR_ALIGNMENT_STRAIGHT) {

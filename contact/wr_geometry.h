@@ -39,13 +39,11 @@
 extern "C" {
 #endif
 
-#define WR_MAX_CONTACTS                                                                            \
-    4 /* contact points per wheel (more zones: the lowest gaps are kept,                           \
-         WR_WARN_ZONES_DROPPED) */
-#define WR_YAW_SECOND_ORDER_MAX                                                                    \
-    0.02 /* |yaw| up to which the search's second-order yaw form is                                \
-            accurate (rad; geometry.c); beyond it the search warns                                 \
-            WR_WARN_YAW_BEYOND_SECOND_ORDER */
+/* Contact points per wheel; with more zones the lowest gaps are kept (WR_WARN_ZONES_DROPPED). */
+#define WR_MAX_CONTACTS 4
+/* |yaw| (rad) up to which the search's second-order yaw form is accurate (geometry.c);
+ * beyond it the search warns WR_WARN_YAW_BEYOND_SECOND_ORDER. */
+#define WR_YAW_SECOND_ORDER_MAX 0.02
 
 /* The wheelset and the search's resolution (the track's section is the wrTrack's).  Fill
  * with wrDefaultGeometryDef(); creation rejects a def that did not come from there. */
