@@ -240,7 +240,7 @@ int ancfMeshSpringCount(const ancfMesh *m);
 
 /* State: q and v are 4*nodeCount entries (all coordinates, fixed ones included; node k's
  * entries at 4k .. 4k+3 = x, z, dx/ds, dz/ds).  Either pointer may be NULL to skip (Get) or
- * keep (Set) that part.  SetState refuses non-finite values (ANCF_ENAN, naming the node). */
+ * keep (Set) that part.  SetState refuses non-finite values (ANCF_EINVAL, naming the node). */
 void ancfMeshGetState(const ancfMesh *m, double *q, double *v);
 ancfStatus ancfMeshSetState(ancfMesh *m, const double *q, const double *v, char *err,
                             size_t errSize);

@@ -210,9 +210,8 @@ int ancfCatenarySteadyArm(const ancfCatenary *cat, int i);
 /* Static upward force of the steady arm at support i [N] (0 at the ends). */
 double ancfCatenarySteadyArmPreload(const ancfCatenary *cat, int i);
 int ancfCatenaryDropperCount(const ancfCatenary *cat);
-/* Copies dropper k (0 .. count-1, left to right) into *d; EINVAL when out of range. */
-ancfStatus ancfCatenaryGetDropper(const ancfCatenary *cat, int k, ancfCatenaryDropper *d, char *err,
-                                  size_t errSize);
+/* Dropper k (0 .. count-1, left to right); out of range: spring and span -1, the rest NaN. */
+ancfCatenaryDropper ancfCatenaryGetDropper(const ancfCatenary *cat, int k);
 /* Design height of the contact wire at x [m] (contact wire height minus pre-sag). */
 double ancfCatenaryDesignHeight(const ancfCatenary *cat, double x);
 

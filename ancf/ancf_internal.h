@@ -127,6 +127,9 @@ struct ancfMesh {
 };
 
 /* mesh.c */
+/* pattern.c: frees what ancfMeshFinalize made (CHOLMOD objects, maps, workspaces); the mesh
+ * is then as before finalising. */
+void ancf_release_final(ancfMesh *m);
 /* ANCF_OK when m is a finalised mesh; else EINVAL (NULL) or ESTATE (not finalised) with a
  * message naming the function fn. */
 ancfStatus ancf_check_ready(const ancfMesh *m, const char *fn, char *err, size_t errSize);

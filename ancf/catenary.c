@@ -407,19 +407,10 @@ double ancfCatenarySteadyArmPreload(const ancfCatenary *c, int i) {
 
 int ancfCatenaryDropperCount(const ancfCatenary *c) { return c ? c->nDroppers : -1; }
 
-ancfStatus ancfCatenaryGetDropper(const ancfCatenary *c, int k, ancfCatenaryDropper *d, char *err,
-                                  size_t errSize) {
-    if (!c || !d) {
-        ancf_set_error(err, errSize, "ancfCatenaryGetDropper: NULL argument");
-        return ANCF_EINVAL;
-    }
-    if (k < 0 || k >= c->nDroppers) {
-        ancf_set_error(err, errSize, "ancfCatenaryGetDropper: dropper %d does not exist (0..%d)", k,
-                       c->nDroppers - 1);
-        return ANCF_EINVAL;
-    }
-    *d = c->droppers[k];
-    return ANCF_OK;
+ancfCatenaryDropper ancfCatenaryGetDropper(const ancfCatenary *c, int k) {
+    if (c && k >= 0 && k < c->nDroppers) return c->droppers[k];
+    ancfCatenaryDropper none = {-1, -1, NAN, NAN, NAN, NAN, NAN, NAN};
+    return none;
 }
 
 double ancfCatenaryDesignHeight(const ancfCatenary *c, double x) {

@@ -80,10 +80,10 @@ static ancfStatus solveStatic(ancfMesh *m, const ancfPointLoad *loads, int nload
     return s;
 }
 
-/* Wire creation from per-node positions and slopes dr/ds. */
-static int addWire(ancfMesh *m, int n, const double *x, const double *z, const double *tx,
-                   const double *tz, const double *lam0, const ancfCatenaryWire *w,
-                   const char *name, char *err, size_t errSize) {
+/* Wire creation from per-node positions and slopes dr/ds; *wire receives its index. */
+static ancfStatus addWire(ancfMesh *m, int n, const double *x, const double *z, const double *tx,
+                          const double *tz, const double *lam0, const ancfCatenaryWire *w,
+                          const char *name, int *wire, char *err, size_t errSize) {
     ancfWireDef wd = ancfDefaultWireDef();
     wd.nodeCount = n;
     wd.x = x;
@@ -97,9 +97,7 @@ static int addWire(ancfMesh *m, int n, const double *x, const double *z, const d
     wd.material.beta = w->beta;
     wd.elementLambda0 = lam0;
     wd.name = name;
-    int index = -1;
-    ancfMeshAddWire(m, &wd, &index, err, errSize);
-    return index;
+    return ancfMeshAddWire(m, &wd, wire, err, errSize);
 }
 
 /* Fixes the ends of a wire and, for weight tensioning, adds the tension force at the right
@@ -117,9 +115,9 @@ static ancfStatus fixEnds(ancfMesh *m, int wire, int n, const ancfCatenaryDef *d
     return ancfMeshAddPointForce(m, p, H, 0.0, NULL, err, errSize);
 }
 
-/* Vertical ground spring at node k of a wire. */
-static int addGround(ancfMesh *m, int wire, int k, double ax, double az, double kz, double cz,
-                     double preload, char *err, size_t errSize) {
+/* Vertical ground spring at node k of a wire; *gs receives its index. */
+static ancfStatus addGround(ancfMesh *m, int wire, int k, double ax, double az, double kz,
+                            double cz, double preload, int *gs, char *err, size_t errSize) {
     ancfGroundSpringDef g = ancfDefaultGroundSpringDef();
     g.p.wire = wire;
     g.p.s = ancfWireNodeS(m, wire, k);
@@ -131,16 +129,14 @@ static int addGround(ancfMesh *m, int wire, int k, double ax, double az, double 
     g.cz = cz;
     g.preloadX = 0.0;
     g.preloadZ = preload;
-    int index = -1;
-    ancfMeshAddGroundSpring(m, &g, &index, err, errSize);
-    return index;
+    return ancfMeshAddGroundSpring(m, &g, gs, err, errSize);
 }
 
-/* A point mass at node k of a wire when mass > 0; returns 0, or -1 with err filled. */
-static int addMass(ancfMesh *m, int wire, int k, double mass, char *err, size_t errSize) {
-    if (!(mass > 0)) return 0;
+/* A point mass at node k of a wire when mass > 0. */
+static ancfStatus addMass(ancfMesh *m, int wire, int k, double mass, char *err, size_t errSize) {
+    if (!(mass > 0)) return ANCF_OK;
     ancfPoint p = {wire, ancfWireNodeS(m, wire, k)};
-    return ancfMeshAddPointMass(m, p, mass, NULL, err, errSize) == ANCF_OK ? 0 : -1;
+    return ancfMeshAddPointMass(m, p, mass, NULL, err, errSize);
 }
 
 /* Copies one wire's coordinates out of a mesh state (4 per node). */
@@ -256,7 +252,7 @@ static ancfStatus solveStage(ancfMesh *m, int wire, int n, const double *xDesign
     if (s != ANCF_OK) return s;
     double *qall = malloc(sizeof(double) * 4 * ancfMeshNodeCount(m));
     if (!qall) {
-        ancf_set_error(err, errSize, "form finding: out of memory");
+        ancf_set_error(err, errSize, "out of memory");
         return ANCF_ENOMEM;
     }
     ancfMeshGetState(m, qall, NULL);
@@ -264,6 +260,44 @@ static ancfStatus solveStage(ancfMesh *m, int wire, int n, const double *xDesign
     free(qall);
     freeLengths(m, wire, n, lam, Lf);
     return ANCF_OK;
+}
+
+/* The one-wire mesh of stages 1 and 2: the wire wd at the shape of w (x at the design
+ * positions; slopes and stretch from zpN, zpM, which this frees), under gravity, its ends
+ * fixed and tensioned by wd's tension, and gs: count holding-spring indices, all -1.  On
+ * failure the caller still ends with stageEnd (it frees what was made). */
+static ancfStatus stageBegin(const ancfCatenary *c, Work *w, double *zpN, double *zpM,
+                             const ancfCatenaryWire *wd, const char *name, int count, ancfMesh **m,
+                             int *wire, int **gs, char *err, size_t errSize) {
+    int n = w->n;
+    for (int k = 0; k < n; k++)
+        w->x[k] = c->nodeX[k];
+    tangentsAndStretch(w, zpN, zpM, wd);
+    free(zpN);
+    free(zpM);
+    ancfStatus s = ancfMeshCreate(m, err, errSize);
+    if (s != ANCF_OK) return s;
+    *gs = malloc(sizeof(int) * count);
+    if (!*gs) {
+        ancf_set_error(err, errSize, "out of memory");
+        return ANCF_ENOMEM;
+    }
+    for (int k = 0; k < count; k++)
+        (*gs)[k] = -1;
+    if ((s = ancfMeshSetGravity(*m, c->def.gravity, err, errSize)) != ANCF_OK) return s;
+    if ((s = addWire(*m, n, w->x, w->z, w->tx, w->tz, w->lam, wd, name, wire, err, errSize)) !=
+        ANCF_OK)
+        return s;
+    return fixEnds(*m, *wire, n, &c->def, wd->tension, err, errSize);
+}
+
+/* The end of stages 1 and 2: names the stage in a failure's message, frees its mesh. */
+static ancfStatus stageEnd(ancfStatus s, const char *stage, ancfMesh *m, int *gs, char *err,
+                           size_t errSize) {
+    if (s != ANCF_OK) prefixErr(err, errSize, stage);
+    free(gs);
+    ancfMeshDestroy(m);
+    return s;
 }
 
 /* --- stage 1: the contact wire held at its design heights -------------------------------- */
@@ -277,7 +311,7 @@ static ancfStatus stage1(ancfCatenary *c, Work *w, int *iters, char *err, size_t
     if (!zpN || !zpM) {
         free(zpN);
         free(zpM);
-        ancf_set_error(err, errSize, "form finding: out of memory");
+        ancf_set_error(err, errSize, "out of memory");
         return ANCF_ENOMEM;
     }
     /* parabolic segments between consecutive held nodes (node 0 and n-1 are held) */
@@ -300,54 +334,25 @@ static ancfStatus stage1(ancfCatenary *c, Work *w, int *iters, char *err, size_t
         }
         a = b;
     }
-    for (int k = 0; k < n; k++)
-        w->x[k] = c->nodeX[k];
-    tangentsAndStretch(w, zpN, zpM, cw);
-    free(zpN);
-    free(zpM);
-
     ancfMesh *m = NULL;
-    ancfStatus s = ancfMeshCreate(&m, err, errSize);
-    if (s != ANCF_OK) return s;
-    int nd = c->nDroppers, spans = c->spans;
-    int *gs = malloc(sizeof(int) * n);
-    if (!gs) {
-        ancfMeshDestroy(m);
-        ancf_set_error(err, errSize, "form finding: out of memory");
-        return ANCF_ENOMEM;
-    }
-    for (int k = 0; k < n; k++)
-        gs[k] = -1;
-    int wire = -1;
-    if ((s = ancfMeshSetGravity(m, d->gravity, err, errSize)) != ANCF_OK) goto done;
-    wire =
-        addWire(m, n, w->x, w->z, w->tx, w->tz, w->lam, cw, "contact wire (stage 1)", err, errSize);
-    if (wire < 0) {
-        s = ANCF_EINVAL;
-        goto done;
-    }
-    if ((s = fixEnds(m, wire, n, d, cw->tension, err, errSize)) != ANCF_OK) goto done;
+    int wire = -1, *gs = NULL, nd = c->nDroppers, spans = c->spans;
+    ancfStatus s =
+        stageBegin(c, w, zpN, zpM, cw, "contact wire (stage 1)", n, &m, &wire, &gs, err, errSize);
+    if (s != ANCF_OK) goto done;
     for (int k = 1; k + 1 < n; k++) {
         if (!w->held[k]) continue;
-        gs[k] = addGround(m, wire, k, w->x[k], ancf_cat_design_height(c, w->x[k]), HOLD_K, 0.0, 0.0,
-                          err, errSize);
-        if (gs[k] < 0) {
-            s = ANCF_EINVAL;
+        if ((s = addGround(m, wire, k, w->x[k], ancf_cat_design_height(c, w->x[k]), HOLD_K, 0.0,
+                           0.0, &gs[k], err, errSize)) != ANCF_OK)
             goto done;
-        }
     }
     /* the masses the contact wire carries in the full model */
     for (int i = 0; i < nd; i++)
-        if (addMass(m, wire, c->dropperNode[i], d->contactClampMass + 0.5 * d->dropperMass, err,
-                    errSize) < 0) {
-            s = ANCF_EINVAL;
+        if ((s = addMass(m, wire, c->dropperNode[i], d->contactClampMass + 0.5 * d->dropperMass,
+                         err, errSize)) != ANCF_OK)
             goto done;
-        }
     for (int i = 1; i < spans; i++)
-        if (addMass(m, wire, c->supportNode[i], d->steadyArmMass, err, errSize) < 0) {
-            s = ANCF_EINVAL;
+        if ((s = addMass(m, wire, c->supportNode[i], d->steadyArmMass, err, errSize)) != ANCF_OK)
             goto done;
-        }
     if ((s = solveStage(m, wire, n, c->nodeX, w->lam, iters, &c->report.warnings, w->qc, w->Lfc,
                         err, errSize)) != ANCF_OK)
         goto done;
@@ -356,10 +361,7 @@ static ancfStatus stage1(ancfCatenary *c, Work *w, int *iters, char *err, size_t
     for (int i = 1; i < spans; i++)
         w->Rs[i] = groundForceZ(m, gs[c->supportNode[i]]);
 done:
-    if (s != ANCF_OK) prefixErr(err, errSize, "stage 1 (contact wire held at its design heights)");
-    free(gs);
-    ancfMeshDestroy(m);
-    return s;
+    return stageEnd(s, "stage 1 (contact wire held at its design heights)", m, gs, err, errSize);
 }
 
 /* --- stage 2: the messenger under the dropper forces ------------------------------------ */
@@ -382,7 +384,7 @@ static ancfStatus stage2(ancfCatenary *c, Work *w, int *iters, char *err, size_t
     if (!zpN || !zpM) {
         free(zpN);
         free(zpM);
-        ancf_set_error(err, errSize, "form finding: out of memory");
+        ancf_set_error(err, errSize, "out of memory");
         return ANCF_ENOMEM;
     }
     /* z = zs - M/H, z' = -V/H per span (supports at equal height): M and V of a simply
@@ -412,47 +414,23 @@ static ancfStatus stage2(ancfCatenary *c, Work *w, int *iters, char *err, size_t
             if (k < kb) zpM[k] = -(Vr - 0.5 * wq * (c->nodeX[k + 1] - x)) / H;
         }
     }
-    for (int k = 0; k < n; k++)
-        w->x[k] = c->nodeX[k];
-    tangentsAndStretch(w, zpN, zpM, mwd);
-    free(zpN);
-    free(zpM);
-
     ancfMesh *m = NULL;
-    ancfStatus s = ancfMeshCreate(&m, err, errSize);
-    if (s != ANCF_OK) return s;
-    int *gs = malloc(sizeof(int) * (spans + 1));
-    if (!gs) {
-        ancfMeshDestroy(m);
-        ancf_set_error(err, errSize, "form finding: out of memory");
-        return ANCF_ENOMEM;
-    }
-    int wire = -1;
-    if ((s = ancfMeshSetGravity(m, g, err, errSize)) != ANCF_OK) goto done;
-    wire =
-        addWire(m, n, w->x, w->z, w->tx, w->tz, w->lam, mwd, "messenger (stage 2)", err, errSize);
-    if (wire < 0) {
-        s = ANCF_EINVAL;
-        goto done;
-    }
-    if ((s = fixEnds(m, wire, n, d, H, err, errSize)) != ANCF_OK) goto done;
+    int wire = -1, *gs = NULL;
+    ancfStatus s = stageBegin(c, w, zpN, zpM, mwd, "messenger (stage 2)", spans + 1, &m, &wire, &gs,
+                              err, errSize);
+    if (s != ANCF_OK) goto done;
     for (int i = 1; i < spans; i++) {
         int k = c->supportNode[i];
-        gs[i] = addGround(m, wire, k, w->x[k], zs, HOLD_K, 0.0, 0.0, err, errSize);
-        if (gs[i] < 0) {
-            s = ANCF_EINVAL;
+        if ((s = addGround(m, wire, k, w->x[k], zs, HOLD_K, 0.0, 0.0, &gs[i], err, errSize)) !=
+            ANCF_OK)
             goto done;
-        }
     }
     for (int i = 0; i < nd; i++) {
         int k = c->dropperNode[i];
         ancfPoint p = {wire, ancfWireNodeS(m, wire, k)};
         if ((s = ancfMeshAddPointForce(m, p, 0.0, -w->Fd[i], NULL, err, errSize)) != ANCF_OK)
             goto done;
-        if (addMass(m, wire, k, mAttach, err, errSize) < 0) {
-            s = ANCF_EINVAL;
-            goto done;
-        }
+        if ((s = addMass(m, wire, k, mAttach, err, errSize)) != ANCF_OK) goto done;
     }
     if ((s = solveStage(m, wire, n, c->nodeX, w->lam, iters, &c->report.warnings, w->qm, w->Lfm,
                         err, errSize)) != ANCF_OK)
@@ -460,10 +438,7 @@ static ancfStatus stage2(ancfCatenary *c, Work *w, int *iters, char *err, size_t
     for (int i = 1; i < spans; i++)
         w->Rm[i] = groundForceZ(m, gs[i]);
 done:
-    if (s != ANCF_OK) prefixErr(err, errSize, "stage 2 (messenger under the dropper forces)");
-    free(gs);
-    ancfMeshDestroy(m);
-    return s;
+    return stageEnd(s, "stage 2 (messenger under the dropper forces)", m, gs, err, errSize);
 }
 
 /* --- stage 3: the full model ----------------------------------------------------------- */
@@ -484,7 +459,7 @@ static ancfStatus measure(ancfCatenary *c, double *errD, double *errS, char *err
         ancfPoint pc = {c->cw, dr->sContact}, pm = {c->mw, dr->sMessenger};
         if (ancfWireEval(m, pc, rc, NULL, NULL, NULL, 0) != ANCF_OK ||
             ancfWireEval(m, pm, rm, NULL, NULL, NULL, 0) != ANCF_OK) {
-            ancf_set_error(err, errSize, "form finding: cannot evaluate dropper %d", i);
+            ancf_set_error(err, errSize, "cannot evaluate dropper %d", i);
             return ANCF_EINVAL;
         }
         errD[i] = rc[1] - dr->designHeight;
@@ -498,7 +473,7 @@ static ancfStatus measure(ancfCatenary *c, double *errD, double *errS, char *err
         if (dr->freeLength < r->minDropperLength) r->minDropperLength = dr->freeLength;
         if (dr->freeLength > r->maxDropperLength) r->maxDropperLength = dr->freeLength;
         if (!isfinite(errD[i]) || !isfinite(f)) {
-            ancf_set_error(err, errSize, "form finding: NaN at dropper %d (x = %.3f m)", i, dr->x);
+            ancf_set_error(err, errSize, "NaN at dropper %d (x = %.3f m)", i, dr->x);
             return ANCF_ENAN;
         }
     }
@@ -506,13 +481,12 @@ static ancfStatus measure(ancfCatenary *c, double *errD, double *errS, char *err
         double rc[2];
         ancfPoint pc = {c->cw, c->cwS[c->supportNode[i]]};
         if (ancfWireEval(m, pc, rc, NULL, NULL, NULL, 0) != ANCF_OK) {
-            ancf_set_error(err, errSize, "form finding: cannot evaluate support %d", i);
+            ancf_set_error(err, errSize, "cannot evaluate support %d", i);
             return ANCF_EINVAL;
         }
         errS[i] = rc[1] - ancf_cat_design_height(c, c->supportX[i]);
         if (!isfinite(errS[i])) {
-            ancf_set_error(err, errSize, "form finding: NaN at support %d (x = %.3f m)", i,
-                           c->supportX[i]);
+            ancf_set_error(err, errSize, "NaN at support %d (x = %.3f m)", i, c->supportX[i]);
             return ANCF_ENAN;
         }
         if (fabs(errS[i]) > r->maxHeightError) r->maxHeightError = fabs(errS[i]);
@@ -539,9 +513,9 @@ static ancfStatus buildFull(ancfCatenary *c, Work *w, char *err, size_t errSize)
         w->tx[k] = w->qc[4 * k + 2];
         w->tz[k] = w->qc[4 * k + 3];
     }
-    c->cw = addWire(m, n, w->x, w->z, w->tx, w->tz, NULL, &d->contactWire, "contact wire", err,
-                    errSize);
-    if (c->cw < 0) return ANCF_EINVAL;
+    if ((s = addWire(m, n, w->x, w->z, w->tx, w->tz, NULL, &d->contactWire, "contact wire", &c->cw,
+                     err, errSize)) != ANCF_OK)
+        return s;
     for (int k = 0; k < n; k++) {
         w->x[k] = w->qm[4 * k];
         w->z[k] = w->qm[4 * k + 1];
@@ -551,9 +525,9 @@ static ancfStatus buildFull(ancfCatenary *c, Work *w, char *err, size_t errSize)
     if (d->messengerSupport == ANCF_CAT_SUPPORT_FIXED)
         for (int i = 1; i < spans; i++)
             w->z[c->supportNode[i]] = zs;
-    c->mw =
-        addWire(m, n, w->x, w->z, w->tx, w->tz, NULL, &d->messengerWire, "messenger", err, errSize);
-    if (c->mw < 0) return ANCF_EINVAL;
+    if ((s = addWire(m, n, w->x, w->z, w->tx, w->tz, NULL, &d->messengerWire, "messenger", &c->mw,
+                     err, errSize)) != ANCF_OK)
+        return s;
     for (int k = 0; k < n; k++)
         c->cwS[k] = ancfWireNodeS(m, c->cw, k);
 
@@ -564,20 +538,21 @@ static ancfStatus buildFull(ancfCatenary *c, Work *w, char *err, size_t errSize)
     for (int i = 1; i < spans; i++) {
         int k = c->supportNode[i];
         c->steadyArmPreload[i] = w->Rs[i];
-        c->steadyArm[i] =
-            addGround(m, c->cw, k, c->nodeX[k], ancf_cat_design_height(c, c->nodeX[k]),
-                      d->steadyArmStiffness, d->steadyArmDamping, w->Rs[i], err, errSize);
-        if (c->steadyArm[i] < 0) return ANCF_EINVAL;
-        if (addMass(m, c->cw, k, d->steadyArmMass, err, errSize) < 0) return ANCF_EINVAL;
+        if ((s = addGround(m, c->cw, k, c->nodeX[k], ancf_cat_design_height(c, c->nodeX[k]),
+                           d->steadyArmStiffness, d->steadyArmDamping, w->Rs[i], &c->steadyArm[i],
+                           err, errSize)) != ANCF_OK)
+            return s;
+        if ((s = addMass(m, c->cw, k, d->steadyArmMass, err, errSize)) != ANCF_OK) return s;
         c->msgSupportPreload[i] = w->Rm[i];
         if (d->messengerSupport == ANCF_CAT_SUPPORT_FIXED) {
             if ((s = ancfMeshFixNode(m, ancfWireNode(m, c->mw, k), ANCF_FIX_Z, err, errSize)) !=
                 ANCF_OK)
                 return s;
         } else {
-            c->msgSupport[i] = addGround(m, c->mw, k, c->nodeX[k], zs, d->messengerSupportStiffness,
-                                         d->messengerSupportDamping, w->Rm[i], err, errSize);
-            if (c->msgSupport[i] < 0) return ANCF_EINVAL;
+            if ((s = addGround(m, c->mw, k, c->nodeX[k], zs, d->messengerSupportStiffness,
+                               d->messengerSupportDamping, w->Rm[i], &c->msgSupport[i], err,
+                               errSize)) != ANCF_OK)
+                return s;
         }
     }
 
@@ -595,7 +570,7 @@ static ancfStatus buildFull(ancfCatenary *c, Work *w, char *err, size_t errSize)
         if (!(dz > 0.0)) {
             ancf_set_error(
                 err, errSize,
-                "form finding: dropper %d (span %d, x = %.3f m): the messenger sags to "
+                "dropper %d (span %d, x = %.3f m): the messenger sags to "
                 "%.4f m below the contact wire, no free length > 0 exists (encumbrance %g m "
                 "too small for the messenger's sag)",
                 i, dr->span, dr->x, -dz, d->encumbrance);
@@ -603,7 +578,7 @@ static ancfStatus buildFull(ancfCatenary *c, Work *w, char *err, size_t errSize)
         }
         if (w->Fd[i] < 0.0 && d->dropperLaw == ANCF_SPRING_TENSION_ONLY) {
             ancf_set_error(err, errSize,
-                           "form finding: dropper %d (span %d, x = %.3f m) would have to push with "
+                           "dropper %d (span %d, x = %.3f m) would have to push with "
                            "%.3g N to hold the contact wire at its design height: check presag and "
                            "dropperX, or use dropperLaw = ANCF_SPRING_LINEAR",
                            i, dr->span, dr->x, -w->Fd[i]);
@@ -613,7 +588,7 @@ static ancfStatus buildFull(ancfCatenary *c, Work *w, char *err, size_t errSize)
         if (!(dr->freeLength > 0.0)) {
             ancf_set_error(
                 err, errSize,
-                "form finding: dropper %d (span %d, x = %.3f m) would need the free length "
+                "dropper %d (span %d, x = %.3f m) would need the free length "
                 "%.4g m <= 0: the messenger sags below the contact wire (encumbrance %g m too "
                 "small for the sag)",
                 i, dr->span, dr->x, dr->freeLength, d->encumbrance);
@@ -630,8 +605,8 @@ static ancfStatus buildFull(ancfCatenary *c, Work *w, char *err, size_t errSize)
         sd.mass = d->dropperMass;
         sd.law = d->dropperLaw;
         if ((s = ancfMeshAddSpring(m, &sd, &dr->spring, err, errSize)) != ANCF_OK) return s;
-        if (addMass(m, c->cw, k, d->contactClampMass, err, errSize) < 0) return ANCF_EINVAL;
-        if (addMass(m, c->mw, k, d->messengerClampMass, err, errSize) < 0) return ANCF_EINVAL;
+        if ((s = addMass(m, c->cw, k, d->contactClampMass, err, errSize)) != ANCF_OK) return s;
+        if ((s = addMass(m, c->mw, k, d->messengerClampMass, err, errSize)) != ANCF_OK) return s;
     }
     if ((s = ancfMeshFinalize(m, err, errSize)) != ANCF_OK) return s;
 

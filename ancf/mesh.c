@@ -85,12 +85,7 @@ ancfStatus ancfMeshCreate(ancfMesh **out, char *err, size_t errSize) {
 
 void ancfMeshDestroy(ancfMesh *m) {
     if (!m) return;
-    if (m->ccStarted) {
-        if (m->A) cholmod_free_sparse(&m->A, &m->cc);
-        if (m->L) cholmod_free_factor(&m->L, &m->cc);
-        if (m->B) cholmod_free_dense(&m->B, &m->cc);
-        cholmod_finish(&m->cc);
-    }
+    ancf_release_final(m);
     free(m->q);
     free(m->v);
     free(m->fix);
@@ -100,16 +95,6 @@ void ancfMeshDestroy(ancfMesh *m) {
     free(m->gs);
     free(m->pm);
     free(m->pf);
-    free(m->dof);
-    free(m->coordOf);
-    free(m->elemMap);
-    free(m->springMap);
-    free(m->gsMap);
-    free(m->pmMap);
-    free(m->Mx);
-    free(m->MAx);
-    free(m->fwork);
-    free(m->rwork);
     free(m);
 }
 
@@ -615,8 +600,9 @@ ancfStatus ancfMeshSetState(ancfMesh *m, const double *q, const double *v, char 
         if ((q && !isfinite(q[i])) || (v && !isfinite(v[i]))) {
             char where[96];
             ancf_coord_name(m, i, where, sizeof where);
-            ancf_set_error(err, errSize, "ancfMeshSetState: non-finite value at %s", where);
-            return ANCF_ENAN;
+            ancf_set_error(err, errSize, "ancfMeshSetState: %s = %g is not a finite number", where,
+                           q && !isfinite(q[i]) ? q[i] : v[i]);
+            return ANCF_EINVAL;
         }
     }
     if (q) memcpy(m->q, q, (size_t)n * sizeof(double));

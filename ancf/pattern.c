@@ -111,8 +111,8 @@ static cholmod_sparse *buildPattern(ancfMesh *m) {
     return A;
 }
 
-/* Frees what a failed earlier ancfMeshFinalize may have left, so that it can be retried. */
-static void releaseFinal(ancfMesh *m) {
+/* Frees what ancfMeshFinalize made (also what a failed one left, so that it can be retried). */
+void ancf_release_final(ancfMesh *m) {
     if (m->ccStarted) {
         if (m->A) cholmod_free_sparse(&m->A, &m->cc);
         if (m->L) cholmod_free_factor(&m->L, &m->cc);
@@ -147,7 +147,7 @@ ancfStatus ancfMeshFinalize(ancfMesh *m, char *err, size_t errSize) {
         ancf_set_error(err, errSize, "ancfMeshFinalize: the mesh has no wire");
         return ANCF_EINVAL;
     }
-    releaseFinal(m);
+    ancf_release_final(m);
     int nc = 4 * m->nNodes;
     m->dof = malloc((size_t)nc * sizeof(int));
     m->fwork = malloc((size_t)nc * sizeof(double));

@@ -52,9 +52,17 @@ void ancf_set_error(char *err, size_t errSize, const char *fmt, ...) {
 
 void ancf_prefix_error(char *err, size_t errSize, const char *prefix) {
     if (!err || errSize == 0) return;
-    char msg[2 * ANCF_ERR_MAX];
-    snprintf(msg, sizeof msg, "%s", err); /* the callee's message, cut to a line if longer */
-    ancf_set_error(err, errSize, "%s%s", prefix, msg);
+    /* in place, whatever errSize: the callee's message moves right by the prefix's length
+     * (cut at the buffer's end), then the prefix goes in front */
+    size_t p = strlen(prefix), len = strnlen(err, errSize - 1);
+    if (p >= errSize - 1) {
+        ancf_set_error(err, errSize, "%s", prefix);
+        return;
+    }
+    if (len > errSize - 1 - p) len = errSize - 1 - p;
+    memmove(err + p, err, len);
+    memcpy(err, prefix, p);
+    err[p + len] = '\0';
 }
 
 /* "ctx: field" or "field" at the start of a message. */

@@ -547,8 +547,7 @@ int main(int argc, char **argv) {
     fprintf(fd, "dropper,span,x_m,design_height_m,contact_wire_z_m,messenger_z_m,tilt_m,"
                 "free_length_m,force_N\n");
     for (int k = 0; k < ancfCatenaryDropperCount(cat); k++) {
-        ancfCatenaryDropper d;
-        ancfCatenaryGetDropper(cat, k, &d, NULL, 0);
+        ancfCatenaryDropper d = ancfCatenaryGetDropper(cat, k);
         ancfPoint pc = {cw, d.sContact}, pm = {mw, d.sMessenger};
         double rc[2], rm[2];
         ancfWireEval(m, pc, rc, NULL, NULL, NULL, 0);

@@ -65,8 +65,8 @@ static void checkStatic(ancfCatenary *cat) {
     double maxErr = 0, maxTilt = 0, maxDrift = 0;
     int slack = 0;
     for (int k = 0; k < ancfCatenaryDropperCount(cat); k++) {
-        ancfCatenaryDropper d;
-        RT_CHECK(ancfCatenaryGetDropper(cat, k, &d, NULL, 0) == ANCF_OK);
+        ancfCatenaryDropper d = ancfCatenaryGetDropper(cat, k);
+        RT_CHECK(d.spring >= 0);
         double rc[2], rm[2], len, f;
         ancfPoint pc = {cw, d.sContact}, pm = {mw, d.sMessenger};
         ancfWireEval(m, pc, rc, NULL, NULL, NULL, 0);
@@ -115,8 +115,7 @@ static void checkSpanBalance(ancfCatenary *cat) {
     double sum = 0.5 * (ancfCatenarySteadyArmPreload(cat, span) +
                         ancfCatenarySteadyArmPreload(cat, span + 1));
     for (int j = 0; j < nd; j++) {
-        ancfCatenaryDropper d;
-        ancfCatenaryGetDropper(cat, span * nd + j, &d, NULL, 0);
+        ancfCatenaryDropper d = ancfCatenaryGetDropper(cat, span * nd + j);
         sum += d.staticForce;
     }
     RT_NEAR(sum, def->contactWire.rhoA * def->gravity * def->spanLength, 0.01);
@@ -149,8 +148,7 @@ static void checkDropperForces(ancfCatenary *cat) {
     for (int i = 1; i < n - 1; i++) { /* droppers */
         double Mi = 0.5 * lam * R[i], Ml = 0.5 * lam * R[i - 1], Mr = 0.5 * lam * R[i + 1];
         double want = R[i] + (Mi - Ml) / (x[i] - x[i - 1]) + (Mi - Mr) / (x[i + 1] - x[i]);
-        ancfCatenaryDropper d;
-        ancfCatenaryGetDropper(cat, span * nd + i - 1, &d, NULL, 0);
+        ancfCatenaryDropper d = ancfCatenaryGetDropper(cat, span * nd + i - 1);
         RT_NEAR(d.staticForce, want, 0.06);
     }
     double M0 = 0.5 * lam * R[0], M1 = 0.5 * lam * R[1], Mp = 0.5 * lam * R[n - 2];
@@ -176,7 +174,7 @@ static void checkMessengerSag(ancfCatenary *cat) {
     double Va = 0.5 * wm * L, M;
     ancfCatenaryDropper d[ANCF_CAT_MAX_DROPPERS];
     for (int j = 0; j < nd; j++) {
-        ancfCatenaryGetDropper(cat, span * nd + j, &d[j], NULL, 0);
+        d[j] = ancfCatenaryGetDropper(cat, span * nd + j);
         Va += d[j].staticForce * (L - def->dropperX[j]) / L;
     }
     M = Va * xm - 0.5 * wm * xm * xm;
@@ -248,6 +246,12 @@ static void test_static_3_spans(void) {
     checkStatic(cat);
     checkSpanBalance(cat);
     checkElasticity(cat);
+    /* accessors by index: -1 / NaN out of range */
+    ancfCatenaryDropper none = ancfCatenaryGetDropper(cat, ancfCatenaryDropperCount(cat));
+    RT_CHECK(none.spring == -1 && none.span == -1 && isnan(none.x) && isnan(none.staticForce));
+    RT_CHECK(ancfCatenaryGetDropper(cat, -1).spring == -1);
+    RT_CHECK(ancfCatenaryGetDropper(NULL, 0).spring == -1);
+    RT_CHECK(isnan(ancfCatenarySupportX(cat, 4)) && ancfCatenarySteadyArm(cat, -1) == -1);
     ancfCatenaryDestroy(cat);
 }
 
@@ -447,6 +451,9 @@ static void test_bad_encumbrance_too_small(void) {
     d.spanCount = 2;
     d.encumbrance = 0.3;
     expectError(&d, "free length");
+    /* the stage that failed names itself once, the callee's text follows */
+    RT_CHECK(strstr(err, "form finding, stage 3 (full model): dropper 1 (span 0") != NULL);
+    RT_CHECK(strstr(err, "form finding: dropper") == NULL);
 }
 
 /* A pre-sag so deep that the wire's curvature needs more than its weight: with z'' = 8 p/L^2

@@ -89,6 +89,14 @@ static void test_rerun_bit_identical(void) {
     RT_CHECK(n1 == 400 && n2 == 400 && n3 == 400);
     RT_CHECK(h1 != 0 && h1 == h2);
     RT_CHECK(h3 != h1);
+#if defined(__x86_64__) && defined(__GLIBC__)
+    /* The golden hash (Box2D's habit): the same bits in every build of this code on x86-64
+     * glibc (Release and the sanitizer build alike; -ffp-contract=off, no -ffast-math).  A
+     * change that moves it changes the results: say so in its commit.  Elsewhere libm's sqrt
+     * is still exact, but CHOLMOD's BLAS and the compiler's code may round differently, so only
+     * the two-run check holds there. */
+    RT_CHECK(h1 == UINT64_C(0x1782f2020aacf15e));
+#endif
 }
 
 int main(int argc, char **argv) {

@@ -236,8 +236,8 @@ static void test_nan_state(void) {
     double q[12], v[12] = {0};
     ancfMeshGetState(m, q, NULL);
     q[5] = NAN;
-    RT_CHECK(ancfMeshSetState(m, q, v, err, ANCF_ERR_MAX) == ANCF_ENAN);
-    RT_CHECK(strstr(err, "node 1 (z)") != NULL);
+    RT_CHECK(ancfMeshSetState(m, q, v, err, ANCF_ERR_MAX) == ANCF_EINVAL);
+    RT_CHECK(strstr(err, "node 1 (z)") != NULL && strstr(err, "is not a finite number") != NULL);
     printf("  %s\n", err);
     ancfMeshGetState(m, q, NULL);
     RT_CHECK(isfinite(q[5]));

@@ -28,8 +28,10 @@ static ancfMesh *span(int *w) {
     wd.z = z;
     wd.lambda0 = 1.0 / (1.0 + 20e3 / wd.material.EA);
     RT_CHECK(ancfMeshAddWire(m, &wd, w, err, sizeof err) == ANCF_OK);
-    ancfMeshFixNode(m, ancfWireNode(m, *w, 0), ANCF_FIX_POSITION, err, sizeof err);
-    ancfMeshFixNode(m, ancfWireNode(m, *w, NE), ANCF_FIX_POSITION, err, sizeof err);
+    RT_CHECK(ancfMeshFixNode(m, ancfWireNode(m, *w, 0), ANCF_FIX_POSITION, err, sizeof err) ==
+             ANCF_OK);
+    RT_CHECK(ancfMeshFixNode(m, ancfWireNode(m, *w, NE), ANCF_FIX_POSITION, err, sizeof err) ==
+             ANCF_OK);
     RT_CHECK(ancfMeshFinalize(m, err, sizeof err) == ANCF_OK);
     ancfStaticDef sd = ancfDefaultStaticDef();
     ancfStaticReport sr;
