@@ -476,34 +476,6 @@ static int isSep(int ch) {
     return ch == ' ' || ch == '\t' || ch == ',' || ch == ';' || ch == '\r' || ch == '\n';
 }
 
-/* Reads "# units: mm" style headers. Returns 1 and sets *scale when the comment is one,
- * 0 when it is an ordinary comment, -1 when it says units but names none we know. */
-static int unitsHeader(const char *p, double *scale) {
-    while (*p == '#' || *p == ' ' || *p == '\t')
-        p++;
-    if (strncmp(p, "units", 5) != 0) return 0;
-    p += 5;
-    while (*p == ' ' || *p == '\t')
-        p++;
-    if (*p != ':' && *p != '=') return 0;
-    p++;
-    while (*p == ' ' || *p == '\t')
-        p++;
-    char word[16] = {0};
-    int n = 0;
-    while (*p && !isspace((unsigned char)*p) && n < 15)
-        word[n++] = *p++;
-    if (strcmp(word, "mm") == 0) {
-        *scale = 1e-3;
-        return 1;
-    }
-    if (strcmp(word, "m") == 0) {
-        *scale = 1.0;
-        return 1;
-    }
-    return -1;
-}
-
 /* Rows of the file: the five columns, then the row's line number (for messages). */
 #define ROW_W 6
 
@@ -537,30 +509,15 @@ wrStatus wrIrregularityLoad(const char *path, const wrIrregularityLoadDef *def,
         !wr_check_range("wrIrregularityLoadDef.unitScale (0: from the file)", def->unitScale, 0.0,
                         WR_CLOSED, INFINITY, WR_OPEN, err, errSize))
         return WR_EINVAL;
-    if (wr_path_is_directory(path)) {
-        wr_set_error(err, errSize, "%s: is a directory, expected an irregularity file", path);
-        return WR_EIO;
-    }
-    FILE *f = fopen(path, "r");
-    if (!f) {
-        wr_set_error(err, errSize, "%s: cannot open: %s", path, strerror(errno));
-        return WR_EIO;
-    }
-    int binLine = 0, binByte = 0;
-    if (wr_find_binary(f, &binLine, &binByte)) {
-        wr_set_error(err, errSize,
-                     "%s:%d: not an irregularity file: it holds binary data (byte 0x%02x), "
-                     "expected text",
-                     path, binLine, binByte);
-        fclose(f);
-        return WR_EFORMAT;
-    }
+    FILE *f;
+    wrStatus st = wr_open_text(path, "an irregularity file", "lines 's yL zL yR zR' (wr_track.h)",
+                               &f, err, errSize);
+    if (st != WR_OK) return st;
     static const char *colName[5] = {"s", "yL", "zL", "yR", "zR"};
     char line[IRR_LINE_MAX];
     growBuf g = {NULL, 0, 0};
     double fileScale = 0.0;
     int lineNo = 0, prevLine = 0;
-    wrStatus st = WR_OK;
     while (fgets(line, sizeof line, f)) {
         lineNo++;
         size_t len = strlen(line);
@@ -575,16 +532,14 @@ wrStatus wrIrregularityLoad(const char *path, const wrIrregularityLoadDef *def,
             p++;
         if (*p == '\0') continue;
         if (*p == '#') {
-            double sc = 0.0;
-            int h = unitsHeader(p, &sc);
+            double perMetre = 0.0;
+            int h = wr_units_comment(p, path, lineNo, &perMetre, err, errSize);
             if (h < 0) {
-                wr_set_error(err, errSize,
-                             "%s:%d: units header names an unknown unit (expected 'm' or 'mm')",
-                             path, lineNo);
                 st = WR_EFORMAT;
                 break;
             }
             if (h > 0) {
+                double sc = 1.0 / perMetre; /* metres per file unit */
                 if (fileScale != 0.0 && fileScale != sc) {
                     wr_set_error(err, errSize, "%s:%d: a second units header contradicts the first",
                                  path, lineNo);
@@ -648,14 +603,15 @@ wrStatus wrIrregularityLoad(const char *path, const wrIrregularityLoadDef *def,
         prevLine = lineNo;
     }
     if (st == WR_OK && ferror(f)) {
-        wr_set_error(err, errSize, "%s: read error after line %d", path, lineNo);
+        wr_set_error(err, errSize, "%s: read error after line %d (%s)", path, lineNo,
+                     strerror(errno));
         st = WR_EIO;
     }
     fclose(f);
     size_t n = g.n / ROW_W;
     if (st == WR_OK && n == 0) {
-        wr_set_error(err, errSize, "%s: no data lines (the file is empty or holds only comments)",
-                     path);
+        wr_set_error(err, errSize,
+                     "%s: no data lines (the file holds only comments or blank lines)", path);
         st = WR_EFORMAT;
     } else if (st == WR_OK && n < 3) {
         wr_set_error(err, errSize, "%s: %zu data lines, need at least 3 for the spline", path, n);

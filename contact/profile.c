@@ -12,8 +12,6 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_interp.h>
 
-#define WR_PROFILE_DEF_MAGIC 0x5052464c /* "PRFL" */
-
 typedef enum { SHAPE_SPLINE = 0, SHAPE_S1002, SHAPE_60E1 } shapeKind;
 
 /* 60E1 geometry derived once from the radii and tangent points (mm, depth positive down). */
@@ -213,6 +211,15 @@ wrStatus wrProfileCreate60E1(wrProfile **out, char *err, size_t errSize) {
     return WR_OK;
 }
 
+int wr_profile_spline_def_check(const wrProfileSplineDef *d, const char *typeName, char *err,
+                                size_t errSize) {
+    char name[64];
+    snprintf(name, sizeof name, "%s.minSpacing", typeName);
+    return wr_check_cookie(d ? &d->cookie : NULL, WR_PROFILE_DEF_MAGIC, typeName,
+                           "wrDefaultProfileSplineDef", err, errSize) &&
+           wr_check_range(name, d->minSpacing, 0.0, WR_CLOSED, 1e-3, WR_CLOSED, err, errSize);
+}
+
 wrStatus wrProfileCreateFromPoints(const wrProfileSplineDef *def, wrProfileKind kind,
                                    const double *y, const double *z, size_t n, wrProfile **out,
                                    char *err, size_t errSize) {
@@ -221,29 +228,29 @@ wrStatus wrProfileCreateFromPoints(const wrProfileSplineDef *def, wrProfileKind 
         return WR_EINVAL;
     }
     *out = NULL;
-    if (!wr_check_cookie(def ? &def->cookie : NULL, WR_PROFILE_DEF_MAGIC, "wrProfileSplineDef",
-                         "wrDefaultProfileSplineDef", err, errSize))
-        return WR_EINVAL;
+    if (!wr_profile_spline_def_check(def, "wrProfileSplineDef", err, errSize)) return WR_EINVAL;
+    return wr_profile_from_points("wrProfileCreateFromPoints", def, kind, y, z, n, out, err,
+                                  errSize);
+}
+
+wrStatus wr_profile_from_points(const char *who, const wrProfileSplineDef *def, wrProfileKind kind,
+                                const double *y, const double *z, size_t n, wrProfile **out,
+                                char *err, size_t errSize) {
+    *out = NULL;
     wrProfileSplineDef d = *def;
-    if (!wr_check_range("wrProfileSplineDef.minSpacing", d.minSpacing, 0.0, WR_CLOSED, 1e-3,
-                        WR_CLOSED, err, errSize))
-        return WR_EINVAL;
     if (kind != WR_PROFILE_WHEEL && kind != WR_PROFILE_RAIL) {
-        wr_set_error(
-            err, errSize,
-            "wrProfileCreateFromPoints: kind = %d, expected WR_PROFILE_WHEEL or WR_PROFILE_RAIL",
-            (int)kind);
+        wr_set_error(err, errSize, "%s: kind = %d, expected WR_PROFILE_WHEEL or WR_PROFILE_RAIL",
+                     who, (int)kind);
         return WR_EINVAL;
     }
     if (n < 4) {
-        wr_set_error(err, errSize, "wrProfileCreateFromPoints: %zu points, expected at least 4", n);
+        wr_set_error(err, errSize, "%s: %zu points, expected at least 4", who, n);
         return WR_EINVAL;
     }
     for (size_t i = 0; i < n; i++) {
         if (!isfinite(y[i]) || !isfinite(z[i])) {
-            wr_set_error(err, errSize,
-                         "wrProfileCreateFromPoints: point %zu is not finite (y = %g, z = %g)", i,
-                         y[i], z[i]);
+            wr_set_error(err, errSize, "%s: point %zu is not finite (y = %g, z = %g)", who, i, y[i],
+                         z[i]);
             return WR_EINVAL;
         }
     }
@@ -251,22 +258,21 @@ wrStatus wrProfileCreateFromPoints(const wrProfileSplineDef *def, wrProfileKind 
     for (size_t i = 1; i < n; i++) {
         if (!((y[i] - y[i - 1]) * dir > 0.0)) {
             wr_set_error(err, errSize,
-                         "wrProfileCreateFromPoints: y is not strictly monotonic at point %zu "
-                         "(y = %.9g after %.9g)",
+                         "%s: y is not strictly monotonic at point %zu (y = %.9g after %.9g)", who,
                          i, y[i], y[i - 1]);
             return WR_EINVAL;
         }
     }
     wrProfile *p = newProfile(kind, SHAPE_SPLINE, "points");
     if (!p) {
-        wr_set_error(err, errSize, "wrProfileCreateFromPoints: out of memory");
+        wr_set_error(err, errSize, "%s: out of memory", who);
         return WR_ENOMEM;
     }
     p->y = malloc(n * sizeof *p->y);
     p->z = malloc(n * sizeof *p->z);
     if (!p->y || !p->z) {
         wrProfileDestroy(p);
-        wr_set_error(err, errSize, "wrProfileCreateFromPoints: out of memory");
+        wr_set_error(err, errSize, "%s: out of memory", who);
         return WR_ENOMEM;
     }
     /* ascending copy, thinned: a kept point is at least minSpacing from the previous one;
@@ -288,9 +294,9 @@ wrStatus wrProfileCreateFromPoints(const wrProfileSplineDef *def, wrProfileKind 
     if (m < 4) {
         wrProfileDestroy(p);
         wr_set_error(err, errSize,
-                     "wrProfileCreateFromPoints: only %zu points left after removing points closer "
-                     "than minSpacing = %g m, expected at least 4",
-                     m, d.minSpacing);
+                     "%s: only %zu points left after removing points closer than minSpacing = "
+                     "%g m, expected at least 4",
+                     who, m, d.minSpacing);
         return WR_EINVAL;
     }
     p->n = m;
@@ -302,8 +308,7 @@ wrStatus wrProfileCreateFromPoints(const wrProfileSplineDef *def, wrProfileKind 
     gsl_set_error_handler(old);
     if (rc != GSL_SUCCESS) {
         wrProfileDestroy(p);
-        wr_set_error(err, errSize, "wrProfileCreateFromPoints: the spline cannot be built (%s)",
-                     gsl_strerror(rc));
+        wr_set_error(err, errSize, "%s: the spline cannot be built (%s)", who, gsl_strerror(rc));
         return rc == GSL_ENOMEM ? WR_ENOMEM : WR_EINVAL;
     }
     *out = p;

@@ -92,20 +92,6 @@ static int parseNumber(const char *tok, double *v) {
     return end != tok && *end == '\0' && errno != ERANGE;
 }
 
-/* Length unit names to file units per metre. */
-static int unitFactor(const char *name, double *f) {
-    static const struct {
-        const char *n;
-        double f;
-    } u[] = {{"mm", 1000.0}, {"cm", 100.0}, {"dm", 10.0}, {"m", 1.0}, {"in", 1.0 / 0.0254}};
-    for (size_t i = 0; i < sizeof u / sizeof u[0]; i++)
-        if (strcmp(name, u[i].n) == 0) {
-            *f = u[i].f;
-            return 1;
-        }
-    return 0;
-}
-
 /* Reads "y z [...]" of a point line: 1 ok, 0 malformed, -1 non-finite. */
 static int parsePointLine(char *s, double *y, double *z) {
     char *save = NULL;
@@ -144,35 +130,20 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
                      (int)d.kind);
         return WR_EINVAL;
     }
-    if (wr_path_is_directory(path)) {
-        wr_set_error(err, errSize, "%s: is a directory, expected a profile file", path);
-        return WR_EIO;
-    }
-    FILE *f = fopen(path, "r");
-    if (!f) {
-        wr_set_error(err, errSize, "%s: cannot open (%s)", path, strerror(errno));
-        return WR_EIO;
-    }
-    {
-        int binLine = 0, binByte = 0;
-        if (wr_find_binary(f, &binLine, &binByte)) {
-            wr_set_error(err, errSize,
-                         "%s:%d: not a profile file: it holds binary data (byte 0x%02x), "
-                         "expected text",
-                         path, binLine, binByte);
-            fclose(f);
-            return WR_EFORMAT;
-        }
-    }
+    if (!wr_profile_spline_def_check(&d.spline, "wrProfileFileDef.spline", err, errSize))
+        return WR_EINVAL;
+    FILE *f;
+    wrStatus st = wr_open_text(path, "a profile file",
+                               "a SIMPACK profile or lines 'y z' (wr_profile.h)", &f, err, errSize);
+    if (st != WR_OK) return st;
 
     simpackHeader h = {-1, 0, 0, 0, 1, 0, 1, 0, 0, 0, 0, 0.0, 1.0, 0.0, 0.0};
     pointList pts = {NULL, NULL, NULL, 0, 0};
-    wrStatus st = WR_OK;
     char buf[LINE_MAX_];
     int lineNo = 0, simpack = 0, inPoints = 0, pointsEnded = 0, inHeader = 0;
     int headerLine = 0, splineLine = 0, pointLine = 0; /* where an open block began, 0 = closed */
     double plainUnit = 0.0;
-    int unitLine = 0;
+    int unitLine = 0, distMinLine = 0;
     while (fgets(buf, sizeof buf, f)) {
         lineNo++;
         if (!strchr(buf, '\n') && !feof(f)) {
@@ -182,28 +153,17 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
             goto done;
         }
         /* a plain file's "# units: mm" line is a comment: look for it before stripping */
-        {
-            char tmp[LINE_MAX_];
-            snprintf(tmp, sizeof tmp, "%s", buf);
-            char *t = tmp;
+        if (!simpack) {
+            const char *t = buf;
             while (isspace((unsigned char)*t))
                 t++;
-            if ((*t == '#' || *t == '!') && !simpack) {
-                t++;
-                while (isspace((unsigned char)*t))
-                    t++;
-                if (strncmp(t, "units:", 6) == 0) {
-                    char name[32] = "";
-                    if (sscanf(t + 6, "%31s", name) != 1 || !unitFactor(name, &plainUnit)) {
-                        wr_set_error(
-                            err, errSize,
-                            "%s:%d: unknown length unit '%s' (expected mm, cm, dm, m or in)", path,
-                            lineNo, name);
-                        st = WR_EFORMAT;
-                        goto done;
-                    }
-                    unitLine = lineNo;
+            if (*t == '#' || *t == '!') {
+                int u = wr_units_comment(t, path, lineNo, &plainUnit, err, errSize);
+                if (u < 0) {
+                    st = WR_EFORMAT;
+                    goto done;
                 }
+                if (u > 0) unitLine = lineNo;
             }
         }
         char *s = stripLine(buf, simpack || inPoints ? "!" : "!#");
@@ -284,6 +244,7 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
                     goto done;
                 }
                 *dk[i].dst = v;
+                if (dk[i].dst == &h.distMin) distMinLine = lineNo;
             }
             for (size_t i = 0; i < sizeof ik / sizeof ik[0]; i++) {
                 if (strcmp(key, ik[i].k) != 0) continue;
@@ -305,11 +266,11 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
                 char name[32] = "";
                 sscanf(val, " '%31[^']'", name);
                 double fct;
-                if (!unitFactor(name, &fct)) {
-                    wr_set_error(
-                        err, errSize,
-                        "%s:%d: unknown length unit %s (expected 'mm', 'cm', 'dm', 'm' or 'in')",
-                        path, lineNo, val);
+                if (!wr_length_unit(name, &fct)) {
+                    wr_set_error(err, errSize,
+                                 "%s:%d: units.len = %s is an unknown length unit, expected "
+                                 "one of " WR_LENGTH_UNITS,
+                                 path, lineNo, val);
                     st = WR_EFORMAT;
                     goto done;
                 }
@@ -425,6 +386,14 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
         if (h.mirrorZ) z = -z;
         if (d.mirrorY) y = -y;
         if (d.mirrorZ) z = -z;
+        if (!isfinite(y * toM) || !isfinite(z * toM)) {
+            wr_set_error(err, errSize,
+                         "%s:%d: the point is not finite after the header's shift, rotation and "
+                         "units (y = %g, z = %g m)",
+                         path, pts.line[i], y * toM, z * toM);
+            st = WR_EFORMAT;
+            goto done;
+        }
         pts.y[m] = y * toM;
         pts.z[m] = z * toM;
         pts.line[m] = pts.line[i];
@@ -501,13 +470,20 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
         }
     }
     wrProfileSplineDef sd = d.spline;
-    if (h.distMin * toM > sd.minSpacing) sd.minSpacing = h.distMin * toM;
-    char sub[WR_ERR_MAX];
-    st = wrProfileCreateFromPoints(&sd, kind, pts.y, pts.z, pts.n, out, sub, sizeof sub);
-    if (st != WR_OK) {
-        wr_set_error(err, errSize, "%s: %s", path, sub);
+    if (distMinLine && !(h.distMin * toM >= 0.0 && h.distMin * toM <= 1e-3)) {
+        wr_set_error(err, errSize,
+                     "%s:%d: point.dist.min = %g m is out of range, expected [0, 0.001] m (the "
+                     "range of wrProfileSplineDef.minSpacing)",
+                     path, distMinLine, h.distMin * toM);
+        st = WR_EFORMAT;
         goto done;
     }
+    if (h.distMin * toM > sd.minSpacing) sd.minSpacing = h.distMin * toM;
+    /* the def is checked and the points come from the file: what the spline still refuses
+       (too few points left after the minSpacing thinning) is the file's content */
+    st = wr_profile_from_points(path, &sd, kind, pts.y, pts.z, pts.n, out, err, errSize);
+    if (st == WR_EINVAL) st = WR_EFORMAT;
+    if (st != WR_OK) goto done;
     wr_profile_set_name(*out, baseName(path));
 
 done:

@@ -3,9 +3,12 @@
 #include "wr_common.h"
 #include "wr_internal.h"
 
+#include <ctype.h>
+#include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <string.h>
 #include <sys/stat.h>
 
 const char *wrStatusName(wrStatus s) {
@@ -84,12 +87,14 @@ int wr_check_cookie(const int *cookie, int magic, const char *typeName, const ch
 
 /* The first byte that no text file holds (a control character other than tab, line feed,
  * carriage return, vertical tab and form feed; NUL included) and its line; 0 when none.
- * Leaves the file rewound. */
-int wr_find_binary(FILE *f, int *line, int *byte) {
+ * *bytes: how many bytes were read (all of them when none is binary).  Leaves f rewound. */
+static int findBinary(FILE *f, int *line, int *byte, size_t *bytes) {
     unsigned char chunk[4096];
     size_t got;
     int ln = 1, found = 0;
+    *bytes = 0;
     while (!found && (got = fread(chunk, 1, sizeof chunk, f)) > 0) {
+        *bytes += got;
         for (size_t i = 0; i < got; i++) {
             unsigned c = chunk[i];
             if (c == '\n') {
@@ -107,7 +112,73 @@ int wr_find_binary(FILE *f, int *line, int *byte) {
     return found;
 }
 
-int wr_path_is_directory(const char *path) {
+wrStatus wr_open_text(const char *path, const char *what, const char *form, FILE **f, char *err,
+                      size_t errSize) {
+    *f = NULL;
     struct stat sb;
-    return stat(path, &sb) == 0 && S_ISDIR(sb.st_mode);
+    if (stat(path, &sb) == 0 && S_ISDIR(sb.st_mode)) {
+        wr_set_error(err, errSize, "%s: is a directory, expected %s", path, what);
+        return WR_EIO;
+    }
+    FILE *in = fopen(path, "r");
+    if (!in) {
+        wr_set_error(err, errSize, "%s: cannot open (%s)", path, strerror(errno));
+        return WR_EIO;
+    }
+    int line = 0, byte = 0;
+    size_t bytes = 0;
+    if (findBinary(in, &line, &byte, &bytes)) {
+        wr_set_error(err, errSize,
+                     "%s:%d: not %s: it holds binary data (byte 0x%02x), expected text", path, line,
+                     what, byte);
+        fclose(in);
+        return WR_EFORMAT;
+    }
+    if (bytes == 0) {
+        wr_set_error(err, errSize, "%s: empty file, expected %s", path, form);
+        fclose(in);
+        return WR_EFORMAT;
+    }
+    *f = in;
+    return WR_OK;
+}
+
+int wr_length_unit(const char *name, double *perMetre) {
+    static const struct {
+        const char *name;
+        double perMetre;
+    } unit[] = {{"mm", 1000.0}, {"cm", 100.0}, {"dm", 10.0}, {"m", 1.0}, {"in", 1.0 / 0.0254}};
+    for (size_t i = 0; i < sizeof unit / sizeof unit[0]; i++)
+        if (strcmp(name, unit[i].name) == 0) {
+            *perMetre = unit[i].perMetre;
+            return 1;
+        }
+    return 0;
+}
+
+int wr_units_comment(const char *comment, const char *path, int line, double *perMetre, char *err,
+                     size_t errSize) {
+    const char *p = comment;
+    while (*p == '#' || *p == '!' || *p == ' ' || *p == '\t')
+        p++;
+    if (strncmp(p, "units", 5) != 0) return 0;
+    p += 5;
+    while (*p == ' ' || *p == '\t')
+        p++;
+    if (*p != ':' && *p != '=') return 0;
+    p++;
+    while (*p == ' ' || *p == '\t')
+        p++;
+    char name[32];
+    size_t n = 0;
+    while (p[n] && !isspace((unsigned char)p[n]) && n < sizeof name - 1) {
+        name[n] = p[n];
+        n++;
+    }
+    name[n] = '\0';
+    if (wr_length_unit(name, perMetre)) return 1;
+    wr_set_error(err, errSize,
+                 "%s:%d: unknown length unit '%s' in the units line, expected " WR_LENGTH_UNITS,
+                 path, line, name);
+    return -1;
 }

@@ -18,12 +18,30 @@ void wr_set_error(char *err, size_t errSize, const char *fmt, ...)
 #endif
     ;
 
-/* Text files (profile_io.c, irregularity.c).  wr_find_binary: 1 when f holds a byte that no
- * text file holds (a control character other than tab, line feed, carriage return, vertical
- * tab and form feed; NUL included), with its line and value; leaves f rewound.
- * wr_path_is_directory: 1 when path names a directory. */
-int wr_find_binary(FILE *f, int *line, int *byte);
-int wr_path_is_directory(const char *path);
+/* Text files (profile_io.c, irregularity.c), one way to open them.  wr_open_text opens path
+ * for reading and checks that it is a text file with content; what names the file's kind
+ * ("a profile file"), form what its lines should hold (for the empty-file message).
+ * WR_EIO: "PATH: is a directory, expected WHAT", "PATH: cannot open (REASON)";
+ * WR_EFORMAT: "PATH:LINE: not WHAT: it holds binary data (byte 0xNN), expected text" (a
+ * control character other than tab, line feed, carriage return, vertical tab and form
+ * feed; NUL included), "PATH: empty file, expected FORM" (no byte at all: a zero-byte file,
+ * /dev/null).  On WR_OK *f is open at its start (the caller closes it); else *f is NULL. */
+wrStatus wr_open_text(const char *path, const char *what, const char *form, FILE **f, char *err,
+                      size_t errSize);
+
+/* The length units of the text files (a SIMPACK units.len, a "# units:" line): mm, cm, dm,
+ * m and in.  wr_length_unit: 1 and *perMetre (file units per metre) for a known name, else
+ * 0.  WR_LENGTH_UNITS is the list for messages. */
+#define WR_LENGTH_UNITS "mm, cm, dm, m or in"
+int wr_length_unit(const char *name, double *perMetre);
+
+/* A comment's text (from its first mark on, e.g. "# units: mm"): the marks '#' and '!' and
+ * blanks are skipped, then "units", blanks, ':' or '=' and the unit's name.  1 and
+ * *perMetre for a known unit; 0 for an ordinary comment (nothing written); -1 for a units
+ * line naming no or an unknown unit, with the message
+ *     "PATH:LINE: unknown length unit 'NAME' in the units line, expected mm, cm, dm, m or in". */
+int wr_units_comment(const char *comment, const char *path, int line, double *perMetre, char *err,
+                     size_t errSize);
 
 /* Ends of a range for wr_check_range. */
 #define WR_CLOSED 0
@@ -62,8 +80,20 @@ wrStatus wr_creep_fastsim_kernel(const wrCreepDef *def, const wrCreepage *c,
 /* WR_EINVAL with a message unless slipMapSize >= nx*ny of def (slipMap non-NULL). */
 wrStatus wr_fastsim_check_map(const wrCreepDef *def, size_t slipMapSize, char *err, size_t errSize);
 
-/* profile.c: names a loaded profile after its file (profile_io.c). */
+/* profile.c, for profile_io.c.  wr_profile_set_name names a loaded profile after its file.
+ * wr_profile_spline_def_check: 1 when d is made by wrDefaultProfileSplineDef with minSpacing
+ * in range; else 0 and the message names typeName ("wrProfileSplineDef" or
+ * "wrProfileFileDef.spline") and the field.  wr_profile_from_points: wrProfileCreateFromPoints
+ * on a checked def, its messages starting with who (the function, or the file); WR_EINVAL
+ * for bad points (kind, n, non-finite, non-monotonic, too few left after the minSpacing
+ * thinning, a spline that cannot be built), WR_ENOMEM. */
+#define WR_PROFILE_DEF_MAGIC 0x5052464c /* "PRFL", the cookie of wrProfileSplineDef */
 void wr_profile_set_name(wrProfile *p, const char *name);
+int wr_profile_spline_def_check(const wrProfileSplineDef *d, const char *typeName, char *err,
+                                size_t errSize);
+wrStatus wr_profile_from_points(const char *who, const wrProfileSplineDef *def, wrProfileKind kind,
+                                const double *y, const double *z, size_t n, wrProfile **out,
+                                char *err, size_t errSize);
 
 /* The section of a tilted rail (track.c; used by geometry.c and wrRailGaugeOffset): the rail
  * profile sampled at u = u0 + k step (the last sample at u1), each point turned by the signed

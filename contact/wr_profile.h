@@ -121,21 +121,24 @@ wrProfileFileDef wrDefaultProfileFileDef(void);
  *    order to the file values: shift.y, shift.z (2), rotate (3, about x, y' = y cos a -
  *    z sin a, z' = y sin a + z cos a, a in units.ang.f per rad), bound.y.min/max and
  *    bound.z.min/max (4, only when min < max), mirror.y, mirror.z (5), inversion (6: the
- *    point order), units.len.f (7: file units per metre) or units.len ('mm', 'cm', 'm',
- *    'in'), point.dist.min (as minSpacing when larger).  approx.smooth must be 0 (no
- *    smoothing spline is implemented: a nonzero value is an error).
+ *    point order), units.len.f (7: file units per metre) or units.len ('mm', 'cm', 'dm',
+ *    'm', 'in'), point.dist.min (as minSpacing when larger; 0 .. 1e-3 m).  approx.smooth
+ *    must be 0 (no smoothing spline is implemented: a nonzero value is an error).
  *  - plain: lines "y z" (further columns ignored), comments after `#` or `!`, blank lines
- *    skipped, an optional line "# units: mm" (or m, cm, in); the def's kind is required.
+ *    skipped, an optional line "# units: mm" (or "# units = mm"; the units mm, cm, dm, m,
+ *    in, as in wrIrregularityLoad); the def's kind is required.
  * After the transformations the points must follow the convention above (y toward the
  * field side, z down); use mirrorY/mirrorZ for files that differ.  Runs of equal y (the
  * vertical sides of some rail files) are collapsed to the point the other body sees (the
  * smallest z of a rail, the largest of a wheel).
- * Errors: WR_EIO (cannot open, a directory, a read error), WR_EFORMAT naming file and line
- * (binary data, no points, a non-number, NaN or infinity, fewer than two columns,
- * non-monotonic y, unknown units, bad header value, a header type contradicting def.kind,
- * a SIMPACK block without its .end (a truncated file), a profile whose size is implausible
- * for its kind (WR_PROFILE_WIDTH_MIN .. _MAX, *_HEIGHT_MAX: a wrong unit)), WR_EINVAL for a
- * bad def. */
+ * Errors: WR_EINVAL for a bad def (def.spline included; checked before the file is
+ * opened), WR_EIO (cannot open, a directory, a read error), WR_EFORMAT naming the file and,
+ * where there is one, the line (an empty file, binary data, no points, a non-number, NaN or
+ * infinity, fewer than two columns, non-monotonic y, unknown units, bad header value, a
+ * point.dist.min out of range, a header type contradicting def.kind, a SIMPACK block without
+ * its .end (a truncated file), a profile whose size is implausible for its kind
+ * (WR_PROFILE_WIDTH_MIN .. _MAX, *_HEIGHT_MAX: a wrong unit), fewer than 4 points left after
+ * removing those closer than minSpacing). */
 wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile **out, char *err,
                        size_t errSize);
 

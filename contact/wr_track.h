@@ -132,7 +132,8 @@ wrStatus wrIrregularityGenerate(const wrIrregularityDef *def, wrIrregularity **o
 typedef struct wrIrregularityLoadDef {
     double unitScale; /* metres per file unit of the four irregularity columns:
                          1 = m, 0.001 = mm; 0 (default) = from a header comment
-                         "# units: mm" or "# units: m" in the file, metres if none.
+                         "# units: mm" (or "# units = mm"; the units mm, cm, dm, m, in, as
+                         in wrProfileLoad) in the file, metres if none.
                          The distance column is always in metres. */
     int cookie;       /* set by wrDefaultIrregularityLoadDef; do not change */
 } wrIrregularityLoadDef;
@@ -146,11 +147,11 @@ wrIrregularityLoadDef wrDefaultIrregularityLoadDef(void);
  * separated by blanks, tabs, commas or semicolons.  Lines whose first non-blank character
  * is '#' and blank lines are skipped.  The distance must increase strictly; at least 3
  * points are needed.  Errors (message names the file and line): WR_EIO missing or
- * unreadable file or a directory; WR_EFORMAT binary data, empty file (no data line), wrong column
- * count, a value that is not a finite number (NaN, inf, text), non-increasing distance, a bad units
- * header, a deviation above WR_IRR_MAX_DEVIATION (0.1 m) after the unit scale (the message names
- * the line and suggests "# units: mm"). The record is not periodic: evaluating outside [first s,
- * last s] is an error. */
+ * unreadable file or a directory; WR_EFORMAT an empty file, binary data, no data line, wrong
+ * column count, a value that is not a finite number (NaN, inf, text), non-increasing distance, a
+ * bad units header, a deviation above WR_IRR_MAX_DEVIATION (0.1 m) after the unit scale (the
+ * message names the line and suggests "# units: mm"). The record is not periodic: evaluating
+ * outside [first s, last s] is an error. */
 wrStatus wrIrregularityLoad(const char *path, const wrIrregularityLoadDef *def,
                             wrIrregularity **out, char *err, size_t errSize);
 

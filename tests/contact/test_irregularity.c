@@ -471,8 +471,64 @@ static void test_eval_not_finite(void) {
 }
 
 static void test_read_unknown_units(void) {
-    expectLoadError(DATA("irr_bad_units.txt"), WR_EFORMAT,
-                    ":2: units header names an unknown unit");
+    expectLoadError(
+        DATA("irr_bad_units.txt"), WR_EFORMAT,
+        ":2: unknown length unit 'inch' in the units line, expected mm, cm, dm, m or in");
+}
+
+/* The units line accepts the profile reader's units (mm, cm, dm, m, in; wr_profile.h) in
+ * both spellings "units:" and "units =": a file whose deviations are 1, 2, 3, 4 of the unit
+ * reads back as that many metres per unit (to 1e-15 m: one rounding of a value below 0.2 m,
+ * far below the factor 2.54 between the nearest two units). */
+static void test_read_units(void) {
+    static const struct {
+        const char *line;
+        double metres;
+    } unit[] = {{"# units: mm", 1e-3}, {"# units: cm", 1e-2}, {"# units = dm", 0.1},
+                {"# units: m", 1.0},   {"#units=in", 0.0254}, {"## units : in  (inch)", 0.0254}};
+    char dir[] = "/tmp/railode_irr_XXXXXX", path[64], err[WR_ERR_MAX] = "";
+    RT_CHECK(mkdtemp(dir) != NULL);
+    snprintf(path, sizeof path, "%s/units.txt", dir);
+    for (size_t k = 0; k < sizeof unit / sizeof unit[0]; k++) {
+        double v = unit[k].metres > 0.02 ? 0.01 : 1.0; /* 4 v below the 0.1 m plausibility bound */
+        FILE *f = fopen(path, "w");
+        RT_CHECK(f != NULL);
+        if (!f) break;
+        fprintf(f, "%s\n", unit[k].line);
+        for (int j = 0; j < 3; j++)
+            fprintf(f, "%d %g %g %g %g\n", j, v, 2 * v, 3 * v, 4 * v);
+        fclose(f);
+        wrIrregularity *irr = NULL;
+        wrStatus st = wrIrregularityLoad(path, loadDef(), &irr, err, sizeof err);
+        if (st != WR_OK) fprintf(stderr, "  '%s': %s\n", unit[k].line, err);
+        RT_CHECK(st == WR_OK && irr != NULL);
+        if (!irr) continue;
+        for (int c = 1; c < 5; c++)
+            RT_NEAR(wrIrregularitySamples(irr, c)[1], c * v * unit[k].metres, 1e-15);
+        RT_CHECK(wrIrregularitySamples(irr, 0)[2] == 2.0); /* the distance stays in metres */
+        wrIrregularityDestroy(irr);
+    }
+    remove(path);
+    rmdir(dir);
+}
+
+/* A file without a single byte (a zero-byte file, /dev/null) is "empty file", not a
+ * message about line 0 or about comments. */
+static void test_read_zero_bytes(void) {
+    expectLoadError("/dev/null", WR_EFORMAT, ": empty file, expected lines 's yL zL yR zR'");
+    char dir[] = "/tmp/railode_irr_XXXXXX", path[64];
+    RT_CHECK(mkdtemp(dir) != NULL);
+    snprintf(path, sizeof path, "%s/zero.txt", dir);
+    FILE *f = fopen(path, "w");
+    RT_CHECK(f != NULL);
+    if (f) fclose(f);
+    char err[WR_ERR_MAX] = "";
+    wrIrregularity *irr = NULL;
+    RT_CHECK(wrIrregularityLoad(path, loadDef(), &irr, err, sizeof err) == WR_EFORMAT && !irr);
+    RT_CHECK(strstr(err, path) == err && strstr(err, "zero.txt: empty file, expected lines"));
+    printf("  zero bytes -> %s\n", err + strlen(dir) + 1); /* without the random folder */
+    remove(path);
+    rmdir(dir);
 }
 
 /* A measured record is not periodic: evaluating past its end is an error, not a guess. */
@@ -565,6 +621,8 @@ int main(int argc, char **argv) {
     RT_RUN(test_read_wrong_columns);
     RT_RUN(test_read_not_a_number);
     RT_RUN(test_read_unknown_units);
+    RT_RUN(test_read_units);
+    RT_RUN(test_read_zero_bytes);
     RT_RUN(test_read_huge_value);
     RT_RUN(test_read_mm_without_units);
     RT_RUN(test_eval_not_finite);

@@ -153,6 +153,131 @@ static void test_empty_file(void) {
     RT_CHECK(strstr(err, "profile_empty.prw") != NULL && strstr(err, "no profile points") != NULL);
 }
 
+/* Copies the first `lines` lines of src into dst (all when lines < 0), replacing every
+ * line that starts (after blanks) with `key` by `replacement` (NULL: no replacement). */
+static int copyFile(const char *src, const char *dst, int lines, const char *key,
+                    const char *replacement) {
+    FILE *in = fopen(src, "r"), *out = fopen(dst, "w");
+    if (!in || !out) {
+        if (in) fclose(in);
+        if (out) fclose(out);
+        return 0;
+    }
+    char buf[1100];
+    for (int n = 0; (lines < 0 || n < lines) && fgets(buf, sizeof buf, in); n++) {
+        const char *t = buf;
+        while (*t == ' ' || *t == '\t')
+            t++;
+        if (key && strncmp(t, key, strlen(key)) == 0)
+            fprintf(out, "%s\n", replacement);
+        else
+            fputs(buf, out);
+    }
+    fclose(in);
+    fclose(out);
+    return 1;
+}
+
+/* Writes text into gTmp/name; the path goes to path. */
+static int writeFile(const char *name, const char *text, char *path, size_t pathSize) {
+    snprintf(path, pathSize, "%s/%s", gTmp, name);
+    FILE *f = fopen(path, "w");
+    if (!f) return 0;
+    fputs(text, f);
+    fclose(f);
+    return 1;
+}
+
+/* A file without a single byte (zero bytes, /dev/null) is "empty file", not "no profile
+ * points" at line 0. */
+static void test_zero_bytes(void) {
+    wrProfile *p;
+    char err[WR_ERR_MAX], path[300];
+    RT_CHECK(load("/dev/null", WR_PROFILE_RAIL, &p, err, sizeof err) == WR_EFORMAT && !p);
+    RT_CHECK(strstr(err, "/dev/null: empty file, expected a SIMPACK profile or lines 'y z'"));
+    RT_CHECK(writeFile("zero.prr", "", path, sizeof path));
+    RT_CHECK(load(path, WR_PROFILE_KIND_FROM_FILE, &p, err, sizeof err) == WR_EFORMAT && !p);
+    RT_CHECK(strstr(err, path) == err && strstr(err, "zero.prr: empty file, expected") != NULL);
+    printf("  zero bytes: %s\n", err + strlen(gTmp) + 1);
+    remove(path);
+}
+
+/* Points that collapse under minSpacing (1e-5 m by default) are the file's content:
+ * WR_EFORMAT naming the file (not WR_EINVAL, not the internal call).  Here the points at
+ * 0.001, 0.002, 0.003 mm fall within 0.01 mm of the first, leaving 2 of 5. */
+static void test_points_collapse(void) {
+    wrProfile *p;
+    char err[WR_ERR_MAX], path[300];
+    RT_CHECK(writeFile("few.txt", "0 0\n0.001 0\n0.002 0\n0.003 0\n20 1\n", path, sizeof path));
+    RT_CHECK(load(path, WR_PROFILE_RAIL, &p, err, sizeof err) == WR_EFORMAT && !p);
+    RT_CHECK(strstr(err, path) == err && strstr(err, "few.txt: only 2 points left") != NULL &&
+             strstr(err, "minSpacing = 1e-05 m") != NULL);
+    printf("  %s\n", err + strlen(gTmp) + 1);
+    remove(path);
+}
+
+/* A SIMPACK point.dist.min beyond the spline's minSpacing range [0, 1e-3] m is WR_EFORMAT
+ * naming its line (it was WR_EINVAL naming the def's field). */
+static void test_dist_min_range(void) {
+    wrProfile *p;
+    char err[WR_ERR_MAX], path[300], src[512];
+    snprintf(src, sizeof src, "%s/MBench_UIC60_v3.prr", RAILODE_TEST_DATA);
+    snprintf(path, sizeof path, "%s/distmin.prr", gTmp);
+    RT_CHECK(copyFile(src, path, -1, "point.dist.min", "    point.dist.min = 2"));
+    RT_CHECK(load(path, WR_PROFILE_KIND_FROM_FILE, &p, err, sizeof err) == WR_EFORMAT && !p);
+    RT_CHECK(strstr(err, "distmin.prr:24: point.dist.min = 0.002 m is out of range") != NULL);
+    printf("  %s\n", err + strlen(gTmp) + 1);
+    remove(path);
+}
+
+/* The def's spline def is checked before the file is opened: WR_EINVAL naming
+ * wrProfileFileDef.spline, even for a file that does not exist. */
+static void test_bad_spline_def(void) {
+    wrProfile *p = NULL;
+    char err[WR_ERR_MAX];
+    wrProfileFileDef d = wrDefaultProfileFileDef();
+    d.kind = WR_PROFILE_RAIL;
+    d.spline.minSpacing = 0.01;
+    RT_CHECK(wrProfileLoad(bad("no_such_profile.prr"), &d, &p, err, sizeof err) == WR_EINVAL && !p);
+    RT_CHECK(strstr(err, "wrProfileFileDef.spline.minSpacing = 0.01 is out of range") != NULL);
+    d.spline.cookie = 0;
+    RT_CHECK(wrProfileLoad(bad("no_such_profile.prr"), &d, &p, err, sizeof err) == WR_EINVAL && !p);
+    RT_CHECK(strstr(err, "wrProfileFileDef.spline was not made by wrDefaultProfileSplineDef()"));
+}
+
+/* The units line of a plain file: every unit of the list, "units:" or "units =" (one parser
+ * with the irregularity reader); a 2 cm wide wheel written in each unit reads back 0.02 m
+ * wide. */
+static void test_plain_units(void) {
+    static const struct {
+        const char *line;
+        double perMetre;
+    } unit[] = {{"# units: mm", 1000.0},
+                {"# units = cm", 100.0},
+                {"! units: dm", 10.0},
+                {"#units=m", 1.0},
+                {"# units: in", 1.0 / 0.0254}};
+    for (size_t k = 0; k < sizeof unit / sizeof unit[0]; k++) {
+        char text[400], path[300], err[WR_ERR_MAX];
+        int n = snprintf(text, sizeof text, "%s\n", unit[k].line);
+        for (int i = -2; i <= 2; i++)
+            n += snprintf(text + n, sizeof text - (size_t)n, "%.17g 0\n",
+                          0.005 * i * unit[k].perMetre);
+        RT_CHECK(writeFile("units.txt", text, path, sizeof path));
+        wrProfile *p = NULL;
+        RT_CHECK(load(path, WR_PROFILE_WHEEL, &p, err, sizeof err) == WR_OK && p);
+        if (!p) {
+            fprintf(stderr, "  '%s': %s\n", unit[k].line, err);
+            continue;
+        }
+        double y0, y1;
+        wrProfileGetRange(p, &y0, &y1);
+        RT_NEAR(y1 - y0, 0.02, 1e-15);
+        wrProfileDestroy(p);
+        remove(path);
+    }
+}
+
 static void test_not_monotonic(void) {
     wrProfile *p;
     char err[WR_ERR_MAX];
@@ -195,31 +320,6 @@ static void test_malformed_line(void) {
     RT_CHECK(load(bad("profile_columns.txt"), WR_PROFILE_RAIL, &p, err, sizeof err) == WR_EFORMAT &&
              !p);
     RT_CHECK(strstr(err, "profile_columns.txt:4:") != NULL);
-}
-
-/* Copies the first `lines` lines of src into dst (all when lines < 0), replacing every
- * line that starts (after blanks) with `key` by `replacement` (NULL: no replacement). */
-static int copyFile(const char *src, const char *dst, int lines, const char *key,
-                    const char *replacement) {
-    FILE *in = fopen(src, "r"), *out = fopen(dst, "w");
-    if (!in || !out) {
-        if (in) fclose(in);
-        if (out) fclose(out);
-        return 0;
-    }
-    char buf[1100];
-    for (int n = 0; (lines < 0 || n < lines) && fgets(buf, sizeof buf, in); n++) {
-        const char *t = buf;
-        while (*t == ' ' || *t == '\t')
-            t++;
-        if (key && strncmp(t, key, strlen(key)) == 0)
-            fprintf(out, "%s\n", replacement);
-        else
-            fputs(buf, out);
-    }
-    fclose(in);
-    fclose(out);
-    return 1;
 }
 
 /* Plausibility of the size (wr_profile.h, WR_PROFILE_WIDTH_MIN ..): the UIC60 file with its
@@ -308,6 +408,11 @@ int main(int argc, char **argv) {
     RT_RUN(test_kind_mismatch);
     RT_RUN(test_missing_file);
     RT_RUN(test_empty_file);
+    RT_RUN(test_zero_bytes);
+    RT_RUN(test_points_collapse);
+    RT_RUN(test_dist_min_range);
+    RT_RUN(test_bad_spline_def);
+    RT_RUN(test_plain_units);
     RT_RUN(test_not_monotonic);
     RT_RUN(test_nan);
     RT_RUN(test_unknown_units);
