@@ -190,7 +190,7 @@ wrStatus wrCreepForces(const wrCreepDef *d, const wrCreepage *c, wrCreepResult *
     if (st != WR_OK) return st;
     if (!r) return nullResult("wrCreepForces", err, errSize);
     if (d->method == WR_CREEP_FASTSIM && slipMap) {
-        st = wr_fastsim_check_map(d, slipMapSize, err, errSize);
+        st = wr_fastsim_check_map("wrCreepForces", d, slipMapSize, err, errSize);
         if (st != WR_OK) return st;
     }
     wrKalkerCoeffs k;

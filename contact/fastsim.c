@@ -77,11 +77,11 @@ static void fsStrip(const fsCtx *k, double y, unsigned char *map, double out[4])
     out[3] = nslip * dx;
 }
 
-wrStatus wr_fastsim_check_map(const wrCreepDef *d, size_t slipMapSize, char *err, size_t errSize) {
+wrStatus wr_fastsim_check_map(const char *fn, const wrCreepDef *d, size_t slipMapSize, char *err,
+                              size_t errSize) {
     if (slipMapSize < (size_t)d->nx * (size_t)d->ny) {
         wr_set_error(err, errSize,
-                     "wrCreepForces: slipMapSize = %zu is out of range, expected [nx*ny = %d, "
-                     "inf)",
+                     "%s: slipMapSize = %zu is out of range, expected [nx*ny = %d, inf)", fn,
                      slipMapSize, d->nx * d->ny);
         return WR_EINVAL;
     }
@@ -103,7 +103,7 @@ wrStatus wrCreepFastsim(const wrCreepDef *d, const wrCreepage *c, wrCreepResult 
         return WR_EINVAL;
     }
     if (slipMap) {
-        st = wr_fastsim_check_map(d, slipMapSize, err, errSize);
+        st = wr_fastsim_check_map("wrCreepFastsim", d, slipMapSize, err, errSize);
         if (st != WR_OK) return st;
     }
     wrKalkerCoeffs kc;

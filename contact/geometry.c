@@ -272,7 +272,7 @@ wrStatus wrWheelRailCreate(const wrGeometryDef *def, const wrTrack *track, const
 }
 
 long wrWheelRailWarningCount(const wrWheelRail *wr, wrWarning w) {
-    if (!wr || (int)w < 0 || (int)w >= (int)WR_WARN_COUNT) return 0;
+    if (!wr || (int)w < 0 || (int)w >= (int)WR_WARN_COUNT) return -1;
     return wr->warnings[w];
 }
 
@@ -684,7 +684,8 @@ void wrWheelsetDestroy(wrWheelset *ws) {
 double wrWheelsetHalfTapingDistance(const wrWheelset *ws) { return ws->e0; }
 
 long wrWheelsetWarningCount(const wrWheelset *ws, wrWarning w) {
-    return ws ? wrWheelRailWarningCount(ws->wr[0], w) + wrWheelRailWarningCount(ws->wr[1], w) : 0;
+    if (!ws || (int)w < 0 || (int)w >= (int)WR_WARN_COUNT) return -1;
+    return wrWheelRailWarningCount(ws->wr[0], w) + wrWheelRailWarningCount(ws->wr[1], w);
 }
 
 /* Pose of wheel k (0 left, 1 right) in its rail frame. */

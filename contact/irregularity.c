@@ -108,7 +108,11 @@ static double psdOf(const spectrumConst *c, double b, wrIrrChannel ch, double w)
 }
 
 double wrIrregularityPsd(const wrIrregularityDef *def, wrIrrChannel channel, double omega) {
-    if (!def) return 0.0;
+    /* a programmer error, not a spectrum: NaN, never a plausible number (wr_track.h) */
+    if (!def || def->cookie != WR_IRREGULARITY_DEF_MAGIC || (int)channel < 0 ||
+        (int)channel >= (int)WR_IRR_CHANNELS || (int)def->spectrum < (int)WR_SPECTRUM_GERMAN_LOW ||
+        (int)def->spectrum > (int)WR_SPECTRUM_CUSTOM)
+        return NAN;
     spectrumConst c = spectrumOf(def);
     return psdOf(&c, def->halfRailDistance, channel, fabs(omega));
 }

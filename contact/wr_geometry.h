@@ -157,7 +157,8 @@ void wrWheelRailDestroy(wrWheelRail *wr);
 wrStatus wrWheelRailContact(wrWheelRail *wr, const wrWheelPose *pose, wrContactSet *out, char *err,
                             size_t errSize);
 
-/* How many times the searches of this pair raised warning w since its creation. */
+/* How many times the searches of this pair raised warning w since its creation; -1 for a
+ * NULL pair or a w outside [0, WR_WARN_COUNT) (a programmer error). */
 long wrWheelRailWarningCount(const wrWheelRail *wr, wrWarning w);
 
 /* Where the rail profile's origin (head centre line at the top of the untilted profile,
@@ -205,7 +206,8 @@ void wrWheelsetDestroy(wrWheelset *ws);
 /* e0: half the distance between the taping lines, m. */
 double wrWheelsetHalfTapingDistance(const wrWheelset *ws);
 
-/* The warnings counted by both wheels' searches (wrWheelRailWarningCount). */
+/* The warnings counted by both wheels' searches (wrWheelRailWarningCount); -1 for a NULL
+ * wheelset or a w outside [0, WR_WARN_COUNT). */
 long wrWheelsetWarningCount(const wrWheelset *ws, wrWarning w);
 
 /* The contact points of both wheels at a pose (every frame, see wrContactPoint).

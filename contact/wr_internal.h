@@ -77,8 +77,10 @@ wrStatus wr_creep_polach_kernel(const wrCreepDef *def, const wrCreepage *c, cons
 wrStatus wr_creep_fastsim_kernel(const wrCreepDef *def, const wrCreepage *c,
                                  const wrKalkerCoeffs *k, wrCreepResult *r, unsigned char *slipMap,
                                  char *err, size_t errSize);
-/* WR_EINVAL with a message unless slipMapSize >= nx*ny of def (slipMap non-NULL). */
-wrStatus wr_fastsim_check_map(const wrCreepDef *def, size_t slipMapSize, char *err, size_t errSize);
+/* WR_EINVAL with the message "FN: slipMapSize = ... is out of range, expected [nx*ny = ..,
+ * inf)" unless slipMapSize >= nx*ny of def (slipMap non-NULL); fn is the public function. */
+wrStatus wr_fastsim_check_map(const char *fn, const wrCreepDef *def, size_t slipMapSize, char *err,
+                              size_t errSize);
 
 /* profile.c, for profile_io.c.  wr_profile_set_name names a loaded profile after its file.
  * wr_profile_spline_def_check: 1 when d is made by wrDefaultProfileSplineDef with minSpacing

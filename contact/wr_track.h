@@ -101,7 +101,11 @@ wrIrregularityDef wrDefaultIrregularityDef(void);
 /* The one-sided PSD S(Omega) of one channel of the def's spectrum, at wavenumber omega
  * [rad/m] >= 0: [m^2/(rad/m)] for LEVEL, ALIGNMENT and GAUGE, [rad^2/(rad/m)] for
  * CROSSLEVEL.  Uses the German constants for GERMAN_LOW/HIGH, the def's fields for
- * CUSTOM.  The variance of a channel is the integral of S over the synthesised band. */
+ * CUSTOM.  The variance of a channel is the integral of S over the synthesised band.
+ * NaN (a programmer error, as an accessor's bad index) for a NULL def, a def not made by
+ * wrDefaultIrregularityDef, a spectrum that is not a wrSpectrum or a channel outside
+ * [0, WR_IRR_CHANNELS); the CUSTOM fields are not range-checked here (wrIrregularityGenerate
+ * does). */
 double wrIrregularityPsd(const wrIrregularityDef *def, wrIrrChannel channel, double omega);
 
 /* ------------------------------------------------------------------------------------ */

@@ -117,7 +117,11 @@ static void test_bad_N(void) {
 static void test_bad_G(void) {
     wrCreepDef d = wrDefaultCreepDef();
     d.G = 0.0;
-    expectInvalid(d, goodCreep(), "G");
+    expectInvalid(d, goodCreep(), "wrCreepDef.G = 0 is out of range, expected (0, inf)");
+    d.G = -82e9;
+    expectInvalid(d, goodCreep(), "wrCreepDef.G = -8.2e+10 is out of range");
+    d.G = NAN;
+    expectInvalid(d, goodCreep(), "wrCreepDef.G = nan is not a finite number");
 }
 
 static void test_nan_creepages(void) {
@@ -164,8 +168,13 @@ static void test_bad_slip_map(void) {
     wrCreepage c = goodCreep();
     wrCreepResult r;
     unsigned char map[10];
+    /* each entry point names itself (one check shared by both) */
+    const char *want = "slipMapSize = 10 is out of range, expected [nx*ny = 400, inf)";
     RT_CHECK(wrCreepForces(&d, &c, &r, map, sizeof map, err, sizeof err) == WR_EINVAL &&
-             strstr(err, "slipMapSize"));
+             strstr(err, "wrCreepForces: ") == err && strstr(err, want));
+    RT_CHECK(wrCreepFastsim(&d, &c, &r, map, sizeof map, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "wrCreepFastsim: ") == err && strstr(err, want));
+    printf("  %s\n", err);
 }
 
 static void test_bad_enums(void) {

@@ -741,7 +741,10 @@ static void test_warnings(void) {
     RT_CHECK(wrWheelRailContact(wr, &pose, &S, err, sizeof err) == WR_OK && S.warnings == 0);
     RT_CHECK(wrWheelRailWarningCount(wr, WR_WARN_YAW_BEYOND_SECOND_ORDER) == 1);
     RT_CHECK(wrWheelRailWarningCount(wr, WR_WARN_ZONES_DROPPED) == 0);
-    RT_CHECK(wrWheelRailWarningCount(wr, WR_WARN_COUNT) == 0);
+    /* accessor by index (CONTRIBUTING.md): -1 out of range or for NULL */
+    RT_CHECK(wrWheelRailWarningCount(wr, WR_WARN_COUNT) == -1);
+    RT_CHECK(wrWheelRailWarningCount(wr, (wrWarning)-1) == -1);
+    RT_CHECK(wrWheelRailWarningCount(NULL, WR_WARN_ZONES_DROPPED) == -1);
     RT_CHECK(strcmp(wrWarningName(WR_WARN_YAW_BEYOND_SECOND_ORDER),
                     "WR_WARN_YAW_BEYOND_SECOND_ORDER") == 0);
     RT_CHECK(strcmp(wrWarningName(WR_WARN_COUNT), "WR_WARN_UNKNOWN") == 0);
@@ -753,6 +756,9 @@ static void test_warnings(void) {
     RT_CHECK(wrWheelsetContact(ws, &wp, &L, &R, err, sizeof err) == WR_OK);
     RT_CHECK(L.warnings & R.warnings & (1u << WR_WARN_YAW_BEYOND_SECOND_ORDER));
     RT_CHECK(wrWheelsetWarningCount(ws, WR_WARN_YAW_BEYOND_SECOND_ORDER) == 2);
+    RT_CHECK(wrWheelsetWarningCount(ws, WR_WARN_COUNT) == -1);
+    RT_CHECK(wrWheelsetWarningCount(ws, (wrWarning)-1) == -1);
+    RT_CHECK(wrWheelsetWarningCount(NULL, WR_WARN_ZONES_DROPPED) == -1);
     wrWheelsetDestroy(ws);
 }
 

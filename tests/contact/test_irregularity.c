@@ -137,6 +137,16 @@ static void test_psd_formula(void) {
     double w = 0.438;
     RT_REL(wrIrregularityPsd(&d, WR_IRR_CROSSLEVEL, w),
            wrIrregularityPsd(&d, WR_IRR_LEVEL, w) / (0.75 * 0.75) * 0.5, 1e-12);
+    /* a bad def or channel is NaN (wr_track.h), never a plausible number */
+    RT_CHECK(isnan(wrIrregularityPsd(&d, WR_IRR_CHANNELS, w)));
+    RT_CHECK(isnan(wrIrregularityPsd(&d, (wrIrrChannel)-1, w)));
+    RT_CHECK(isnan(wrIrregularityPsd(NULL, WR_IRR_LEVEL, w)));
+    wrIrregularityDef bad = d;
+    bad.cookie = 0;
+    RT_CHECK(isnan(wrIrregularityPsd(&bad, WR_IRR_LEVEL, w)));
+    bad = d;
+    bad.spectrum = (wrSpectrum)3;
+    RT_CHECK(isnan(wrIrregularityPsd(&bad, WR_IRR_LEVEL, w)));
 }
 
 /* The variance of each channel, rebuilt from the per-rail samples
