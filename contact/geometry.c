@@ -45,7 +45,7 @@
  * searched from two threads at once.
  *
  * Rail: the inclined rail, its top and gauge point come from wr_rail_section (track.c), the
- * one computation that wrRailGaugeOffset uses too.
+ * one computation that wrTrackRailGaugeOffset uses too.
  *
  * Rigid wheelset (wrWheelsetEquilibrium): Newton's method on the two smallest gaps in
  * (z, roll), dg/dz = 1 exactly, dg/droll by a central difference of 1e-7 rad, with step
@@ -217,7 +217,7 @@ wrStatus wrWheelRailCreate(const wrGeometryDef *def, const wrTrack *track, const
     double sigma = side;
     wr->beta = sigma * wrTrackRailInclination(track);
 
-    /* the inclined rail, its top and gauge point (one computation with wrRailGaugeOffset) */
+    /* the inclined rail, its top and gauge point (one computation with wrTrackRailGaugeOffset) */
     wrRailSection sec;
     st = wr_rail_section(fn, rail, side, wrTrackRailInclination(track), def->railSampleStep,
                          wrTrackGaugeDepth(track), &sec, err, errSize);

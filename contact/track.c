@@ -21,7 +21,7 @@
 #include "wr_track.h"
 
 #define WR_TRACK_DEF_MAGIC 0x54524b31 /* "TRK1" */
-/* Sampling step of wrRailGaugeOffset, m (the default wrGeometryDef.railSampleStep). */
+/* Sampling step of wrTrackRailGaugeOffset, m (the default wrGeometryDef.railSampleStep). */
 #define WR_GAUGE_OFFSET_STEP 5e-5
 
 struct wrTrack {
@@ -302,11 +302,11 @@ wrStatus wr_rail_section(const char *fn, const wrProfile *rail, wrSide side, dou
     return WR_OK;
 }
 
-wrStatus wrRailGaugeOffset(const struct wrProfile *rail, double inclination, double gaugeDepth,
-                           double *yOrigin, double *zOrigin, char *err, size_t errSize) {
-    const char *fn = "wrRailGaugeOffset";
-    if (!rail || !yOrigin || !zOrigin) {
-        wr_set_error(err, errSize, "%s: rail, yOrigin or zOrigin is NULL", fn);
+wrStatus wrTrackRailGaugeOffset(const wrTrack *track, const struct wrProfile *rail, double *yOrigin,
+                                double *zOrigin, char *err, size_t errSize) {
+    const char *fn = "wrTrackRailGaugeOffset";
+    if (!track || !rail || !yOrigin || !zOrigin) {
+        wr_set_error(err, errSize, "%s: track, rail, yOrigin or zOrigin is NULL", fn);
         return WR_EINVAL;
     }
     if (wrProfileGetKind(rail) != WR_PROFILE_RAIL) {
@@ -314,15 +314,11 @@ wrStatus wrRailGaugeOffset(const struct wrProfile *rail, double inclination, dou
                      wrProfileGetName(rail));
         return WR_EINVAL;
     }
-    if (!wr_check_range("wrRailGaugeOffset: inclination", inclination, 0.0, WR_CLOSED, 0.1,
-                        WR_CLOSED, err, errSize) ||
-        !wr_check_range("wrRailGaugeOffset: gaugeDepth (EN 13848-1: 0.014)", gaugeDepth, 0.005,
-                        WR_CLOSED, 0.03, WR_CLOSED, err, errSize))
-        return WR_EINVAL;
-    /* the left rail's section: its Y is the distance toward the field side */
+    /* the track's section (checked by wrTrackCreate); the left rail's: its Y is the distance
+       toward the field side */
     wrRailSection sec;
-    wrStatus st = wr_rail_section(fn, rail, WR_SIDE_LEFT, inclination, WR_GAUGE_OFFSET_STEP,
-                                  gaugeDepth, &sec, err, errSize);
+    wrStatus st = wr_rail_section(fn, rail, WR_SIDE_LEFT, track->def.railInclination,
+                                  WR_GAUGE_OFFSET_STEP, track->def.gaugeDepth, &sec, err, errSize);
     if (st != WR_OK) return st;
     *yOrigin = -sec.yGauge;
     *zOrigin = sec.zTop;

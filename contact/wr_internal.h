@@ -97,7 +97,7 @@ wrStatus wr_profile_from_points(const char *who, const wrProfileSplineDef *def, 
                                 const double *y, const double *z, size_t n, wrProfile **out,
                                 char *err, size_t errSize);
 
-/* The section of a tilted rail (track.c; used by geometry.c and wrRailGaugeOffset): the rail
+/* The section of a tilted rail (track.c; used by geometry.c and wrTrackRailGaugeOffset): the rail
  * profile sampled at u = u0 + k step (the last sample at u1), each point turned by the signed
  * inclination side * inclination toward the track centre,
  *     y = side u cos(b) + w sin(b),  z = side u sin(b) - w cos(b)   (w the profile's depth),

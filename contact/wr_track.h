@@ -231,7 +231,7 @@ double wrTrackGaugeDepth(const wrTrack *track);
  * Origin p: the rail's gauge point carried up to the top-of-rail level, i.e. the design
  * point (s, +-gauge/2, 0) relative to the track origin, displaced by the irregularity
  * (y, z of that rail).  Gauge is measured between the gauge points, gaugeDepth below the top
- * of the rails (EN 13848-1; wrRailGaugeOffset finds a profile's gauge point).
+ * of the rails (EN 13848-1; wrTrackRailGaugeOffset finds a profile's gauge point).
  *
  * Track-plane frame (t1, t2, n), right-handed, orthonormal:
  *   t1  unit tangent of the rail's line p(s): (1, y', z') normalised,
@@ -277,27 +277,27 @@ void wrRailFrameSectionToWorld(const wrRailFrame *f, double trackY, double track
  * tilted by the frame's inclination about its profile origin and that origin placed at
  *     o = p + side*yOrigin*t2 - zOrigin*n:
  *     out = o + side*yp*t2r - zp*nr.
- * yOrigin, zOrigin [m] are the offsets from wrRailGaugeOffset for that profile (for 60E1
+ * yOrigin, zOrigin [m] are the offsets from wrTrackRailGaugeOffset for that profile (for 60E1
  * at 1:40 about 35 mm and 0.1 mm). */
 void wrRailFrameProfileToWorld(const wrRailFrame *f, double yOrigin, double zOrigin, double yp,
                                double zp, double out[3]);
 
 struct wrProfile;
 
-/* Where a rail profile's origin sits relative to the gauge point, for a rail tilted by
- * `inclination` [rad] (0..0.1, e.g. atan(1/40)) toward the track centre:
+/* Where a rail profile's origin sits relative to the gauge point, for the rail of this track
+ * (tilted by its railInclination toward the track centre, the gauge measured its gaugeDepth
+ * below the top: the track owns its section, the caller copies nothing):
  *   *zOrigin  [m] how far the profile origin lies below the top of the tilted rail
  *             (its highest point), >= 0;
  *   *yOrigin  [m] the distance, along the track plane toward the field side, from the
  *             gauge point to the profile origin; the gauge point is the point of the gauge
- *             face (the profile's y < 0 side) gaugeDepth [m] below the top (0.005..0.03;
- *             0.014, EN 13848-1).
+ *             face (the profile's y < 0 side) gaugeDepth below the top.
  * The same computation as the contact search's (wr_geometry.h), on the profile sampled
  * every 0.05 mm: the top refined by golden section, the gauge point by bisection.
- * WR_EINVAL for a NULL or non-rail profile, bad numbers, or a gauge side that does not
- * reach gaugeDepth below the top; WR_ENAN for a non-finite result. */
-wrStatus wrRailGaugeOffset(const struct wrProfile *rail, double inclination, double gaugeDepth,
-                           double *yOrigin, double *zOrigin, char *err, size_t errSize);
+ * WR_EINVAL for a NULL track, profile or output, a non-rail profile, or a gauge side that
+ * does not reach gaugeDepth below the top; WR_ENAN for a non-finite result. */
+wrStatus wrTrackRailGaugeOffset(const wrTrack *track, const struct wrProfile *rail, double *yOrigin,
+                                double *zOrigin, char *err, size_t errSize);
 
 #ifdef __cplusplus
 }

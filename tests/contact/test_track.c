@@ -289,7 +289,7 @@ static void test_bad_inputs(void) {
     wrIrregularityDestroy(irr);
 }
 
-/* 60E1 at 1:40: the gauge point found by wrRailGaugeOffset maps, through the frame, to
+/* 60E1 at 1:40: the gauge point found by wrTrackRailGaugeOffset maps, through the frame, to
  * exactly `depth` below the frame origin (p - 0.014 n, to the 1e-12 m of the bisection),
  * and the tilted rail's top touches the top-of-rail plane.  The offsets are printed; their
  * plausibility range (30..40 mm: half the 72 mm head width less the 1:20 side's slope; the
@@ -303,16 +303,16 @@ static void test_gauge_offset_60e1(void) {
         RT_CHECK(!"60E1 profile");
         return;
     }
-    double a = atan(1.0 / 40.0), yO = 0, zO = 0;
-    RT_CHECK(wrRailGaugeOffset(rail, a, 0.014, &yO, &zO, err, sizeof err) == WR_OK);
+    wrTrackDef def = wrDefaultTrackDef(); /* 1:40, gauge measured 14 mm below the top */
+    wrTrack *t = NULL;
+    RT_CHECK(wrTrackCreate(&def, &t, err, sizeof err) == WR_OK);
+    double yO = 0, zO = 0;
+    RT_CHECK(t && wrTrackRailGaugeOffset(t, rail, &yO, &zO, err, sizeof err) == WR_OK);
     printf("  60E1 1:40: profile origin %.4f mm field-side of the gauge point, %.4f mm below "
            "the top\n",
            1e3 * yO, 1e3 * zO);
     RT_CHECK(yO > 0.030 && yO < 0.040);
     RT_CHECK(zO >= 0.0 && zO < 2e-4);
-    wrTrackDef def = wrDefaultTrackDef();
-    wrTrack *t = NULL;
-    RT_CHECK(wrTrackCreate(&def, &t, err, sizeof err) == WR_OK);
     wrRailFrame F[2];
     RT_CHECK(t && wrTrackRailFrames(t, 5.0, &F[0], &F[1], err, sizeof err) == WR_OK);
     for (int k = 0; k < 2 && t; k++) {
@@ -338,13 +338,51 @@ static void test_gauge_offset_60e1(void) {
         }
         RT_NEAR(top, 0.0, 1e-9); /* scan step 0.01 mm on a 300 mm crown: < 2e-10 m */
     }
-    RT_CHECK(wrRailGaugeOffset(rail, 0.5, 0.014, &yO, &zO, err, sizeof err) == WR_EINVAL);
     wrTrackDestroy(t);
     wrProfileDestroy(rail);
 }
 
+/* The offsets follow the track's own section (its railInclination and gaugeDepth, no copy
+ * by the caller): on an untilted track the crown is the top (zOrigin = 0 to the golden
+ * section's 1e-12 m) and the gauge point lies gaugeDepth below it on the untilted profile,
+ * z(-yOrigin) = gaugeDepth to the bisection's 1e-9 m; for 10 and 20 mm alike.  Bad
+ * arguments are WR_EINVAL naming the function. */
+static void test_gauge_offset_follows_track(void) {
+    char err[WR_ERR_MAX] = "";
+    wrProfile *rail = NULL, *wheel = NULL;
+    RT_CHECK(wrProfileCreate60E1(&rail, err, sizeof err) == WR_OK);
+    RT_CHECK(wrProfileCreateS1002(&wheel, err, sizeof err) == WR_OK);
+    const double depth[2] = {0.010, 0.020};
+    wrTrack *t = NULL;
+    for (int k = 0; k < 2 && rail; k++) {
+        wrTrackDef def = wrDefaultTrackDef();
+        def.railInclination = 0.0;
+        def.gaugeDepth = depth[k];
+        t = NULL;
+        RT_CHECK(wrTrackCreate(&def, &t, err, sizeof err) == WR_OK);
+        double yO = NAN, zO = NAN;
+        RT_CHECK(t && wrTrackRailGaugeOffset(t, rail, &yO, &zO, err, sizeof err) == WR_OK);
+        RT_NEAR(zO, 0.0, 1e-12);
+        RT_NEAR(wrProfileZ(rail, -yO), depth[k], 1e-9);
+        wrTrackDestroy(t);
+    }
+    wrTrackDef def = wrDefaultTrackDef();
+    t = NULL;
+    RT_CHECK(wrTrackCreate(&def, &t, err, sizeof err) == WR_OK);
+    double yO, zO;
+    RT_CHECK(wrTrackRailGaugeOffset(NULL, rail, &yO, &zO, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "wrTrackRailGaugeOffset: track, rail") == err);
+    RT_CHECK(wrTrackRailGaugeOffset(t, rail, NULL, &zO, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "wrTrackRailGaugeOffset") == err);
+    RT_CHECK(wrTrackRailGaugeOffset(t, wheel, &yO, &zO, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "wrTrackRailGaugeOffset: profile 'S1002' is not a rail profile"));
+    wrTrackDestroy(t);
+    wrProfileDestroy(rail);
+    wrProfileDestroy(wheel);
+}
+
 /* The two modules agree on the rail frame (wr_geometry.h uses the frames of this file):
- * points of 60E1 placed by wrRailFrameProfileToWorld (with wrRailGaugeOffset) lie on the
+ * points of 60E1 placed by wrRailFrameProfileToWorld (with wrTrackRailGaugeOffset) lie on the
  * rail height function of the contact search, wrWheelRailRailHeight, on both rails.
  * Tolerance 1e-8 m: the search resamples the inclined rail every 50 um with a cubic
  * spline (error ~ h^4 kappa^3 < 1e-9 m on R13) and finds its own gauge point numerically. */
@@ -363,8 +401,7 @@ static void test_frame_agrees_with_contact_search(void) {
     wrTrack *t = NULL;
     RT_CHECK(wrTrackCreate(&def, &t, err, sizeof err) == WR_OK);
     double yO = 0.0, zO = 0.0;
-    RT_CHECK(wrRailGaugeOffset(rail, def.railInclination, def.gaugeDepth, &yO, &zO, err,
-                               sizeof err) == WR_OK);
+    RT_CHECK(t && wrTrackRailGaugeOffset(t, rail, &yO, &zO, err, sizeof err) == WR_OK);
     wrRailFrame F[2];
     RT_CHECK(t && wrTrackRailFrames(t, 0.0, &F[0], &F[1], err, sizeof err) == WR_OK);
     double worst = 0.0;
@@ -399,6 +436,7 @@ static void test_frame_agrees_with_contact_search(void) {
 int main(int argc, char **argv) {
     RT_RUN(test_frame_agrees_with_contact_search);
     RT_RUN(test_gauge_offset_60e1);
+    RT_RUN(test_gauge_offset_follows_track);
     RT_RUN(test_ideal_frames);
     RT_RUN(test_orthonormal_random_track);
     RT_RUN(test_frame_follows_vertical_sine);
