@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "creep_check.h"
 #include "rtest.h"
 #include "wr_creep.h"
 
@@ -20,18 +21,10 @@ static wrCreepDef caseDef(wrCreepMethod m) {
     return d;
 }
 
+/* The case's forces by method m; WR_OK and only the expected warnings (creep_check.h). */
 static wrCreepResult run(wrCreepMethod m, double xi, double eta, double phi) {
     wrCreepDef d = caseDef(m);
-    wrCreepage c = wrDefaultCreepage();
-    c.xi = xi;
-    c.eta = eta;
-    c.phi = phi;
-    wrCreepResult r = {0, 0, 0, 0, 0};
-    char err[WR_ERR_MAX];
-    wrStatus st = wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err);
-    RT_CHECK(st == WR_OK);
-    if (st != WR_OK) fprintf(stderr, "  %s\n", err);
-    return r;
+    return creepRun(&d, xi, eta, phi);
 }
 
 /* Saturation creepages of the case: xi_c = mu N/(ab G C11), eta_c with C22, phi_c with
@@ -138,6 +131,7 @@ static void test_polach_reduction(void) {
     wrCreepResult r, l;
     char err[WR_ERR_MAX];
     RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_OK);
+    creepCheckWarnings(&d, &r);
     l = run(WR_CREEP_LINEAR, c.xi, 0, 0);
     RT_REL(r.Fx, 0.75 * l.Fx, 1e-6);
 }
@@ -192,12 +186,13 @@ static void test_interface_dispatch(void) {
     for (int m = 0; m < 4; m++) {
         wrCreepDef d = caseDef((wrCreepMethod)m);
         RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_OK);
+        creepCheckWarnings(&d, &r);
         wrStatus st = m == 0   ? wrCreepLinear(&d, &c, &s, err, sizeof err)
                       : m == 1 ? wrCreepFastsim(&d, &c, &s, NULL, 0, err, sizeof err)
                       : m == 2 ? wrCreepPolach(&d, &c, &s, err, sizeof err)
                                : wrCreepShe(&d, &c, &s, err, sizeof err);
         RT_CHECK(st == WR_OK);
-        RT_CHECK(r.Fx == s.Fx && r.Fy == s.Fy && r.Mz == s.Mz);
+        RT_CHECK(r.Fx == s.Fx && r.Fy == s.Fy && r.Mz == s.Mz && r.warnings == s.warnings);
         printf("  %-8s Fx = %9.1f Fy = %9.1f Mz = %8.3f\n", wrCreepMethodName((wrCreepMethod)m),
                r.Fx, r.Fy, r.Mz);
     }

@@ -8,7 +8,16 @@
  * (Fowler-Noll-Vo, offset basis 0xcbf29ce484222325, prime 0x100000001b3), field by field so
  * that struct padding never enters.  ARCHITECTURE.md promises bit-identical reruns: two runs
  * made from scratch (new profiles, track, wheelset) must hash equal.  That the hash can fail
- * is shown by a run whose creepage differs by one ulp. */
+ * is shown by a run whose creepage differs by one ulp.  The sweep raises no warning (every
+ * result's mask and the wheelset's counts are required to be 0: a warning would be hashed,
+ * and is a change of behaviour, not of determinism).
+ *
+ * Golden hash: the value of the sweep is stored below (GOLDEN_HASH) and asserted on x86-64
+ * with glibc only.  The sweep calls libm's transcendental functions (sin, cos, sqrt is exact,
+ * pow, atan, exp) and GSL's splines; C does not require sin, pow, exp to be correctly
+ * rounded, so another libm (musl, Apple's, MSVC's) or another GSL build may differ in the
+ * last bit of some result, and the hash with it, without any bug.  Elsewhere the hash is
+ * printed beside the stored one; the two-run check holds everywhere. */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -18,6 +27,9 @@
 #include "wr_creep.h"
 #include "wr_geometry.h"
 #include "wr_hertz.h"
+
+/* The sweep's hash on x86-64 with glibc (see above); printed by every run. */
+#define GOLDEN_HASH 0xf5fbdf678842d737ull
 
 typedef struct {
     uint64_t h;
@@ -150,7 +162,9 @@ static uint64_t sweep(double xi, long *bytes, int *points) {
                     /* Kalker's table ends at a/b = 10: beyond, the refusal is the result */
                     st = wrCreepForces(&cd, &c, &r, NULL, 0, err, sizeof err);
                     hashInt(&f, (long)st);
-                    if (st == WR_OK) hashCreep(&f, &r);
+                    if (st != WR_OK) continue;
+                    RT_CHECK(r.warnings == 0); /* the saturating methods never warn */
+                    hashCreep(&f, &r);
                 }
                 (*points)++;
             }
@@ -158,6 +172,8 @@ static uint64_t sweep(double xi, long *bytes, int *points) {
     }
     if (!ok) fprintf(stderr, "  sweep: %s\n", err);
     RT_CHECK(ok);
+    for (int w = 0; ok && w < WR_WARN_COUNT; w++) /* the geometry functions' searches too */
+        RT_CHECK(wrWheelsetWarningCount(ws, (wrWarning)w) == 0);
     wrWheelsetDestroy(ws);
     wrTrackDestroy(track);
     wrProfileDestroy(wheel);
@@ -178,6 +194,17 @@ static void test_contact_sweep_is_deterministic(void) {
     RT_CHECK(pointsA > 100 && bytesA > 10000);
     RT_CHECK(a == b && bytesA == bytesB);
     RT_CHECK(c != a); /* the hash sees a change in the last bit of an input */
+#if defined(__x86_64__) && defined(__GLIBC__)
+    /* the arithmetic is known to match here (x86-64, glibc's libm): the stored value */
+    RT_CHECK(a == GOLDEN_HASH);
+    if (a != GOLDEN_HASH)
+        fprintf(stderr, "  hash %016llx differs from the stored %016llx\n", (unsigned long long)a,
+                GOLDEN_HASH);
+#else
+    printf("  stored hash (x86-64, glibc) %016llx: %s here (not asserted: another libm may "
+           "round a last bit differently)\n",
+           GOLDEN_HASH, a == GOLDEN_HASH ? "equal" : "different");
+#endif
 }
 
 int main(int argc, char **argv) {

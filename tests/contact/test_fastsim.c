@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "creep_check.h"
 #include "rtest.h"
 #include "wr_creep.h"
 
@@ -34,14 +35,8 @@ static wrCreepage creep(double xi, double eta, double phi) {
     return c;
 }
 
-static wrCreepResult run(const wrCreepDef *d, wrCreepage c) {
-    wrCreepResult r = {0, 0, 0, 0, 0};
-    char err[WR_ERR_MAX];
-    wrStatus st = wrCreepForces(d, &c, &r, NULL, 0, err, sizeof err);
-    RT_CHECK(st == WR_OK);
-    if (st != WR_OK) fprintf(stderr, "  %s\n", err);
-    return r;
-}
+/* The def's forces; WR_OK and only the expected warnings (creep_check.h). */
+static wrCreepResult run(const wrCreepDef *d, wrCreepage c) { return creepForces(d, c); }
 
 /* Pure xi, eta, phi at 1e-3 of the saturation creepage (xi_c = mu N/(a b G C11), and the
  * same with C22, and phi_c = mu N/(G (ab)^1.5 C23)): FASTSIM's Fx(xi), Fy(eta), Fy(phi) are
@@ -166,6 +161,7 @@ static void test_slip_map(void) {
     wrCreepResult r;
     wrCreepage c = creep(0.5 * xic, 0, 0);
     RT_CHECK(wrCreepForces(&d, &c, &r, map, sizeof map, err, sizeof err) == WR_OK);
+    creepCheckWarnings(&d, &r);
     double slipArea = 0.0, area = 0.0, dy = 2.0 * d.b / d.ny;
     int changesOk = 1;
     for (int j = 0; j < d.ny; j++) {
@@ -192,6 +188,7 @@ static void test_slip_map(void) {
     }
     c = creep(1e-3 * xic, 0, 0);
     RT_CHECK(wrCreepForces(&d, &c, &r, map, sizeof map, err, sizeof err) == WR_OK);
+    creepCheckWarnings(&d, &r);
     int any = 0;
     for (int i = 0; i < 12 * 9; i++)
         any |= map[i];
@@ -205,6 +202,7 @@ static void test_slip_map(void) {
     f.ny = 50;
     c = creep(0.5 * xic, 0, 0);
     RT_CHECK(wrCreepForces(&f, &c, &r, NULL, 0, err, sizeof err) == WR_OK);
+    creepCheckWarnings(&f, &r);
     double l = 3.0 * M_PI * f.a / 32.0, sum = 0.0;
     int m = 200000;
     for (int j = 0; j < m; j++) {

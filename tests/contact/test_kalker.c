@@ -115,6 +115,7 @@ static void test_linear_theory(void) {
     wrKalkerCoeffs k;
     RT_CHECK(wrKalkerCoefficients(2.0, 0.28, &k, err, sizeof err) == WR_OK);
     RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_OK);
+    RT_CHECK(r.slipFraction < 1.0 && r.warnings == 0); /* below mu N: no warning */
     double G = 82e9, ab = 32e-6;
     RT_REL(r.Fx, -G * ab * k.c11 * c.xi, 1e-14);
     RT_REL(r.Fy, -G * ab * k.c22 * c.eta - G * pow(ab, 1.5) * k.c23 * c.phi, 1e-14);

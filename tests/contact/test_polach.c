@@ -10,6 +10,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "creep_check.h"
 #include "rtest.h"
 #include "wr_creep.h"
 
@@ -36,17 +37,9 @@ static double phiCrit(const wrCreepDef *d) {
 /* Polach's K_S = 1 + 6.3 (1 - exp(-a/b)) (Polach 1999) */
 static double polachKS(const wrCreepDef *d) { return 1.0 + 6.3 * (1.0 - exp(-d->a / d->b)); }
 
+/* The def's forces; WR_OK and only the expected warnings (creep_check.h). */
 static wrCreepResult run(const wrCreepDef *d, double xi, double eta, double phi) {
-    wrCreepage c = wrDefaultCreepage();
-    c.xi = xi;
-    c.eta = eta;
-    c.phi = phi;
-    wrCreepResult r = {0, 0, 0, 0, 0};
-    char err[WR_ERR_MAX];
-    wrStatus st = wrCreepForces(d, &c, &r, NULL, 0, err, sizeof err);
-    RT_CHECK(st == WR_OK);
-    if (st != WR_OK) fprintf(stderr, "  %s\n", err);
-    return r;
+    return creepRun(d, xi, eta, phi);
 }
 
 /* Pure spin against Kalker's linear theory Fy = -G (ab)^1.5 C23 phi (wr_creep.h), within the
