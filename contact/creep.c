@@ -119,11 +119,14 @@ static wrStatus nullResult(const char *fn, char *err, size_t errSize) {
     return WR_EINVAL;
 }
 
-/* The checks every public call starts with: def and c (with def->method's fields), r, and
- * the single table look-up. */
-static wrStatus prepare(const char *fn, const wrCreepDef *d, const wrCreepage *c, wrCreepResult *r,
-                        wrKalkerCoeffs *k, char *err, size_t errSize) {
-    wrStatus st = checkInputs(d, c, err, errSize);
+wrStatus wr_creep_prepare(const char *fn, wrCreepMethod m, const wrCreepDef *d, const wrCreepage *c,
+                          wrCreepResult *r, wrKalkerCoeffs *k, char *err, size_t errSize) {
+    if (!wr_check_cookie(d ? &d->cookie : NULL, WR_CREEP_DEF_MAGIC, "wrCreepDef",
+                         "wrDefaultCreepDef", err, errSize))
+        return WR_EINVAL;
+    wrCreepDef dd = *d;
+    dd.method = m; /* check m's fields whatever def->method says */
+    wrStatus st = checkInputs(&dd, c, err, errSize);
     if (st != WR_OK) return st;
     if (!r) return nullResult(fn, err, errSize);
     return wrKalkerCoefficients(d->a / d->b, d->nu, k, err, errSize);
@@ -142,13 +145,24 @@ void wr_creep_linear_kernel(const wrCreepDef *d, const wrCreepage *c, const wrKa
     r->warnings = r->slipFraction > 1.0 ? 1u << WR_WARN_CREEP_BEYOND_FRICTION : 0u;
 }
 
+/* A grid-free law's public function: the checks and the look-up, then its kernel. */
+typedef void (*gridFreeKernel)(const wrCreepDef *, const wrCreepage *, const wrKalkerCoeffs *,
+                               wrCreepResult *);
+
+static wrStatus runGridFree(const char *fn, wrCreepMethod m, gridFreeKernel kernel,
+                            const wrCreepDef *d, const wrCreepage *c, wrCreepResult *r, char *err,
+                            size_t errSize) {
+    wrKalkerCoeffs k;
+    wrStatus st = wr_creep_prepare(fn, m, d, c, r, &k, err, errSize);
+    if (st != WR_OK) return st;
+    kernel(d, c, &k, r);
+    return WR_OK;
+}
+
 wrStatus wrCreepLinear(const wrCreepDef *d, const wrCreepage *c, wrCreepResult *r, char *err,
                        size_t errSize) {
-    wrKalkerCoeffs k;
-    wrStatus st = prepare("wrCreepLinear", d, c, r, &k, err, errSize);
-    if (st != WR_OK) return st;
-    wr_creep_linear_kernel(d, c, &k, r);
-    return WR_OK;
+    return runGridFree("wrCreepLinear", WR_CREEP_LINEAR, wr_creep_linear_kernel, d, c, r, err,
+                       errSize);
 }
 
 void wr_creep_she_kernel(const wrCreepDef *d, const wrCreepage *c, const wrKalkerCoeffs *k,
@@ -176,11 +190,7 @@ void wr_creep_she_kernel(const wrCreepDef *d, const wrCreepage *c, const wrKalke
 
 wrStatus wrCreepShe(const wrCreepDef *d, const wrCreepage *c, wrCreepResult *r, char *err,
                     size_t errSize) {
-    wrKalkerCoeffs k;
-    wrStatus st = prepare("wrCreepShe", d, c, r, &k, err, errSize);
-    if (st != WR_OK) return st;
-    wr_creep_she_kernel(d, c, &k, r);
-    return WR_OK;
+    return runGridFree("wrCreepShe", WR_CREEP_SHE, wr_creep_she_kernel, d, c, r, err, errSize);
 }
 
 wrStatus wrCreepForces(const wrCreepDef *d, const wrCreepage *c, wrCreepResult *r,

@@ -90,25 +90,14 @@ wrStatus wr_fastsim_check_map(const char *fn, const wrCreepDef *d, size_t slipMa
 
 wrStatus wrCreepFastsim(const wrCreepDef *d, const wrCreepage *c, wrCreepResult *r,
                         unsigned char *slipMap, size_t slipMapSize, char *err, size_t errSize) {
-    if (!wr_check_cookie(d ? &d->cookie : NULL, WR_CREEP_DEF_MAGIC, "wrCreepDef",
-                         "wrDefaultCreepDef", err, errSize))
-        return WR_EINVAL;
-    wrCreepDef dd = *d;
-    dd.method = WR_CREEP_FASTSIM; /* check the grid and bound whatever def->method says */
-    wrStatus st = wrCreepDefValidate(&dd, err, errSize);
-    if (st == WR_OK) st = wrCreepageValidate(c, err, errSize);
+    /* the grid and the bound are checked whatever def->method says */
+    wrKalkerCoeffs kc;
+    wrStatus st = wr_creep_prepare("wrCreepFastsim", WR_CREEP_FASTSIM, d, c, r, &kc, err, errSize);
     if (st != WR_OK) return st;
-    if (!r) {
-        wr_set_error(err, errSize, "wrCreepFastsim: the result pointer is NULL");
-        return WR_EINVAL;
-    }
     if (slipMap) {
         st = wr_fastsim_check_map("wrCreepFastsim", d, slipMapSize, err, errSize);
         if (st != WR_OK) return st;
     }
-    wrKalkerCoeffs kc;
-    st = wrKalkerCoefficients(d->a / d->b, d->nu, &kc, err, errSize);
-    if (st != WR_OK) return st;
     return wr_creep_fastsim_kernel(d, c, &kc, r, slipMap, err, errSize);
 }
 

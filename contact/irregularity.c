@@ -203,6 +203,14 @@ const double *wrIrregularitySamples(const wrIrregularity *irr, int column) {
     return irr->col[column];
 }
 
+/* The four spline columns' values (yL, zL, yR, zR) into one row of wrRailIrregularity. */
+static void setRail(const double v[4], double *yL, double *zL, double *yR, double *zR) {
+    *yL = v[0];
+    *zL = v[1];
+    *yR = v[2];
+    *zR = v[3];
+}
+
 wrStatus wrIrregularityEval(const wrIrregularity *irr, double s, wrRailIrregularity *out, char *err,
                             size_t errSize) {
     if (!irr || !out) {
@@ -237,18 +245,9 @@ wrStatus wrIrregularityEval(const wrIrregularity *irr, double s, wrRailIrregular
             return WR_EINVAL;
         }
     }
-    out->yL = v[0];
-    out->zL = v[1];
-    out->yR = v[2];
-    out->zR = v[3];
-    out->dyL = d[0];
-    out->dzL = d[1];
-    out->dyR = d[2];
-    out->dzR = d[3];
-    out->d2yL = d2[0];
-    out->d2zL = d2[1];
-    out->d2yR = d2[2];
-    out->d2zR = d2[3];
+    setRail(v, &out->yL, &out->zL, &out->yR, &out->zR);
+    setRail(d, &out->dyL, &out->dzL, &out->dyR, &out->dzR);
+    setRail(d2, &out->d2yL, &out->d2zL, &out->d2yR, &out->d2zR);
     for (int i = 0; i < 4; i++) {
         if (!(isfinite(v[i]) && isfinite(d[i]) && isfinite(d2[i]))) {
             wr_set_error(err, errSize,

@@ -102,20 +102,9 @@ wrStatus wr_creep_polach_kernel(const wrCreepDef *d, const wrCreepage *c, const 
 
 wrStatus wrCreepPolach(const wrCreepDef *d, const wrCreepage *c, wrCreepResult *r, char *err,
                        size_t errSize) {
-    if (!wr_check_cookie(d ? &d->cookie : NULL, WR_CREEP_DEF_MAGIC, "wrCreepDef",
-                         "wrDefaultCreepDef", err, errSize))
-        return WR_EINVAL;
-    wrCreepDef dd = *d;
-    dd.method = WR_CREEP_POLACH; /* check kA, kS whatever def->method says */
-    wrStatus st = wrCreepDefValidate(&dd, err, errSize);
-    if (st == WR_OK) st = wrCreepageValidate(c, err, errSize);
-    if (st != WR_OK) return st;
-    if (!r) {
-        wr_set_error(err, errSize, "wrCreepPolach: the result pointer is NULL");
-        return WR_EINVAL;
-    }
+    /* kA and kS are checked whatever def->method says */
     wrKalkerCoeffs k;
-    st = wrKalkerCoefficients(d->a / d->b, d->nu, &k, err, errSize);
+    wrStatus st = wr_creep_prepare("wrCreepPolach", WR_CREEP_POLACH, d, c, r, &k, err, errSize);
     if (st != WR_OK) return st;
     return wr_creep_polach_kernel(d, c, &k, r, err, errSize);
 }

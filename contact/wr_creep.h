@@ -162,9 +162,9 @@ wrStatus wrCreepForces(const wrCreepDef *def, const wrCreepage *c, wrCreepResult
 
 /* The methods one by one, each with the full checks of wrCreepForces (which itself checks
  * once and calls the same internal kernels, so results are bit-identical).  Each returns
- * forces in the rolling frame (direction is ignored).  wrCreepFastsim and wrCreepPolach
- * check their own method's fields whatever def->method says; wrCreepLinear and wrCreepShe
- * check the fields of def->method. */
+ * forces in the rolling frame (direction is ignored).  Each checks its own method's fields
+ * whatever def->method says (def->method itself is not read: wrCreepLinear takes a FASTSIM
+ * def with any grid). */
 wrStatus wrCreepLinear(const wrCreepDef *def, const wrCreepage *c, wrCreepResult *r, char *err,
                        size_t errSize);
 wrStatus wrCreepFastsim(const wrCreepDef *def, const wrCreepage *c, wrCreepResult *r,

@@ -77,6 +77,12 @@ wrStatus wr_creep_polach_kernel(const wrCreepDef *def, const wrCreepage *c, cons
 wrStatus wr_creep_fastsim_kernel(const wrCreepDef *def, const wrCreepage *c,
                                  const wrKalkerCoeffs *k, wrCreepResult *r, unsigned char *slipMap,
                                  char *err, size_t errSize);
+/* The checks every per-method public function (wrCreepLinear, _Fastsim, _Polach, _She)
+ * starts with: the def's cookie, the def with method m's fields (whatever def->method says),
+ * the creepage, r non-NULL ("FN: the result pointer is NULL"), then the one table look-up
+ * into *k. */
+wrStatus wr_creep_prepare(const char *fn, wrCreepMethod m, const wrCreepDef *d, const wrCreepage *c,
+                          wrCreepResult *r, wrKalkerCoeffs *k, char *err, size_t errSize);
 /* WR_EINVAL with the message "FN: slipMapSize = ... is out of range, expected [nx*ny = ..,
  * inf)" unless slipMapSize >= nx*ny of def (slipMap non-NULL); fn is the public function. */
 wrStatus wr_fastsim_check_map(const char *fn, const wrCreepDef *def, size_t slipMapSize, char *err,

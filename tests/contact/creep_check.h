@@ -11,10 +11,21 @@
 #include "rtest.h"
 #include "wr_creep.h"
 
+/* The case of the creep tests: a = 6 mm, b = 3 mm (a/b = 2), N = 100 kN, mu = 0.3, the
+ * defaults G = 82 GPa, nu = 0.28, by method m (FASTSIM's grid and bound: the defaults). */
+static inline wrCreepDef creepCase(wrCreepMethod m) {
+    wrCreepDef d = wrDefaultCreepDef();
+    d.method = m;
+    d.a = 6e-3;
+    d.b = 3e-3;
+    d.N = 1e5;
+    d.mu = 0.3;
+    return d;
+}
+
 /* The warnings a successful wrCreepForces of method m may raise with result r. */
 static inline unsigned creepExpectedWarnings(wrCreepMethod m, const wrCreepResult *r) {
-    return m == WR_CREEP_LINEAR && r->slipFraction > 1.0 ? 1u << WR_WARN_CREEP_BEYOND_FRICTION
-                                                         : 0u;
+    return m == WR_CREEP_LINEAR && r->slipFraction > 1.0 ? 1u << WR_WARN_CREEP_BEYOND_FRICTION : 0u;
 }
 
 /* Checks what every successful creep result of a test must hold: its warnings. */

@@ -152,6 +152,15 @@ static void test_bad_grid(void) {
     RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_EINVAL && strstr(err, "ny"));
     d.ny = 1001;
     RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_EINVAL && strstr(err, "ny"));
+    /* a per-method function checks its own method's fields, not those of def->method */
+    RT_CHECK(wrCreepLinear(&d, &c, &r, err, sizeof err) == WR_OK);
+    RT_CHECK(wrCreepShe(&d, &c, &r, err, sizeof err) == WR_OK);
+    RT_CHECK(wrCreepPolach(&d, &c, &r, err, sizeof err) == WR_OK);
+    RT_CHECK(wrCreepFastsim(&d, &c, &r, NULL, 0, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "wrCreepDef.ny = 1001"));
+    d.method = WR_CREEP_LINEAR;
+    RT_CHECK(wrCreepFastsim(&d, &c, &r, NULL, 0, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "wrCreepDef.ny = 1001"));
     /* the grid is not used by the other methods, so it is not checked for them */
     d.method = WR_CREEP_POLACH;
     RT_CHECK(wrCreepForces(&d, &c, &r, NULL, 0, err, sizeof err) == WR_OK);

@@ -11,12 +11,7 @@
 #include "wr_creep.h"
 
 static wrCreepDef caseDef(wrCreepMethod m) {
-    wrCreepDef d = wrDefaultCreepDef();
-    d.method = m;
-    d.a = 6e-3;
-    d.b = 3e-3;
-    d.N = 1e5;
-    d.mu = 0.3;
+    wrCreepDef d = creepCase(m);
     d.nx = d.ny = 20;
     return d;
 }

@@ -9,12 +9,7 @@
 #include "wr_creep.h"
 
 static wrCreepDef caseDef(int n, wrTractionBound bound) {
-    wrCreepDef d = wrDefaultCreepDef();
-    d.method = WR_CREEP_FASTSIM;
-    d.a = 6e-3;
-    d.b = 3e-3;
-    d.N = 1e5;
-    d.mu = 0.3;
+    wrCreepDef d = creepCase(WR_CREEP_FASTSIM);
     d.nx = d.ny = n;
     d.bound = bound;
     return d;

@@ -662,6 +662,19 @@ static void test_many_zones(void) {
     wrProfileDestroy(wheel);
 }
 
+/* A wheelset of the standard profiles on the standard track made with def d is refused:
+ * WR_EINVAL, no object, word in the message. */
+static void expectBadDef(const wrGeometryDef *d, const char *word) {
+    char err[WR_ERR_MAX] = "";
+    wrWheelset *ws = NULL;
+    RT_CHECK(wrWheelsetCreate(d, gTrack, gWheel, gWheel, gRail, gRail, &ws, err, sizeof err) ==
+                 WR_EINVAL &&
+             !ws);
+    RT_CHECK(strstr(err, word) != NULL);
+    if (!strstr(err, word)) fprintf(stderr, "  '%s', expected '%s'\n", err, word);
+    wrWheelsetDestroy(ws);
+}
+
 /* Out-of-range parameters and wrong arguments give WR_EINVAL with a message. */
 static void test_bad_parameters(void) {
     char err[WR_ERR_MAX] = "";
@@ -683,23 +696,15 @@ static void test_bad_parameters(void) {
     RT_CHECK(wrGeometryDefValidate(NULL, err, sizeof err) == WR_EINVAL &&
              strstr(err, "wrGeometryDef") != NULL);
     d.wheelRadius = NAN;
-    RT_CHECK(wrWheelsetCreate(&d, gTrack, gWheel, gWheel, gRail, gRail, &ws, err, sizeof err) ==
-             WR_EINVAL);
-    RT_CHECK(strstr(err, "wheelRadius") != NULL);
+    expectBadDef(&d, "wrGeometryDef.wheelRadius = nan is not a finite number");
     d = wrDefaultGeometryDef();
     d.flangeBackSpacing = 1.5;
-    RT_CHECK(wrWheelsetCreate(&d, gTrack, gWheel, gWheel, gRail, gRail, &ws, err, sizeof err) ==
-             WR_EINVAL);
-    RT_CHECK(strstr(err, "flangeBackSpacing") != NULL);
+    expectBadDef(&d, "wrGeometryDef.flangeBackSpacing");
     wrGeometryDef raw = {1.36, 0.07, 0.46, 1e-4, 1e-5, 5e-5, 5, 0.78, 8, 2e-4, 0};
-    RT_CHECK(wrWheelsetCreate(&raw, gTrack, gWheel, gWheel, gRail, gRail, &ws, err, sizeof err) ==
-             WR_EINVAL);
-    RT_CHECK(strstr(err, "wrGeometryDef was not made by wrDefaultGeometryDef()") != NULL);
+    expectBadDef(&raw, "wrGeometryDef was not made by wrDefaultGeometryDef()");
     d = wrDefaultGeometryDef();
     d.coarseFactor = 0;
-    RT_CHECK(wrWheelsetCreate(&d, gTrack, gWheel, gWheel, gRail, gRail, &ws, err, sizeof err) ==
-             WR_EINVAL);
-    RT_CHECK(strstr(err, "coarseFactor") != NULL);
+    expectBadDef(&d, "wrGeometryDef.coarseFactor = 0 is out of range, expected [1, 64]");
     d = wrDefaultGeometryDef();
     RT_CHECK(wrWheelsetCreate(&d, gTrack, gRail, gWheel, gRail, gRail, &ws, err, sizeof err) ==
              WR_EINVAL);

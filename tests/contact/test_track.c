@@ -83,6 +83,33 @@ static void test_ideal_frames(void) {
     wrTrackDestroy(t);
 }
 
+/* A default track (standard gauge, 1:40) on the irregularity irr (NULL: ideal); NULL, with
+ * a failed check, when it cannot be made. */
+static wrTrack *trackOn(const wrIrregularity *irr) {
+    char err[WR_ERR_MAX] = "";
+    wrTrackDef def = wrDefaultTrackDef();
+    def.irregularity = irr;
+    wrTrack *t = NULL;
+    wrStatus st = wrTrackCreate(&def, &t, err, sizeof err);
+    if (st != WR_OK) fprintf(stderr, "  %s\n", err);
+    RT_CHECK(st == WR_OK);
+    return t;
+}
+
+/* The 60E1 rail and the S1002 wheel; 0 (and a failed check, nothing left allocated) when
+ * either cannot be made. */
+static int railAndWheel(wrProfile **rail, wrProfile **wheel) {
+    char err[WR_ERR_MAX] = "";
+    *rail = *wheel = NULL;
+    RT_CHECK(wrProfileCreate60E1(rail, err, sizeof err) == WR_OK);
+    RT_CHECK(wrProfileCreateS1002(wheel, err, sizeof err) == WR_OK);
+    if (*rail && *wheel) return 1;
+    wrProfileDestroy(*rail);
+    wrProfileDestroy(*wheel);
+    *rail = *wheel = NULL;
+    return 0;
+}
+
 /* On a German-high random track, 2000 random distances: frames orthonormal to 1e-14 (a few
  * round-offs), and both rails share the sleeper line (t2_L and t2_R differ only by the
  * rails' different slopes, so both are orthogonal to p_L - p_R's normal component). */
@@ -94,11 +121,12 @@ static void test_orthonormal_random_track(void) {
     idef.seed = 99;
     wrIrregularity *irr = NULL;
     RT_CHECK(wrIrregularityGenerate(&idef, &irr, err, sizeof err) == WR_OK);
-    wrTrackDef def = wrDefaultTrackDef();
-    def.irregularity = irr;
-    wrTrack *t = NULL;
-    RT_CHECK(wrTrackCreate(&def, &t, err, sizeof err) == WR_OK);
-    if (!t || !irr) return;
+    RT_CHECK(irr != NULL);
+    wrTrack *t = irr ? trackOn(irr) : NULL;
+    if (!t) {
+        wrIrregularityDestroy(irr);
+        return;
+    }
     uint64_t x = 88172645463325252ull; /* xorshift64 for the test's own sample points */
     double maxTilt = 0.0;
     for (int i = 0; i < 2000; i++) {
@@ -156,11 +184,12 @@ static void test_frame_follows_vertical_sine(void) {
     double A = 0.005, lam = 20.0, k = 2.0 * M_PI / lam;
     const double sign[4] = {0, 1, 0, 1};
     wrIrregularity *irr = sineIrregularity(A, lam, sign);
-    wrTrackDef def = wrDefaultTrackDef();
-    def.irregularity = irr;
-    wrTrack *t = NULL;
-    RT_CHECK(irr && wrTrackCreate(&def, &t, err, sizeof err) == WR_OK);
-    if (!t) return;
+    RT_CHECK(irr != NULL);
+    wrTrack *t = irr ? trackOn(irr) : NULL;
+    if (!t) {
+        wrIrregularityDestroy(irr);
+        return;
+    }
     double worst = 0.0;
     for (int i = 0; i <= 40; i++) {
         double s = 3.03 + 0.5 * i;
@@ -190,11 +219,12 @@ static void test_frame_follows_lateral_sine(void) {
     double A = 0.004, lam = 25.0, k = 2.0 * M_PI / lam;
     const double sign[4] = {1, 0, 0, 0};
     wrIrregularity *irr = sineIrregularity(A, lam, sign);
-    wrTrackDef def = wrDefaultTrackDef();
-    def.irregularity = irr;
-    wrTrack *t = NULL;
-    RT_CHECK(irr && wrTrackCreate(&def, &t, err, sizeof err) == WR_OK);
-    if (!t) return;
+    RT_CHECK(irr != NULL);
+    wrTrack *t = irr ? trackOn(irr) : NULL;
+    if (!t) {
+        wrIrregularityDestroy(irr);
+        return;
+    }
     for (int i = 0; i <= 40; i++) {
         double s = 1.7 + 0.61 * i;
         wrRailFrame L, R;
@@ -218,11 +248,12 @@ static void test_frame_follows_crosslevel(void) {
     double A = 0.003, lam = 30.0, k = 2.0 * M_PI / lam;
     const double sign[4] = {0, 1, 0, -1};
     wrIrregularity *irr = sineIrregularity(A, lam, sign);
-    wrTrackDef def = wrDefaultTrackDef();
-    def.irregularity = irr;
-    wrTrack *t = NULL;
-    RT_CHECK(irr && wrTrackCreate(&def, &t, err, sizeof err) == WR_OK);
-    if (!t) return;
+    RT_CHECK(irr != NULL);
+    wrTrack *t = irr ? trackOn(irr) : NULL;
+    if (!t) {
+        wrIrregularityDestroy(irr);
+        return;
+    }
     for (int i = 0; i <= 20; i++) {
         double s = 2.2 + 1.3 * i;
         wrRailFrame L, R;
@@ -303,9 +334,7 @@ static void test_gauge_offset_60e1(void) {
         RT_CHECK(!"60E1 profile");
         return;
     }
-    wrTrackDef def = wrDefaultTrackDef(); /* 1:40, gauge measured 14 mm below the top */
-    wrTrack *t = NULL;
-    RT_CHECK(wrTrackCreate(&def, &t, err, sizeof err) == WR_OK);
+    wrTrack *t = trackOn(NULL); /* 1:40, gauge measured 14 mm below the top */
     double yO = 0, zO = 0;
     RT_CHECK(t && wrTrackRailGaugeOffset(t, rail, &yO, &zO, err, sizeof err) == WR_OK);
     printf("  60E1 1:40: profile origin %.4f mm field-side of the gauge point, %.4f mm below "
@@ -349,12 +378,11 @@ static void test_gauge_offset_60e1(void) {
  * arguments are WR_EINVAL naming the function. */
 static void test_gauge_offset_follows_track(void) {
     char err[WR_ERR_MAX] = "";
-    wrProfile *rail = NULL, *wheel = NULL;
-    RT_CHECK(wrProfileCreate60E1(&rail, err, sizeof err) == WR_OK);
-    RT_CHECK(wrProfileCreateS1002(&wheel, err, sizeof err) == WR_OK);
+    wrProfile *rail, *wheel;
+    if (!railAndWheel(&rail, &wheel)) return;
     const double depth[2] = {0.010, 0.020};
     wrTrack *t = NULL;
-    for (int k = 0; k < 2 && rail; k++) {
+    for (int k = 0; k < 2; k++) {
         wrTrackDef def = wrDefaultTrackDef();
         def.railInclination = 0.0;
         def.gaugeDepth = depth[k];
@@ -366,9 +394,7 @@ static void test_gauge_offset_follows_track(void) {
         RT_NEAR(wrProfileZ(rail, -yO), depth[k], 1e-9);
         wrTrackDestroy(t);
     }
-    wrTrackDef def = wrDefaultTrackDef();
-    t = NULL;
-    RT_CHECK(wrTrackCreate(&def, &t, err, sizeof err) == WR_OK);
+    t = trackOn(NULL);
     double yO, zO;
     RT_CHECK(wrTrackRailGaugeOffset(NULL, rail, &yO, &zO, err, sizeof err) == WR_EINVAL &&
              strstr(err, "wrTrackRailGaugeOffset: track, rail") == err);
@@ -388,18 +414,10 @@ static void test_gauge_offset_follows_track(void) {
  * spline (error ~ h^4 kappa^3 < 1e-9 m on R13) and finds its own gauge point numerically. */
 static void test_frame_agrees_with_contact_search(void) {
     char err[WR_ERR_MAX] = "";
-    wrProfile *rail = NULL, *wheel = NULL;
-    RT_CHECK(wrProfileCreate60E1(&rail, err, sizeof err) == WR_OK);
-    RT_CHECK(wrProfileCreateS1002(&wheel, err, sizeof err) == WR_OK);
-    if (!rail || !wheel) {
-        wrProfileDestroy(rail);
-        wrProfileDestroy(wheel);
-        return;
-    }
+    wrProfile *rail, *wheel;
+    if (!railAndWheel(&rail, &wheel)) return;
     wrGeometryDef g = wrDefaultGeometryDef();
-    wrTrackDef def = wrDefaultTrackDef();
-    wrTrack *t = NULL;
-    RT_CHECK(wrTrackCreate(&def, &t, err, sizeof err) == WR_OK);
+    wrTrack *t = trackOn(NULL);
     double yO = 0.0, zO = 0.0;
     RT_CHECK(t && wrTrackRailGaugeOffset(t, rail, &yO, &zO, err, sizeof err) == WR_OK);
     wrRailFrame F[2];
