@@ -180,31 +180,34 @@ wrProfileSplineDef wrDefaultProfileSplineDef(void) {
     return d;
 }
 
-wrStatus wrProfileCreateS1002(wrProfile **out, char *err, size_t errSize) {
+/* An analytic profile's creation: the output check, the allocation (messages from fn). */
+static wrStatus createAnalytic(const char *fn, wrProfileKind kind, shapeKind shape,
+                               const char *name, wrProfile **out, char *err, size_t errSize) {
     if (!out) {
-        wr_set_error(err, errSize, "wrProfileCreateS1002: out is NULL");
+        wr_set_error(err, errSize, "%s: out is NULL", fn);
         return WR_EINVAL;
     }
-    *out = newProfile(WR_PROFILE_WHEEL, SHAPE_S1002, "S1002");
+    *out = newProfile(kind, shape, name);
     if (!*out) {
-        wr_set_error(err, errSize, "wrProfileCreateS1002: out of memory");
+        wr_set_error(err, errSize, "%s: out of memory", fn);
         return WR_ENOMEM;
     }
+    return WR_OK;
+}
+
+wrStatus wrProfileCreateS1002(wrProfile **out, char *err, size_t errSize) {
+    wrStatus st = createAnalytic("wrProfileCreateS1002", WR_PROFILE_WHEEL, SHAPE_S1002, "S1002",
+                                 out, err, errSize);
+    if (st != WR_OK) return st;
     (*out)->yMin = -0.070;
     (*out)->yMax = 0.060;
     return WR_OK;
 }
 
 wrStatus wrProfileCreate60E1(wrProfile **out, char *err, size_t errSize) {
-    if (!out) {
-        wr_set_error(err, errSize, "wrProfileCreate60E1: out is NULL");
-        return WR_EINVAL;
-    }
-    *out = newProfile(WR_PROFILE_RAIL, SHAPE_60E1, "60E1");
-    if (!*out) {
-        wr_set_error(err, errSize, "wrProfileCreate60E1: out of memory");
-        return WR_ENOMEM;
-    }
+    wrStatus st = createAnalytic("wrProfileCreate60E1", WR_PROFILE_RAIL, SHAPE_60E1, "60E1", out,
+                                 err, errSize);
+    if (st != WR_OK) return st;
     init60e1(&(*out)->r);
     (*out)->yMin = -(*out)->r.yEnd * 1e-3;
     (*out)->yMax = (*out)->r.yEnd * 1e-3;
