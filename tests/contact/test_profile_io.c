@@ -230,6 +230,21 @@ static void test_dist_min_range(void) {
     remove(path);
 }
 
+/* A point that the header's transformations carry beyond the doubles (units.len.f = 1e-307:
+ * 1e307 m per file unit, so y = -40.4 overflows) is WR_EFORMAT naming its line (11, the
+ * first point), not a NaN profile. */
+static void test_transformed_overflow(void) {
+    wrProfile *p;
+    char err[WR_ERR_MAX], path[300], src[512];
+    snprintf(src, sizeof src, "%s/uic60_true.prr", RAILODE_TEST_DATA);
+    snprintf(path, sizeof path, "%s/overflow.prr", gTmp);
+    RT_CHECK(copyFile(src, path, -1, "units.len.f", "  units.len.f = 1e-307"));
+    RT_CHECK(load(path, WR_PROFILE_KIND_FROM_FILE, &p, err, sizeof err) == WR_EFORMAT && !p);
+    RT_CHECK(strstr(err, "overflow.prr:11: the point is not finite after the header's") != NULL);
+    printf("  %s\n", err + strlen(gTmp) + 1);
+    remove(path);
+}
+
 /* The def's spline def is checked before the file is opened: WR_EINVAL naming
  * wrProfileFileDef.spline, even for a file that does not exist. */
 static void test_bad_spline_def(void) {
@@ -411,6 +426,7 @@ int main(int argc, char **argv) {
     RT_RUN(test_zero_bytes);
     RT_RUN(test_points_collapse);
     RT_RUN(test_dist_min_range);
+    RT_RUN(test_transformed_overflow);
     RT_RUN(test_bad_spline_def);
     RT_RUN(test_plain_units);
     RT_RUN(test_not_monotonic);
