@@ -1,5 +1,6 @@
 /* profile_io.c - reading SIMPACK .prw/.prr and plain two-column profile files into a
- * wrProfile (format and conventions in wr_profile.h).  The only file I/O of the module. */
+ * wrProfile (format and conventions in wr_profile.h).  Files are opened, and their units
+ * line read, as irregularity.c's (wr_open_text, wr_units_comment in wr_common.c). */
 #include "wr_internal.h"
 #include "wr_profile.h"
 

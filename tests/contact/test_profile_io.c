@@ -216,33 +216,35 @@ static void test_points_collapse(void) {
     remove(path);
 }
 
+/* The copy gTmp/dst of tests/data/src with its `key` line replaced (copyFile) is WR_EFORMAT
+ * with fragment in the message (printed without the random folder). */
+static void expectEditedCopyError(const char *src, const char *dst, const char *key,
+                                  const char *replacement, const char *fragment) {
+    wrProfile *p;
+    char err[WR_ERR_MAX], path[300], from[512];
+    snprintf(from, sizeof from, "%s/%s", RAILODE_TEST_DATA, src);
+    snprintf(path, sizeof path, "%s/%s", gTmp, dst);
+    RT_CHECK(copyFile(from, path, -1, key, replacement));
+    RT_CHECK(load(path, WR_PROFILE_KIND_FROM_FILE, &p, err, sizeof err) == WR_EFORMAT && !p);
+    RT_CHECK(strstr(err, fragment) != NULL);
+    printf("  %s\n", err + strlen(gTmp) + 1);
+    remove(path);
+}
+
 /* A SIMPACK point.dist.min beyond the spline's minSpacing range [0, 1e-3] m is WR_EFORMAT
  * naming its line (it was WR_EINVAL naming the def's field). */
 static void test_dist_min_range(void) {
-    wrProfile *p;
-    char err[WR_ERR_MAX], path[300], src[512];
-    snprintf(src, sizeof src, "%s/MBench_UIC60_v3.prr", RAILODE_TEST_DATA);
-    snprintf(path, sizeof path, "%s/distmin.prr", gTmp);
-    RT_CHECK(copyFile(src, path, -1, "point.dist.min", "    point.dist.min = 2"));
-    RT_CHECK(load(path, WR_PROFILE_KIND_FROM_FILE, &p, err, sizeof err) == WR_EFORMAT && !p);
-    RT_CHECK(strstr(err, "distmin.prr:24: point.dist.min = 0.002 m is out of range") != NULL);
-    printf("  %s\n", err + strlen(gTmp) + 1);
-    remove(path);
+    expectEditedCopyError("MBench_UIC60_v3.prr", "distmin.prr", "point.dist.min",
+                          "    point.dist.min = 2",
+                          "distmin.prr:24: point.dist.min = 0.002 m is out of range");
 }
 
 /* A point that the header's transformations carry beyond the doubles (units.len.f = 1e-307:
  * 1e307 m per file unit, so y = -40.4 overflows) is WR_EFORMAT naming its line (11, the
  * first point), not a NaN profile. */
 static void test_transformed_overflow(void) {
-    wrProfile *p;
-    char err[WR_ERR_MAX], path[300], src[512];
-    snprintf(src, sizeof src, "%s/uic60_true.prr", RAILODE_TEST_DATA);
-    snprintf(path, sizeof path, "%s/overflow.prr", gTmp);
-    RT_CHECK(copyFile(src, path, -1, "units.len.f", "  units.len.f = 1e-307"));
-    RT_CHECK(load(path, WR_PROFILE_KIND_FROM_FILE, &p, err, sizeof err) == WR_EFORMAT && !p);
-    RT_CHECK(strstr(err, "overflow.prr:11: the point is not finite after the header's") != NULL);
-    printf("  %s\n", err + strlen(gTmp) + 1);
-    remove(path);
+    expectEditedCopyError("uic60_true.prr", "overflow.prr", "units.len.f", "  units.len.f = 1e-307",
+                          "overflow.prr:11: the point is not finite after the header's");
 }
 
 /* The def's spline def is checked before the file is opened: WR_EINVAL naming
