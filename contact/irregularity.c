@@ -108,7 +108,11 @@ static double psdOf(const spectrumConst *c, double b, wrIrrChannel ch, double w)
 }
 
 double wrIrregularityPsd(const wrIrregularityDef *def, wrIrrChannel channel, double omega) {
-    if (!def) return 0.0;
+    /* a programmer error, not a spectrum: NaN, never a plausible number (wr_track.h) */
+    if (!def || def->cookie != WR_IRREGULARITY_DEF_MAGIC || (int)channel < 0 ||
+        (int)channel >= (int)WR_IRR_CHANNELS || (int)def->spectrum < (int)WR_SPECTRUM_GERMAN_LOW ||
+        (int)def->spectrum > (int)WR_SPECTRUM_CUSTOM)
+        return NAN;
     spectrumConst c = spectrumOf(def);
     return psdOf(&c, def->halfRailDistance, channel, fabs(omega));
 }
@@ -199,6 +203,14 @@ const double *wrIrregularitySamples(const wrIrregularity *irr, int column) {
     return irr->col[column];
 }
 
+/* The four spline columns' values (yL, zL, yR, zR) into one row of wrRailIrregularity. */
+static void setRail(const double v[4], double *yL, double *zL, double *yR, double *zR) {
+    *yL = v[0];
+    *zL = v[1];
+    *yR = v[2];
+    *zR = v[3];
+}
+
 wrStatus wrIrregularityEval(const wrIrregularity *irr, double s, wrRailIrregularity *out, char *err,
                             size_t errSize) {
     if (!irr || !out) {
@@ -233,18 +245,9 @@ wrStatus wrIrregularityEval(const wrIrregularity *irr, double s, wrRailIrregular
             return WR_EINVAL;
         }
     }
-    out->yL = v[0];
-    out->zL = v[1];
-    out->yR = v[2];
-    out->zR = v[3];
-    out->dyL = d[0];
-    out->dzL = d[1];
-    out->dyR = d[2];
-    out->dzR = d[3];
-    out->d2yL = d2[0];
-    out->d2zL = d2[1];
-    out->d2yR = d2[2];
-    out->d2zR = d2[3];
+    setRail(v, &out->yL, &out->zL, &out->yR, &out->zR);
+    setRail(d, &out->dyL, &out->dzL, &out->dyR, &out->dzR);
+    setRail(d2, &out->d2yL, &out->d2zL, &out->d2yR, &out->d2zR);
     for (int i = 0; i < 4; i++) {
         if (!(isfinite(v[i]) && isfinite(d[i]) && isfinite(d2[i]))) {
             wr_set_error(err, errSize,
@@ -476,34 +479,6 @@ static int isSep(int ch) {
     return ch == ' ' || ch == '\t' || ch == ',' || ch == ';' || ch == '\r' || ch == '\n';
 }
 
-/* Reads "# units: mm" style headers. Returns 1 and sets *scale when the comment is one,
- * 0 when it is an ordinary comment, -1 when it says units but names none we know. */
-static int unitsHeader(const char *p, double *scale) {
-    while (*p == '#' || *p == ' ' || *p == '\t')
-        p++;
-    if (strncmp(p, "units", 5) != 0) return 0;
-    p += 5;
-    while (*p == ' ' || *p == '\t')
-        p++;
-    if (*p != ':' && *p != '=') return 0;
-    p++;
-    while (*p == ' ' || *p == '\t')
-        p++;
-    char word[16] = {0};
-    int n = 0;
-    while (*p && !isspace((unsigned char)*p) && n < 15)
-        word[n++] = *p++;
-    if (strcmp(word, "mm") == 0) {
-        *scale = 1e-3;
-        return 1;
-    }
-    if (strcmp(word, "m") == 0) {
-        *scale = 1.0;
-        return 1;
-    }
-    return -1;
-}
-
 /* Rows of the file: the five columns, then the row's line number (for messages). */
 #define ROW_W 6
 
@@ -537,30 +512,15 @@ wrStatus wrIrregularityLoad(const char *path, const wrIrregularityLoadDef *def,
         !wr_check_range("wrIrregularityLoadDef.unitScale (0: from the file)", def->unitScale, 0.0,
                         WR_CLOSED, INFINITY, WR_OPEN, err, errSize))
         return WR_EINVAL;
-    if (wr_path_is_directory(path)) {
-        wr_set_error(err, errSize, "%s: is a directory, expected an irregularity file", path);
-        return WR_EIO;
-    }
-    FILE *f = fopen(path, "r");
-    if (!f) {
-        wr_set_error(err, errSize, "%s: cannot open: %s", path, strerror(errno));
-        return WR_EIO;
-    }
-    int binLine = 0, binByte = 0;
-    if (wr_find_binary(f, &binLine, &binByte)) {
-        wr_set_error(err, errSize,
-                     "%s:%d: not an irregularity file: it holds binary data (byte 0x%02x), "
-                     "expected text",
-                     path, binLine, binByte);
-        fclose(f);
-        return WR_EFORMAT;
-    }
+    FILE *f;
+    wrStatus st = wr_open_text(path, "an irregularity file", "lines 's yL zL yR zR' (wr_track.h)",
+                               &f, err, errSize);
+    if (st != WR_OK) return st;
     static const char *colName[5] = {"s", "yL", "zL", "yR", "zR"};
     char line[IRR_LINE_MAX];
     growBuf g = {NULL, 0, 0};
     double fileScale = 0.0;
     int lineNo = 0, prevLine = 0;
-    wrStatus st = WR_OK;
     while (fgets(line, sizeof line, f)) {
         lineNo++;
         size_t len = strlen(line);
@@ -575,16 +535,14 @@ wrStatus wrIrregularityLoad(const char *path, const wrIrregularityLoadDef *def,
             p++;
         if (*p == '\0') continue;
         if (*p == '#') {
-            double sc = 0.0;
-            int h = unitsHeader(p, &sc);
+            double perMetre = 0.0;
+            int h = wr_units_comment(p, path, lineNo, &perMetre, err, errSize);
             if (h < 0) {
-                wr_set_error(err, errSize,
-                             "%s:%d: units header names an unknown unit (expected 'm' or 'mm')",
-                             path, lineNo);
                 st = WR_EFORMAT;
                 break;
             }
             if (h > 0) {
+                double sc = 1.0 / perMetre; /* metres per file unit */
                 if (fileScale != 0.0 && fileScale != sc) {
                     wr_set_error(err, errSize, "%s:%d: a second units header contradicts the first",
                                  path, lineNo);
@@ -648,14 +606,15 @@ wrStatus wrIrregularityLoad(const char *path, const wrIrregularityLoadDef *def,
         prevLine = lineNo;
     }
     if (st == WR_OK && ferror(f)) {
-        wr_set_error(err, errSize, "%s: read error after line %d", path, lineNo);
+        wr_set_error(err, errSize, "%s: read error after line %d (%s)", path, lineNo,
+                     strerror(errno));
         st = WR_EIO;
     }
     fclose(f);
     size_t n = g.n / ROW_W;
     if (st == WR_OK && n == 0) {
-        wr_set_error(err, errSize, "%s: no data lines (the file is empty or holds only comments)",
-                     path);
+        wr_set_error(err, errSize,
+                     "%s: no data lines (the file holds only comments or blank lines)", path);
         st = WR_EFORMAT;
     } else if (st == WR_OK && n < 3) {
         wr_set_error(err, errSize, "%s: %zu data lines, need at least 3 for the spline", path, n);
