@@ -357,5 +357,5 @@ int main(int argc, char **argv) {
     wrWheelRailDestroy(chain.wr);
     wrProfileDestroy(wheel);
     wrProfileDestroy(rail);
-    return CLI_EXIT_OK;
+    return cliFinishOutput("bench_contact", CLI_EXIT_OK);
 }

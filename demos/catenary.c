@@ -565,7 +565,7 @@ int main(int argc, char **argv) {
         int done = commitOutput(dir, opt.force);
         if (done) printf("wrote %s/%s\n", dir, kRunFiles[F_DROPPERS]);
         ancfCatenaryDestroy(cat);
-        return done ? CLI_EXIT_OK : CLI_EXIT_FAILED;
+        return cliFinishOutput("catenary", done ? CLI_EXIT_OK : CLI_EXIT_FAILED);
     }
 
     /* moving load: a constant upward force at x = v t over the whole line, held over each
@@ -691,5 +691,5 @@ int main(int argc, char **argv) {
     /* shutdown */
     ancfDynamicsDestroy(dyn);
     ancfCatenaryDestroy(cat);
-    return CLI_EXIT_OK;
+    return cliFinishOutput("catenary", CLI_EXIT_OK);
 }

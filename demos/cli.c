@@ -8,10 +8,13 @@
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
 #include <time.h>
+#include <unistd.h>
 
 /* getopt_long returns CLI_VAL_BASE + index for the option of that index. */
 #define CLI_VAL_BASE 256
@@ -234,6 +237,119 @@ void cliPrintExitCodes(FILE *f) {
     fprintf(f, "Exit status: 0 success; 1 the computation failed (a solver or model error, or\n"
                "writing the results); 2 bad usage or bad input (options, files): the message on\n"
                "stderr names the option.  Options are written in full; each may be given once.\n");
+}
+
+int cliFinishOutput(const char *program, int rc) {
+    int flushed = fflush(stdout) == 0, why = errno;
+    if (flushed && !ferror(stdout)) return rc;
+    if (flushed) /* an earlier write failed; its errno is gone */
+        fprintf(stderr, "%s: writing the results to stdout failed\n", program);
+    else
+        fprintf(stderr, "%s: writing the results to stdout failed: %s\n", program, strerror(why));
+    return CLI_EXIT_FAILED;
+}
+
+/* ---- partial output removed on a signal ---- */
+
+static const int kCleanupSignals[3] = {SIGINT, SIGTERM, SIGHUP};
+static char gCleanupPath[CLI_CLEANUP_MAX][CLI_CLEANUP_PATH];
+static int gCleanupFolder[CLI_CLEANUP_MAX];
+static volatile sig_atomic_t gCleanupCount; /* an entry is complete before it is counted */
+static volatile pid_t gCleanupChild;
+static char gCleanupText[8192];
+static size_t gCleanupTextLength;
+
+/* Blocks the three signals, keeping the earlier mask in *old (restored with SIG_SETMASK). */
+static void holdSignals(int how, sigset_t *old) {
+    sigset_t s;
+    sigemptyset(&s);
+    for (int i = 0; i < 3; i++)
+        sigaddset(&s, kCleanupSignals[i]);
+    sigprocmask(how, &s, old);
+}
+
+void cliSignalsHold(int hold) { holdSignals(hold ? SIG_BLOCK : SIG_UNBLOCK, NULL); }
+
+static void removeRegistered(void) {
+    pid_t child = gCleanupChild;
+    if (child > 0) {
+        kill(child, SIGTERM);
+        while (waitpid(child, NULL, 0) < 0 && errno == EINTR)
+            ;
+    }
+    for (int i = 0; i < gCleanupCount; i++) {
+        if (gCleanupFolder[i])
+            rmdir(gCleanupPath[i]);
+        else
+            unlink(gCleanupPath[i]);
+    }
+}
+
+static void setCleanupHandler(void (*handler)(int)) {
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = handler;
+    sigemptyset(&sa.sa_mask);
+    for (int i = 0; i < 3; i++)
+        sigaddset(&sa.sa_mask, kCleanupSignals[i]);
+    for (int i = 0; i < 3; i++)
+        sigaction(kCleanupSignals[i], &sa, NULL);
+}
+
+static void onCleanupSignal(int sig) {
+    int saved = errno;
+    removeRegistered();
+    ssize_t w = write(STDERR_FILENO, gCleanupText, gCleanupTextLength);
+    (void)w;
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = SIG_DFL;
+    sigaction(sig, &sa, NULL);
+    errno = saved;
+    raise(sig); /* delivered when the handler returns: ends the program by the signal */
+}
+
+int cliCleanupAdd(const char *program, const char *path, int folder) {
+    int n = gCleanupCount;
+    if (n >= CLI_CLEANUP_MAX || strlen(path) >= CLI_CLEANUP_PATH) {
+        fprintf(stderr, "%s: cannot register %s for removal on a signal: %s\n", program, path,
+                n >= CLI_CLEANUP_MAX ? "too many partial files" : "the name is too long");
+        return 0;
+    }
+    memcpy(gCleanupPath[n], path, strlen(path) + 1);
+    gCleanupFolder[n] = folder;
+    gCleanupCount = n + 1;
+    if (n == 0) setCleanupHandler(onCleanupSignal);
+    return 1;
+}
+
+void cliCleanupChild(pid_t child) { gCleanupChild = child; }
+
+void cliCleanupMessage(const char *message) {
+    sigset_t old;
+    holdSignals(SIG_BLOCK, &old);
+    snprintf(gCleanupText, sizeof gCleanupText, "%s", message);
+    gCleanupTextLength = strlen(gCleanupText);
+    sigprocmask(SIG_SETMASK, &old, NULL);
+}
+
+void cliCleanupForget(void) {
+    sigset_t old;
+    holdSignals(SIG_BLOCK, &old);
+    gCleanupCount = 0;
+    gCleanupChild = 0;
+    setCleanupHandler(SIG_DFL);
+    sigprocmask(SIG_SETMASK, &old, NULL);
+}
+
+void cliCleanupNow(void) {
+    sigset_t old;
+    holdSignals(SIG_BLOCK, &old);
+    removeRegistered();
+    gCleanupCount = 0;
+    gCleanupChild = 0;
+    setCleanupHandler(SIG_DFL);
+    sigprocmask(SIG_SETMASK, &old, NULL);
 }
 
 double cliNow(void) {

@@ -27,6 +27,7 @@
 
 #include <getopt.h>
 #include <stdio.h>
+#include <sys/types.h>
 
 /* Exit codes of every program (printed by cliPrintExitCodes). */
 typedef enum cliExit {
@@ -108,6 +109,48 @@ int cliParseChoice(const cliParser *p, int option, const char *text, const char 
 
 /* The exit-code paragraph every --help ends with. */
 void cliPrintExitCodes(FILE *f);
+
+/* The end of a program's output on stdout: flushes stdout and checks that every write to it
+ * succeeded (not so on a full disk: `> /dev/full`).  When one failed, prints
+ * "PROGRAM: writing the results to stdout failed: REASON" on stderr and returns
+ * CLI_EXIT_FAILED; otherwise returns rc.  Every program ends with
+ * `return cliFinishOutput("PROGRAM", rc);`. */
+int cliFinishOutput(const char *program, int rc);
+
+/* Partial output removed on SIGINT, SIGTERM and SIGHUP.  A program registers the files and
+ * folders it is writing (in the order they are to be removed: a folder's files before the
+ * folder) and, when it writes through a child process, that child; the first registration
+ * installs the handler.  On one of the signals the handler ends the child (SIGTERM, then
+ * waits for it), removes the registered paths (unlink, a folder by rmdir), writes the
+ * message on stderr and ends the program by that signal (exit status 128 + n).  The handler
+ * calls only async-signal-safe functions: paths and message are copied here, beforehand. */
+#define CLI_CLEANUP_MAX 8     /* registered paths */
+#define CLI_CLEANUP_PATH 4240 /* bytes of a path, with its terminating 0 */
+
+/* Registers a file (folder 0) or an empty-once-its-files-are-gone folder (folder 1) for
+ * removal; 1 on success, 0 when the path is too long or the list full (printed as
+ * "PROGRAM: ..." on stderr). */
+int cliCleanupAdd(const char *program, const char *path, int folder);
+
+/* The child process to end before the paths are removed (0: none). */
+void cliCleanupChild(pid_t child);
+
+/* The message written on stderr when a signal removed the partial output (copied,
+ * truncated to 8 KiB). */
+void cliCleanupMessage(const char *message);
+
+/* Removes the registered paths now (a failed run), forgets them and the child, and restores
+ * the default handlers. */
+void cliCleanupNow(void);
+
+/* Forgets the registered paths and the child (the output is complete, or renamed into
+ * place) and restores the default handlers. */
+void cliCleanupForget(void);
+
+/* Holds (hold 1) or releases (hold 0) SIGINT, SIGTERM and SIGHUP: a signal that arrives
+ * while held is delivered on release.  For steps that must not be cut in half, such as
+ * renaming the complete output into place. */
+void cliSignalsHold(int hold);
 
 /* Seconds on CLOCK_MONOTONIC (for differences only). */
 double cliNow(void);

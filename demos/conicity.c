@@ -402,5 +402,5 @@ shutdown:
     wrTrackDestroy(track);
     wrProfileDestroy(wheel);
     wrProfileDestroy(rail);
-    return rc;
+    return cliFinishOutput("conicity", rc);
 }

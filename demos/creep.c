@@ -480,5 +480,5 @@ int main(int argc, char **argv) {
         free(tab);
     }
     free(map);
-    return CLI_EXIT_OK;
+    return cliFinishOutput("creep", CLI_EXIT_OK);
 }

@@ -3,8 +3,9 @@
 #   test_cli.sh BINDIR CLASS
 # BINDIR holds the five programs (build/demos); CLASS is one of the functions below
 # (help unknown missing_value repeated conflicts range underflow non_numeric out_exists
-# out_force out_default out_interrupt plot_file).  Every check asserts the exit code AND that stderr
-# names the option (or, for the output folder, what is on disk afterwards).  The programs
+# out_force out_default out_interrupt plot_file write_fail).  Every check asserts the exit
+# code AND that stderr names the option (or, for the output folder, what is on disk
+# afterwards).  The programs
 # run in a scratch folder, each under a time limit, so that a check that wrongly lets a
 # program run cannot write into the tree or hang the suite.
 set -u
@@ -44,6 +45,22 @@ expect_quiet() {
     expect "$code" "$needle" "$prog" "$@"
     out=$(timeout 60 "$bin/$prog" "$@" 2>/dev/null)
     [ -z "$out" ] || fail "$prog $*: printed output before failing: $(head -c 200 <<<"$out")"
+}
+
+# expect_full CODE NEEDLE PROGRAM ARGS...: as expect, with stdout on /dev/full (every write
+# to it fails with ENOSPC).
+expect_full() {
+    local code=$1 needle=$2 prog=$3
+    shift 3
+    local err rc
+    checks=$((checks + 1))
+    err=$(timeout 60 "$bin/$prog" "$@" 2>&1 >/dev/full)
+    rc=$?
+    if [ "$rc" -ne "$code" ]; then
+        fail "$prog $* >/dev/full: exit $rc, expected $code (stderr: $err)"
+    elif [[ "$err" != *"$needle"* ]]; then
+        fail "$prog $* >/dev/full: stderr does not contain '$needle': $err"
+    fi
 }
 
 programs=(catenary bench_catenary creep conicity bench_contact)
@@ -352,9 +369,19 @@ END
     no_leftovers
 }
 
+# results that cannot be written (stdout on a full disk) are a failure, exit 1
+write_fail() {
+    local full="writing the results to stdout failed: No space left on device"
+    expect_full 1 "creep: $full" creep
+    expect_full 1 "creep: $full" creep --sweep xi
+    expect_full 1 "conicity: $full" conicity
+    expect_full 1 "catenary: $full" catenary --static-only --out "$scratch/w"
+    expect_full 1 "bench_contact: $full" bench_contact --quick
+}
+
 case "$class" in
 help | unknown | missing_value | repeated | conflicts | range | underflow | non_numeric | \
-    out_exists | out_force | out_default | out_interrupt | plot_file) "$class" ;;
+    out_exists | out_force | out_default | out_interrupt | plot_file | write_fail) "$class" ;;
 *)
     echo "test_cli.sh: unknown class '$class'" >&2
     exit 2
