@@ -28,7 +28,6 @@
 #include <dirent.h>
 #include <errno.h>
 #include <math.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -168,51 +167,10 @@ static int parseOptions(int argc, char **argv, Options *o) {
 enum { F_PARAMS, F_DROPPERS, F_UPLIFT, RUN_FILES };
 static const char *const kRunFiles[RUN_FILES] = {"parameters.json", "droppers.csv", "uplift.csv"};
 
-/* The folder being written and what the signal handler needs to remove it: paths and the
- * message are prepared before the handler is installed (it calls only unlink, rmdir,
- * write, sigaction and raise, which are async-signal-safe). */
+/* The folder being written and its files, registered with cliCleanupAdd so that SIGINT,
+ * SIGTERM and SIGHUP remove them (cli.h). */
 static char gTmpDir[PATH_SIZE];
 static char gTmpFile[RUN_FILES][PATH_SIZE + 32];
-static char gSignalMessage[2 * PATH_SIZE + 160];
-static size_t gSignalMessageLength;
-
-static void removeTmpFolder(void) {
-    for (int i = 0; i < RUN_FILES; i++)
-        unlink(gTmpFile[i]);
-    rmdir(gTmpDir);
-}
-
-static void onSignal(int sig) {
-    removeTmpFolder();
-    ssize_t w = write(STDERR_FILENO, gSignalMessage, gSignalMessageLength);
-    (void)w;
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = SIG_DFL;
-    sigaction(sig, &sa, NULL);
-    raise(sig); /* ends the program by the signal, as the caller expects */
-}
-
-static const int kSignals[3] = {SIGINT, SIGTERM, SIGHUP};
-
-static void setSignals(void (*handler)(int)) {
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = handler;
-    sigemptyset(&sa.sa_mask);
-    for (int i = 0; i < 3; i++)
-        sigaddset(&sa.sa_mask, kSignals[i]);
-    for (int i = 0; i < 3; i++)
-        sigaction(kSignals[i], &sa, NULL);
-}
-
-static void blockSignals(int how) {
-    sigset_t s;
-    sigemptyset(&s);
-    for (int i = 0; i < 3; i++)
-        sigaddset(&s, kSignals[i]);
-    sigprocmask(how, &s, NULL);
-}
 
 /* mkdir -p */
 static int makeDirs(const char *path) {
@@ -260,6 +218,7 @@ static int isRunFolder(const char *path, char *why, size_t whySize) {
  * go on, else the exit code. */
 static int prepareOutput(const Options *o, char *dir) {
     struct stat st;
+    int existed = 0; /* an earlier DIR (with --force), which a signal leaves as it was */
     if (o->out) {
         if (snprintf(dir, PATH_SIZE, "%s", o->out) >= PATH_SIZE) {
             fprintf(stderr, "catenary: --out: the folder name is too long\n");
@@ -270,6 +229,7 @@ static int prepareOutput(const Options *o, char *dir) {
             dir[--n] = 0;
         if (lstat(dir, &st) == 0) {
             char why[PATH_SIZE + 80];
+            existed = 1;
             if (!o->force) {
                 fprintf(stderr,
                         "catenary: --out %s exists: a run never overwrites an earlier one; give "
@@ -313,12 +273,20 @@ static int prepareOutput(const Options *o, char *dir) {
         fprintf(stderr, "catenary: cannot create the folder %s: %s\n", gTmpDir, strerror(errno));
         return CLI_EXIT_FAILED;
     }
-    for (int i = 0; i < RUN_FILES; i++)
+    char message[2 * PATH_SIZE + 160];
+    snprintf(message, sizeof message, "\ncatenary: interrupted: removed the unfinished %s%s%s%s\n",
+             gTmpDir, existed ? "; " : "", existed ? dir : "", existed ? " is as it was" : "");
+    cliCleanupMessage(message);
+    int registered = 1;
+    for (int i = 0; i < RUN_FILES; i++) {
         snprintf(gTmpFile[i], sizeof gTmpFile[i], "%s/%s", gTmpDir, kRunFiles[i]);
-    snprintf(gSignalMessage, sizeof gSignalMessage,
-             "\ncatenary: interrupted: removed the unfinished %s; %s is as it was\n", gTmpDir, dir);
-    gSignalMessageLength = strlen(gSignalMessage);
-    setSignals(onSignal);
+        registered = registered && cliCleanupAdd("catenary", gTmpFile[i], 0);
+    }
+    if (!registered || !cliCleanupAdd("catenary", gTmpDir, 1)) {
+        cliCleanupNow();
+        rmdir(gTmpDir);
+        return CLI_EXIT_FAILED;
+    }
     return -1;
 }
 
@@ -347,19 +315,19 @@ static int commitOutput(const char *dir, int force) {
     char old[PATH_SIZE + 32], why[PATH_SIZE + 80];
     struct stat st;
     int ok = 1, replaced = 0;
-    blockSignals(SIG_BLOCK);
+    cliSignalsHold(1);
     if (lstat(dir, &st) == 0) {
         if (!force || !isRunFolder(dir, why, sizeof why)) {
             fprintf(stderr, "catenary: %s appeared during the run%s%s; the results stay in %s\n",
                     dir, force ? ": " : "", force ? why : "", gTmpDir);
-            blockSignals(SIG_UNBLOCK);
+            cliSignalsHold(0);
             return 0;
         }
         snprintf(old, sizeof old, "%s.%ld.old", dir, (long)getpid());
         if (rename(dir, old) != 0) {
             fprintf(stderr, "catenary: cannot move %s aside: %s; the results stay in %s\n", dir,
                     strerror(errno), gTmpDir);
-            blockSignals(SIG_UNBLOCK);
+            cliSignalsHold(0);
             return 0;
         }
         replaced = 1;
@@ -379,8 +347,8 @@ static int commitOutput(const char *dir, int force) {
             fprintf(stderr, "catenary: could not remove the replaced run's folder %s: %s\n", old,
                     strerror(errno));
     }
-    if (ok) setSignals(SIG_DFL); /* nothing of ours to clean up any more */
-    blockSignals(SIG_UNBLOCK);
+    if (ok) cliCleanupForget(); /* nothing of ours to clean up any more */
+    cliSignalsHold(0);
     return ok;
 }
 
@@ -388,10 +356,7 @@ static int commitOutput(const char *dir, int force) {
 static void abandonOutput(FILE **files) {
     for (int i = 0; i < RUN_FILES; i++)
         if (files[i]) fclose(files[i]);
-    blockSignals(SIG_BLOCK);
-    removeTmpFolder();
-    setSignals(SIG_DFL);
-    blockSignals(SIG_UNBLOCK);
+    cliCleanupNow();
 }
 
 /* The resolved parameters of the run, as JSON. */

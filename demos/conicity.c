@@ -13,11 +13,15 @@
  *   conicity --help
  *
  * Sections: options, set-up, sweep, output (CSV, scalars, plot), shutdown. */
+#include <errno.h>
+#include <fcntl.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "cli.h"
@@ -77,16 +81,29 @@ static void usage(FILE *f) {
         "  --search-step-mm MM      contact search grid along the wheel, mm, [0.01, 2] (0.1)\n"
         "  --band-mm MM             contact zone band, mm, [0.0001, 1] (0.02)\n"
         "  --plot FILE.png          also plot dr(y) and the contact positions into FILE.png\n"
-        "                           (needs gnuplot on PATH); FILE.png must not exist\n"
+        "                           (needs gnuplot on PATH); FILE.png must not exist.  It is\n"
+        "                           written as FILE.png.PID.partial (its data in\n"
+        "                           $TMPDIR/conicity_XXXXXX, default /tmp), renamed when\n"
+        "                           complete; SIGINT/SIGTERM/SIGHUP remove both and end the\n"
+        "                           program by that signal (exit status 128 + signal number)\n"
         "  --force                  with --plot: replace an existing FILE.png\n"
         "  --timing                 also print the sweep time and the contact search and\n"
         "                           equilibrium solve times ('# ..._time' lines)\n"
         "  -h, --help               this text\n"
         "Files in mm with the SIMPACK header honoured; see wr_profile.h for the conventions.\n"
-        "Output: CSV on stdout (lengths mm, angles rad), then '# name value unit' lines;\n"
-        "flange_contact_shift is 'none -' when no flange contact occurs within --ymax-mm;\n"
-        "dr_at_amplitude is interpolated linearly in the table.  Everything is computed\n"
-        "before anything is printed: a failure prints only its error.\n");
+        "Names of files and of the plot must not hold control characters (newline, tab ..).\n"
+        "Output: CSV on stdout (lengths mm, angles rad), its columns named as the fields of\n"
+        "wrGeometryRow (wr_geometry.h) with their unit: y_mm, z_mm, roll_mrad, dr_mm,\n"
+        "rollingRadiusL_mm, rollingRadiusR_mm, contactAngleL_rad, contactAngleR_rad,\n"
+        "trackYL_mm, trackYR_mm, wheelSL_mm, wheelSR_mm, railUL_mm, railUR_mm, nL, nR, flangeL,\n"
+        "flangeR; then '# name value unit' lines: flange_contact_shift is 'none -' when no\n"
+        "flange contact occurs within --ymax-mm; dr_at_amplitude is interpolated linearly in\n"
+        "the table; warnings lists the warnings the contact searches of the sweep raised, as\n"
+        "NAME=count[,NAME=count..] (wr_common.h), or 'none'.  Everything, the plot included,\n"
+        "is computed before anything is printed: a failure prints only its error.  When the\n"
+        "centred wheelset (y = 0) finds no contact equilibrium, the profiles, --gauge-mm and\n"
+        "--flange-back-mm do not fit each other (exit 2); a failure at another shift is a\n"
+        "failure of the computation (exit 1).\n");
 }
 
 static int onPath(const char *prog) {
@@ -100,6 +117,13 @@ static int onPath(const char *prog) {
         path = c ? c + 1 : NULL;
     }
     return 0;
+}
+
+/* The first control character (below 0x20, or 0x7f) of s, or -1 when none (or s NULL). */
+static int controlCharacter(const char *s) {
+    for (; s && *s; s++)
+        if ((unsigned char)*s < 0x20 || (unsigned char)*s == 0x7f) return (unsigned char)*s;
+    return -1;
 }
 
 /* Parses the options into o; returns -1 to go on, else the exit code. */
@@ -163,9 +187,19 @@ static int parse(int argc, char **argv, options *o) {
     }
     if (!ok || cliRequires(&p, O_FORCE, O_PLOT, "it replaces an existing plot file"))
         return CLI_EXIT_USAGE;
+    /* names go into the output lines and, with --plot, into gnuplot's script: no control
+     * characters (a newline would end a line of either) */
+    const char *names[3] = {o->wheel, o->rail, o->plot};
+    const int nameOption[3] = {O_WHEEL, O_RAIL, O_PLOT};
+    for (int i = 0; i < 3; i++) {
+        int bad = controlCharacter(names[i]);
+        if (bad >= 0)
+            return cliUsageError(&p,
+                                 "--%s: the name holds the control character 0x%02x, which "
+                                 "the output cannot show",
+                                 kOptions[nameOption[i]].name, (unsigned)bad);
+    }
     struct stat st;
-    if (o->plot && strchr(o->plot, '\''))
-        return cliUsageError(&p, "--plot '%s': the name must not contain a quote (')", o->plot);
     if (o->plot && lstat(o->plot, &st) == 0 && (!o->force || !S_ISREG(st.st_mode)))
         return cliUsageError(&p, "--plot %s exists: %s", o->plot,
                              S_ISREG(st.st_mode) ? "give a new name, or --force to replace it"
@@ -208,6 +242,127 @@ static wrProfile *profile(const char *name, wrProfileKind kind) {
         fprintf(stderr, "conicity: --%s %s: %s\n", kind == WR_PROFILE_WHEEL ? "wheel" : "rail",
                 name, err);
     return p;
+}
+
+/* s as a gnuplot single-quoted string: in one, a quote is written '' and nothing else is
+ * special (no backslash escapes; no backquote or macro substitution inside single quotes).
+ * Control characters are refused with the options (controlCharacter). */
+static void gnuplotString(FILE *g, const char *s) {
+    fputc('\'', g);
+    for (; *s; s++) {
+        if (*s == '\'') fputc('\'', g);
+        fputc(*s, g);
+    }
+    fputc('\'', g);
+}
+
+/* Starts gnuplot reading its script from fd; returns its pid (registered with
+ * cliCleanupChild, so that a signal ends it before the partial files go), -1 on failure. */
+static pid_t startGnuplot(int fd) {
+    cliSignalsHold(1);
+    pid_t pid = fork();
+    if (pid == 0) { /* the child: our signal handling is not gnuplot's */
+        cliCleanupForget();
+        cliSignalsHold(0);
+        if (dup2(fd, STDIN_FILENO) < 0) _exit(127);
+        close(fd);
+        execlp("gnuplot", "gnuplot", (char *)NULL);
+        _exit(127);
+    }
+    if (pid > 0) cliCleanupChild(pid);
+    cliSignalsHold(0);
+    return pid;
+}
+
+/* Plots dr(y) and the contact positions of the table into o->plot: the data into
+ * $TMPDIR/conicity_XXXXXX, gnuplot writing PLOT.PID.partial, renamed to PLOT when gnuplot
+ * succeeded.  SIGINT, SIGTERM and SIGHUP meanwhile end gnuplot, remove both files and end
+ * the program by the signal (cli.h).  1 on success; else 0 with the message printed and
+ * nothing left behind. */
+static int plotTable(const options *o, const wrGeometryRow *rows, size_t n, const char *wheel,
+                     const char *rail, double lambda) {
+    char tmp[CLI_CLEANUP_PATH], dat[CLI_CLEANUP_PATH], msg[CLI_CLEANUP_PATH + 80];
+    const char *dir = getenv("TMPDIR");
+    if (!dir || !*dir || controlCharacter(dir) >= 0) dir = "/tmp";
+    if (snprintf(tmp, sizeof tmp, "%s.%ld.partial", o->plot, (long)getpid()) >= (int)sizeof tmp ||
+        snprintf(dat, sizeof dat, "%s/conicity_XXXXXX", dir) >= (int)sizeof dat) {
+        fprintf(stderr, "conicity: --plot %s: the file name is too long\n", o->plot);
+        return 0;
+    }
+    snprintf(msg, sizeof msg, "\nconicity: interrupted: removed the unfinished %s\n", tmp);
+    cliCleanupMessage(msg);
+    cliSignalsHold(1);
+    int fd = mkstemp(dat);
+    int ok = fd >= 0 && cliCleanupAdd("conicity", dat, 0) && cliCleanupAdd("conicity", tmp, 0);
+    cliSignalsHold(0);
+    if (fd < 0)
+        fprintf(stderr, "conicity: --plot %s: cannot create %s: %s\n", o->plot, dat,
+                strerror(errno));
+    FILE *f = ok ? fdopen(fd, "w") : NULL;
+    if (f) {
+        for (size_t i = 0; i < n; i++)
+            fprintf(f, "%g %g %g %g\n", rows[i].y * 1e3, rows[i].dr * 1e3, rows[i].wheelSL * 1e3,
+                    rows[i].wheelSR * 1e3);
+        ok = !ferror(f);
+        ok = fclose(f) == 0 && ok;
+        if (!ok) fprintf(stderr, "conicity: --plot %s: writing %s failed\n", o->plot, dat);
+    } else if (fd >= 0)
+        close(fd);
+    int pipeFd[2] = {-1, -1};
+    pid_t pid = -1;
+    if (ok && pipe(pipeFd) == 0) {
+        fcntl(pipeFd[1], F_SETFD, FD_CLOEXEC); /* gnuplot must not hold its own input open */
+        pid = startGnuplot(pipeFd[0]);
+        close(pipeFd[0]);
+    }
+    FILE *g = pid > 0 ? fdopen(pipeFd[1], "w") : NULL;
+    if (!g && pipeFd[1] >= 0) close(pipeFd[1]);
+    int plotted = 0;
+    if (g) {
+        /* a gnuplot that ends early must not end us by SIGPIPE: its exit status tells */
+        struct sigaction ignore, before;
+        memset(&ignore, 0, sizeof ignore);
+        ignore.sa_handler = SIG_IGN;
+        sigaction(SIGPIPE, &ignore, &before);
+        char title[1024];
+        snprintf(title, sizeof title, "%s on %s: equivalent conicity %.3f at %.1f mm", wheel, rail,
+                 lambda, o->amplitude);
+        fprintf(g, "set terminal pngcairo size 900,700\nset output ");
+        gnuplotString(g, tmp);
+        fprintf(g, "\nset multiplot layout 2,1\nset grid\nset xlabel 'lateral shift y [mm]'\n"
+                   "set ylabel 'dr [mm]'\nset title ");
+        gnuplotString(g, title);
+        fprintf(g, "\nplot ");
+        gnuplotString(g, dat);
+        fprintf(g, " u 1:2 w l t 'dr = rollingRadiusL - rollingRadiusR'\n"
+                   "set ylabel 'wheel profile coordinate wheelS [mm]'\nset title ''\nplot ");
+        gnuplotString(g, dat);
+        fprintf(g, " u 1:3 w l t 'left wheel', '' u 1:4 w l t 'right wheel'\nunset multiplot\n");
+        int wrote = !ferror(g);
+        wrote = fclose(g) == 0 && wrote;
+        int status = 0;
+        pid_t w;
+        while ((w = waitpid(pid, &status, 0)) < 0 && errno == EINTR)
+            ;
+        cliCleanupChild(0);
+        sigaction(SIGPIPE, &before, NULL);
+        plotted = wrote && w == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    } else if (pid > 0) {
+        kill(pid, SIGTERM);
+        waitpid(pid, NULL, 0);
+        cliCleanupChild(0);
+    }
+    if (ok) unlink(dat);
+    cliSignalsHold(1);
+    plotted = plotted && rename(tmp, o->plot) == 0;
+    if (plotted)
+        cliCleanupForget();
+    else
+        cliCleanupNow();
+    cliSignalsHold(0);
+    if (ok && !plotted)
+        fprintf(stderr, "conicity: --plot %s: gnuplot did not write the plot\n", o->plot);
+    return plotted;
 }
 
 int main(int argc, char **argv) {
@@ -260,12 +415,29 @@ int main(int argc, char **argv) {
         y[i] = ((double)i - (double)half) * o.step * 1e-3;
     for (size_t k = 0; k <= half; k++)
         yneg[k] = -y[half + k];
+    /* the centred wheelset first: without an equilibrium there, the profiles, the gauge and
+     * the flange-back spacing do not fit each other (bad input); elsewhere in the sweep, a
+     * failure is one of the computation */
+    long warnedBefore[WR_WARN_COUNT];
+    wrWheelsetPose centred = {0.0, 0.0, 0.0, 0.0};
+    if (wrWheelsetEquilibrium(ws, &centred, NULL, NULL, err, sizeof err) != WR_OK) {
+        fprintf(stderr,
+                "conicity: --wheel %s, --rail %s, --gauge-mm %g and --flange-back-mm %g do not "
+                "fit each other: the centred wheelset (y = 0) has no contact equilibrium: %s "
+                "(see conicity --help)\n",
+                o.wheel, o.rail, o.gauge, o.flangeBack, err);
+        rc = CLI_EXIT_USAGE;
+        goto shutdown;
+    }
+    for (int w = 0; w < WR_WARN_COUNT; w++)
+        warnedBefore[w] = wrWheelsetWarningCount(ws, (wrWarning)w);
     double t0 = cliNow();
     if (wrWheelsetGeometryFunctions(ws, y + half, half + 1, rows + half, err, sizeof err) !=
             WR_OK ||
         wrWheelsetGeometryFunctions(ws, yneg, half + 1, rneg, err, sizeof err) != WR_OK) {
-        fprintf(stderr, "conicity: %s\n", err);
-        rc = 1;
+        fprintf(stderr, "conicity: contact geometry over the shifts up to --ymax-mm %g: %s\n",
+                o.ymax, err);
+        rc = CLI_EXIT_FAILED;
         goto shutdown;
     }
     for (size_t k = 1; k <= half; k++)
@@ -285,9 +457,25 @@ int main(int argc, char **argv) {
         goto shutdown;
     }
 
-    /* output: CSV */
-    printf("y_mm,z_mm,roll_mrad,dr_mm,rL_mm,rR_mm,gammaL_rad,gammaR_rad,yL_mm,yR_mm,sL_mm,sR_mm,"
-           "uL_mm,uR_mm,nL,nR,flangeL,flangeR\n");
+    /* the warnings of the sweep's contact searches (not of the check at y = 0 before it) */
+    long warned[WR_WARN_COUNT];
+    for (int w = 0; w < WR_WARN_COUNT; w++)
+        warned[w] = wrWheelsetWarningCount(ws, (wrWarning)w) - warnedBefore[w];
+
+    /* the plot, also before any output */
+    int plotted = 0;
+    if (o.plot) {
+        plotted = plotTable(&o, rows, n, wrProfileGetName(wheel), wrProfileGetName(rail), lambda);
+        if (!plotted) {
+            rc = CLI_EXIT_FAILED;
+            goto shutdown;
+        }
+    }
+
+    /* output: CSV, its columns named as wrGeometryRow's fields */
+    printf("y_mm,z_mm,roll_mrad,dr_mm,rollingRadiusL_mm,rollingRadiusR_mm,contactAngleL_rad,"
+           "contactAngleR_rad,trackYL_mm,trackYR_mm,wheelSL_mm,wheelSR_mm,railUL_mm,railUR_mm,"
+           "nL,nR,flangeL,flangeR\n");
     for (size_t i = 0; i < n; i++) {
         const wrGeometryRow *r = &rows[i];
         printf(
@@ -328,6 +516,12 @@ int main(int argc, char **argv) {
         printf("# dr_at_amplitude %.5f mm\n",
                ((1.0 - t) * rows[half + ka].dr + t * rows[half + ka + 1].dr) * 1e3);
     }
+    printf("# warnings ");
+    int anyWarning = 0;
+    for (int w = 0; w < WR_WARN_COUNT; w++)
+        if (warned[w] > 0)
+            printf("%s%s=%ld", anyWarning++ ? "," : "", wrWarningName((wrWarning)w), warned[w]);
+    printf("%s -\n", anyWarning ? "" : "none");
     if (o.timing) printf("# sweep_time %.3f s\n", tSweep);
     printf("# rows %zu -\n", n);
 
@@ -354,43 +548,7 @@ int main(int argc, char **argv) {
         printf("# equilibrium_solve_time %.1f us\n", (cliNow() - t1) / 50 * 1e6);
     }
 
-    /* output: plot, into a temporary file renamed when gnuplot succeeded */
-    if (o.plot) {
-        char tmp[4200];
-        snprintf(tmp, sizeof tmp, "%s.%ld.partial", o.plot, (long)getpid());
-        char dat[] = "/tmp/conicity_XXXXXX";
-        int fd = mkstemp(dat);
-        FILE *f = fd >= 0 ? fdopen(fd, "w") : NULL;
-        int plotted = 0;
-        if (f) {
-            for (size_t i = 0; i < n; i++)
-                fprintf(f, "%g %g %g %g\n", rows[i].y * 1e3, rows[i].dr * 1e3,
-                        rows[i].wheelSL * 1e3, rows[i].wheelSR * 1e3);
-            fclose(f);
-            FILE *g = popen("gnuplot", "w");
-            if (g) {
-                fprintf(g,
-                        "set terminal pngcairo size 900,700\nset output '%s'\nset multiplot layout "
-                        "2,1\n"
-                        "set grid\nset xlabel 'lateral shift y [mm]'\nset ylabel 'dr [mm]'\n"
-                        "set title '%s on %s: equivalent conicity %.3f at %.1f mm'\n"
-                        "plot '%s' u 1:2 w l t 'dr = rL - rR'\n"
-                        "set ylabel 'wheel profile coordinate [mm]'\nset title ''\n"
-                        "plot '%s' u 1:3 w l t 'left wheel', '' u 1:4 w l t 'right wheel'\n"
-                        "unset multiplot\n",
-                        tmp, wrProfileGetName(wheel), wrProfileGetName(rail), lambda, o.amplitude,
-                        dat, dat);
-                plotted = pclose(g) == 0 && rename(tmp, o.plot) == 0;
-                if (plotted) printf("# plot %s -\n", o.plot);
-            }
-            remove(dat);
-        }
-        if (!plotted) {
-            fprintf(stderr, "conicity: --plot %s: gnuplot did not write the plot\n", o.plot);
-            remove(tmp);
-            rc = CLI_EXIT_FAILED;
-        }
-    }
+    if (plotted) printf("# plot %s -\n", o.plot);
 
 shutdown:
     free(y);

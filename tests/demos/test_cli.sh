@@ -3,7 +3,7 @@
 #   test_cli.sh BINDIR CLASS
 # BINDIR holds the five programs (build/demos); CLASS is one of the functions below
 # (help unknown missing_value repeated conflicts range underflow non_numeric out_exists
-# out_force out_default out_interrupt plot_file write_fail).  Every check asserts the exit
+# out_force out_default out_interrupt plot_file plot_quoting plot_interrupt write_fail).  Every check asserts the exit
 # code AND that stderr names the option (or, for the output folder, what is on disk
 # afterwards).  The programs
 # run in a scratch folder, each under a time limit, so that a check that wrongly lets a
@@ -11,6 +11,7 @@
 set -u
 bin=$(cd "$1" && pwd)
 class=$2
+data=$(cd "$(dirname "${BASH_SOURCE[0]}")/../data" && pwd) # the profile files of the tests
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/railode_cli.XXXXXX")
 trap 'rm -rf "$scratch"' EXIT
 cd "$scratch" || exit 1
@@ -168,6 +169,11 @@ conflicts() {
         --amplitude-mm 10
     expect_quiet 2 "--amplitude-mm 3 is not below the table's last shift 2.8 mm" conicity \
         --ymax-mm 3 --step-mm 0.7
+    # a wheel whose profile lies beside the rail: no contact of the centred wheelset
+    printf -- '-70 0\n-65 0\n-60 0\n-55 0\n-50 0\n' >beside.txt
+    expect_quiet 2 "--wheel $scratch/beside.txt, --rail 60e1, --gauge-mm 1435 and \
+--flange-back-mm 1360 do not fit each other: the centred wheelset (y = 0)" conicity \
+        --wheel "$scratch/beside.txt"
     expect 2 "--force needs --out" catenary --force --static-only
     expect 2 "--speed and --static-only cannot be used together" catenary --static-only \
         --speed 300
@@ -236,6 +242,15 @@ non_numeric() {
     # a file that is not there is bad input too, named by its option
     expect_quiet 2 "--wheel $scratch/none.prw: " conicity --wheel "$scratch/none.prw"
     expect_quiet 2 "--rail $scratch/none.prr: " conicity --rail "$scratch/none.prr"
+    # an empty file: the library's message, passed through after the option
+    expect_quiet 2 "--wheel /dev/null: /dev/null" conicity --wheel /dev/null
+    # names with control characters cannot be shown in the output (nor put into a script)
+    expect_quiet 2 "--plot: the name holds the control character 0x0a" conicity --plot \
+        $'a\nb.png'
+    expect_quiet 2 "--wheel: the name holds the control character 0x09" conicity --wheel \
+        $'w\tx.prw'
+    expect_quiet 2 "--rail: the name holds the control character 0x0d" conicity --rail \
+        $'r\rx.prr'
 }
 
 # the droppers.csv of a --static-only run in folder $1 (exit code checked)
@@ -325,12 +340,17 @@ interrupt() {
 out_interrupt() {
     interrupt INT 130 "$scratch/i"
     [ ! -e i ] || fail "an interrupted run left $scratch/i"
+    # a folder that never existed is not said to be "as it was"
+    ! grep -q "is as it was" "$scratch/int.err" ||
+        fail "the message speaks of an earlier $scratch/i: $(cat "$scratch/int.err")"
     interrupt TERM 143 "$scratch/t"
     [ ! -e t ] || fail "an interrupted run left $scratch/t"
     # an earlier run with --force: interrupted, the earlier folder stays as it was
     static_run "$scratch/e"
     cp e/droppers.csv before.csv
     interrupt INT 130 "$scratch/e" --force
+    grep -q "; $scratch/e is as it was" "$scratch/int.err" ||
+        fail "the message does not say that $scratch/e is as it was: $(cat "$scratch/int.err")"
     cmp -s e/droppers.csv before.csv || fail "the interrupted --force run changed e/droppers.csv"
     [ "$(ls e)" = "droppers.csv" ] || fail "the interrupted --force run changed e: $(ls e)"
 }
@@ -379,9 +399,79 @@ write_fail() {
     expect_full 1 "bench_contact: $full" bench_contact --quick
 }
 
+# conicity --plot with names that hold quotes: gnuplot gets them escaped ('' in its
+# single-quoted strings), so a name cannot end the string and add commands.  The stand-in
+# gnuplot keeps the script and writes "PNG" into the unescaped name of `set output`.
+plot_quoting() {
+    mkdir keepbin
+    cat >keepbin/gnuplot <<'END'
+#!/bin/sh
+tee script.gp | sed -n "s/^set output '\(.*\)'$/\1/p" | sed "s/''/'/g" | while read -r out; do
+    echo PNG >"$out"
+done
+END
+    chmod +x keepbin/gnuplot
+    local wheel="x'; print 'INJECTED"
+    cp "$data/MBench_S1002_v3.prw" "$wheel"
+    PATH="$scratch/keepbin:$PATH" expect 0 "" conicity --wheel "$scratch/$wheel" --plot "it's.png"
+    [ "$(cat "it's.png" 2>/dev/null)" = "PNG" ] || fail "conicity --plot \"it's.png\" wrote no plot"
+    checks=$((checks + 3))
+    grep -qF "set output 'it''s.png." script.gp || fail "the output name is not escaped: $(
+        grep output script.gp)"
+    grep -qF "set title 'x''; print ''INJECTED on 60E1:" script.gp ||
+        fail "the profile name is not escaped in the title: $(grep title script.gp)"
+    ! grep -qF "x'; print 'INJECTED" script.gp || fail "the wheel name injected a command"
+    no_leftovers
+}
+
+# plot_interrupt SIGNAL STATUS: a signal while gnuplot runs removes FILE.png.PID.partial and
+# the data file, ends gnuplot, and ends conicity by the signal.
+plot_signal() {
+    local sig=$1 status=$2 _
+    checks=$((checks + 1))
+    rm -rf tmp
+    mkdir tmp
+    TMPDIR="$scratch/tmp" PATH="$scratch/slowbin:$PATH" "$bin/conicity" --plot s.png \
+        >/dev/null 2>"$scratch/int.err" &
+    local pid=$!
+    for _ in $(seq 1 400); do
+        compgen -G "s.png.*.partial" >/dev/null && break
+        sleep 0.05
+    done
+    compgen -G "s.png.*.partial" >/dev/null || fail "the stand-in gnuplot never started writing"
+    kill "-$sig" "$pid"
+    wait "$pid"
+    local rc=$?
+    [ "$rc" -eq "$status" ] || fail "conicity --plot killed by SIG$sig: exit $rc, expected $status"
+    grep -q "conicity: interrupted: removed the unfinished s.png.$pid.partial" int.err ||
+        fail "no message of the interruption: $(cat int.err)"
+    [ ! -e s.png ] || fail "an interrupted plot left s.png"
+    [ -z "$(ls tmp)" ] || fail "an interrupted plot left its data file: $(ls tmp)"
+    [ ! -e gnuplot.pid ] || ! kill -0 "$(cat gnuplot.pid)" 2>/dev/null ||
+        fail "the stand-in gnuplot still runs"
+    rm -f gnuplot.pid
+    no_leftovers
+}
+
+plot_interrupt() {
+    mkdir slowbin
+    cat >slowbin/gnuplot <<'END'
+#!/bin/sh
+out=$(sed -n "s/^set output '\(.*\)'$/\1/p")
+echo $$ >gnuplot.pid
+echo PNG >"$out"
+exec sleep 30
+END
+    chmod +x slowbin/gnuplot
+    plot_signal TERM 143
+    plot_signal INT 130
+    plot_signal HUP 129
+}
+
 case "$class" in
 help | unknown | missing_value | repeated | conflicts | range | underflow | non_numeric | \
-    out_exists | out_force | out_default | out_interrupt | plot_file | write_fail) "$class" ;;
+    out_exists | out_force | out_default | out_interrupt | plot_file | plot_quoting | \
+    plot_interrupt | write_fail) "$class" ;;
 *)
     echo "test_cli.sh: unknown class '$class'" >&2
     exit 2
