@@ -2,7 +2,7 @@
  *
  * Shows, for each creep method (FASTSIM 10x10, 20x20, 50x50, Polach, linear theory):
  *   - the cost of one contact evaluation per wheel in microseconds: Hertz (curvatures,
- *     ellipse, approach law) + creepages + creep forces, with and without the contact
+ *     ellipse, penetration law) + creepages + creep forces, with and without the contact
  *     search in front of it, and of one contact search alone;
  *   - the fraction of real time the contact costs in an integrated run: 8 wheels x 86 400
  *     ODE sub-steps (600 m at 250 km/h = 8.64 s simulated, h = 0.1 ms);
@@ -114,7 +114,7 @@ static int runCreep(void *p) {
 /* Scenario of the chain (a tread contact at speed):
  *   S1002 wheel (r0 = 0.46 m) on 60E1 at 1:40, 1435/1360 (wrDefaultGeometryDef), left wheel;
  *   wheelset shifted 3 mm to the left, yawed 2 mrad, at V = 250 km/h; lateral velocity
- *   0.05 m/s and yaw rate 0.05 rad/s; the wheel pressed into the rail by the Hertz approach
+ *   0.05 m/s and yaw rate 0.05 rad/s; the wheel pressed into the rail by the Hertz penetration
  *   of a 100 kN static wheel load (found once, below).  Steel E = 210 GPa, nu = 0.28. */
 #define BENCH_V (250.0 / 3.6)
 #define BENCH_SHIFT 0.003 /* not 1-2 mm: see the note printed with the scenario */
@@ -142,7 +142,7 @@ static int chainAfterSearch(chainCtx *k) {
     for (int i = 0; i < k->set.n; i++) {
         const wrContactPoint *p = &k->set.pt[i];
         if (p->penetration <= 0.0) continue;
-        /* normal problem: curvatures -> ellipse -> force at this approach */
+        /* normal problem: curvatures -> ellipse -> force at this penetration */
         wrHertzShape shape;
         if (wrHertzShapeAtContact(p, 0.0, k->Estar, &shape, NULL, 0) != WR_OK) return 1;
         if (wrHertzAtPenetration(&shape, p->penetration, 0.0, &k->damping, &k->hertz, NULL, 0) !=
@@ -189,7 +189,7 @@ static int runSearch(void *p) {
     return 0;
 }
 
-/* Sets up the left wheel of the scenario and presses it in by the static load's approach. */
+/* Sets up the left wheel of the scenario and presses it in by the static load's penetration. */
 static int setupChain(chainCtx *k, wrProfile **wheel, wrProfile **rail, char *err) {
     memset(k, 0, sizeof *k);
     const size_t errSize = WR_ERR_MAX;
@@ -208,15 +208,15 @@ static int setupChain(chainCtx *k, wrProfile **wheel, wrProfile **rail, char *er
     k->pose.y = e0 - 0.5 * td.gauge + BENCH_SHIFT;
     k->pose.z = g.wheelRadius;
     k->pose.yaw = BENCH_YAW;
-    /* lower the wheel until it touches, then press it in by the static load's approach */
+    /* lower the wheel until it touches, then press it in by the static load's penetration */
     if (wrWheelRailContact(k->wr, &k->pose, &k->set, err, errSize) != WR_OK) return 1;
     k->pose.z -= k->set.minGap;
     if (wrWheelRailContact(k->wr, &k->pose, &k->set, err, errSize) != WR_OK) return 1;
     const wrContactPoint *p = &k->set.pt[k->set.main];
     wrHertzShape shape;
     if (wrHertzShapeAtContact(p, 0.0, k->Estar, &shape, err, errSize) != WR_OK) return 1;
-    double delta = shape.penetration1 * pow(BENCH_LOAD, 2.0 / 3.0);
-    k->pose.z -= delta / cos(p->contactAngle); /* penetration = -gap cos(gamma) */
+    double penetration = shape.penetration1 * pow(BENCH_LOAD, 2.0 / 3.0);
+    k->pose.z -= penetration / cos(p->contactAngle); /* penetration = -gap cos(gamma) */
     if (wrWheelRailContact(k->wr, &k->pose, &k->set, err, errSize) != WR_OK) return 1;
     return 0;
 }
@@ -282,7 +282,7 @@ int main(int argc, char **argv) {
     }
     printf("\ntread scenario: S1002 on 60E1 1:40, left wheel, shift %.0f mm, yaw %.0f mrad, "
            "%.0f km/h:\n  %d contact point(s); main: contact angle %.4f rad, r = %.5f m, "
-           "approach %.2f um, wheel/rail curvature %.2f/%.2f 1/m\n",
+           "penetration %.2f um, wheel/rail curvature %.2f/%.2f 1/m\n",
            1e3 * BENCH_SHIFT, 1e3 * BENCH_YAW, 3.6 * BENCH_V, chain.set.n, cp->contactAngle,
            cp->rollingRadius, 1e6 * cp->penetration, cp->wheelProfileCurvature,
            cp->railProfileCurvature);
@@ -323,7 +323,7 @@ int main(int argc, char **argv) {
            "= the contact alone takes real time); errors against FASTSIM\n  200x200 on the spin "
            "case (force |dF|/(mu N), spin moment relative to the reference's).\n");
     /* where does the chain fail for want of a Hertzian point?  sweep the shift, with the
-     * wheel touching and pressed in by 0.1 mm (about the approach at 100 kN) */
+     * wheel touching and pressed in by 0.1 mm (about the penetration at 100 kN) */
     printf(
         "Hertz validity (wheel + rail curvature > 0 at the search's main point) over the shift:\n");
     for (int pressed = 0; pressed < 2; pressed++) {

@@ -79,10 +79,14 @@ static void usage(FILE *f) {
                "                        uplift force of the EN 50318 pantograph)\n"
                "  --dt S                macro time step [s], [1e-5, 0.01] (default 0.001); the\n"
                "                        run takes 1 .. 1e8 steps\n"
-               "  --element-length M    target element length [m], (0, 10] (default 0.5), at\n"
-               "                        most 1e6 elements per wire\n"
+               "  --element-length M    target element length [m], [0.01, 10] (default 0.5), at\n"
+               "                        most 1e6 elements per wire; below 0.01 m the bending\n"
+               "                        stiffness EI/l^3 of an element swamps its axial EA/l\n"
+               "                        (sqrt(EI/EA) = 3.3 mm for the contact wire) and form\n"
+               "                        finding fails on round-off (it does at 0.003 m)\n"
                "  --spans N             number of spans, 1..1000 (default 10)\n"
-               "  --extra-spans N       further spans at each end, 0..100 (default 0)\n"
+               "  --extra-spans N       further spans at each end, 0..100 (default 0); the\n"
+               "                        line's spans + 2 extra-spans must be at most 1000\n"
                "  --out DIR             output folder, must not exist (default: a new\n"
                "                        out/catenary-YYYYmmdd-HHMMSS, with -2, -3 .. appended\n"
                "                        when that exists); its parent folders are created\n"
@@ -92,10 +96,22 @@ static void usage(FILE *f) {
                "                        not with --speed, --load, --dt\n"
                "  --timing              also print wall times (form finding, dynamics, progress)\n"
                "  -h, --help            this text\n"
+               "After the moving load, a line 'warnings: none' or 'warnings: NAME x COUNT, ..'\n"
+               "counts the steps of the wire dynamics that raised each warning (ancf.h).\n"
                "The files are written into DIR.PID.partial, renamed to DIR when the run is\n"
                "complete; SIGINT/SIGTERM/SIGHUP remove it, leave DIR as it was, and end the\n"
                "program by that signal (shell status 128 + signal number).\n");
 }
+
+/* The smallest target element length [m].  Below it form finding of the EN 50318 catenary
+ * is ill-conditioned: an element's bending stiffness EI/l^3 grows against its axial EA/l as
+ * EI/(EA l^2), which passes 1 at l = sqrt(EI/EA) = 3.3 mm for the contact wire (4.3 mm for
+ * the messenger); the tension's stiffness T/l, which carries the shape, then sinks below
+ * round-off.  Measured with --spans 1 --static-only: 0.005 m converges, 0.003 m and 0.002 m
+ * stall in Newton (ANCF_ENOCONV), 0.0001 m is singular (ANCF_ESINGULAR); 0.01 m converges
+ * with 1, 3 and 10 spans and keeps a factor 3 from the failures. */
+#define CATENARY_MIN_ELEMENT_LENGTH 0.01
+#define CATENARY_MAX_SPANS 1000 /* spans of the whole line, extra spans included */
 
 /* Returns -1 to run, else the exit code (after --help or a bad option). */
 static int parseOptions(int argc, char **argv, Options *o) {
@@ -126,7 +142,8 @@ static int parseOptions(int argc, char **argv, Options *o) {
             ok = cliParseNumber(&p, k, v, 1e-5, 0.01, CLI_CLOSED, &o->dt);
             break;
         case O_ELEMENT_LENGTH:
-            ok = cliParseNumber(&p, k, v, 0, 10, CLI_OPEN_LO, &o->elementLength);
+            ok = cliParseNumber(&p, k, v, CATENARY_MIN_ELEMENT_LENGTH, 10, CLI_CLOSED,
+                                &o->elementLength);
             break;
         case O_SPANS:
             ok = cliParseInt(&p, k, v, 1, 1000, &o->spans);
@@ -154,6 +171,13 @@ static int parseOptions(int argc, char **argv, Options *o) {
         cliConflicts(&p, O_LOAD, O_STATIC_ONLY, unused) ||
         cliConflicts(&p, O_DT, O_STATIC_ONLY, unused))
         return CLI_EXIT_USAGE;
+    /* ancfCatenaryDef.spanCount's range [1, 1000] counts the extra spans at both ends */
+    if (o->spans + 2 * o->extraSpans > CATENARY_MAX_SPANS)
+        return cliUsageError(&p,
+                             "--spans %d and --extra-spans %d: the line has spans + 2 "
+                             "extra-spans = %d spans, expected at most %d",
+                             o->spans, o->extraSpans, o->spans + 2 * o->extraSpans,
+                             CATENARY_MAX_SPANS);
     return -1;
 }
 
@@ -652,6 +676,16 @@ int main(int argc, char **argv) {
     for (int i = 0; i < nSup; i++)
         printf("max uplift at support %d (x = %.0f m): %.2f mm\n", a0 + i,
                ancfCatenarySupportX(cat, a0 + i), maxSup[i] * 1e3);
+
+    /* the warnings of the wire dynamics: steps that raised each */
+    printf("warnings:");
+    int anyWarning = 0;
+    for (int w = 0; w < ANCF_WARN_COUNT; w++) {
+        long c = ancfDynamicsWarningCount(dyn, (ancfWarning)w);
+        if (c > 0)
+            printf("%s %s x %ld", anyWarning++ ? "," : "", ancfWarningName((ancfWarning)w), c);
+    }
+    printf("%s\n", anyWarning ? "" : " none");
 
     /* shutdown */
     ancfDynamicsDestroy(dyn);

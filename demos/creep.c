@@ -26,7 +26,9 @@ static const char *kHelp =
     "  --A K --B K    principal relative curvatures, 1/m, [1e-4, 1e4]: A along the rolling\n"
     "                 direction, B lateral (A = (1/r + rail)/2, B = (wheel + rail profile\n"
     "                 curvature)/2, convex positive).  Together; then a and b come from Hertz\n"
-    "                 with N, E, nu (nu < 0.5), and must fit the ranges of --a, --b.\n"
+    "                 with N, E, nu (nu < 0.5), and must fit the ranges of --a, --b (both\n"
+    "                 ends, and a/b); Hertz also prints Estar, penetration, contact_stiffness\n"
+    "                 and peak_pressure.\n"
     "  --E PA         Young's modulus of wheel and rail for Hertz (with --A/--B only), Pa,\n"
     "                 [2e6, 1.5e13]                                        (default 210e9)\n"
     "  --N NEWTON     normal force, N, [0, 1e7]                            (default 1e5)\n"
@@ -53,8 +55,14 @@ static const char *kHelp =
     "                 --map, --timing or the option of C itself\n"
     "  --from X --to Y --steps N   its range, within C's range, and number of intervals,\n"
     "                 1 .. 100000 (default 0 .. 0.01, 40); only with --sweep\n"
-    "Bad input prints only its error, before any result.\n"
-    "\n"
+    "Bad input prints only its error, before any result.  Warnings of the creep call\n"
+    "(wr_common.h; e.g. WR_WARN_CREEP_BEYOND_FRICTION: the linear theory's force exceeds\n"
+    "mu N) go to stderr after the results, one line each: `creep: warning NAME (METHOD)`,\n"
+    "with a sweep `creep: warning NAME (METHOD, K of M rows)`; stdout stays the results.\n"
+    "\n";
+
+/* the help in two parts: ISO C's string length limit */
+static const char *kHelpSigns =
     "Signs: t1 along the rail in the rolling direction, t2 lateral, n the contact normal into\n"
     "the wheel (t1 x t2 = n).  Forces are those of the rail ON THE WHEEL and oppose the slip:\n"
     "Fx = -G a b C11 xi, Fy = -G a b C22 eta - G (ab)^1.5 C23 phi, Mz = G (ab)^1.5 C23 eta\n"
@@ -69,7 +77,10 @@ static const char *kHelp =
     "  creep --sweep xi --from 0 --to 0.01 --steps 40 --method all > curve.csv\n"
     "\n";
 
-static void usage(FILE *f) { fputs(kHelp, f); }
+static void usage(FILE *f) {
+    fputs(kHelp, f);
+    fputs(kHelpSigns, f);
+}
 
 /* ---- options ---- */
 
@@ -161,9 +172,10 @@ static int checkCombinations(const cliParser *p, const opts *o, int method) {
     for (int i = 0; i < 2; i++)
         if (cliGiven(p, polachOnly[i]) && !polach)
             return cliUsageError(p,
-                                 "--%s and --method %s cannot be used together: --%s is a "
+                                 "--%s and %s--method %s cannot be used together: --%s is a "
                                  "Polach option (--method polach or all)",
-                                 kOptions[polachOnly[i]].name, kMethodNames[method],
+                                 kOptions[polachOnly[i]].name,
+                                 cliGiven(p, O_METHOD) ? "" : "the default ", kMethodNames[method],
                                  kOptions[polachOnly[i]].name);
     if (o->sweep >= 0 && cliGiven(p, O_XI + o->sweep))
         return cliUsageError(p, "--%s and --sweep %s cannot be used together: the sweep sets %s",
@@ -352,13 +364,16 @@ int main(int argc, char **argv) {
         }
         o.def.a = hc.a;
         o.def.b = hc.b;
+        /* the ranges of --a and --b (and of a/b), at both ends */
         if (!(hc.a >= WR_CREEP_SEMI_AXIS_MIN && hc.b >= WR_CREEP_SEMI_AXIS_MIN &&
-              hc.a / hc.b >= 0.1 && hc.a / hc.b <= 10.0)) {
+              hc.a <= CREEP_AXIS_MAX && hc.b <= CREEP_AXIS_MAX && hc.a / hc.b >= 0.1 &&
+              hc.a / hc.b <= 10.0)) {
             fprintf(stderr,
-                    "creep: --A %g --B %g --N %g: the Hertz ellipse a = %g m, b = %g m is outside "
-                    "the creep theories' range, expected a, b >= %g m and a/b in [0.1, 10] "
-                    "(see creep --help)\n",
-                    o.A, o.B, o.def.N, hc.a, hc.b, WR_CREEP_SEMI_AXIS_MIN);
+                    "creep: --A %g --B %g --N %g: the Hertz ellipse a = %g m, b = %g m (with --E "
+                    "%g, --nu %g) is outside the ranges of --a and --b, expected a, b in [%g, %g] "
+                    "m and a/b in [0.1, 10] (see creep --help)\n",
+                    o.A, o.B, o.def.N, hc.a, hc.b, o.E, o.def.nu, WR_CREEP_SEMI_AXIS_MIN,
+                    CREEP_AXIS_MAX);
             return CLI_EXIT_USAGE;
         }
     }
@@ -406,7 +421,7 @@ int main(int argc, char **argv) {
         /* ---- output ---- */
         if (o.haveA) {
             printf("Estar %.6g Pa\n", es);
-            printf("approach %.6g m\n", hc.penetration);
+            printf("penetration %.6g m\n", hc.penetration);
             printf("contact_stiffness %.6g N/m\n", hc.dNdPenetration);
             printf("peak_pressure %.6g Pa\n", hc.p0);
         }
@@ -430,6 +445,11 @@ int main(int argc, char **argv) {
                 }
             }
         }
+        for (int q = 0; q < nm; q++)
+            for (int w = 0; w < WR_WARN_COUNT; w++)
+                if (res[q].warnings & (1u << w))
+                    fprintf(stderr, "creep: warning %s (%s)\n", wrWarningName((wrWarning)w),
+                            wrCreepMethodName(ms[q]));
     } else {
         /* ---- creep curve: every row computed before the CSV starts ---- */
         int rows = o.steps + 1;
@@ -439,6 +459,8 @@ int main(int argc, char **argv) {
             fprintf(stderr, "creep: out of memory for the creep curve\n");
             return CLI_EXIT_FAILED;
         }
+        long warned[4][WR_WARN_COUNT];
+        memset(warned, 0, sizeof warned);
         for (int s = 0; s < rows; s++) {
             wrCreepage c = o.c;
             double v = o.from + (o.to - o.from) * s / o.steps;
@@ -459,6 +481,8 @@ int main(int argc, char **argv) {
                     free(map);
                     return CLI_EXIT_FAILED;
                 }
+                for (int w = 0; w < WR_WARN_COUNT; w++)
+                    warned[q][w] += (r.warnings & (1u << w)) != 0;
                 row[3 + 3 * q] = r.Fx + 0.0; /* + 0.0: no "-0" */
                 row[4 + 3 * q] = r.Fy + 0.0;
                 row[5 + 3 * q] = r.Mz + 0.0;
@@ -478,6 +502,12 @@ int main(int argc, char **argv) {
             printf("\n");
         }
         free(tab);
+        for (int q = 0; q < nm; q++)
+            for (int w = 0; w < WR_WARN_COUNT; w++)
+                if (warned[q][w])
+                    fprintf(stderr, "creep: warning %s (%s, %ld of %d rows)\n",
+                            wrWarningName((wrWarning)w), wrCreepMethodName(ms[q]), warned[q][w],
+                            rows);
     }
     free(map);
     return cliFinishOutput("creep", CLI_EXIT_OK);

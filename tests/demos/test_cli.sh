@@ -3,7 +3,8 @@
 #   test_cli.sh BINDIR CLASS
 # BINDIR holds the five programs (build/demos); CLASS is one of the functions below
 # (help unknown missing_value repeated conflicts range underflow non_numeric out_exists
-# out_force out_default out_interrupt plot_file plot_quoting plot_interrupt write_fail).  Every check asserts the exit
+# out_force out_default out_interrupt plot_file plot_quoting plot_interrupt write_fail
+# warnings).  Every check asserts the exit
 # code AND that stderr names the option (or, for the output folder, what is on disk
 # afterwards).  The programs
 # run in a scratch folder, each under a time limit, so that a check that wrongly lets a
@@ -148,6 +149,8 @@ conflicts() {
     expect 2 "--bound and --method she cannot be used together" creep --bound elliptic \
         --method she
     expect 2 "--ka and --method fastsim cannot be used together" creep --ka 0.5 --method fastsim
+    expect 2 "--ka and the default --method fastsim cannot be used together" creep --ka 0.5
+    expect 2 "--ks and the default --method fastsim cannot be used together" creep --ks 0.5
     expect 2 "--from needs --sweep" creep --from 0
     expect 2 "--to needs --sweep" creep --to 1e-3
     expect 2 "--steps needs --sweep" creep --steps 10
@@ -157,6 +160,14 @@ conflicts() {
     expect 2 "--nu 0.5 with --A/--B" creep --A 1 --B 1 --nu 0.5
     expect 2 "--a 0.01 and --b 0.0005: a/b = 20 is out of range" creep --a 0.01 --b 0.0005
     expect 2 "--A 1 --B 1000 --N 100000: the Hertz ellipse" creep --A 1 --B 1000
+    # a Hertz ellipse above the ranges of --a and --b (a = b = 1.55 m)
+    expect_quiet 2 "--A 1 --B 1 --N 1e+07: the Hertz ellipse a = 1.55362 m, b = 1.55362 m (with \
+--E 2e+06, --nu 0) is outside the ranges of --a and --b, expected a, b in [1e-06, 1] m" creep \
+        --A 1 --B 1 --E 2e6 --nu 0 --N 1e7
+    expect_quiet 2 "--spans 1000 and --extra-spans 100: the line has spans + 2 extra-spans = \
+1200 spans, expected at most 1000" catenary --spans 1000 --extra-spans 100
+    expect_quiet 2 "--spans 801 and --extra-spans 100: the line has spans + 2 extra-spans = 1001" \
+        catenary --spans 801 --extra-spans 100 --static-only
     expect 2 "--slow-iterations and --refactor every-step cannot be used together" \
         bench_catenary --refactor every-step --slow-iterations 3
     expect 2 "--slow-iterations and --refactor every-iteration cannot be used together" \
@@ -201,7 +212,13 @@ range() {
     expect 2 "--extra-spans 101 is out of range" catenary --extra-spans 101
     expect 2 "--dt 1 is out of range, expected [1e-05, 0.01]" catenary --dt 1
     expect 2 "--speed 1e-06 --dt 1e-05" catenary --speed 1e-6 --dt 1e-5
-    expect 2 "--element-length 1e-06 over 600.0 m" catenary --static-only --element-length 1e-6
+    expect 2 "--element-length 0.01 over 60000.0 m" catenary --static-only --element-length 0.01 \
+        --spans 1000
+    # below 0.01 m, form finding fails on round-off (ANCF_ESINGULAR at 0.0001 m)
+    expect_quiet 2 "--element-length 0.0001 is out of range, expected [0.01, 10]" catenary \
+        --element-length 0.0001 --spans 1
+    expect 2 "--element-length 0.009 is out of range, expected [0.01, 10]" catenary \
+        --element-length 0.009 --static-only
     expect 2 "--steps 0 is out of range" bench_catenary --steps 0
     expect 2 "--tol-residual 0 is out of range, expected (0, 1000]" bench_catenary \
         --tol-residual 0
@@ -468,10 +485,28 @@ END
     plot_signal HUP 129
 }
 
+# warnings are shown: creep's on stderr, conicity's and catenary's as output lines
+warnings() {
+    expect 0 "creep: warning WR_WARN_CREEP_BEYOND_FRICTION (linear)" creep --xi 0.1 --method linear
+    expect 0 "creep: warning WR_WARN_CREEP_BEYOND_FRICTION (linear, 39 of 41 rows)" creep \
+        --sweep xi --to 0.1 --method all
+    checks=$((checks + 4))
+    local err out
+    err=$(timeout 60 "$bin/creep" --xi 1e-3 --method linear 2>&1 >/dev/null)
+    [ -z "$err" ] || fail "creep below saturation printed: $err"
+    out=$(timeout 60 "$bin/conicity")
+    grep -qx "# warnings none -" <<<"$out" || fail "conicity printed no '# warnings none -' line"
+    out=$(timeout 60 "$bin/conicity" --ymax-mm 12 --step-mm 1 --amplitude-mm 3)
+    grep -q "^# warnings " <<<"$out" || fail "conicity printed no '# warnings' line"
+    out=$(timeout 120 "$bin/catenary" --spans 1 --out "$scratch/wn" 2>/dev/null)
+    grep -qE "^warnings: (none|ANCF_WARN_[A-Z_]+ x [0-9]+(, ANCF_WARN_[A-Z_]+ x [0-9]+)*)$" \
+        <<<"$out" || fail "catenary printed no warnings line: $(tail -3 <<<"$out")"
+}
+
 case "$class" in
 help | unknown | missing_value | repeated | conflicts | range | underflow | non_numeric | \
     out_exists | out_force | out_default | out_interrupt | plot_file | plot_quoting | \
-    plot_interrupt | write_fail) "$class" ;;
+    plot_interrupt | write_fail | warnings) "$class" ;;
 *)
     echo "test_cli.sh: unknown class '$class'" >&2
     exit 2
