@@ -334,7 +334,8 @@ static int closeRunFile(FILE **f, int i) {
 }
 
 /* The run is complete: the temporary folder becomes dir (replacing an earlier run's
- * folder with --force).  Signals wait until this is done.  0 on failure (printed). */
+ * folder with --force).  Signals wait until this is done.  0 on failure (printed; the
+ * results then stay in the temporary folder, which signals no longer remove). */
 static int commitOutput(const char *dir, int force) {
     char old[PATH_SIZE + 32], why[PATH_SIZE + 80];
     struct stat st;
@@ -344,6 +345,7 @@ static int commitOutput(const char *dir, int force) {
         if (!force || !isRunFolder(dir, why, sizeof why)) {
             fprintf(stderr, "catenary: %s appeared during the run%s%s; the results stay in %s\n",
                     dir, force ? ": " : "", force ? why : "", gTmpDir);
+            cliCleanupForget(); /* the results stay: a signal must not remove them */
             cliSignalsHold(0);
             return 0;
         }
@@ -351,6 +353,7 @@ static int commitOutput(const char *dir, int force) {
         if (rename(dir, old) != 0) {
             fprintf(stderr, "catenary: cannot move %s aside: %s; the results stay in %s\n", dir,
                     strerror(errno), gTmpDir);
+            cliCleanupForget(); /* the results stay: a signal must not remove them */
             cliSignalsHold(0);
             return 0;
         }
@@ -371,7 +374,7 @@ static int commitOutput(const char *dir, int force) {
             fprintf(stderr, "catenary: could not remove the replaced run's folder %s: %s\n", old,
                     strerror(errno));
     }
-    if (ok) cliCleanupForget(); /* nothing of ours to clean up any more */
+    cliCleanupForget(); /* renamed into place, or staying where the message says */
     cliSignalsHold(0);
     return ok;
 }
