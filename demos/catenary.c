@@ -28,7 +28,6 @@
 #include <dirent.h>
 #include <errno.h>
 #include <math.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -80,10 +79,14 @@ static void usage(FILE *f) {
                "                        uplift force of the EN 50318 pantograph)\n"
                "  --dt S                macro time step [s], [1e-5, 0.01] (default 0.001); the\n"
                "                        run takes 1 .. 1e8 steps\n"
-               "  --element-length M    target element length [m], (0, 10] (default 0.5), at\n"
-               "                        most 1e6 elements per wire\n"
+               "  --element-length M    target element length [m], [0.01, 10] (default 0.5), at\n"
+               "                        most 1e6 elements per wire; below 0.01 m the bending\n"
+               "                        stiffness EI/l^3 of an element swamps its axial EA/l\n"
+               "                        (sqrt(EI/EA) = 3.3 mm for the contact wire) and form\n"
+               "                        finding fails on round-off (it does at 0.003 m)\n"
                "  --spans N             number of spans, 1..1000 (default 10)\n"
-               "  --extra-spans N       further spans at each end, 0..100 (default 0)\n"
+               "  --extra-spans N       further spans at each end, 0..100 (default 0); the\n"
+               "                        line's spans + 2 extra-spans must be at most 1000\n"
                "  --out DIR             output folder, must not exist (default: a new\n"
                "                        out/catenary-YYYYmmdd-HHMMSS, with -2, -3 .. appended\n"
                "                        when that exists); its parent folders are created\n"
@@ -93,10 +96,22 @@ static void usage(FILE *f) {
                "                        not with --speed, --load, --dt\n"
                "  --timing              also print wall times (form finding, dynamics, progress)\n"
                "  -h, --help            this text\n"
+               "After the moving load, a line 'warnings: none' or 'warnings: NAME x COUNT, ..'\n"
+               "counts the steps of the wire dynamics that raised each warning (ancf.h).\n"
                "The files are written into DIR.PID.partial, renamed to DIR when the run is\n"
                "complete; SIGINT/SIGTERM/SIGHUP remove it, leave DIR as it was, and end the\n"
                "program by that signal (shell status 128 + signal number).\n");
 }
+
+/* The smallest target element length [m].  Below it form finding of the EN 50318 catenary
+ * is ill-conditioned: an element's bending stiffness EI/l^3 grows against its axial EA/l as
+ * EI/(EA l^2), which passes 1 at l = sqrt(EI/EA) = 3.3 mm for the contact wire (4.3 mm for
+ * the messenger); the tension's stiffness T/l, which carries the shape, then sinks below
+ * round-off.  Measured with --spans 1 --static-only: 0.005 m converges, 0.003 m and 0.002 m
+ * stall in Newton (ANCF_ENOCONV), 0.0001 m is singular (ANCF_ESINGULAR); 0.01 m converges
+ * with 1, 3 and 10 spans and keeps a factor 3 from the failures. */
+#define CATENARY_MIN_ELEMENT_LENGTH 0.01
+#define CATENARY_MAX_SPANS 1000 /* spans of the whole line, extra spans included */
 
 /* Returns -1 to run, else the exit code (after --help or a bad option). */
 static int parseOptions(int argc, char **argv, Options *o) {
@@ -127,7 +142,8 @@ static int parseOptions(int argc, char **argv, Options *o) {
             ok = cliParseNumber(&p, k, v, 1e-5, 0.01, CLI_CLOSED, &o->dt);
             break;
         case O_ELEMENT_LENGTH:
-            ok = cliParseNumber(&p, k, v, 0, 10, CLI_OPEN_LO, &o->elementLength);
+            ok = cliParseNumber(&p, k, v, CATENARY_MIN_ELEMENT_LENGTH, 10, CLI_CLOSED,
+                                &o->elementLength);
             break;
         case O_SPANS:
             ok = cliParseInt(&p, k, v, 1, 1000, &o->spans);
@@ -155,6 +171,13 @@ static int parseOptions(int argc, char **argv, Options *o) {
         cliConflicts(&p, O_LOAD, O_STATIC_ONLY, unused) ||
         cliConflicts(&p, O_DT, O_STATIC_ONLY, unused))
         return CLI_EXIT_USAGE;
+    /* ancfCatenaryDef.spanCount's range [1, 1000] counts the extra spans at both ends */
+    if (o->spans + 2 * o->extraSpans > CATENARY_MAX_SPANS)
+        return cliUsageError(&p,
+                             "--spans %d and --extra-spans %d: the line has spans + 2 "
+                             "extra-spans = %d spans, expected at most %d",
+                             o->spans, o->extraSpans, o->spans + 2 * o->extraSpans,
+                             CATENARY_MAX_SPANS);
     return -1;
 }
 
@@ -168,51 +191,10 @@ static int parseOptions(int argc, char **argv, Options *o) {
 enum { F_PARAMS, F_DROPPERS, F_UPLIFT, RUN_FILES };
 static const char *const kRunFiles[RUN_FILES] = {"parameters.json", "droppers.csv", "uplift.csv"};
 
-/* The folder being written and what the signal handler needs to remove it: paths and the
- * message are prepared before the handler is installed (it calls only unlink, rmdir,
- * write, sigaction and raise, which are async-signal-safe). */
+/* The folder being written and its files, registered with cliCleanupAdd so that SIGINT,
+ * SIGTERM and SIGHUP remove them (cli.h). */
 static char gTmpDir[PATH_SIZE];
 static char gTmpFile[RUN_FILES][PATH_SIZE + 32];
-static char gSignalMessage[2 * PATH_SIZE + 160];
-static size_t gSignalMessageLength;
-
-static void removeTmpFolder(void) {
-    for (int i = 0; i < RUN_FILES; i++)
-        unlink(gTmpFile[i]);
-    rmdir(gTmpDir);
-}
-
-static void onSignal(int sig) {
-    removeTmpFolder();
-    ssize_t w = write(STDERR_FILENO, gSignalMessage, gSignalMessageLength);
-    (void)w;
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = SIG_DFL;
-    sigaction(sig, &sa, NULL);
-    raise(sig); /* ends the program by the signal, as the caller expects */
-}
-
-static const int kSignals[3] = {SIGINT, SIGTERM, SIGHUP};
-
-static void setSignals(void (*handler)(int)) {
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = handler;
-    sigemptyset(&sa.sa_mask);
-    for (int i = 0; i < 3; i++)
-        sigaddset(&sa.sa_mask, kSignals[i]);
-    for (int i = 0; i < 3; i++)
-        sigaction(kSignals[i], &sa, NULL);
-}
-
-static void blockSignals(int how) {
-    sigset_t s;
-    sigemptyset(&s);
-    for (int i = 0; i < 3; i++)
-        sigaddset(&s, kSignals[i]);
-    sigprocmask(how, &s, NULL);
-}
 
 /* mkdir -p */
 static int makeDirs(const char *path) {
@@ -260,6 +242,7 @@ static int isRunFolder(const char *path, char *why, size_t whySize) {
  * go on, else the exit code. */
 static int prepareOutput(const Options *o, char *dir) {
     struct stat st;
+    int existed = 0; /* an earlier DIR (with --force), which a signal leaves as it was */
     if (o->out) {
         if (snprintf(dir, PATH_SIZE, "%s", o->out) >= PATH_SIZE) {
             fprintf(stderr, "catenary: --out: the folder name is too long\n");
@@ -270,6 +253,7 @@ static int prepareOutput(const Options *o, char *dir) {
             dir[--n] = 0;
         if (lstat(dir, &st) == 0) {
             char why[PATH_SIZE + 80];
+            existed = 1;
             if (!o->force) {
                 fprintf(stderr,
                         "catenary: --out %s exists: a run never overwrites an earlier one; give "
@@ -313,12 +297,20 @@ static int prepareOutput(const Options *o, char *dir) {
         fprintf(stderr, "catenary: cannot create the folder %s: %s\n", gTmpDir, strerror(errno));
         return CLI_EXIT_FAILED;
     }
-    for (int i = 0; i < RUN_FILES; i++)
+    char message[2 * PATH_SIZE + 160];
+    snprintf(message, sizeof message, "\ncatenary: interrupted: removed the unfinished %s%s%s%s\n",
+             gTmpDir, existed ? "; " : "", existed ? dir : "", existed ? " is as it was" : "");
+    cliCleanupMessage(message);
+    int registered = 1;
+    for (int i = 0; i < RUN_FILES; i++) {
         snprintf(gTmpFile[i], sizeof gTmpFile[i], "%s/%s", gTmpDir, kRunFiles[i]);
-    snprintf(gSignalMessage, sizeof gSignalMessage,
-             "\ncatenary: interrupted: removed the unfinished %s; %s is as it was\n", gTmpDir, dir);
-    gSignalMessageLength = strlen(gSignalMessage);
-    setSignals(onSignal);
+        registered = registered && cliCleanupAdd("catenary", gTmpFile[i], 0);
+    }
+    if (!registered || !cliCleanupAdd("catenary", gTmpDir, 1)) {
+        cliCleanupNow();
+        rmdir(gTmpDir);
+        return CLI_EXIT_FAILED;
+    }
     return -1;
 }
 
@@ -342,24 +334,27 @@ static int closeRunFile(FILE **f, int i) {
 }
 
 /* The run is complete: the temporary folder becomes dir (replacing an earlier run's
- * folder with --force).  Signals wait until this is done.  0 on failure (printed). */
+ * folder with --force).  Signals wait until this is done.  0 on failure (printed; the
+ * results then stay in the temporary folder, which signals no longer remove). */
 static int commitOutput(const char *dir, int force) {
     char old[PATH_SIZE + 32], why[PATH_SIZE + 80];
     struct stat st;
     int ok = 1, replaced = 0;
-    blockSignals(SIG_BLOCK);
+    cliSignalsHold(1);
     if (lstat(dir, &st) == 0) {
         if (!force || !isRunFolder(dir, why, sizeof why)) {
             fprintf(stderr, "catenary: %s appeared during the run%s%s; the results stay in %s\n",
                     dir, force ? ": " : "", force ? why : "", gTmpDir);
-            blockSignals(SIG_UNBLOCK);
+            cliCleanupForget(); /* the results stay: a signal must not remove them */
+            cliSignalsHold(0);
             return 0;
         }
         snprintf(old, sizeof old, "%s.%ld.old", dir, (long)getpid());
         if (rename(dir, old) != 0) {
             fprintf(stderr, "catenary: cannot move %s aside: %s; the results stay in %s\n", dir,
                     strerror(errno), gTmpDir);
-            blockSignals(SIG_UNBLOCK);
+            cliCleanupForget(); /* the results stay: a signal must not remove them */
+            cliSignalsHold(0);
             return 0;
         }
         replaced = 1;
@@ -379,8 +374,8 @@ static int commitOutput(const char *dir, int force) {
             fprintf(stderr, "catenary: could not remove the replaced run's folder %s: %s\n", old,
                     strerror(errno));
     }
-    if (ok) setSignals(SIG_DFL); /* nothing of ours to clean up any more */
-    blockSignals(SIG_UNBLOCK);
+    cliCleanupForget(); /* renamed into place, or staying where the message says */
+    cliSignalsHold(0);
     return ok;
 }
 
@@ -388,10 +383,7 @@ static int commitOutput(const char *dir, int force) {
 static void abandonOutput(FILE **files) {
     for (int i = 0; i < RUN_FILES; i++)
         if (files[i]) fclose(files[i]);
-    blockSignals(SIG_BLOCK);
-    removeTmpFolder();
-    setSignals(SIG_DFL);
-    blockSignals(SIG_UNBLOCK);
+    cliCleanupNow();
 }
 
 /* The resolved parameters of the run, as JSON. */
@@ -564,7 +556,7 @@ int main(int argc, char **argv) {
         int done = commitOutput(dir, opt.force);
         if (done) printf("wrote %s/%s\n", dir, kRunFiles[F_DROPPERS]);
         ancfCatenaryDestroy(cat);
-        return done ? CLI_EXIT_OK : CLI_EXIT_FAILED;
+        return cliFinishOutput("catenary", done ? CLI_EXIT_OK : CLI_EXIT_FAILED);
     }
 
     /* moving load: a constant upward force at x = v t over the whole line, held over each
@@ -687,8 +679,18 @@ int main(int argc, char **argv) {
         printf("max uplift at support %d (x = %.0f m): %.2f mm\n", a0 + i,
                ancfCatenarySupportX(cat, a0 + i), maxSup[i] * 1e3);
 
+    /* the warnings of the wire dynamics: steps that raised each */
+    printf("warnings:");
+    int anyWarning = 0;
+    for (int w = 0; w < ANCF_WARN_COUNT; w++) {
+        long c = ancfDynamicsWarningCount(dyn, (ancfWarning)w);
+        if (c > 0)
+            printf("%s %s x %ld", anyWarning++ ? "," : "", ancfWarningName((ancfWarning)w), c);
+    }
+    printf("%s\n", anyWarning ? "" : " none");
+
     /* shutdown */
     ancfDynamicsDestroy(dyn);
     ancfCatenaryDestroy(cat);
-    return CLI_EXIT_OK;
+    return cliFinishOutput("catenary", CLI_EXIT_OK);
 }

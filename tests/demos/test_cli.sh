@@ -3,13 +3,16 @@
 #   test_cli.sh BINDIR CLASS
 # BINDIR holds the five programs (build/demos); CLASS is one of the functions below
 # (help unknown missing_value repeated conflicts range underflow non_numeric out_exists
-# out_force out_default out_interrupt plot_file).  Every check asserts the exit code AND that stderr
-# names the option (or, for the output folder, what is on disk afterwards).  The programs
+# out_force out_default out_interrupt plot_file plot_quoting plot_interrupt write_fail
+# warnings).  Every check asserts the exit
+# code AND that stderr names the option (or, for the output folder, what is on disk
+# afterwards).  The programs
 # run in a scratch folder, each under a time limit, so that a check that wrongly lets a
 # program run cannot write into the tree or hang the suite.
 set -u
 bin=$(cd "$1" && pwd)
 class=$2
+data=$(cd "$(dirname "${BASH_SOURCE[0]}")/../data" && pwd) # the profile files of the tests
 scratch=$(mktemp -d "${TMPDIR:-/tmp}/railode_cli.XXXXXX")
 trap 'rm -rf "$scratch"' EXIT
 cd "$scratch" || exit 1
@@ -44,6 +47,22 @@ expect_quiet() {
     expect "$code" "$needle" "$prog" "$@"
     out=$(timeout 60 "$bin/$prog" "$@" 2>/dev/null)
     [ -z "$out" ] || fail "$prog $*: printed output before failing: $(head -c 200 <<<"$out")"
+}
+
+# expect_full CODE NEEDLE PROGRAM ARGS...: as expect, with stdout on /dev/full (every write
+# to it fails with ENOSPC).
+expect_full() {
+    local code=$1 needle=$2 prog=$3
+    shift 3
+    local err rc
+    checks=$((checks + 1))
+    err=$(timeout 60 "$bin/$prog" "$@" 2>&1 >/dev/full)
+    rc=$?
+    if [ "$rc" -ne "$code" ]; then
+        fail "$prog $* >/dev/full: exit $rc, expected $code (stderr: $err)"
+    elif [[ "$err" != *"$needle"* ]]; then
+        fail "$prog $* >/dev/full: stderr does not contain '$needle': $err"
+    fi
 }
 
 programs=(catenary bench_catenary creep conicity bench_contact)
@@ -130,6 +149,8 @@ conflicts() {
     expect 2 "--bound and --method she cannot be used together" creep --bound elliptic \
         --method she
     expect 2 "--ka and --method fastsim cannot be used together" creep --ka 0.5 --method fastsim
+    expect 2 "--ka and the default --method fastsim cannot be used together" creep --ka 0.5
+    expect 2 "--ks and the default --method fastsim cannot be used together" creep --ks 0.5
     expect 2 "--from needs --sweep" creep --from 0
     expect 2 "--to needs --sweep" creep --to 1e-3
     expect 2 "--steps needs --sweep" creep --steps 10
@@ -139,6 +160,14 @@ conflicts() {
     expect 2 "--nu 0.5 with --A/--B" creep --A 1 --B 1 --nu 0.5
     expect 2 "--a 0.01 and --b 0.0005: a/b = 20 is out of range" creep --a 0.01 --b 0.0005
     expect 2 "--A 1 --B 1000 --N 100000: the Hertz ellipse" creep --A 1 --B 1000
+    # a Hertz ellipse above the ranges of --a and --b (a = b = 1.55 m)
+    expect_quiet 2 "--A 1 --B 1 --N 1e+07: the Hertz ellipse a = 1.55362 m, b = 1.55362 m (with \
+--E 2e+06, --nu 0) is outside the ranges of --a and --b, expected a, b in [1e-06, 1] m" creep \
+        --A 1 --B 1 --E 2e6 --nu 0 --N 1e7
+    expect_quiet 2 "--spans 1000 and --extra-spans 100: the line has spans + 2 extra-spans = \
+1200 spans, expected at most 1000" catenary --spans 1000 --extra-spans 100
+    expect_quiet 2 "--spans 801 and --extra-spans 100: the line has spans + 2 extra-spans = 1001" \
+        catenary --spans 801 --extra-spans 100 --static-only
     expect 2 "--slow-iterations and --refactor every-step cannot be used together" \
         bench_catenary --refactor every-step --slow-iterations 3
     expect 2 "--slow-iterations and --refactor every-iteration cannot be used together" \
@@ -151,6 +180,11 @@ conflicts() {
         --amplitude-mm 10
     expect_quiet 2 "--amplitude-mm 3 is not below the table's last shift 2.8 mm" conicity \
         --ymax-mm 3 --step-mm 0.7
+    # a wheel whose profile lies beside the rail: no contact of the centred wheelset
+    printf -- '-70 0\n-65 0\n-60 0\n-55 0\n-50 0\n' >beside.txt
+    expect_quiet 2 "--wheel $scratch/beside.txt, --rail 60e1, --gauge-mm 1435 and \
+--flange-back-mm 1360 do not fit each other: the centred wheelset (y = 0)" conicity \
+        --wheel "$scratch/beside.txt"
     expect 2 "--force needs --out" catenary --force --static-only
     expect 2 "--speed and --static-only cannot be used together" catenary --static-only \
         --speed 300
@@ -178,7 +212,13 @@ range() {
     expect 2 "--extra-spans 101 is out of range" catenary --extra-spans 101
     expect 2 "--dt 1 is out of range, expected [1e-05, 0.01]" catenary --dt 1
     expect 2 "--speed 1e-06 --dt 1e-05" catenary --speed 1e-6 --dt 1e-5
-    expect 2 "--element-length 1e-06 over 600.0 m" catenary --static-only --element-length 1e-6
+    expect 2 "--element-length 0.01 over 60000.0 m" catenary --static-only --element-length 0.01 \
+        --spans 1000
+    # below 0.01 m, form finding fails on round-off (ANCF_ESINGULAR at 0.0001 m)
+    expect_quiet 2 "--element-length 0.0001 is out of range, expected [0.01, 10]" catenary \
+        --element-length 0.0001 --spans 1
+    expect 2 "--element-length 0.009 is out of range, expected [0.01, 10]" catenary \
+        --element-length 0.009 --static-only
     expect 2 "--steps 0 is out of range" bench_catenary --steps 0
     expect 2 "--tol-residual 0 is out of range, expected (0, 1000]" bench_catenary \
         --tol-residual 0
@@ -219,6 +259,15 @@ non_numeric() {
     # a file that is not there is bad input too, named by its option
     expect_quiet 2 "--wheel $scratch/none.prw: " conicity --wheel "$scratch/none.prw"
     expect_quiet 2 "--rail $scratch/none.prr: " conicity --rail "$scratch/none.prr"
+    # an empty file: the library's message, passed through after the option
+    expect_quiet 2 "--wheel /dev/null: /dev/null" conicity --wheel /dev/null
+    # names with control characters cannot be shown in the output (nor put into a script)
+    expect_quiet 2 "--plot: the name holds the control character 0x0a" conicity --plot \
+        $'a\nb.png'
+    expect_quiet 2 "--wheel: the name holds the control character 0x09" conicity --wheel \
+        $'w\tx.prw'
+    expect_quiet 2 "--rail: the name holds the control character 0x0d" conicity --rail \
+        $'r\rx.prr'
 }
 
 # the droppers.csv of a --static-only run in folder $1 (exit code checked)
@@ -308,12 +357,17 @@ interrupt() {
 out_interrupt() {
     interrupt INT 130 "$scratch/i"
     [ ! -e i ] || fail "an interrupted run left $scratch/i"
+    # a folder that never existed is not said to be "as it was"
+    ! grep -q "is as it was" "$scratch/int.err" ||
+        fail "the message speaks of an earlier $scratch/i: $(cat "$scratch/int.err")"
     interrupt TERM 143 "$scratch/t"
     [ ! -e t ] || fail "an interrupted run left $scratch/t"
     # an earlier run with --force: interrupted, the earlier folder stays as it was
     static_run "$scratch/e"
     cp e/droppers.csv before.csv
     interrupt INT 130 "$scratch/e" --force
+    grep -q "; $scratch/e is as it was" "$scratch/int.err" ||
+        fail "the message does not say that $scratch/e is as it was: $(cat "$scratch/int.err")"
     cmp -s e/droppers.csv before.csv || fail "the interrupted --force run changed e/droppers.csv"
     [ "$(ls e)" = "droppers.csv" ] || fail "the interrupted --force run changed e: $(ls e)"
 }
@@ -352,9 +406,107 @@ END
     no_leftovers
 }
 
+# results that cannot be written (stdout on a full disk) are a failure, exit 1
+write_fail() {
+    local full="writing the results to stdout failed: No space left on device"
+    expect_full 1 "creep: $full" creep
+    expect_full 1 "creep: $full" creep --sweep xi
+    expect_full 1 "conicity: $full" conicity
+    expect_full 1 "catenary: $full" catenary --static-only --out "$scratch/w"
+    expect_full 1 "bench_contact: $full" bench_contact --quick
+}
+
+# conicity --plot with names that hold quotes: gnuplot gets them escaped ('' in its
+# single-quoted strings), so a name cannot end the string and add commands.  The stand-in
+# gnuplot keeps the script and writes "PNG" into the unescaped name of `set output`.
+plot_quoting() {
+    mkdir keepbin
+    cat >keepbin/gnuplot <<'END'
+#!/bin/sh
+tee script.gp | sed -n "s/^set output '\(.*\)'$/\1/p" | sed "s/''/'/g" | while read -r out; do
+    echo PNG >"$out"
+done
+END
+    chmod +x keepbin/gnuplot
+    local wheel="x'; print 'INJECTED"
+    cp "$data/MBench_S1002_v3.prw" "$wheel"
+    PATH="$scratch/keepbin:$PATH" expect 0 "" conicity --wheel "$scratch/$wheel" --plot "it's.png"
+    [ "$(cat "it's.png" 2>/dev/null)" = "PNG" ] || fail "conicity --plot \"it's.png\" wrote no plot"
+    checks=$((checks + 3))
+    grep -qF "set output 'it''s.png." script.gp || fail "the output name is not escaped: $(
+        grep output script.gp)"
+    grep -qF "set title 'x''; print ''INJECTED on 60E1:" script.gp ||
+        fail "the profile name is not escaped in the title: $(grep title script.gp)"
+    ! grep -qF "x'; print 'INJECTED" script.gp || fail "the wheel name injected a command"
+    no_leftovers
+}
+
+# plot_interrupt SIGNAL STATUS: a signal while gnuplot runs removes FILE.png.PID.partial and
+# the data file, ends gnuplot, and ends conicity by the signal.
+plot_signal() {
+    local sig=$1 status=$2 _
+    checks=$((checks + 1))
+    rm -rf tmp
+    mkdir tmp
+    TMPDIR="$scratch/tmp" PATH="$scratch/slowbin:$PATH" "$bin/conicity" --plot s.png \
+        >/dev/null 2>"$scratch/int.err" &
+    local pid=$!
+    for _ in $(seq 1 400); do
+        compgen -G "s.png.*.partial" >/dev/null && break
+        sleep 0.05
+    done
+    compgen -G "s.png.*.partial" >/dev/null || fail "the stand-in gnuplot never started writing"
+    kill "-$sig" "$pid"
+    wait "$pid"
+    local rc=$?
+    [ "$rc" -eq "$status" ] || fail "conicity --plot killed by SIG$sig: exit $rc, expected $status"
+    grep -q "conicity: interrupted: removed the unfinished s.png.$pid.partial" int.err ||
+        fail "no message of the interruption: $(cat int.err)"
+    [ ! -e s.png ] || fail "an interrupted plot left s.png"
+    [ -z "$(ls tmp)" ] || fail "an interrupted plot left its data file: $(ls tmp)"
+    [ ! -e gnuplot.pid ] || ! kill -0 "$(cat gnuplot.pid)" 2>/dev/null ||
+        fail "the stand-in gnuplot still runs"
+    rm -f gnuplot.pid
+    no_leftovers
+}
+
+plot_interrupt() {
+    mkdir slowbin
+    cat >slowbin/gnuplot <<'END'
+#!/bin/sh
+out=$(sed -n "s/^set output '\(.*\)'$/\1/p")
+echo $$ >gnuplot.pid
+echo PNG >"$out"
+exec sleep 30
+END
+    chmod +x slowbin/gnuplot
+    plot_signal TERM 143
+    plot_signal INT 130
+    plot_signal HUP 129
+}
+
+# warnings are shown: creep's on stderr, conicity's and catenary's as output lines
+warnings() {
+    expect 0 "creep: warning WR_WARN_CREEP_BEYOND_FRICTION (linear)" creep --xi 0.1 --method linear
+    expect 0 "creep: warning WR_WARN_CREEP_BEYOND_FRICTION (linear, 39 of 41 rows)" creep \
+        --sweep xi --to 0.1 --method all
+    checks=$((checks + 4))
+    local err out
+    err=$(timeout 60 "$bin/creep" --xi 1e-3 --method linear 2>&1 >/dev/null)
+    [ -z "$err" ] || fail "creep below saturation printed: $err"
+    out=$(timeout 60 "$bin/conicity")
+    grep -qx "# warnings none -" <<<"$out" || fail "conicity printed no '# warnings none -' line"
+    out=$(timeout 60 "$bin/conicity" --ymax-mm 12 --step-mm 1 --amplitude-mm 3)
+    grep -q "^# warnings " <<<"$out" || fail "conicity printed no '# warnings' line"
+    out=$(timeout 120 "$bin/catenary" --spans 1 --out "$scratch/wn" 2>/dev/null)
+    grep -qE "^warnings: (none|ANCF_WARN_[A-Z_]+ x [0-9]+(, ANCF_WARN_[A-Z_]+ x [0-9]+)*)$" \
+        <<<"$out" || fail "catenary printed no warnings line: $(tail -3 <<<"$out")"
+}
+
 case "$class" in
 help | unknown | missing_value | repeated | conflicts | range | underflow | non_numeric | \
-    out_exists | out_force | out_default | out_interrupt | plot_file) "$class" ;;
+    out_exists | out_force | out_default | out_interrupt | plot_file | plot_quoting | \
+    plot_interrupt | write_fail | warnings) "$class" ;;
 *)
     echo "test_cli.sh: unknown class '$class'" >&2
     exit 2
