@@ -66,7 +66,7 @@ enum {
     O_COUNT
 };
 static const cliOption kOptions[O_COUNT] = {
-    {"speed", 1},       {"load", 1}, {"dt", 1},    {"element-length", 1}, {"spans", 1},
+    {"speed-kmh", 1},   {"load", 1}, {"dt", 1},    {"element-length", 1}, {"spans", 1},
     {"extra-spans", 1}, {"out", 1},  {"force", 0}, {"static-only", 0},    {"timing", 0}};
 
 static void usage(FILE *f) {
@@ -74,7 +74,7 @@ static void usage(FILE *f) {
                "Builds the EN 50318:2002 reference catenary, form-finds it, prints the static\n"
                "checks and the static elasticity, then moves a constant uplift force along the\n"
                "contact wire and writes the response as CSV.\n"
-               "  --speed KMH           load speed [km/h], (0, 1000] (default 250)\n"
+               "  --speed-kmh KMH       load speed [km/h], (0, 1000] (default 250)\n"
                "  --load N              upward load [N], [0, 10000] (default 120, the static\n"
                "                        uplift force of the EN 50318 pantograph)\n"
                "  --dt S                macro time step [s], [1e-5, 0.01] (default 0.001); the\n"
@@ -93,7 +93,7 @@ static void usage(FILE *f) {
                "  --force               with --out: replace an existing DIR, at the end of a\n"
                "                        complete run, if it holds only catenary's files\n"
                "  --static-only         stop after the static report (writes droppers.csv);\n"
-               "                        not with --speed, --load, --dt\n"
+               "                        not with --speed-kmh, --load, --dt\n"
                "  --timing              also print wall times (form finding, dynamics, progress)\n"
                "  -h, --help            this text\n"
                "After the moving load, a line 'warnings: none' or 'warnings: NAME x COUNT, ..'\n"
@@ -458,8 +458,8 @@ int main(int argc, char **argv) {
         double steps = floor(lineLength / (opt.speedKmh / 3.6 * opt.dt));
         if (!(steps >= 1.0 && steps <= 1e8)) {
             fprintf(stderr,
-                    "catenary: --speed %g --dt %g over %.1f m (--spans %d, --extra-spans %d): "
-                    "%.3g macro steps, expected 1 .. 1e8 (raise --speed or --dt) (see catenary "
+                    "catenary: --speed-kmh %g --dt %g over %.1f m (--spans %d, --extra-spans %d): "
+                    "%.3g macro steps, expected 1 .. 1e8 (raise --speed-kmh or --dt) (see catenary "
                     "--help)\n",
                     opt.speedKmh, opt.dt, lineLength, opt.spans, opt.extraSpans, steps);
             return CLI_EXIT_USAGE;
@@ -566,7 +566,7 @@ int main(int argc, char **argv) {
     if (!(stepsWanted >= 1.0 && stepsWanted <= 1e8)) {
         fprintf(stderr,
                 "catenary: %.3g macro steps for %.1f m at %g km/h with --dt %g s: expected "
-                "1 .. 1e8 (raise --speed or --dt)\n",
+                "1 .. 1e8 (raise --speed-kmh or --dt)\n",
                 stepsWanted, length, opt.speedKmh, opt.dt);
         abandonOutput(files);
         ancfCatenaryDestroy(cat);

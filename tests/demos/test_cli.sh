@@ -93,7 +93,7 @@ unknown() {
         expect 2 "unexpected argument 'stray'" "$p" stray
     done
     # abbreviations of real options are unknown options, with the full name suggested
-    expect 2 "unknown option --spe (did you mean --speed?)" catenary --spe 300
+    expect 2 "unknown option --spe (did you mean --speed-kmh?)" catenary --spe 300
     expect 2 "unknown option --x (did you mean --xi?)" creep --x 1e-3
     expect 2 "unknown option --x (did you mean --xi?)" creep --x
     # the names the tools had before the conventions
@@ -112,7 +112,7 @@ missing_value() {
         --static-only
     [ ! -e ./--static-only ] || fail "catenary made a folder named --static-only"
     [ ! -e out ] || fail "catenary ran although --out had no value"
-    expect 2 "option --speed needs a value" catenary --speed
+    expect 2 "option --speed-kmh needs a value" catenary --speed-kmh
     expect 2 "option --out needs a value, got ''" catenary --out ""
     expect 2 "option --steps needs a value (got the option '--refactor')" bench_catenary \
         --steps --refactor every-step
@@ -186,8 +186,8 @@ conflicts() {
 --flange-back-mm 1360 do not fit each other: the centred wheelset (y = 0)" conicity \
         --wheel "$scratch/beside.txt"
     expect 2 "--force needs --out" catenary --force --static-only
-    expect 2 "--speed and --static-only cannot be used together" catenary --static-only \
-        --speed 300
+    expect 2 "--speed-kmh and --static-only cannot be used together" catenary --static-only \
+        --speed-kmh 300
     expect 2 "--load and --static-only cannot be used together" catenary --load 100 --static-only
     expect 2 "--dt and --static-only cannot be used together" catenary --dt 1e-4 --static-only
     [ ! -e out ] || fail "a refused catenary run wrote out/"
@@ -206,12 +206,12 @@ range() {
     expect 2 "--steps 99999999999 is out of range" creep --sweep xi --steps 99999999999
     expect 2 "--to 200 is out of range, expected [-100, 100]" creep --sweep phi --to 200
     expect 2 "--ka 0 is out of range, expected (0, 1]" creep --ka 0 --method polach
-    expect 2 "--speed 0 is out of range, expected (0, 1000]" catenary --speed 0
+    expect 2 "--speed-kmh 0 is out of range, expected (0, 1000]" catenary --speed-kmh 0
     expect 2 "--load -1 is out of range, expected [0, 10000]" catenary --load -1
     expect 2 "--spans 0 is out of range, expected a whole number in [1, 1000]" catenary --spans 0
     expect 2 "--extra-spans 101 is out of range" catenary --extra-spans 101
     expect 2 "--dt 1 is out of range, expected [1e-05, 0.01]" catenary --dt 1
-    expect 2 "--speed 1e-06 --dt 1e-05" catenary --speed 1e-6 --dt 1e-5
+    expect 2 "--speed-kmh 1e-06 --dt 1e-05" catenary --speed-kmh 1e-6 --dt 1e-5
     expect 2 "--element-length 0.01 over 60000.0 m" catenary --static-only --element-length 0.01 \
         --spans 1000
     # below 0.01 m, form finding fails on round-off (ANCF_ESINGULAR at 0.0001 m)
