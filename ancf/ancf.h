@@ -324,6 +324,18 @@ typedef enum ancfRefactor {
     ANCF_REFACTOR_WHEN_SLOW = 2        /* keep the factor across steps; renew when Newton slows */
 } ancfRefactor;
 
+/* The step's scheme.  Both solve the same generalised-alpha equations; they differ in how
+ * a step is accepted and what it evaluates (dynamics.c). */
+typedef enum ancfScheme {
+    /* the reference: Newton until the residual tests hold; the force at the accepted state
+     * is evaluated (it feeds the next step's alpha_f blend and the residual test) */
+    ANCF_SCHEME_NEWTON = 0,
+    /* the fast scheme: modified Newton accepted when a correction is below tolCorrection,
+     * without a force evaluation at the accepted state (the next step's alpha_f term takes
+     * the force the balance implies); the element forces may use several threads */
+    ANCF_SCHEME_MODIFIED_NEWTON = 1
+} ancfScheme;
+
 typedef struct ancfDynamicsDef {
     double h;              /* time step [s], (0, 1]; 1e-3 [choice] (0.1-1 ms in the literature) */
     double rhoInf;         /* spectral radius at infinite frequency, [0, 1]; 0.9 [choice] */
@@ -343,7 +355,15 @@ typedef struct ancfDynamicsDef {
      * (dynamics.c) [choice]. */
     double tolDisplacement; /* [m], [0, inf); 2e-6 */
     double tolLoadFraction; /* [-], (0, 1]; 1e-3 */
-    int cookie;             /* set by ancfDefaultDynamicsDef; do not change */
+    ancfScheme scheme;      /* ANCF_SCHEME_NEWTON (the reference) [choice] */
+    /* ANCF_SCHEME_MODIFIED_NEWTON only: a step is accepted after the first correction
+     * |dq|_inf below tolCorrection [m], (0, inf); 1e-5 [choice] from the accuracy study of
+     * dynamics.c (within 2e-6 m of the tight reference over the EN 50318 run) */
+    double tolCorrection;
+    /* ANCF_SCHEME_MODIFIED_NEWTON only: threads of the element force pass, [1, 64]; 1
+     * [choice].  The result is the same bit for bit for every count. */
+    int threads;
+    int cookie; /* set by ancfDefaultDynamicsDef; do not change */
 } ancfDynamicsDef;
 
 ancfDynamicsDef ancfDefaultDynamicsDef(void);

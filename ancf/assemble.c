@@ -6,6 +6,7 @@
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "ancf_internal.h"
@@ -386,4 +387,162 @@ ancfStatus ancf_solve(ancfMesh *m, cholmod_factor *L, const double *b, double *x
     for (int k = 0; k < n; k++)
         x[perm ? perm[k] : k] = z[k];
     return ANCF_OK;
+}
+
+/* The fast scheme's force pass (dynamics.c, ANCF_SCHEME_MODIFIED_NEWTON).  Two phases so
+ * that the result does not depend on how the elements are shared among threads:
+ *   1. every element writes its own 8 entries of f (elastic, Rayleigh, gravity) and of M a
+ *      into ef[8 e], em[8 e]: independent, split in contiguous chunks among the threads;
+ *   2. every node sums the right half of the element ending at it and then the left half of
+ *      the element starting at it (a fixed order), also split among the threads;
+ * then the discrete items (point masses and forces, ground springs, springs) are added in
+ * their order by one thread.  1 and 2 threads give the same bits.  Cost on EN 50318 (2440
+ * elements): measured in bench_catenary. */
+#ifdef _OPENMP
+#include <omp.h>
+#define ANCF_OMP(x) _Pragma(x)
+#else
+#define ANCF_OMP(x)
+#endif
+
+int ancf_force_split(const ancfMesh *m, const ancfSplitWork *w, const double *q, const double *v,
+                     const double *a, double *f, double *ma) {
+    int ne = m->nElems, nn = m->nNodes, bad = ne;
+    double g = m->g;
+    double *restrict ef = w->ef, *restrict em = w->em;
+    ANCF_OMP("omp parallel num_threads(w->threads) if (w->threads > 1) reduction(min : bad)") {
+        ANCF_OMP("omp for schedule(static)")
+        for (int b = 0; b < w->batches; b++) {
+            double E[8 * ANCF_BATCH], V[8 * ANCF_BATCH], F[8 * ANCF_BATCH], KV[8 * ANCF_BATCH];
+            double L[ANCF_BATCH], LAM[ANCF_BATCH], EA[ANCF_BATCH], EI[ANCF_BATCH];
+            int e0 = b * ANCF_BATCH;
+            for (int j = 0; j < ANCF_BATCH; j++) {
+                int e = e0 + j < ne ? e0 + j : ne - 1; /* padding: a copy of the last */
+                const ancfElem *el = &m->elems[e];
+                L[j] = el->l;
+                LAM[j] = el->lambda0; /* read every pass: ancfMeshSetElementLambda0 */
+                EA[j] = el->EA;
+                EI[j] = el->EI;
+                const double *qe = q + 4 * (size_t)el->nodeA, *ve = v + 4 * (size_t)el->nodeA;
+                for (int k = 0; k < 8; k++) {
+                    E[k * ANCF_BATCH + j] = qe[k];
+                    V[k * ANCF_BATCH + j] = ve[k];
+                }
+            }
+            ancf_element_batch(E, V, L, LAM, EA, EI, F, KV);
+            for (int j = 0; j < ANCF_BATCH && e0 + j < ne; j++) {
+                int e = e0 + j;
+                const ancfElem *el = &m->elems[e];
+                int base = 4 * el->nodeA;
+                double Mv[8];
+                int dampM = el->alpha > 0.0;
+                double *fe = ef + 8 * (size_t)e, *me = em + 8 * (size_t)e;
+                massTimes(el->rhoA, el->l, a + base, me, dampM ? v + base : NULL, Mv);
+                double s = 0.0;
+                for (int k = 0; k < 8; k++) {
+                    fe[k] = -F[k * ANCF_BATCH + j] - el->beta * KV[k * ANCF_BATCH + j];
+                    s += F[k * ANCF_BATCH + j];
+                }
+                double wg = el->rhoA * el->l * g;
+                fe[1] -= 0.5 * wg;
+                fe[3] -= wg * el->l * (1.0 / 12.0);
+                fe[5] -= 0.5 * wg;
+                fe[7] += wg * el->l * (1.0 / 12.0);
+                if (dampM)
+                    for (int k = 0; k < 8; k++)
+                        fe[k] -= el->alpha * Mv[k];
+                if (!isfinite(s) && e < bad) bad = e;
+            }
+        }
+        ANCF_OMP("omp for schedule(static)")
+        for (int n = 0; n < nn; n++) {
+            int er = w->endsAt[n], es = w->startsAt[n];
+            double s[4] = {0, 0, 0, 0}, t[4] = {0, 0, 0, 0};
+            if (er >= 0)
+                for (int k = 0; k < 4; k++) {
+                    s[k] = ef[8 * (size_t)er + 4 + k];
+                    t[k] = em[8 * (size_t)er + 4 + k];
+                }
+            if (es >= 0)
+                for (int k = 0; k < 4; k++) {
+                    s[k] += ef[8 * (size_t)es + k];
+                    t[k] += em[8 * (size_t)es + k];
+                }
+            for (int k = 0; k < 4; k++) {
+                f[4 * (size_t)n + k] = s[k];
+                ma[4 * (size_t)n + k] = t[k];
+            }
+        }
+    }
+    for (int p = 0; p < m->nPm; p++) {
+        double r[2];
+        ancf_point_eval(m, &m->pm[p].p, a, NULL, r, NULL);
+        ancf_point_add(m, &m->pm[p].p, m->pm[p].m * r[0], m->pm[p].m * r[1], ma);
+        ancf_point_add(m, &m->pm[p].p, 0.0, -m->pm[p].m * g, f);
+    }
+    for (int p = 0; p < m->nPf; p++)
+        ancf_point_add(m, &m->pf[p].p, m->pf[p].fx, m->pf[p].fz, f);
+    for (int i = 0; i < m->nGs; i++) {
+        const ancfGSpring *gs = &m->gs[i];
+        const ancfGroundSpringDef *d = &gs->def;
+        double r[2], vel[2];
+        ancf_point_eval(m, &gs->p, q, v, r, vel);
+        double fx = d->preloadX - d->kx * (r[0] - d->anchorX) - d->cx * vel[0];
+        double fz = d->preloadZ - d->kz * (r[1] - d->anchorZ) - d->cz * vel[1];
+        ancf_point_add(m, &gs->p, fx, fz, f);
+    }
+    for (int i = 0; i < m->nSprings; i++) {
+        const ancfSpring *sp = &m->springs[i];
+        if (sp->def.mass > 0.0) {
+            double ra[2], rb[2], hm = 0.5 * sp->def.mass;
+            ancf_point_eval(m, &sp->a, a, NULL, ra, NULL);
+            ancf_point_eval(m, &sp->b, a, NULL, rb, NULL);
+            ancf_point_add(m, &sp->a, hm * ra[0], hm * ra[1], ma);
+            ancf_point_add(m, &sp->b, hm * rb[0], hm * rb[1], ma);
+            ancf_point_add(m, &sp->a, 0.0, -hm * g, f);
+            ancf_point_add(m, &sp->b, 0.0, -hm * g, f);
+        }
+        ancfSpringEval se;
+        ancf_spring_eval(m, sp, q, v, &se);
+        if (!se.taut || se.d <= 1e-12) continue;
+        double ra[2], rb[2];
+        ancf_point_eval(m, &sp->a, q, NULL, ra, NULL);
+        ancf_point_eval(m, &sp->b, q, NULL, rb, NULL);
+        double nx = (rb[0] - ra[0]) / se.d, nz = (rb[1] - ra[1]) / se.d;
+        ancf_point_add(m, &sp->a, se.f * nx, se.f * nz, f);
+        ancf_point_add(m, &sp->b, -se.f * nx, -se.f * nz, f);
+    }
+    return bad < ne ? bad : -1;
+}
+
+ancfStatus ancf_split_init(const ancfMesh *m, int threads, ancfSplitWork *w) {
+    memset(w, 0, sizeof *w);
+    w->threads = threads;
+    size_t ne = (size_t)m->nElems, nn = (size_t)m->nNodes;
+    w->ef = malloc(8 * (ne ? ne : 1) * sizeof(double));
+    w->em = malloc(8 * (ne ? ne : 1) * sizeof(double));
+    w->endsAt = malloc((nn ? nn : 1) * sizeof(int));
+    w->startsAt = malloc((nn ? nn : 1) * sizeof(int));
+    if (!w->ef || !w->em || !w->endsAt || !w->startsAt) {
+        ancf_split_free(w);
+        return ANCF_ENOMEM;
+    }
+    for (size_t n = 0; n < nn; n++)
+        w->endsAt[n] = w->startsAt[n] = -1;
+    for (int e = 0; e < m->nElems; e++) {
+        w->startsAt[m->elems[e].nodeA] = e;
+        w->endsAt[m->elems[e].nodeA + 1] = e;
+    }
+    w->batches = (m->nElems + ANCF_BATCH - 1) / ANCF_BATCH;
+    /* start the thread team now, so that no step pays for (or allocates) it */
+    ANCF_OMP("omp parallel num_threads(threads) if (threads > 1)") { (void)0; }
+    return ANCF_OK;
+}
+
+void ancf_split_free(ancfSplitWork *w) {
+    free(w->ef);
+    free(w->em);
+    free(w->endsAt);
+    free(w->startsAt);
+    memset(w, 0, sizeof *w);
 }

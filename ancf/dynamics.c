@@ -79,6 +79,10 @@ struct ancfDynamics {
     double wScaleG; /* ... for this gravity [m/s^2] (recomputed when the mesh's changes) */
     long steps, iterations, factorizations;
     long warnings[ANCF_WARN_COUNT]; /* accepted steps that raised each warning */
+    /* ANCF_SCHEME_MODIFIED_NEWTON */
+    ancfSplitWork split;
+    double *ma, *b0, *z; /* M a1, the step's constant af f0 - am M a0, implied-force offset */
+    int exactF0;         /* 1: f0 holds f(q0, v0); 0: f0 = (1-am)/(1-af) M a0 + z */
 };
 
 ancfDynamicsDef ancfDefaultDynamicsDef(void) {
@@ -95,6 +99,9 @@ ancfDynamicsDef ancfDefaultDynamicsDef(void) {
      * load and at the supports agrees with the tight test to 1e-6 m over the 600 m run */
     d.tolDisplacement = 2e-6;
     d.tolLoadFraction = 1e-3;
+    d.scheme = ANCF_SCHEME_NEWTON;
+    d.tolCorrection = 1e-5;
+    d.threads = 1;
     d.cookie = ANCF_DEF_COOKIE;
     return d;
 }
@@ -116,6 +123,10 @@ void ancfDynamicsDestroy(ancfDynamics *d) {
     free(d->r);
     free(d->tmp);
     free(d->Ax);
+    free(d->ma);
+    free(d->b0);
+    free(d->z);
+    ancf_split_free(&d->split);
     free(d);
 }
 
@@ -148,6 +159,7 @@ static ancfStatus restart(ancfDynamics *d, char *err, size_t errSize) {
     for (int i = 0; i < n; i++)
         d->a0[m->coordOf[i]] = d->tmp[i];
     d->haveFactor = 0; /* L now holds M's factor */
+    d->exactF0 = 1;
     return ANCF_OK;
 }
 
@@ -189,7 +201,13 @@ static ancfStatus checkDef(const ancfDynamicsDef *df, char *err, size_t errSize)
         (st = ancf_check_range(fn, "ancfDynamicsDef.tolDisplacement", df->tolDisplacement, 0, 0,
                                inf, 1, err, errSize)) != ANCF_OK ||
         (st = ancf_check_range(fn, "ancfDynamicsDef.tolLoadFraction", df->tolLoadFraction, 0, 1, 1,
-                               0, err, errSize)) != ANCF_OK)
+                               0, err, errSize)) != ANCF_OK ||
+        (st = ancf_check_int(fn, "ancfDynamicsDef.scheme", (long)df->scheme, ANCF_SCHEME_NEWTON,
+                             ANCF_SCHEME_MODIFIED_NEWTON, err, errSize)) != ANCF_OK ||
+        (st = ancf_check_range(fn, "ancfDynamicsDef.tolCorrection", df->tolCorrection, 0, 1, inf, 1,
+                               err, errSize)) != ANCF_OK ||
+        (st = ancf_check_int(fn, "ancfDynamicsDef.threads", df->threads, 1, 64, err, errSize)) !=
+            ANCF_OK)
         return st;
     return ANCF_OK;
 }
@@ -230,6 +248,12 @@ ancfStatus ancfDynamicsCreate(ancfMesh *m, const ancfDynamicsDef *def, ancfDynam
     d->Ax = calloc(nnz, sizeof(double));
     d->L = cholmod_copy_factor(m->L, &m->cc);
     int ok = d->r && d->tmp && d->Ax && d->L;
+    if (df.scheme == ANCF_SCHEME_MODIFIED_NEWTON) {
+        d->ma = calloc(nc, sizeof(double));
+        d->b0 = calloc(nc, sizeof(double));
+        d->z = calloc(nc, sizeof(double));
+        ok = ok && d->ma && d->b0 && d->z && ancf_split_init(m, df.threads, &d->split) == ANCF_OK;
+    }
     for (size_t k = 0; k < sizeof full / sizeof full[0]; k++)
         ok = ok && *full[k];
     if (!ok) {
@@ -283,6 +307,105 @@ static double residual(ancfDynamics *d, int *bad, int *where) {
     }
     *where = ancf_argmax_abs(d->r, n);
     return fabs(d->r[*where]);
+}
+
+/* The fast scheme's iterations (ANCF_SCHEME_MODIFIED_NEWTON, see the top of the file): on
+ * success *exact says whether f1 holds the force of the accepted state (accepted on the
+ * residual) or not (accepted on the correction: the caller keeps the implied force). */
+static ancfStatus iterateFast(ancfDynamics *d, double t1, double tolScaled, double cM, double cK,
+                              double cC, ancfStepReport *rp, int *exact, char *err,
+                              size_t errSize) {
+    ancfMesh *m = d->m;
+    const ancfDynamicsDef *df = &d->def;
+    size_t nc = 4 * (size_t)m->nNodes;
+    int n = m->nFree;
+    double h = df->h, am = d->am, af = d->af, cf = (1.0 - am) / (1.0 - af);
+    double res = INFINITY, prev = INFINITY, step = INFINITY;
+    int sinceFactor = 0;
+    const int *restrict co = m->coordOf;
+    double *restrict q1 = d->q1, *restrict a1 = d->a1, *restrict v1 = d->v1, *restrict r = d->r;
+    double *restrict ma = d->ma, *restrict b0 = d->b0, *restrict f1 = d->f1;
+    const double *restrict P = d->P, *restrict z = d->z, *restrict f0 = d->f0;
+    *exact = 0;
+    for (int it = 0;; it++) {
+        prev = res;
+        int bad = ancf_force_split(m, &d->split, q1, v1, a1, f1, ma);
+        if (it == 0) /* a1 = a0 here (predictor): ma is M a0 */
+            for (size_t c = 0; c < nc; c++) {
+                double f0c = d->exactF0 ? f0[c] : cf * ma[c] + z[c];
+                b0[c] = af * f0c - am * ma[c];
+            }
+        for (int i = 0; i < n; i++) {
+            int c = co[i];
+            r[i] = (1.0 - am) * ma[c] - ((1.0 - af) * f1[c] + b0[c] + P[c]);
+        }
+        int where = ancf_argmax_abs(r, n);
+        res = fabs(r[where]);
+        rp->residual = res;
+        if (bad >= 0 || !isfinite(res)) {
+            char w[128];
+            ancf_coord_name(m, m->coordOf[where], w, sizeof w);
+            ancf_set_error(err, errSize,
+                           "ancfDynamicsStep: t = %.6f s: non-finite force or state (element %d, "
+                           "%s) at iteration %d",
+                           t1, bad, w, it);
+            return ANCF_ENAN;
+        }
+        if (m->log) {
+            char line[128];
+            snprintf(line, sizeof line,
+                     "dynamics: t = %.6f s iteration %d: residual %.3e N, step %.3e m", t1, it, res,
+                     step);
+            m->log(m->logUser, line);
+        }
+        if (res < d->tolRes || (step < df->tolDisplacement && res < tolScaled)) {
+            *exact = 1;
+            return ANCF_OK;
+        }
+        if (it >= df->maxIterations) {
+            char w[128];
+            ancf_coord_name(m, m->coordOf[where], w, sizeof w);
+            ancf_set_error(err, errSize,
+                           "ancfDynamicsStep: t = %.6f s: modified Newton did not converge in %d "
+                           "iterations: residual %.3g N at %s, last step %.3g m",
+                           t1, df->maxIterations, res, w, step);
+            return ANCF_ENOCONV;
+        }
+        int refactor = !d->haveFactor || df->refactor == ANCF_REFACTOR_EVERY_ITERATION ||
+                       (df->refactor == ANCF_REFACTOR_EVERY_STEP && it == 0) ||
+                       (df->refactor == ANCF_REFACTOR_WHEN_SLOW &&
+                        (sinceFactor >= df->slowIterations || (it > 1 && res > prev)));
+        if (refactor) {
+            ancf_assemble(m, q1, v1, cM, cK, cC, d->Ax);
+            ancfStatus st = ancf_factor(m, d->L, d->Ax, "ancfDynamicsStep", err, errSize);
+            if (st != ANCF_OK) {
+                char pre[48];
+                snprintf(pre, sizeof pre, "t = %.6f s: ", t1);
+                ancf_prefix_error(err, errSize, pre);
+                d->haveFactor = 0;
+                return st;
+            }
+            d->haveFactor = 1;
+            sinceFactor = 0;
+            rp->factorizations++;
+        }
+        ancfStatus st = ancf_solve(m, d->L, r, d->tmp, err, errSize);
+        if (st != ANCF_OK) return st;
+        double s = 0.0, ca = 1.0 / (d->beta * h * h), cv = d->gamma / (d->beta * h);
+        const double *restrict dx = d->tmp;
+        for (int i = 0; i < n; i++) {
+            int c = co[i];
+            double dq = -dx[i];
+            q1[c] += dq;
+            a1[c] += ca * dq;
+            v1[c] += cv * dq;
+            if (!(fabs(dq) <= s)) s = fabs(dq);
+        }
+        step = s;
+        sinceFactor++;
+        rp->iterations++;
+        if (step < df->tolCorrection) return ANCF_OK; /* accepted without a force evaluation */
+    }
 }
 
 ancfStatus ancfDynamicsStep(ancfDynamics *d, const ancfPointLoad *loads, int loadCount,
@@ -343,88 +466,94 @@ ancfStatus ancfDynamicsStep(ancfDynamics *d, const ancfPointLoad *loads, int loa
     double cM = (1.0 - d->am) / (d->beta * h * h), cK = 1.0 - d->af;
     double cC = (1.0 - d->af) * d->gamma / (d->beta * h);
     double res = INFINITY, prev = INFINITY, step = INFINITY;
-    int sinceFactor = 0;
+    int sinceFactor = 0, exact = 1;
     ancfStatus st = ANCF_OK;
-    for (int it = 0;; it++) {
-        int bad, where;
-        prev = res;
-        res = residual(d, &bad, &where);
-        if (bad >= 0 || !isfinite(res)) {
-            char w[128];
-            ancf_coord_name(m, m->coordOf[where], w, sizeof w);
-            ancf_set_error(err, errSize,
-                           "ancfDynamicsStep: t = %.6f s: non-finite force or state (element %d, "
-                           "%s) at iteration %d",
-                           t1, bad, w, it);
-            st = ANCF_ENAN;
-            break;
-        }
-        if (m->log) {
-            char line[128];
-            snprintf(line, sizeof line,
-                     "dynamics: t = %.6f s iteration %d: residual %.3e N, step %.3e m", t1, it, res,
-                     step);
-            m->log(m->logUser, line);
-        }
-        int byResidual = res < d->tolRes, byScaled = step < df->tolDisplacement && res < tolScaled;
-        if (byResidual || byScaled || step < df->tolStep) {
-            if (!byResidual && !byScaled) rp.warnings |= 1u << ANCF_WARN_NEWTON_STAGNATED;
-            break;
-        }
-        if (it >= df->maxIterations) {
-            char w[128];
-            ancf_coord_name(m, m->coordOf[where], w, sizeof w);
-            ancf_set_error(err, errSize,
-                           "ancfDynamicsStep: t = %.6f s: Newton did not converge in %d "
-                           "iterations: residual %.3g N at %s, last step %.3g m",
-                           t1, df->maxIterations, res, w, step);
-            st = ANCF_ENOCONV;
-            break;
-        }
-        /* WHEN_SLOW renews the factor when the step needed slowIterations corrections, or
-         * when a correction made the residual grow, counted from the second one on: the
-         * first correction with a reused factor meets the load that moved on since the
-         * factor was made, and its max-norm residual often rises locally (13 % of the
-         * EN 50318 steps) while the next correction still contracts by ~1e-3; renewing
-         * there cost 0.13 factorisations/step and bought no iteration */
-        int refactor = !d->haveFactor || df->refactor == ANCF_REFACTOR_EVERY_ITERATION ||
-                       (df->refactor == ANCF_REFACTOR_EVERY_STEP && it == 0) ||
-                       (df->refactor == ANCF_REFACTOR_WHEN_SLOW &&
-                        (sinceFactor >= df->slowIterations || (it > 1 && res > prev)));
-        if (refactor) {
-            ancf_assemble(m, d->q1, d->v1, cM, cK, cC, d->Ax);
-            st = ancf_factor(m, d->L, d->Ax, "ancfDynamicsStep", err, errSize);
-            if (st != ANCF_OK) {
-                char pre[48];
-                snprintf(pre, sizeof pre, "t = %.6f s: ", t1);
-                ancf_prefix_error(err, errSize, pre);
-                d->haveFactor = 0;
+    if (df->scheme == ANCF_SCHEME_MODIFIED_NEWTON) {
+        st = iterateFast(d, t1, tolScaled, cM, cK, cC, &rp, &exact, err, errSize);
+        res = rp.residual;
+    } else
+        for (int it = 0;; it++) {
+            int bad, where;
+            prev = res;
+            res = residual(d, &bad, &where);
+            if (bad >= 0 || !isfinite(res)) {
+                char w[128];
+                ancf_coord_name(m, m->coordOf[where], w, sizeof w);
+                ancf_set_error(
+                    err, errSize,
+                    "ancfDynamicsStep: t = %.6f s: non-finite force or state (element %d, "
+                    "%s) at iteration %d",
+                    t1, bad, w, it);
+                st = ANCF_ENAN;
                 break;
             }
-            d->haveFactor = 1;
-            sinceFactor = 0;
-            rp.factorizations++;
+            if (m->log) {
+                char line[128];
+                snprintf(line, sizeof line,
+                         "dynamics: t = %.6f s iteration %d: residual %.3e N, step %.3e m", t1, it,
+                         res, step);
+                m->log(m->logUser, line);
+            }
+            int byResidual = res < d->tolRes,
+                byScaled = step < df->tolDisplacement && res < tolScaled;
+            if (byResidual || byScaled || step < df->tolStep) {
+                if (!byResidual && !byScaled) rp.warnings |= 1u << ANCF_WARN_NEWTON_STAGNATED;
+                break;
+            }
+            if (it >= df->maxIterations) {
+                char w[128];
+                ancf_coord_name(m, m->coordOf[where], w, sizeof w);
+                ancf_set_error(err, errSize,
+                               "ancfDynamicsStep: t = %.6f s: Newton did not converge in %d "
+                               "iterations: residual %.3g N at %s, last step %.3g m",
+                               t1, df->maxIterations, res, w, step);
+                st = ANCF_ENOCONV;
+                break;
+            }
+            /* WHEN_SLOW renews the factor when the step needed slowIterations corrections, or
+             * when a correction made the residual grow, counted from the second one on: the
+             * first correction with a reused factor meets the load that moved on since the
+             * factor was made, and its max-norm residual often rises locally (13 % of the
+             * EN 50318 steps) while the next correction still contracts by ~1e-3; renewing
+             * there cost 0.13 factorisations/step and bought no iteration */
+            int refactor = !d->haveFactor || df->refactor == ANCF_REFACTOR_EVERY_ITERATION ||
+                           (df->refactor == ANCF_REFACTOR_EVERY_STEP && it == 0) ||
+                           (df->refactor == ANCF_REFACTOR_WHEN_SLOW &&
+                            (sinceFactor >= df->slowIterations || (it > 1 && res > prev)));
+            if (refactor) {
+                ancf_assemble(m, d->q1, d->v1, cM, cK, cC, d->Ax);
+                st = ancf_factor(m, d->L, d->Ax, "ancfDynamicsStep", err, errSize);
+                if (st != ANCF_OK) {
+                    char pre[48];
+                    snprintf(pre, sizeof pre, "t = %.6f s: ", t1);
+                    ancf_prefix_error(err, errSize, pre);
+                    d->haveFactor = 0;
+                    break;
+                }
+                d->haveFactor = 1;
+                sinceFactor = 0;
+                rp.factorizations++;
+            }
+            st = ancf_solve(m, d->L, d->r, d->tmp, err, errSize);
+            if (st != ANCF_OK) break;
+            /* J dq = -r; a and v follow q through the Newmark relations (local pointers and
+             * factors: through d-> the compiler must reload them after every store) */
+            double s = 0.0, ca = 1.0 / (d->beta * h * h), cv = d->gamma / (d->beta * h);
+            const int *restrict co = m->coordOf;
+            const double *restrict dx = d->tmp;
+            double *restrict q1 = d->q1, *restrict a1 = d->a1, *restrict v1 = d->v1;
+            for (int i = 0; i < n; i++) {
+                int c = co[i];
+                double dq = -dx[i];
+                q1[c] += dq;
+                a1[c] += ca * dq;
+                v1[c] += cv * dq;
+                if (!(fabs(dq) <= s)) s = fabs(dq);
+            }
+            step = s;
+            sinceFactor++;
+            rp.iterations++;
         }
-        st = ancf_solve(m, d->L, d->r, d->tmp, err, errSize);
-        if (st != ANCF_OK) break;
-        /* J dq = -r; a and v follow q through the Newmark relations (local pointers and
-         * factors: through d-> the compiler must reload them after every store) */
-        double s = 0.0, ca = 1.0 / (d->beta * h * h), cv = d->gamma / (d->beta * h);
-        const int *restrict co = m->coordOf;
-        const double *restrict dx = d->tmp;
-        double *restrict q1 = d->q1, *restrict a1 = d->a1, *restrict v1 = d->v1;
-        for (int i = 0; i < n; i++) {
-            int c = co[i];
-            double dq = -dx[i];
-            q1[c] += dq;
-            a1[c] += ca * dq;
-            v1[c] += cv * dq;
-            if (!(fabs(dq) <= s)) s = fabs(dq);
-        }
-        step = s;
-        sinceFactor++;
-        rp.iterations++;
-    }
     rp.residual = res;
     if (st == ANCF_OK && rp.iterations > df->slowIterations)
         rp.warnings |= 1u << ANCF_WARN_NEWTON_SLOW;
@@ -444,9 +573,15 @@ ancfStatus ancfDynamicsStep(ancfDynamics *d, const ancfPointLoad *loads, int loa
     sw = d->a0;
     d->a0 = d->a1;
     d->a1 = sw;
-    sw = d->f0;
-    d->f0 = d->f1;
-    d->f1 = sw;
+    if (exact) {
+        sw = d->f0;
+        d->f0 = d->f1;
+        d->f1 = sw;
+    } else { /* the fast scheme's implied force: (1-af) f1 = (1-am) M a1 - b0 - P */
+        for (size_t i = 0; i < nc; i++)
+            d->z[i] = -(d->b0[i] + d->P[i]) / (1.0 - d->af);
+    }
+    d->exactF0 = exact;
     memcpy(m->q, d->q0, nc * sizeof(double));
     memcpy(m->v, d->v0, nc * sizeof(double));
     d->t = t1;

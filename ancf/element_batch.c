@@ -1,0 +1,115 @@
+/* element_batch.c - the elastic force F and the Rayleigh product K_t v of ANCF_BATCH elements
+ * at once, for the fast scheme's force pass (ancf_force_split).
+ *
+ * The same formulas as ancfElementEval (element.c: strain choice A, 3 Gauss points, the
+ * 2-vectors a = r', b = r'' per point), written over arrays of ANCF_BATCH elements,
+ * coordinate-major ("structure of arrays": entry k of element j at [k * ANCF_BATCH + j]), so
+ * that every statement is a loop over the elements of the batch that the compiler turns into
+ * vector instructions (no intrinsics: plain C loops; -fno-math-errno on this file lets sqrt
+ * be a vector instruction, it changes no value).  Lanes are independent: an element's result
+ * does not depend on its neighbours in the batch, so it is the same for any split of the
+ * elements among threads.  The bending terms are always evaluated (EI = 0 gives zero
+ * weights), so the loops have no branch; their results differ from ancfElementEval's only by
+ * the order of a few additions (roundoff).
+ *
+ * Why: ancfElementEval is bound by the latency of one element's dependency chain (sqrt,
+ * division, the sums); the batch evaluates independent elements side by side.  Measured in
+ * bench_catenary (dynamics.c gives the figures). */
+#include <math.h>
+
+#include "ancf_internal.h"
+
+#define GB0 0.11270166537925831
+#define GB2 0.88729833462074169
+static const double BW[3] = {0.27777777777777778, 0.44444444444444444, 0.27777777777777778};
+/* clang-format off */
+#define D1(x) {6.0 * (x) * (x) - 6.0 * (x), 1.0 - 4.0 * (x) + 3.0 * (x) * (x), \
+               6.0 * (x) - 6.0 * (x) * (x), 3.0 * (x) * (x) - 2.0 * (x)}
+#define D2(x) {12.0 * (x) - 6.0, 6.0 * (x) - 4.0, 6.0 - 12.0 * (x), 6.0 * (x) - 2.0}
+/* clang-format on */
+static const double BT1[3][4] = {D1(GB0), D1(0.5), D1(GB2)};
+static const double BT2[3][4] = {D2(GB0), D2(0.5), D2(GB2)};
+
+#define NB ANCF_BATCH
+
+/* On x86-64 with GCC, a 4-wide (AVX2) copy beside the baseline 2-wide (SSE2) one, chosen at
+ * load time by the CPU: the same operations (no FMA: -ffp-contract=off), so the same bits. */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
+#define ANCF_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define ANCF_CLONES
+#endif
+
+ANCF_CLONES
+
+void ancf_element_batch(const double *restrict e, const double *restrict ve,
+                        const double *restrict len, const double *restrict lambda0,
+                        const double *restrict EA, const double *restrict EI, double *restrict F,
+                        double *restrict Kv) {
+    for (int k = 0; k < 8 * NB; k++) {
+        F[k] = 0.0;
+        Kv[k] = 0.0;
+    }
+    for (int p = 0; p < 3; p++) {
+        for (int j = 0; j < NB; j++) {
+            double l = len[j], il = 1.0 / lambda0[j], ill = 1.0 / l;
+            double sp0 = BT1[p][0] * ill, sp1 = BT1[p][1], sp2 = BT1[p][2] * ill, sp3 = BT1[p][3];
+            double s0 = BT2[p][0] * (ill * ill), s1 = BT2[p][1] * ill, s2 = BT2[p][2] * (ill * ill),
+                   s3 = BT2[p][3] * ill;
+            double e0 = e[0 * NB + j], e1 = e[1 * NB + j], e2 = e[2 * NB + j], e3 = e[3 * NB + j];
+            double e4 = e[4 * NB + j], e5 = e[5 * NB + j], e6 = e[6 * NB + j], e7 = e[7 * NB + j];
+            double v0 = ve[0 * NB + j], v1 = ve[1 * NB + j], v2 = ve[2 * NB + j],
+                   v3 = ve[3 * NB + j];
+            double v4 = ve[4 * NB + j], v5 = ve[5 * NB + j], v6 = ve[6 * NB + j],
+                   v7 = ve[7 * NB + j];
+            double ax = sp0 * e0 + sp1 * e2 + sp2 * e4 + sp3 * e6;
+            double az = sp0 * e1 + sp1 * e3 + sp2 * e5 + sp3 * e7;
+            double bx = s0 * e0 + s1 * e2 + s2 * e4 + s3 * e6;
+            double bz = s0 * e1 + s1 * e3 + s2 * e5 + s3 * e7;
+            double g = ax * ax + az * az, n = sqrt(g), in = 1.0 / n, ig = in * in;
+            double Wa = BW[p] * l * EA[j] * lambda0[j];
+            double phi = il * il - il * in, c3 = il * in * ig;
+            double Wb = BW[p] * l * EI[j] * il;
+            double c = ax * bz - az * bx, kb = c * ig;
+            double pax = bz, paz = -bx, pbx = -az, pbz = ax;
+            double ux = pax * ig - 2.0 * c * ax * ig * ig, uz = paz * ig - 2.0 * c * az * ig * ig;
+            double wx = pbx * ig, wz = pbz * ig;
+            double G1x = Wa * phi * ax + Wb * kb * ux, G1z = Wa * phi * az + Wb * kb * uz;
+            double G2x = Wb * kb * wx, G2z = Wb * kb * wz;
+            /* directional derivative along ve */
+            double dax = sp0 * v0 + sp1 * v2 + sp2 * v4 + sp3 * v6;
+            double daz = sp0 * v1 + sp1 * v3 + sp2 * v5 + sp3 * v7;
+            double dbx = s0 * v0 + s1 * v2 + s2 * v4 + s3 * v6;
+            double dbz = s0 * v1 + s1 * v3 + s2 * v5 + s3 * v7;
+            double ad = c3 * (ax * dax + az * daz);
+            double dk = ux * dax + uz * daz + wx * dbx + wz * dbz;
+            double dg = 2.0 * (ax * dax + az * daz);
+            double dc = dax * bz - daz * bx + ax * dbz - az * dbx;
+            double ig2 = ig * ig;
+            double dux = dbz * ig - pax * dg * ig2 - 2.0 * (dc * ax + c * dax) * ig2 +
+                         4.0 * c * ax * dg * ig2 * ig;
+            double duz = -dbx * ig - paz * dg * ig2 - 2.0 * (dc * az + c * daz) * ig2 +
+                         4.0 * c * az * dg * ig2 * ig;
+            double dwx = -daz * ig - pbx * dg * ig2, dwz = dax * ig - pbz * dg * ig2;
+            double H1x = Wa * (ad * ax + phi * dax) + Wb * (dk * ux + kb * dux);
+            double H1z = Wa * (ad * az + phi * daz) + Wb * (dk * uz + kb * duz);
+            double H2x = Wb * (dk * wx + kb * dwx), H2z = Wb * (dk * wz + kb * dwz);
+            F[0 * NB + j] += sp0 * G1x + s0 * G2x;
+            F[1 * NB + j] += sp0 * G1z + s0 * G2z;
+            F[2 * NB + j] += sp1 * G1x + s1 * G2x;
+            F[3 * NB + j] += sp1 * G1z + s1 * G2z;
+            F[4 * NB + j] += sp2 * G1x + s2 * G2x;
+            F[5 * NB + j] += sp2 * G1z + s2 * G2z;
+            F[6 * NB + j] += sp3 * G1x + s3 * G2x;
+            F[7 * NB + j] += sp3 * G1z + s3 * G2z;
+            Kv[0 * NB + j] += sp0 * H1x + s0 * H2x;
+            Kv[1 * NB + j] += sp0 * H1z + s0 * H2z;
+            Kv[2 * NB + j] += sp1 * H1x + s1 * H2x;
+            Kv[3 * NB + j] += sp1 * H1z + s1 * H2z;
+            Kv[4 * NB + j] += sp2 * H1x + s2 * H2x;
+            Kv[5 * NB + j] += sp2 * H1z + s2 * H2z;
+            Kv[6 * NB + j] += sp3 * H1x + s3 * H2x;
+            Kv[7 * NB + j] += sp3 * H1z + s3 * H2z;
+        }
+    }
+}
