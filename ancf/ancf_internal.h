@@ -183,7 +183,8 @@ typedef struct ancfSplitWork {
     int threads;
     double *ef, *em; /* 8 per element */
     int *endsAt, *startsAt;
-    int batches; /* ceil(elements / ANCF_BATCH) */
+    int batches;         /* ceil(elements / ANCF_BATCH) */
+    unsigned char *taut; /* per spring: carried force at the last pass (written by it) */
 } ancfSplitWork;
 /* element_batch.c: F and K_t ve of ANCF_BATCH elements, coordinate-major (entry k of element
  * j at [k * ANCF_BATCH + j]); per-element lengths, stretches lambda0, EA, EI. */

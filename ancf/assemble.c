@@ -504,6 +504,7 @@ int ancf_force_split(const ancfMesh *m, const ancfSplitWork *w, const double *q,
         }
         ancfSpringEval se;
         ancf_spring_eval(m, sp, q, v, &se);
+        w->taut[i] = (unsigned char)se.taut;
         if (!se.taut || se.d <= 1e-12) continue;
         double ra[2], rb[2];
         ancf_point_eval(m, &sp->a, q, NULL, ra, NULL);
@@ -523,7 +524,8 @@ ancfStatus ancf_split_init(const ancfMesh *m, int threads, ancfSplitWork *w) {
     w->em = malloc(8 * (ne ? ne : 1) * sizeof(double));
     w->endsAt = malloc((nn ? nn : 1) * sizeof(int));
     w->startsAt = malloc((nn ? nn : 1) * sizeof(int));
-    if (!w->ef || !w->em || !w->endsAt || !w->startsAt) {
+    w->taut = calloc(m->nSprings > 0 ? (size_t)m->nSprings : 1, 1);
+    if (!w->ef || !w->em || !w->endsAt || !w->startsAt || !w->taut) {
         ancf_split_free(w);
         return ANCF_ENOMEM;
     }
@@ -544,5 +546,6 @@ void ancf_split_free(ancfSplitWork *w) {
     free(w->em);
     free(w->endsAt);
     free(w->startsAt);
+    free(w->taut);
     memset(w, 0, sizeof *w);
 }

@@ -54,7 +54,29 @@
  * scaled test: the accepted state is not balanced to the asked tolerance.  Measured on the
  * 60 m span of test_warnings.c under 100 N: with the scaled test off (tolDisplacement = 0)
  * and the factor kept across steps (WHEN_SLOW), 2 of 20 steps end that way (the stale factor
- * cannot take the residual down to the roundoff floor); with the defaults, none. */
+ * cannot take the residual down to the roundoff floor); with the defaults, none.
+ *
+ * The fast scheme (ANCF_SCHEME_MODIFIED_NEWTON; issue 9).  The same equations, solved with
+ * less work per step:
+ * - No force evaluation at the accepted state.  The next step needs f(q0, v0) only in the
+ *   alpha_f blend; it takes the force the balance implies instead,
+ *       (1-af) f1 = (1-am) M a1 - b0 - P,   b0 = af f0 - am M a0,
+ *   stored as z = -(b0 + P)/(1-af) so that f0 = (1-am)/(1-af) M a0 + z, and M a0 comes free
+ *   with the next step's first force pass (the predictor a1 = a0).  Its error is the
+ *   residual left at acceptance, carried with the factor -af/(1-af) = -rhoInf per step (it
+ *   does not grow).  A step accepted on the residual tests (evaluated each iteration as in
+ *   the reference) keeps its exact force instead.
+ * - Accepted right after a correction below tolCorrection (a modified-Newton step with the
+ *   factor kept across steps, WHEN_SLOW).  The factor is also renewed when a spring changed
+ *   between slack and taut since it was made: near the load the droppers go slack, and a
+ *   factor that still holds a slack dropper's 1e5 N/m made the second and third corrections
+ *   of a step nearly equal (2.5e-6 then 2.2e-6 m, a contraction of ~0.7 instead of ~1e-2).
+ * - Force pass: elements eight at a time in vectorised loops (element_batch.c), per-element
+ *   outputs summed per node in a fixed order (ancf_force_split), so threads do not change
+ *   the bits; M a1 in the same pass.
+ * Measured (bench_catenary, EN 50318, 8640 steps, against the tight reference
+ * tolDisplacement = 0; figures of the session note of issue 9): see the table there and
+ * ancfDynamicsDef.tolCorrection. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -83,6 +105,7 @@ struct ancfDynamics {
     ancfSplitWork split;
     double *ma, *b0, *z; /* M a1, the step's constant af f0 - am M a0, implied-force offset */
     int exactF0;         /* 1: f0 holds f(q0, v0); 0: f0 = (1-am)/(1-af) M a0 + z */
+    unsigned char *tautAtFactor; /* per spring: taut when the factor was made */
 };
 
 ancfDynamicsDef ancfDefaultDynamicsDef(void) {
@@ -126,6 +149,7 @@ void ancfDynamicsDestroy(ancfDynamics *d) {
     free(d->ma);
     free(d->b0);
     free(d->z);
+    free(d->tautAtFactor);
     ancf_split_free(&d->split);
     free(d);
 }
@@ -252,7 +276,9 @@ ancfStatus ancfDynamicsCreate(ancfMesh *m, const ancfDynamicsDef *def, ancfDynam
         d->ma = calloc(nc, sizeof(double));
         d->b0 = calloc(nc, sizeof(double));
         d->z = calloc(nc, sizeof(double));
-        ok = ok && d->ma && d->b0 && d->z && ancf_split_init(m, df.threads, &d->split) == ANCF_OK;
+        d->tautAtFactor = calloc(m->nSprings > 0 ? (size_t)m->nSprings : 1, 1);
+        ok = ok && d->tautAtFactor && d->ma && d->b0 && d->z &&
+             ancf_split_init(m, df.threads, &d->split) == ANCF_OK;
     }
     for (size_t k = 0; k < sizeof full / sizeof full[0]; k++)
         ok = ok && *full[k];
@@ -371,11 +397,18 @@ static ancfStatus iterateFast(ancfDynamics *d, double t1, double tolScaled, doub
                            t1, df->maxIterations, res, w, step);
             return ANCF_ENOCONV;
         }
+        /* WHEN_SLOW also renews the factor when a spring (a dropper) went slack or taut since
+         * it was made: the stale factor keeps (or lacks) the dropper's 1e5 N/m, and the
+         * corrections then contract by only ~0.7 near the load (dynamics.c, top) */
+        int switched = 0;
+        for (int i = 0; i < m->nSprings && !switched; i++)
+            switched = d->split.taut[i] != d->tautAtFactor[i];
         int refactor = !d->haveFactor || df->refactor == ANCF_REFACTOR_EVERY_ITERATION ||
                        (df->refactor == ANCF_REFACTOR_EVERY_STEP && it == 0) ||
                        (df->refactor == ANCF_REFACTOR_WHEN_SLOW &&
-                        (sinceFactor >= df->slowIterations || (it > 1 && res > prev)));
+                        (switched || sinceFactor >= df->slowIterations || (it > 1 && res > prev)));
         if (refactor) {
+            memcpy(d->tautAtFactor, d->split.taut, (size_t)m->nSprings);
             ancf_assemble(m, q1, v1, cM, cK, cC, d->Ax);
             ancfStatus st = ancf_factor(m, d->L, d->Ax, "ancfDynamicsStep", err, errSize);
             if (st != ANCF_OK) {
