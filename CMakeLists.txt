@@ -13,7 +13,6 @@ option(RAILODE_BUILD_DEMOS "Build the programs in demos/" ON)
 option(RAILODE_BUILD_PLUGIN "Build the ODE glue in plugin/ (needs ODE, double precision)" ON)
 option(RAILODE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RAILODE_WERROR "Treat compiler warnings as errors" OFF)
-option(RAILODE_OPENMP "Threads for the fast catenary scheme's element forces (OpenMP)" ON)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)

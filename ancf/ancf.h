@@ -332,7 +332,7 @@ typedef enum ancfScheme {
     ANCF_SCHEME_NEWTON = 0,
     /* the fast scheme: modified Newton accepted when a correction is below tolCorrection,
      * without a force evaluation at the accepted state (the next step's alpha_f term takes
-     * the force the balance implies); the element forces may use several threads */
+     * the force the balance implies); element forces in vectorised batches */
     ANCF_SCHEME_MODIFIED_NEWTON = 1
 } ancfScheme;
 
@@ -361,9 +361,6 @@ typedef struct ancfDynamicsDef {
      * dynamics.c: over the 8640-step EN 50318 run the contact wire under the load and at
      * the supports stays within 1.4e-6 m of the tight reference (target 2e-6 m) */
     double tolCorrection;
-    /* ANCF_SCHEME_MODIFIED_NEWTON only: threads of the element force pass, [1, 64]; 1
-     * [choice].  The result is the same bit for bit for every count. */
-    int threads;
     int cookie; /* set by ancfDefaultDynamicsDef; do not change */
 } ancfDynamicsDef;
 

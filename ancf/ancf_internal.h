@@ -180,7 +180,6 @@ int ancf_argmax_abs(const double *x, int n);
 /* Work of the split force pass (ancf_force_split): per-element outputs and, per node, the
  * element ending and the one starting at it (-1: none). */
 typedef struct ancfSplitWork {
-    int threads;
     double *ef, *em; /* 8 per element */
     int *endsAt, *startsAt;
     int batches;         /* ceil(elements / ANCF_BATCH) */
@@ -193,12 +192,12 @@ void ancf_element_batch(const double *restrict e, const double *restrict ve,
                         const double *restrict len, const double *restrict lambda0,
                         const double *restrict EA, const double *restrict EI, double *restrict F,
                         double *restrict Kv);
-/* Sizes w for mesh m and starts the thread team; ENOMEM (nothing kept) on failure. */
-ancfStatus ancf_split_init(const ancfMesh *m, int threads, ancfSplitWork *w);
+/* Sizes w for mesh m; ENOMEM (nothing kept) on failure. */
+ancfStatus ancf_split_init(const ancfMesh *m, ancfSplitWork *w);
 void ancf_split_free(ancfSplitWork *w);
 /* f = f(q, v) with damping and full loads (as ancf_force(m, q, v, 1, NULL, 0, 1, ...)) and
- * ma = M a, all coordinates, in an order independent of w->threads (so bit-identical for
- * any thread count); returns the first element with a non-finite force, or -1. */
+ * ma = M a, all coordinates, in a fixed order; returns the first element with a non-finite force,
+ * or -1. */
 int ancf_force_split(const ancfMesh *m, const ancfSplitWork *w, const double *q, const double *v,
                      const double *a, double *f, double *ma);
 

@@ -389,29 +389,20 @@ ancfStatus ancf_solve(ancfMesh *m, cholmod_factor *L, const double *b, double *x
     return ANCF_OK;
 }
 
-/* The fast scheme's force pass (dynamics.c, ANCF_SCHEME_MODIFIED_NEWTON).  Two phases so
- * that the result does not depend on how the elements are shared among threads:
- *   1. every element writes its own 8 entries of f (elastic, Rayleigh, gravity) and of M a
- *      into ef[8 e], em[8 e]: independent, split in contiguous chunks among the threads;
+/* The fast scheme's force pass (dynamics.c, ANCF_SCHEME_MODIFIED_NEWTON), in two phases:
+ *   1. the elements, ANCF_BATCH at a time (element_batch.c), each writing its own 8 entries
+ *      of f (elastic, Rayleigh, gravity) and of M a into ef[8 e], em[8 e];
  *   2. every node sums the right half of the element ending at it and then the left half of
- *      the element starting at it (a fixed order), also split among the threads;
- * then the discrete items (point masses and forces, ground springs, springs) are added in
- * their order by one thread.  1 and 2 threads give the same bits.  Cost on EN 50318 (2440
- * elements): measured in bench_catenary. */
-#ifdef _OPENMP
-#include <omp.h>
-#define ANCF_OMP(x) _Pragma(x)
-#else
-#define ANCF_OMP(x)
-#endif
-
+ *      the element starting at it (a fixed order);
+ * then the discrete items (point masses and forces, ground springs, springs) in their order.
+ * The phases were written so that threads could share phase 1 with the same bits; two
+ * threads (OpenMP) were measured and removed (dynamics.c, top). */
 int ancf_force_split(const ancfMesh *m, const ancfSplitWork *w, const double *q, const double *v,
                      const double *a, double *f, double *ma) {
     int ne = m->nElems, nn = m->nNodes, bad = ne;
     double g = m->g;
     double *restrict ef = w->ef, *restrict em = w->em;
-    ANCF_OMP("omp parallel num_threads(w->threads) if (w->threads > 1) reduction(min : bad)") {
-        ANCF_OMP("omp for schedule(static)")
+    { /* phase 1: elements */
         for (int b = 0; b < w->batches; b++) {
             double E[8 * ANCF_BATCH], V[8 * ANCF_BATCH], F[8 * ANCF_BATCH], KV[8 * ANCF_BATCH];
             double L[ANCF_BATCH], LAM[ANCF_BATCH], EA[ANCF_BATCH], EI[ANCF_BATCH];
@@ -454,7 +445,6 @@ int ancf_force_split(const ancfMesh *m, const ancfSplitWork *w, const double *q,
                 if (!isfinite(s) && e < bad) bad = e;
             }
         }
-        ANCF_OMP("omp for schedule(static)")
         for (int n = 0; n < nn; n++) {
             int er = w->endsAt[n], es = w->startsAt[n];
             double s[4] = {0, 0, 0, 0}, t[4] = {0, 0, 0, 0};
@@ -516,9 +506,8 @@ int ancf_force_split(const ancfMesh *m, const ancfSplitWork *w, const double *q,
     return bad < ne ? bad : -1;
 }
 
-ancfStatus ancf_split_init(const ancfMesh *m, int threads, ancfSplitWork *w) {
+ancfStatus ancf_split_init(const ancfMesh *m, ancfSplitWork *w) {
     memset(w, 0, sizeof *w);
-    w->threads = threads;
     size_t ne = (size_t)m->nElems, nn = (size_t)m->nNodes;
     w->ef = malloc(8 * (ne ? ne : 1) * sizeof(double));
     w->em = malloc(8 * (ne ? ne : 1) * sizeof(double));
@@ -536,8 +525,6 @@ ancfStatus ancf_split_init(const ancfMesh *m, int threads, ancfSplitWork *w) {
         w->endsAt[m->elems[e].nodeA + 1] = e;
     }
     w->batches = (m->nElems + ANCF_BATCH - 1) / ANCF_BATCH;
-    /* start the thread team now, so that no step pays for (or allocates) it */
-    ANCF_OMP("omp parallel num_threads(threads) if (threads > 1)") { (void)0; }
     return ANCF_OK;
 }
 

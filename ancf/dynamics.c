@@ -72,11 +72,14 @@
  *   factor that still holds a slack dropper's 1e5 N/m made the second and third corrections
  *   of a step nearly equal (2.5e-6 then 2.2e-6 m, a contraction of ~0.7 instead of ~1e-2).
  * - Force pass: elements eight at a time in vectorised loops (element_batch.c), per-element
- *   outputs summed per node in a fixed order (ancf_force_split), so threads do not change
- *   the bits; M a1 in the same pass.
- * Measured (bench_catenary, EN 50318, 8640 steps, against the tight reference
- * tolDisplacement = 0; figures of the session note of issue 9): see the table there and
- * ancfDynamicsDef.tolCorrection. */
+ *   outputs summed per node in a fixed order (ancf_force_split); M a1 in the same pass.
+ * Tried and removed: two threads (OpenMP) for the element phase of the force pass, with
+ * per-element outputs so that 1 and 2 threads gave the same bits (tested).  On this 2-core
+ * machine shared with other jobs, 2000 steps: median 0.63-0.66 ms vs 0.68-0.69 ms with one
+ * thread (the force pass is a quarter of the step, the triangular solves do not split),
+ * 99.9th percentile 32-40 ms vs 5 ms (the second thread is descheduled).  A linearly
+ * implicit step (one correction per step, tolCorrection 1e-2): 4.6e-3 m from the tight
+ * reference.  Figures of the rest: the session note of issue 9 (bench_catenary). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -124,7 +127,6 @@ ancfDynamicsDef ancfDefaultDynamicsDef(void) {
     d.tolLoadFraction = 1e-3;
     d.scheme = ANCF_SCHEME_NEWTON;
     d.tolCorrection = 1e-5;
-    d.threads = 1;
     d.cookie = ANCF_DEF_COOKIE;
     return d;
 }
@@ -229,9 +231,7 @@ static ancfStatus checkDef(const ancfDynamicsDef *df, char *err, size_t errSize)
         (st = ancf_check_int(fn, "ancfDynamicsDef.scheme", (long)df->scheme, ANCF_SCHEME_NEWTON,
                              ANCF_SCHEME_MODIFIED_NEWTON, err, errSize)) != ANCF_OK ||
         (st = ancf_check_range(fn, "ancfDynamicsDef.tolCorrection", df->tolCorrection, 0, 1, inf, 1,
-                               err, errSize)) != ANCF_OK ||
-        (st = ancf_check_int(fn, "ancfDynamicsDef.threads", df->threads, 1, 64, err, errSize)) !=
-            ANCF_OK)
+                               err, errSize)) != ANCF_OK)
         return st;
     return ANCF_OK;
 }
@@ -278,7 +278,7 @@ ancfStatus ancfDynamicsCreate(ancfMesh *m, const ancfDynamicsDef *def, ancfDynam
         d->z = calloc(nc, sizeof(double));
         d->tautAtFactor = calloc(m->nSprings > 0 ? (size_t)m->nSprings : 1, 1);
         ok = ok && d->tautAtFactor && d->ma && d->b0 && d->z &&
-             ancf_split_init(m, df.threads, &d->split) == ANCF_OK;
+             ancf_split_init(m, &d->split) == ANCF_OK;
     }
     for (size_t k = 0; k < sizeof full / sizeof full[0]; k++)
         ok = ok && *full[k];

@@ -7,10 +7,9 @@
  * that every statement is a loop over the elements of the batch that the compiler turns into
  * vector instructions (no intrinsics: plain C loops; -fno-math-errno on this file lets sqrt
  * be a vector instruction, it changes no value).  Lanes are independent: an element's result
- * does not depend on its neighbours in the batch, so it is the same for any split of the
- * elements among threads.  The bending terms are always evaluated (EI = 0 gives zero
- * weights), so the loops have no branch; their results differ from ancfElementEval's only by
- * the order of a few additions (roundoff).
+ * does not depend on its neighbours in the batch.  The bending terms are always evaluated (EI = 0
+ * gives zero weights), so the loops have no branch; their results differ from ancfElementEval's
+ * only by the order of a few additions (roundoff).
  *
  * Why: ancfElementEval is bound by the latency of one element's dependency chain (sqrt,
  * division, the sums); the batch evaluates independent elements side by side.  Measured in

@@ -1,5 +1,5 @@
 /* test_fast_scheme.c - the fast dynamic scheme (ANCF_SCHEME_MODIFIED_NEWTON) against the
- * reference, its threads, and its failure paths.
+ * reference, its determinism, and its failure paths.
  *
  * Accuracy: a short catenary (3 spans of the EN 50318 reference) run for 400 steps of 1 ms
  * under a 120 N upward load moving at 250 km/h from x = 50 m, with the tight reference
@@ -8,8 +8,8 @@
  * step, and every node's x and z at the end agree within 2e-6 m (issue 9's tolerance, the
  * one the whole EN 50318 run of bench_catenary is judged by).
  *
- * Threads: the same run with 1, 2 and 3 threads gives the same bits (FNV-1a of every step
- * report and the final q, v), and 120 N vs 121 N gives another hash.
+ * Determinism: a rerun from scratch gives the same bits (FNV-1a of every step report and
+ * the final q, v), and 121 N instead of 120 N gives another hash.
  *
  * Failures, each in the fast scheme, each leaving the mesh at the start of the step:
  * ESINGULAR (a compressed wire with a 1 s step: the effective matrix is indefinite),
@@ -44,7 +44,7 @@ typedef struct Trace {
     long facts, iters;
 } Trace;
 
-/* One run from scratch with dd (the scheme, tolerances and threads); 0 on failure. */
+/* One run from scratch with dd (the scheme and tolerances); 0 on failure. */
 static int run(const ancfDynamicsDef *dd, double force, Trace *tr) {
     char err[ANCF_ERR_MAX] = "";
     ancfCatenaryDef def = ancfDefaultCatenaryDef();
@@ -110,10 +110,9 @@ static int run(const ancfDynamicsDef *dd, double force, Trace *tr) {
     return s == ANCF_OK;
 }
 
-static ancfDynamicsDef fastDef(int threads) {
+static ancfDynamicsDef fastDef(void) {
     ancfDynamicsDef dd = ancfDefaultDynamicsDef();
     dd.scheme = ANCF_SCHEME_MODIFIED_NEWTON;
-    dd.threads = threads;
     return dd;
 }
 
@@ -121,7 +120,7 @@ static void test_fast_vs_tight_reference(void) {
     static Trace ref, fast;
     ancfDynamicsDef rd = ancfDefaultDynamicsDef();
     rd.tolDisplacement = 0.0; /* the tight reference */
-    ancfDynamicsDef fd = fastDef(1);
+    ancfDynamicsDef fd = fastDef();
     int ok = run(&rd, 120.0, &ref) && run(&fd, 120.0, &fast);
     RT_CHECK(ok);
     if (ok) {
@@ -136,8 +135,7 @@ static void test_fast_vs_tight_reference(void) {
             dNode = fmax(dNode, fabs(fast.q[i + 1] - ref.q[i + 1]));
         }
         printf("  %d steps: reference %.2f corrections/step, %ld factorisations; fast %.2f, %ld\n",
-               STEPS, (double)ref.iters / STEPS, ref.facts, (double)fast.iters / STEPS,
-               fast.facts);
+               STEPS, (double)ref.iters / STEPS, ref.facts, (double)fast.iters / STEPS, fast.facts);
         printf("  largest |fast - reference|: under the load %.3e m, at the supports %.3e m, "
                "any node (x, z) at the end %.3e m (tolerance 2e-6 m)\n",
                dLoad, dSup, dNode);
@@ -152,21 +150,18 @@ static void test_fast_vs_tight_reference(void) {
     free(fast.q);
 }
 
-static void test_threads_bit_identical(void) {
-    static Trace t1, t2, t3, t1b;
-    ancfDynamicsDef d1 = fastDef(1), d2 = fastDef(2), d3 = fastDef(3);
-    int ok = run(&d1, 120.0, &t1) && run(&d2, 120.0, &t2) && run(&d3, 120.0, &t3) &&
-             run(&d1, 121.0, &t1b);
+static void test_rerun_bit_identical(void) {
+    static Trace t1, t2, t3;
+    ancfDynamicsDef dd = fastDef();
+    int ok = run(&dd, 120.0, &t1) && run(&dd, 120.0, &t2) && run(&dd, 121.0, &t3);
     RT_CHECK(ok);
-    printf("  hash 1 thread %016llx, 2 threads %016llx, 3 threads %016llx; 121 N %016llx\n",
-           (unsigned long long)t1.hash, (unsigned long long)t2.hash, (unsigned long long)t3.hash,
-           (unsigned long long)t1b.hash);
-    RT_CHECK(t1.hash == t2.hash && t1.hash == t3.hash);
-    RT_CHECK(t1.hash != t1b.hash);
+    printf("  hash 120 N %016llx and %016llx; 121 N %016llx\n", (unsigned long long)t1.hash,
+           (unsigned long long)t2.hash, (unsigned long long)t3.hash);
+    RT_CHECK(t1.hash == t2.hash);
+    RT_CHECK(t1.hash != t3.hash);
     free(t1.q);
     free(t2.q);
     free(t3.q);
-    free(t1b.q);
 }
 
 /* A pinned-pinned 10 m wire of 4 elements (x = 0..10 m), tensioned by the element stretch
@@ -213,7 +208,7 @@ static void test_failure_singular(void) {
     /* lambda0 = 1.5: the wire is 50 % longer than its span, a compression of EA/3, whose
      * negative geometric stiffness outweighs the mass term of a 1 s step */
     ancfMesh *m = pinnedWire(1.5, &pf, err);
-    ancfDynamicsDef dd = fastDef(1);
+    ancfDynamicsDef dd = fastDef();
     dd.h = 1.0;
     ancfDynamics *d = NULL;
     RT_CHECK(ancfDynamicsCreate(m, &dd, &d, err, ANCF_ERR_MAX) == ANCF_OK);
@@ -226,7 +221,7 @@ static void test_failure_noconv(void) {
     char err[ANCF_ERR_MAX] = "";
     int pf;
     ancfMesh *m = pinnedWire(0.999, &pf, err);
-    ancfDynamicsDef dd = fastDef(1);
+    ancfDynamicsDef dd = fastDef();
     dd.maxIterations = 1;
     dd.tolCorrection = 1e-12;
     ancfDynamics *d = NULL;
@@ -241,7 +236,7 @@ static void test_failure_nan(void) {
     char err[ANCF_ERR_MAX] = "";
     int pf;
     ancfMesh *m = pinnedWire(0.999, &pf, err);
-    ancfDynamicsDef dd = fastDef(2);
+    ancfDynamicsDef dd = fastDef();
     ancfDynamics *d = NULL;
     RT_CHECK(ancfDynamicsCreate(m, &dd, &d, err, ANCF_ERR_MAX) == ANCF_OK);
     RT_CHECK(d && ancfDynamicsStep(d, NULL, 0, NULL, err, ANCF_ERR_MAX) == ANCF_OK);
@@ -259,17 +254,13 @@ static void test_bad_def_fields(void) {
     char err[ANCF_ERR_MAX] = "";
     int pf;
     ancfMesh *m = pinnedWire(0.999, &pf, err);
-    ancfDynamicsDef dd = fastDef(1);
+    ancfDynamicsDef dd = fastDef();
     ancfDynamics *d = NULL;
     dd.scheme = (ancfScheme)7;
     RT_CHECK(ancfDynamicsCreate(m, &dd, &d, err, ANCF_ERR_MAX) == ANCF_EINVAL && !d);
     RT_CHECK(strstr(err, "ancfDynamicsDef.scheme") != NULL);
     printf("  %s\n", err);
-    dd = fastDef(0);
-    RT_CHECK(ancfDynamicsCreate(m, &dd, &d, err, ANCF_ERR_MAX) == ANCF_EINVAL && !d);
-    RT_CHECK(strstr(err, "ancfDynamicsDef.threads") != NULL);
-    printf("  %s\n", err);
-    dd = fastDef(1);
+    dd = fastDef();
     dd.tolCorrection = 0.0;
     RT_CHECK(ancfDynamicsCreate(m, &dd, &d, err, ANCF_ERR_MAX) == ANCF_EINVAL && !d);
     RT_CHECK(strstr(err, "ancfDynamicsDef.tolCorrection") != NULL);
@@ -279,7 +270,7 @@ static void test_bad_def_fields(void) {
 
 int main(int argc, char **argv) {
     RT_RUN(test_fast_vs_tight_reference);
-    RT_RUN(test_threads_bit_identical);
+    RT_RUN(test_rerun_bit_identical);
     RT_RUN(test_failure_singular);
     RT_RUN(test_failure_noconv);
     RT_RUN(test_failure_nan);
