@@ -347,46 +347,59 @@ static int compare(const Options *o) {
     return rc;
 }
 
-/* The cost-growth table: for each mesh, the fast scheme's median step time and the heap the
- * catenary and its dynamics hold, and both per unknown relative to the 10-span line. */
+/* The cost-growth table: for each mesh, the fast scheme's median step time, its corrections
+ * and factorisations per step, and the heap the catenary and its dynamics hold (mallinfo2
+ * before and after building them), and both per unknown relative to the 10-span line. */
 static int growth(const Options *o) {
-    const int spans[] = {5, 10, 20, 40, 80, 10};
-    const double el[] = {0.5, 0.5, 0.5, 0.5, 0.5, 0.25};
-    const int rows = 6;
-    double perDof[6], memPerDof[6];
-    int dofs[6];
-    printf("bench_catenary --growth: fast scheme, %d steps of 1 ms, 120 N at 250 km/h\n", o->steps);
-    printf("  spans  element  unknowns  median step  99.9 %%    heap      us/unknown*1e3  "
-           "bytes/unknown  ratio to 10 spans (time, heap)\n");
+    enum { ROWS = 6 };
+    const int spans[ROWS] = {5, 10, 20, 40, 80, 10};
+    const double el[ROWS] = {0.5, 0.5, 0.5, 0.5, 0.5, 0.25};
+    double med[ROWS], p999[ROWS], heap[ROWS], corr[ROWS], fact[ROWS];
+    int dofs[ROWS], ok[ROWS];
     int rc = CLI_EXIT_OK;
-    for (int r = 0; r < rows; r++) {
+    for (int r = 0; r < ROWS; r++) {
         ancfCatenaryDef def = ancfDefaultCatenaryDef();
         def.spanCount = spans[r];
         def.elementLength = el[r];
         struct mallinfo2 mi0 = mallinfo2();
         Run run;
-        int ok = runInit(&run, "fast", &def, &o->fast, o->steps);
+        ok[r] = runInit(&run, "fast", &def, &o->fast, o->steps);
         struct mallinfo2 mi1 = mallinfo2();
-        int steps = o->steps;
         /* the line is 60 m per span: the load stays on it */
-        if (steps > (int)(spans[r] * 60.0 / (250.0 / 3.6) * 1e3) - 1)
-            steps = (int)(spans[r] * 60.0 / (250.0 / 3.6) * 1e3) - 1;
-        if (ok) ok = runSteps(&run, 0, steps);
-        if (!ok) {
+        int steps = o->steps, onLine = (int)(spans[r] * 60.0 / (250.0 / 3.6) * 1e3) - 1;
+        if (steps > onLine) steps = onLine;
+        if (ok[r]) ok[r] = runSteps(&run, 0, steps);
+        if (!ok[r]) {
             fprintf(stderr, "bench_catenary: %d spans: %s\n", spans[r], run.err);
-            runFree(&run);
             rc = CLI_EXIT_FAILED;
-            continue;
+        } else {
+            Stats st = runStats(&run);
+            long it = 0, fa = 0;
+            for (int k = 0; k < run.done; k++) {
+                it += run.iters[k];
+                fa += run.facts[k];
+            }
+            med[r] = st.median;
+            p999[r] = st.p999;
+            corr[r] = (double)it / run.done;
+            fact[r] = (double)fa / run.done;
+            heap[r] = (double)(mi1.uordblks - mi0.uordblks) + (double)(mi1.hblkhd - mi0.hblkhd);
+            dofs[r] = ancfMeshDofCount(ancfCatenaryMesh(run.cat));
         }
-        Stats st = runStats(&run);
-        double heap = (double)(mi1.uordblks - mi0.uordblks) + (double)(mi1.hblkhd - mi0.hblkhd);
-        dofs[r] = ancfMeshDofCount(ancfCatenaryMesh(run.cat));
-        perDof[r] = st.median / dofs[r];
-        memPerDof[r] = heap / dofs[r];
-        printf("  %5d  %5.2f m  %8d  %8.3f ms  %7.3f ms  %6.1f MB  %13.2f  %13.0f  %.2f, %.2f\n",
-               spans[r], el[r], dofs[r], 1e3 * st.median, 1e3 * st.p999, heap / 1048576.0,
-               1e9 * perDof[r], memPerDof[r], perDof[r] / perDof[1], memPerDof[r] / memPerDof[1]);
         runFree(&run);
+    }
+    printf("bench_catenary --growth: fast scheme, up to %d steps of 1 ms, 120 N at 250 km/h\n",
+           o->steps);
+    printf("  spans  element  unknowns  median step  99.9 %%     corr/step  fact/step  heap     "
+           "ns/unknown  bytes/unknown  per unknown vs 10 spans (time, heap)\n");
+    for (int r = 0; r < ROWS; r++) {
+        if (!ok[r]) continue;
+        double t = med[r] / dofs[r], b = heap[r] / dofs[r];
+        double t10 = ok[1] ? med[1] / dofs[1] : t, b10 = ok[1] ? heap[1] / dofs[1] : b;
+        printf("  %5d  %5.2f m  %8d  %8.3f ms  %8.3f ms  %9.2f  %9.3f  %5.1f MB  %10.1f  %13.0f  "
+               "%.2f, %.2f\n",
+               spans[r], el[r], dofs[r], 1e3 * med[r], 1e3 * p999[r], corr[r], fact[r],
+               heap[r] / 1048576.0, 1e9 * t, b, t / t10, b / b10);
     }
     return rc;
 }
