@@ -192,6 +192,10 @@ void ancf_element_batch(const double *restrict e, const double *restrict ve,
                         const double *restrict len, const double *restrict lambda0,
                         const double *restrict EA, const double *restrict EI, double *restrict F,
                         double *restrict Kv);
+/* element_batch.c: y = M_e x of ANCF_BATCH elements, the same layout, for lengths len and
+ * masses per length rhoA. */
+void ancf_mass_batch(const double *restrict x, const double *restrict len,
+                     const double *restrict rhoA, double *restrict y);
 /* Sizes w for mesh m; ENOMEM (nothing kept) on failure. */
 ancfStatus ancf_split_init(const ancfMesh *m, ancfSplitWork *w);
 void ancf_split_free(ancfSplitWork *w);

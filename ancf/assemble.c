@@ -405,7 +405,8 @@ int ancf_force_split(const ancfMesh *m, const ancfSplitWork *w, const double *q,
     { /* phase 1: elements */
         for (int b = 0; b < w->batches; b++) {
             double E[8 * ANCF_BATCH], V[8 * ANCF_BATCH], F[8 * ANCF_BATCH], KV[8 * ANCF_BATCH];
-            double L[ANCF_BATCH], LAM[ANCF_BATCH], EA[ANCF_BATCH], EI[ANCF_BATCH];
+            double L[ANCF_BATCH], LAM[ANCF_BATCH], EA[ANCF_BATCH], EI[ANCF_BATCH], RA[ANCF_BATCH];
+            double A[8 * ANCF_BATCH], MA[8 * ANCF_BATCH], MV[8 * ANCF_BATCH];
             int e0 = b * ANCF_BATCH;
             for (int j = 0; j < ANCF_BATCH; j++) {
                 int e = e0 + j < ne ? e0 + j : ne - 1; /* padding: a copy of the last */
@@ -414,34 +415,34 @@ int ancf_force_split(const ancfMesh *m, const ancfSplitWork *w, const double *q,
                 LAM[j] = el->lambda0; /* read every pass: ancfMeshSetElementLambda0 */
                 EA[j] = el->EA;
                 EI[j] = el->EI;
-                const double *qe = q + 4 * (size_t)el->nodeA, *ve = v + 4 * (size_t)el->nodeA;
+                RA[j] = el->rhoA;
+                const double *qe = q + 4 * (size_t)el->nodeA, *ve = v + 4 * (size_t)el->nodeA,
+                             *ae = a + 4 * (size_t)el->nodeA;
                 for (int k = 0; k < 8; k++) {
                     E[k * ANCF_BATCH + j] = qe[k];
                     V[k * ANCF_BATCH + j] = ve[k];
+                    A[k * ANCF_BATCH + j] = ae[k];
                 }
             }
             ancf_element_batch(E, V, L, LAM, EA, EI, F, KV);
+            ancf_mass_batch(A, L, RA, MA);
+            ancf_mass_batch(V, L, RA, MV);
             for (int j = 0; j < ANCF_BATCH && e0 + j < ne; j++) {
                 int e = e0 + j;
                 const ancfElem *el = &m->elems[e];
-                int base = 4 * el->nodeA;
-                double Mv[8];
-                int dampM = el->alpha > 0.0;
                 double *fe = ef + 8 * (size_t)e, *me = em + 8 * (size_t)e;
-                massTimes(el->rhoA, el->l, a + base, me, dampM ? v + base : NULL, Mv);
                 double s = 0.0;
                 for (int k = 0; k < 8; k++) {
-                    fe[k] = -F[k * ANCF_BATCH + j] - el->beta * KV[k * ANCF_BATCH + j];
-                    s += F[k * ANCF_BATCH + j];
+                    int x = k * ANCF_BATCH + j;
+                    fe[k] = -F[x] - el->beta * KV[x] - el->alpha * MV[x];
+                    me[k] = MA[x];
+                    s += F[x];
                 }
                 double wg = el->rhoA * el->l * g;
                 fe[1] -= 0.5 * wg;
                 fe[3] -= wg * el->l * (1.0 / 12.0);
                 fe[5] -= 0.5 * wg;
                 fe[7] += wg * el->l * (1.0 / 12.0);
-                if (dampM)
-                    for (int k = 0; k < 8; k++)
-                        fe[k] -= el->alpha * Mv[k];
                 if (!isfinite(s) && e < bad) bad = e;
             }
         }

@@ -112,3 +112,25 @@ void ancf_element_batch(const double *restrict e, const double *restrict ve,
         }
     }
 }
+
+ANCF_CLONES
+void ancf_mass_batch(const double *restrict x, const double *restrict len,
+                     const double *restrict rhoA, double *restrict y) {
+    /* y = rhoA l (C(l) x on the x entries, the same on the z entries), C the 4x4 block of
+     * ancfElementMass; the same products as massTimes of assemble.c */
+    for (int j = 0; j < NB; j++) {
+        double l = len[j], m = rhoA[j] * l, l2 = l * l;
+        double c00 = 13.0 / 35.0, c01 = l * (11.0 / 210.0), c02 = 9.0 / 70.0,
+               c03 = -l * (13.0 / 420.0);
+        double c11 = l2 * (1.0 / 105.0), c12 = l * (13.0 / 420.0), c13 = -l2 * (1.0 / 140.0);
+        double c22 = 13.0 / 35.0, c23 = -l * (11.0 / 210.0), c33 = l2 * (1.0 / 105.0);
+        for (int d = 0; d < 2; d++) {
+            double x0 = x[(0 + d) * NB + j], x1 = x[(2 + d) * NB + j], x2 = x[(4 + d) * NB + j],
+                   x3 = x[(6 + d) * NB + j];
+            y[(0 + d) * NB + j] = m * (c00 * x0 + c01 * x1 + c02 * x2 + c03 * x3);
+            y[(2 + d) * NB + j] = m * (c01 * x0 + c11 * x1 + c12 * x2 + c13 * x3);
+            y[(4 + d) * NB + j] = m * (c02 * x0 + c12 * x1 + c22 * x2 + c23 * x3);
+            y[(6 + d) * NB + j] = m * (c03 * x0 + c13 * x1 + c23 * x2 + c33 * x3);
+        }
+    }
+}
