@@ -317,7 +317,10 @@ ancfStatus ancfModalAnalysis(ancfMesh *m, int count, double *freqs, double *mode
 /* ---------------------------------------------------------------------------------------
  * Dynamics: generalised-alpha (Chung & Hulbert 1993) with Newton iterations on the sparse
  * symmetric effective matrix (CHOLMOD).  rhoInf = 1 is the undamped trapezoidal rule;
- * lower values damp the high frequencies.  Method and convergence tests: dynamics.c. */
+ * lower values damp the high frequencies.  Two schemes solve these equations
+ * (ancfDynamicsDef.scheme): the reference Newton, and a fast modified Newton that needs no
+ * force at the accepted state (about 2.2x faster per step on EN 50318, within 1.4e-6 m of
+ * the tight reference).  Method, convergence tests and figures: dynamics.c. */
 typedef enum ancfRefactor {
     ANCF_REFACTOR_EVERY_ITERATION = 0, /* full Newton */
     ANCF_REFACTOR_EVERY_STEP = 1,      /* modified Newton within the step */

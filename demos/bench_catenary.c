@@ -273,6 +273,23 @@ static void printRun(const Run *r, const Stats *st) {
                r->facts[w] > 0 ? " (a refactorisation)"
                                : " (no refactorisation: the machine, not the solver)");
     }
+    /* what a refactorisation costs: the median of the steps with one and without */
+    double *wf = malloc(sizeof(double) * n), *wn = malloc(sizeof(double) * n);
+    int nf = 0, nn = 0;
+    for (int k = 0; wf && wn && k < r->done; k++) {
+        if (r->facts[k] > 0)
+            wf[nf++] = r->wall[k];
+        else
+            wn[nn++] = r->wall[k];
+    }
+    if (wf && wn && nf > 0 && nn > 0) {
+        qsort(wf, nf, sizeof(double), cliCompareDouble);
+        qsort(wn, nn, sizeof(double), cliCompareDouble);
+        printf("  %-9s median step     with a factorisation %.3f ms (%d steps), without %.3f ms\n",
+               r->name, 1e3 * wf[nf / 2], nf, 1e3 * wn[nn / 2]);
+    }
+    free(wf);
+    free(wn);
     printf("  %-9s Newton         %.2f corrections per step (max %d), %ld factorisations "
            "(%.3f per step)\n",
            r->name, (double)it / n, maxIt, fa, (double)fa / n);
