@@ -79,7 +79,19 @@
  * thread (the force pass is a quarter of the step, the triangular solves do not split),
  * 99.9th percentile 32-40 ms vs 5 ms (the second thread is descheduled).  A linearly
  * implicit step (one correction per step, tolCorrection 1e-2): 4.6e-3 m from the tight
- * reference.  Figures of the rest: the session note of issue 9 (bench_catenary). */
+ * reference.
+ * Measured, EN 50318, 8640 steps, against the tight reference (bench_catenary
+ * --tol-displacement 0), largest |dz| of the contact wire under the load / at any support:
+ *     tolCorrection 1e-5, no renewal on switches   2.00 corr./step  0.000 fact./step  2.47 / 1.44
+ * um tolCorrection 1e-5 (default)                 2.00             0.064             1.35 / 0.95 um
+ *     tolCorrection 3e-6                           2.25             0.114             0.71 / 0.62
+ * um tolCorrection 1e-2 (one correction), no ren. 1.02             0.000             4571 / 4375 um
+ * Time per step (default run, this 2-core machine shared with other jobs, both schemes in one
+ * run): reference median 1.50 ms (real-time factor 0.54), fast 0.63 ms (1.24), speed-up 2.40
+ * (median) and 2.32 (mean).  Where the fast step goes (perf): triangular solves ~30 %, the
+ * batched element pass ~15 % (the Rayleigh product about half of it: a cheaper product could
+ * save at most ~7 %, and the cheaper forms change the model), the per-step vector loops ~12 %,
+ * the gather of the pass ~8 %; a refactorisation step costs 2.4 ms (median) instead of 0.62. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
