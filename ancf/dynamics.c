@@ -79,7 +79,12 @@
  * thread (the force pass is a quarter of the step, the triangular solves do not split),
  * 99.9th percentile 32-40 ms vs 5 ms (the second thread is descheduled).  A linearly
  * implicit step (one correction per step, tolCorrection 1e-2): 4.6e-3 m from the tight
- * reference.
+ * reference.  A low-rank (Woodbury) correction of the kept factor for the switched droppers
+ * instead of a refactorisation (2 solves per switched dropper, the factor from t = 0 kept
+ * all run: 0.007 factorisations per step): the same speed within 3 % (mean speed-up 2.31 vs
+ * 2.26, median 2.15 vs 2.25 in alternating runs), and 2.30e-6 m under the load at the end of
+ * the line unless a contraction test (ratio of corrections below 0.01) was added, then
+ * 1.58e-6 m: no gain, more code; removed.
  * Measured, EN 50318, 8640 steps, against the tight reference (bench_catenary
  * --tol-displacement 0), largest |dz| of the contact wire under the load / at any support:
  *     tolCorrection 1e-5, no renewal on switches   2.00 corr./step  0.000 fact./step  2.47 / 1.44

@@ -42,6 +42,7 @@ typedef struct Trace {
     int nq;
     uint64_t hash;
     long facts, iters;
+    int slackSteps; /* steps that ended with a slack dropper */
 } Trace;
 
 /* One run from scratch with dd (the scheme and tolerances); 0 on failure. */
@@ -83,6 +84,13 @@ static int run(const ancfDynamicsDef *dd, double force, Trace *tr) {
         h = fnv1a(h, &rep.iterations, sizeof rep.iterations);
         h = fnv1a(h, &rep.factorizations, sizeof rep.factorizations);
         h = fnv1a(h, &rep.residual, sizeof rep.residual);
+        int slack = 0;
+        for (int i = 0; i < ancfMeshSpringCount(m); i++) {
+            double len, f;
+            ancfSpringState(m, i, &len, &f);
+            slack = slack || f == 0.0;
+        }
+        tr->slackSteps += slack;
         double r[2];
         ancfWireEval(m, load.p, r, NULL, NULL, NULL, 0);
         tr->z[k][0] = r[1];
@@ -134,8 +142,12 @@ static void test_fast_vs_tight_reference(void) {
             dNode = fmax(dNode, fabs(fast.q[i] - ref.q[i]));
             dNode = fmax(dNode, fabs(fast.q[i + 1] - ref.q[i + 1]));
         }
-        printf("  %d steps: reference %.2f corrections/step, %ld factorisations; fast %.2f, %ld\n",
-               STEPS, (double)ref.iters / STEPS, ref.facts, (double)fast.iters / STEPS, fast.facts);
+        printf("  %d steps: reference %.2f corrections/step, %ld factorisations; fast %.2f, %ld; "
+               "steps with a slack dropper %d\n",
+               STEPS, (double)ref.iters / STEPS, ref.facts, (double)fast.iters / STEPS, fast.facts,
+               fast.slackSteps);
+        /* droppers switch in this run: the fast scheme's low-rank correction is exercised */
+        RT_CHECK(fast.slackSteps > 0);
         printf("  largest |fast - reference|: under the load %.3e m, at the supports %.3e m, "
                "any node (x, z) at the end %.3e m (tolerance 2e-6 m)\n",
                dLoad, dSup, dNode);
