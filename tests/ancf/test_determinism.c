@@ -5,7 +5,8 @@
  * from scratch in one process (a new catenary and a new dynamics object each time).  Every
  * byte of the final q and v and every field of every step report are hashed with FNV-1a
  * (64 bit); the two hashes must be equal.  The check can fail: the same run under 121 N
- * must give another hash, else the hash would not cover the state it claims to. */
+ * must give another hash, else the hash would not cover the state it claims to.  Both
+ * schemes of ancfDynamicsDef.scheme, each on its own. */
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -27,7 +28,7 @@ static uint64_t fnv1a(uint64_t h, const void *data, size_t n) {
 }
 
 /* One run from scratch; returns the hash (0 and a failed check when the run fails). */
-static uint64_t runHash(double force, long *steps) {
+static uint64_t runHash(ancfScheme scheme, double force, long *steps) {
     char err[ANCF_ERR_MAX] = "";
     ancfCatenaryDef def = ancfDefaultCatenaryDef();
     def.spanCount = 3;
@@ -41,6 +42,7 @@ static uint64_t runHash(double force, long *steps) {
     ancfMesh *m = ancfCatenaryMesh(cat);
     int cw = ancfCatenaryContactWire(cat);
     ancfDynamicsDef dd = ancfDefaultDynamicsDef();
+    dd.scheme = scheme;
     ancfDynamics *d = NULL;
     s = ancfDynamicsCreate(m, &dd, &d, err, sizeof err);
     RT_CHECK(s == ANCF_OK);
@@ -79,11 +81,11 @@ static uint64_t runHash(double force, long *steps) {
     return s == ANCF_OK ? h : 0;
 }
 
-static void test_rerun_bit_identical(void) {
+static void rerun(ancfScheme scheme) {
     long n1 = 0, n2 = 0, n3 = 0;
-    uint64_t h1 = runHash(120.0, &n1);
-    uint64_t h2 = runHash(120.0, &n2);
-    uint64_t h3 = runHash(121.0, &n3);
+    uint64_t h1 = runHash(scheme, 120.0, &n1);
+    uint64_t h2 = runHash(scheme, 120.0, &n2);
+    uint64_t h3 = runHash(scheme, 121.0, &n3);
     printf("  120 N: %ld steps, hash %016llx and %016llx; 121 N: hash %016llx\n", n1,
            (unsigned long long)h1, (unsigned long long)h2, (unsigned long long)h3);
     RT_CHECK(n1 == 400 && n2 == 400 && n3 == 400);
@@ -91,7 +93,13 @@ static void test_rerun_bit_identical(void) {
     RT_CHECK(h3 != h1);
 }
 
+static void test_rerun_bit_identical(void) { rerun(ANCF_SCHEME_NEWTON); }
+
+/* the fast scheme (ANCF_SCHEME_MODIFIED_NEWTON) likewise */
+static void test_rerun_bit_identical_fast(void) { rerun(ANCF_SCHEME_MODIFIED_NEWTON); }
+
 int main(int argc, char **argv) {
     RT_RUN(test_rerun_bit_identical);
+    RT_RUN(test_rerun_bit_identical_fast);
     return rtFinish();
 }
