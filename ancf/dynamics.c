@@ -84,7 +84,10 @@
  * all run: 0.007 factorisations per step): the same speed within 3 % (mean speed-up 2.31 vs
  * 2.26, median 2.15 vs 2.25 in alternating runs), and 2.30e-6 m under the load at the end of
  * the line unless a contraction test (ratio of corrections below 0.01) was added, then
- * 1.58e-6 m: no gain, more code; removed.
+ * 1.58e-6 m: no gain, more code; removed.  A forward sweep by rows (a gather with four
+ * partial sums, L copied by rows at each factorisation): 125 us per solve instead of 130 us
+ * (9753 unknowns, 103 000 entries in L: ~2 cycles per entry, bound by the loads, not by the
+ * dependency chain); removed.
  * Measured, EN 50318, 8640 steps, against the tight reference (bench_catenary
  * --tol-displacement 0), largest |dz| of the contact wire under the load / at any support:
  *     tolCorrection 1e-5, no renewal on switches   2.00 corr./step  0.000 fact./step  2.47 / 1.44
