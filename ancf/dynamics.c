@@ -87,7 +87,8 @@
  * 1.58e-6 m: no gain, more code; removed.  A forward sweep by rows (a gather with four
  * partial sums, L copied by rows at each factorisation): 125 us per solve instead of 130 us
  * (9753 unknowns, 103 000 entries in L: ~2 cycles per entry, bound by the loads, not by the
- * dependency chain); removed.
+ * dependency chain); removed.  Sweeps over the contiguous runs of L's columns (1.9 runs of 5
+ * entries per column) without index loads: 190 us, slower; not kept.
  * Measured, EN 50318, 8640 steps, against the tight reference (bench_catenary
  * --tol-displacement 0), largest |dz| of the contact wire under the load / at any support:
  *     tolCorrection 1e-5, no renewal on switches   2.00 corr./step  0.000 fact./step  2.47 / 1.44
