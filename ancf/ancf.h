@@ -317,12 +317,27 @@ ancfStatus ancfModalAnalysis(ancfMesh *m, int count, double *freqs, double *mode
 /* ---------------------------------------------------------------------------------------
  * Dynamics: generalised-alpha (Chung & Hulbert 1993) with Newton iterations on the sparse
  * symmetric effective matrix (CHOLMOD).  rhoInf = 1 is the undamped trapezoidal rule;
- * lower values damp the high frequencies.  Method and convergence tests: dynamics.c. */
+ * lower values damp the high frequencies.  Two schemes solve these equations
+ * (ancfDynamicsDef.scheme): the reference Newton, and a fast modified Newton that needs no
+ * force at the accepted state (about 2.2x faster per step on EN 50318, within 1.4e-6 m of
+ * the tight reference).  Method, convergence tests and figures: dynamics.c. */
 typedef enum ancfRefactor {
     ANCF_REFACTOR_EVERY_ITERATION = 0, /* full Newton */
     ANCF_REFACTOR_EVERY_STEP = 1,      /* modified Newton within the step */
     ANCF_REFACTOR_WHEN_SLOW = 2        /* keep the factor across steps; renew when Newton slows */
 } ancfRefactor;
+
+/* The step's scheme.  Both solve the same generalised-alpha equations; they differ in how
+ * a step is accepted and what it evaluates (dynamics.c). */
+typedef enum ancfScheme {
+    /* the reference: Newton until the residual tests hold; the force at the accepted state
+     * is evaluated (it feeds the next step's alpha_f blend and the residual test) */
+    ANCF_SCHEME_NEWTON = 0,
+    /* the fast scheme: modified Newton accepted when a correction is below tolCorrection,
+     * without a force evaluation at the accepted state (the next step's alpha_f term takes
+     * the force the balance implies); element forces in vectorised batches */
+    ANCF_SCHEME_MODIFIED_NEWTON = 1
+} ancfScheme;
 
 typedef struct ancfDynamicsDef {
     double h;              /* time step [s], (0, 1]; 1e-3 [choice] (0.1-1 ms in the literature) */
@@ -343,7 +358,13 @@ typedef struct ancfDynamicsDef {
      * (dynamics.c) [choice]. */
     double tolDisplacement; /* [m], [0, inf); 2e-6 */
     double tolLoadFraction; /* [-], (0, 1]; 1e-3 */
-    int cookie;             /* set by ancfDefaultDynamicsDef; do not change */
+    ancfScheme scheme;      /* ANCF_SCHEME_NEWTON (the reference) [choice] */
+    /* ANCF_SCHEME_MODIFIED_NEWTON only: a step is accepted after the first correction
+     * |dq|_inf below tolCorrection [m], (0, inf); 1e-5 [choice] from the accuracy study of
+     * dynamics.c: over the 8640-step EN 50318 run the contact wire under the load and at
+     * the supports stays within 1.4e-6 m of the tight reference (target 2e-6 m) */
+    double tolCorrection;
+    int cookie; /* set by ancfDefaultDynamicsDef; do not change */
 } ancfDynamicsDef;
 
 ancfDynamicsDef ancfDefaultDynamicsDef(void);

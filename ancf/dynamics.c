@@ -54,7 +54,53 @@
  * scaled test: the accepted state is not balanced to the asked tolerance.  Measured on the
  * 60 m span of test_warnings.c under 100 N: with the scaled test off (tolDisplacement = 0)
  * and the factor kept across steps (WHEN_SLOW), 2 of 20 steps end that way (the stale factor
- * cannot take the residual down to the roundoff floor); with the defaults, none. */
+ * cannot take the residual down to the roundoff floor); with the defaults, none.
+ *
+ * The fast scheme (ANCF_SCHEME_MODIFIED_NEWTON; issue 9).  The same equations, solved with
+ * less work per step:
+ * - No force evaluation at the accepted state.  The next step needs f(q0, v0) only in the
+ *   alpha_f blend; it takes the force the balance implies instead,
+ *       (1-af) f1 = (1-am) M a1 - b0 - P,   b0 = af f0 - am M a0,
+ *   stored as z = -(b0 + P)/(1-af) so that f0 = (1-am)/(1-af) M a0 + z, and M a0 comes free
+ *   with the next step's first force pass (the predictor a1 = a0).  Its error is the
+ *   residual left at acceptance, carried with the factor -af/(1-af) = -rhoInf per step (it
+ *   does not grow).  A step accepted on the residual tests (evaluated each iteration as in
+ *   the reference) keeps its exact force instead.
+ * - Accepted right after a correction below tolCorrection (a modified-Newton step with the
+ *   factor kept across steps, WHEN_SLOW).  The factor is also renewed when a spring changed
+ *   between slack and taut since it was made: near the load the droppers go slack, and a
+ *   factor that still holds a slack dropper's 1e5 N/m made the second and third corrections
+ *   of a step nearly equal (2.5e-6 then 2.2e-6 m, a contraction of ~0.7 instead of ~1e-2).
+ * - Force pass: elements eight at a time in vectorised loops (element_batch.c), per-element
+ *   outputs summed per node in a fixed order (ancf_force_split); M a1 in the same pass.
+ * Tried and removed: two threads (OpenMP) for the element phase of the force pass, with
+ * per-element outputs so that 1 and 2 threads gave the same bits (tested).  On this 2-core
+ * machine shared with other jobs, 2000 steps: median 0.63-0.66 ms vs 0.68-0.69 ms with one
+ * thread (the force pass is a quarter of the step, the triangular solves do not split),
+ * 99.9th percentile 32-40 ms vs 5 ms (the second thread is descheduled).  A linearly
+ * implicit step (one correction per step, tolCorrection 1e-2): 4.6e-3 m from the tight
+ * reference.  A low-rank (Woodbury) correction of the kept factor for the switched droppers
+ * instead of a refactorisation (2 solves per switched dropper, the factor from t = 0 kept
+ * all run: 0.007 factorisations per step): the same speed within 3 % (mean speed-up 2.31 vs
+ * 2.26, median 2.15 vs 2.25 in alternating runs), and 2.30e-6 m under the load at the end of
+ * the line unless a contraction test (ratio of corrections below 0.01) was added, then
+ * 1.58e-6 m: no gain, more code; removed.  A forward sweep by rows (a gather with four
+ * partial sums, L copied by rows at each factorisation): 125 us per solve instead of 130 us
+ * (9753 unknowns, 103 000 entries in L: ~2 cycles per entry, bound by the loads, not by the
+ * dependency chain); removed.  Sweeps over the contiguous runs of L's columns (1.9 runs of 5
+ * entries per column) without index loads: 190 us, slower; not kept.
+ * Measured, EN 50318, 8640 steps, against the tight reference (bench_catenary
+ * --tol-displacement 0), largest |dz| of the contact wire under the load / at any support:
+ *     tolCorrection 1e-5, no renewal on switches   2.00 corr./step  0.000 fact./step  2.47 / 1.44
+ * um tolCorrection 1e-5 (default)                 2.00             0.064             1.35 / 0.95 um
+ *     tolCorrection 3e-6                           2.25             0.114             0.71 / 0.62
+ * um tolCorrection 1e-2 (one correction), no ren. 1.02             0.000             4571 / 4375 um
+ * Time per step (default run, this 2-core machine shared with other jobs, both schemes in one
+ * run): reference median 1.50 ms (real-time factor 0.54), fast 0.63 ms (1.24), speed-up 2.40
+ * (median) and 2.32 (mean).  Where the fast step goes (perf): triangular solves ~30 %, the
+ * batched element pass ~15 % (the Rayleigh product about half of it: a cheaper product could
+ * save at most ~7 %, and the cheaper forms change the model), the per-step vector loops ~12 %,
+ * the gather of the pass ~8 %; a refactorisation step costs 2.4 ms (median) instead of 0.62. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -79,6 +125,11 @@ struct ancfDynamics {
     double wScaleG; /* ... for this gravity [m/s^2] (recomputed when the mesh's changes) */
     long steps, iterations, factorizations;
     long warnings[ANCF_WARN_COUNT]; /* accepted steps that raised each warning */
+    /* ANCF_SCHEME_MODIFIED_NEWTON */
+    ancfSplitWork split;
+    double *ma, *b0, *z; /* M a1, the step's constant af f0 - am M a0, implied-force offset */
+    int exactF0;         /* 1: f0 holds f(q0, v0); 0: f0 = (1-am)/(1-af) M a0 + z */
+    unsigned char *tautAtFactor; /* per spring: taut when the factor was made */
 };
 
 ancfDynamicsDef ancfDefaultDynamicsDef(void) {
@@ -95,6 +146,8 @@ ancfDynamicsDef ancfDefaultDynamicsDef(void) {
      * load and at the supports agrees with the tight test to 1e-6 m over the 600 m run */
     d.tolDisplacement = 2e-6;
     d.tolLoadFraction = 1e-3;
+    d.scheme = ANCF_SCHEME_NEWTON;
+    d.tolCorrection = 1e-5;
     d.cookie = ANCF_DEF_COOKIE;
     return d;
 }
@@ -116,6 +169,11 @@ void ancfDynamicsDestroy(ancfDynamics *d) {
     free(d->r);
     free(d->tmp);
     free(d->Ax);
+    free(d->ma);
+    free(d->b0);
+    free(d->z);
+    free(d->tautAtFactor);
+    ancf_split_free(&d->split);
     free(d);
 }
 
@@ -148,6 +206,7 @@ static ancfStatus restart(ancfDynamics *d, char *err, size_t errSize) {
     for (int i = 0; i < n; i++)
         d->a0[m->coordOf[i]] = d->tmp[i];
     d->haveFactor = 0; /* L now holds M's factor */
+    d->exactF0 = 1;
     return ANCF_OK;
 }
 
@@ -189,7 +248,11 @@ static ancfStatus checkDef(const ancfDynamicsDef *df, char *err, size_t errSize)
         (st = ancf_check_range(fn, "ancfDynamicsDef.tolDisplacement", df->tolDisplacement, 0, 0,
                                inf, 1, err, errSize)) != ANCF_OK ||
         (st = ancf_check_range(fn, "ancfDynamicsDef.tolLoadFraction", df->tolLoadFraction, 0, 1, 1,
-                               0, err, errSize)) != ANCF_OK)
+                               0, err, errSize)) != ANCF_OK ||
+        (st = ancf_check_int(fn, "ancfDynamicsDef.scheme", (long)df->scheme, ANCF_SCHEME_NEWTON,
+                             ANCF_SCHEME_MODIFIED_NEWTON, err, errSize)) != ANCF_OK ||
+        (st = ancf_check_range(fn, "ancfDynamicsDef.tolCorrection", df->tolCorrection, 0, 1, inf, 1,
+                               err, errSize)) != ANCF_OK)
         return st;
     return ANCF_OK;
 }
@@ -230,6 +293,14 @@ ancfStatus ancfDynamicsCreate(ancfMesh *m, const ancfDynamicsDef *def, ancfDynam
     d->Ax = calloc(nnz, sizeof(double));
     d->L = cholmod_copy_factor(m->L, &m->cc);
     int ok = d->r && d->tmp && d->Ax && d->L;
+    if (df.scheme == ANCF_SCHEME_MODIFIED_NEWTON) {
+        d->ma = calloc(nc, sizeof(double));
+        d->b0 = calloc(nc, sizeof(double));
+        d->z = calloc(nc, sizeof(double));
+        d->tautAtFactor = calloc(m->nSprings > 0 ? (size_t)m->nSprings : 1, 1);
+        ok = ok && d->tautAtFactor && d->ma && d->b0 && d->z &&
+             ancf_split_init(m, &d->split) == ANCF_OK;
+    }
     for (size_t k = 0; k < sizeof full / sizeof full[0]; k++)
         ok = ok && *full[k];
     if (!ok) {
@@ -283,6 +354,112 @@ static double residual(ancfDynamics *d, int *bad, int *where) {
     }
     *where = ancf_argmax_abs(d->r, n);
     return fabs(d->r[*where]);
+}
+
+/* The fast scheme's iterations (ANCF_SCHEME_MODIFIED_NEWTON, see the top of the file): on
+ * success *exact says whether f1 holds the force of the accepted state (accepted on the
+ * residual) or not (accepted on the correction: the caller keeps the implied force). */
+static ancfStatus iterateFast(ancfDynamics *d, double t1, double tolScaled, double cM, double cK,
+                              double cC, ancfStepReport *rp, int *exact, char *err,
+                              size_t errSize) {
+    ancfMesh *m = d->m;
+    const ancfDynamicsDef *df = &d->def;
+    size_t nc = 4 * (size_t)m->nNodes;
+    int n = m->nFree;
+    double h = df->h, am = d->am, af = d->af, cf = (1.0 - am) / (1.0 - af);
+    double res = INFINITY, prev = INFINITY, step = INFINITY;
+    int sinceFactor = 0;
+    const int *restrict co = m->coordOf;
+    double *restrict q1 = d->q1, *restrict a1 = d->a1, *restrict v1 = d->v1, *restrict r = d->r;
+    double *restrict ma = d->ma, *restrict b0 = d->b0, *restrict f1 = d->f1;
+    const double *restrict P = d->P, *restrict z = d->z, *restrict f0 = d->f0;
+    *exact = 0;
+    for (int it = 0;; it++) {
+        prev = res;
+        int bad = ancf_force_split(m, &d->split, q1, v1, a1, f1, ma);
+        if (it == 0) /* a1 = a0 here (predictor): ma is M a0 */
+            for (size_t c = 0; c < nc; c++) {
+                double f0c = d->exactF0 ? f0[c] : cf * ma[c] + z[c];
+                b0[c] = af * f0c - am * ma[c];
+            }
+        for (int i = 0; i < n; i++) {
+            int c = co[i];
+            r[i] = (1.0 - am) * ma[c] - ((1.0 - af) * f1[c] + b0[c] + P[c]);
+        }
+        int where = ancf_argmax_abs(r, n);
+        res = fabs(r[where]);
+        rp->residual = res;
+        if (bad >= 0 || !isfinite(res)) {
+            char w[128];
+            ancf_coord_name(m, m->coordOf[where], w, sizeof w);
+            ancf_set_error(err, errSize,
+                           "ancfDynamicsStep: t = %.6f s: non-finite force or state (element %d, "
+                           "%s) at iteration %d",
+                           t1, bad, w, it);
+            return ANCF_ENAN;
+        }
+        if (m->log) {
+            char line[128];
+            snprintf(line, sizeof line,
+                     "dynamics: t = %.6f s iteration %d: residual %.3e N, step %.3e m", t1, it, res,
+                     step);
+            m->log(m->logUser, line);
+        }
+        if (res < d->tolRes || (step < df->tolDisplacement && res < tolScaled)) {
+            *exact = 1;
+            return ANCF_OK;
+        }
+        if (it >= df->maxIterations) {
+            char w[128];
+            ancf_coord_name(m, m->coordOf[where], w, sizeof w);
+            ancf_set_error(err, errSize,
+                           "ancfDynamicsStep: t = %.6f s: modified Newton did not converge in %d "
+                           "iterations: residual %.3g N at %s, last step %.3g m",
+                           t1, df->maxIterations, res, w, step);
+            return ANCF_ENOCONV;
+        }
+        /* WHEN_SLOW also renews the factor when a spring (a dropper) went slack or taut since
+         * it was made: the stale factor keeps (or lacks) the dropper's 1e5 N/m, and the
+         * corrections then contract by only ~0.7 near the load (dynamics.c, top) */
+        int switched = 0;
+        for (int i = 0; i < m->nSprings && !switched; i++)
+            switched = d->split.taut[i] != d->tautAtFactor[i];
+        int refactor = !d->haveFactor || df->refactor == ANCF_REFACTOR_EVERY_ITERATION ||
+                       (df->refactor == ANCF_REFACTOR_EVERY_STEP && it == 0) ||
+                       (df->refactor == ANCF_REFACTOR_WHEN_SLOW &&
+                        (switched || sinceFactor >= df->slowIterations || (it > 1 && res > prev)));
+        if (refactor) {
+            memcpy(d->tautAtFactor, d->split.taut, (size_t)m->nSprings);
+            ancf_assemble(m, q1, v1, cM, cK, cC, d->Ax);
+            ancfStatus st = ancf_factor(m, d->L, d->Ax, "ancfDynamicsStep", err, errSize);
+            if (st != ANCF_OK) {
+                char pre[48];
+                snprintf(pre, sizeof pre, "t = %.6f s: ", t1);
+                ancf_prefix_error(err, errSize, pre);
+                d->haveFactor = 0;
+                return st;
+            }
+            d->haveFactor = 1;
+            sinceFactor = 0;
+            rp->factorizations++;
+        }
+        ancfStatus st = ancf_solve(m, d->L, r, d->tmp, err, errSize);
+        if (st != ANCF_OK) return st;
+        double s = 0.0, ca = 1.0 / (d->beta * h * h), cv = d->gamma / (d->beta * h);
+        const double *restrict dx = d->tmp;
+        for (int i = 0; i < n; i++) {
+            int c = co[i];
+            double dq = -dx[i];
+            q1[c] += dq;
+            a1[c] += ca * dq;
+            v1[c] += cv * dq;
+            if (!(fabs(dq) <= s)) s = fabs(dq);
+        }
+        step = s;
+        sinceFactor++;
+        rp->iterations++;
+        if (step < df->tolCorrection) return ANCF_OK; /* accepted without a force evaluation */
+    }
 }
 
 ancfStatus ancfDynamicsStep(ancfDynamics *d, const ancfPointLoad *loads, int loadCount,
@@ -343,88 +520,94 @@ ancfStatus ancfDynamicsStep(ancfDynamics *d, const ancfPointLoad *loads, int loa
     double cM = (1.0 - d->am) / (d->beta * h * h), cK = 1.0 - d->af;
     double cC = (1.0 - d->af) * d->gamma / (d->beta * h);
     double res = INFINITY, prev = INFINITY, step = INFINITY;
-    int sinceFactor = 0;
+    int sinceFactor = 0, exact = 1;
     ancfStatus st = ANCF_OK;
-    for (int it = 0;; it++) {
-        int bad, where;
-        prev = res;
-        res = residual(d, &bad, &where);
-        if (bad >= 0 || !isfinite(res)) {
-            char w[128];
-            ancf_coord_name(m, m->coordOf[where], w, sizeof w);
-            ancf_set_error(err, errSize,
-                           "ancfDynamicsStep: t = %.6f s: non-finite force or state (element %d, "
-                           "%s) at iteration %d",
-                           t1, bad, w, it);
-            st = ANCF_ENAN;
-            break;
-        }
-        if (m->log) {
-            char line[128];
-            snprintf(line, sizeof line,
-                     "dynamics: t = %.6f s iteration %d: residual %.3e N, step %.3e m", t1, it, res,
-                     step);
-            m->log(m->logUser, line);
-        }
-        int byResidual = res < d->tolRes, byScaled = step < df->tolDisplacement && res < tolScaled;
-        if (byResidual || byScaled || step < df->tolStep) {
-            if (!byResidual && !byScaled) rp.warnings |= 1u << ANCF_WARN_NEWTON_STAGNATED;
-            break;
-        }
-        if (it >= df->maxIterations) {
-            char w[128];
-            ancf_coord_name(m, m->coordOf[where], w, sizeof w);
-            ancf_set_error(err, errSize,
-                           "ancfDynamicsStep: t = %.6f s: Newton did not converge in %d "
-                           "iterations: residual %.3g N at %s, last step %.3g m",
-                           t1, df->maxIterations, res, w, step);
-            st = ANCF_ENOCONV;
-            break;
-        }
-        /* WHEN_SLOW renews the factor when the step needed slowIterations corrections, or
-         * when a correction made the residual grow, counted from the second one on: the
-         * first correction with a reused factor meets the load that moved on since the
-         * factor was made, and its max-norm residual often rises locally (13 % of the
-         * EN 50318 steps) while the next correction still contracts by ~1e-3; renewing
-         * there cost 0.13 factorisations/step and bought no iteration */
-        int refactor = !d->haveFactor || df->refactor == ANCF_REFACTOR_EVERY_ITERATION ||
-                       (df->refactor == ANCF_REFACTOR_EVERY_STEP && it == 0) ||
-                       (df->refactor == ANCF_REFACTOR_WHEN_SLOW &&
-                        (sinceFactor >= df->slowIterations || (it > 1 && res > prev)));
-        if (refactor) {
-            ancf_assemble(m, d->q1, d->v1, cM, cK, cC, d->Ax);
-            st = ancf_factor(m, d->L, d->Ax, "ancfDynamicsStep", err, errSize);
-            if (st != ANCF_OK) {
-                char pre[48];
-                snprintf(pre, sizeof pre, "t = %.6f s: ", t1);
-                ancf_prefix_error(err, errSize, pre);
-                d->haveFactor = 0;
+    if (df->scheme == ANCF_SCHEME_MODIFIED_NEWTON) {
+        st = iterateFast(d, t1, tolScaled, cM, cK, cC, &rp, &exact, err, errSize);
+        res = rp.residual;
+    } else
+        for (int it = 0;; it++) {
+            int bad, where;
+            prev = res;
+            res = residual(d, &bad, &where);
+            if (bad >= 0 || !isfinite(res)) {
+                char w[128];
+                ancf_coord_name(m, m->coordOf[where], w, sizeof w);
+                ancf_set_error(
+                    err, errSize,
+                    "ancfDynamicsStep: t = %.6f s: non-finite force or state (element %d, "
+                    "%s) at iteration %d",
+                    t1, bad, w, it);
+                st = ANCF_ENAN;
                 break;
             }
-            d->haveFactor = 1;
-            sinceFactor = 0;
-            rp.factorizations++;
+            if (m->log) {
+                char line[128];
+                snprintf(line, sizeof line,
+                         "dynamics: t = %.6f s iteration %d: residual %.3e N, step %.3e m", t1, it,
+                         res, step);
+                m->log(m->logUser, line);
+            }
+            int byResidual = res < d->tolRes,
+                byScaled = step < df->tolDisplacement && res < tolScaled;
+            if (byResidual || byScaled || step < df->tolStep) {
+                if (!byResidual && !byScaled) rp.warnings |= 1u << ANCF_WARN_NEWTON_STAGNATED;
+                break;
+            }
+            if (it >= df->maxIterations) {
+                char w[128];
+                ancf_coord_name(m, m->coordOf[where], w, sizeof w);
+                ancf_set_error(err, errSize,
+                               "ancfDynamicsStep: t = %.6f s: Newton did not converge in %d "
+                               "iterations: residual %.3g N at %s, last step %.3g m",
+                               t1, df->maxIterations, res, w, step);
+                st = ANCF_ENOCONV;
+                break;
+            }
+            /* WHEN_SLOW renews the factor when the step needed slowIterations corrections, or
+             * when a correction made the residual grow, counted from the second one on: the
+             * first correction with a reused factor meets the load that moved on since the
+             * factor was made, and its max-norm residual often rises locally (13 % of the
+             * EN 50318 steps) while the next correction still contracts by ~1e-3; renewing
+             * there cost 0.13 factorisations/step and bought no iteration */
+            int refactor = !d->haveFactor || df->refactor == ANCF_REFACTOR_EVERY_ITERATION ||
+                           (df->refactor == ANCF_REFACTOR_EVERY_STEP && it == 0) ||
+                           (df->refactor == ANCF_REFACTOR_WHEN_SLOW &&
+                            (sinceFactor >= df->slowIterations || (it > 1 && res > prev)));
+            if (refactor) {
+                ancf_assemble(m, d->q1, d->v1, cM, cK, cC, d->Ax);
+                st = ancf_factor(m, d->L, d->Ax, "ancfDynamicsStep", err, errSize);
+                if (st != ANCF_OK) {
+                    char pre[48];
+                    snprintf(pre, sizeof pre, "t = %.6f s: ", t1);
+                    ancf_prefix_error(err, errSize, pre);
+                    d->haveFactor = 0;
+                    break;
+                }
+                d->haveFactor = 1;
+                sinceFactor = 0;
+                rp.factorizations++;
+            }
+            st = ancf_solve(m, d->L, d->r, d->tmp, err, errSize);
+            if (st != ANCF_OK) break;
+            /* J dq = -r; a and v follow q through the Newmark relations (local pointers and
+             * factors: through d-> the compiler must reload them after every store) */
+            double s = 0.0, ca = 1.0 / (d->beta * h * h), cv = d->gamma / (d->beta * h);
+            const int *restrict co = m->coordOf;
+            const double *restrict dx = d->tmp;
+            double *restrict q1 = d->q1, *restrict a1 = d->a1, *restrict v1 = d->v1;
+            for (int i = 0; i < n; i++) {
+                int c = co[i];
+                double dq = -dx[i];
+                q1[c] += dq;
+                a1[c] += ca * dq;
+                v1[c] += cv * dq;
+                if (!(fabs(dq) <= s)) s = fabs(dq);
+            }
+            step = s;
+            sinceFactor++;
+            rp.iterations++;
         }
-        st = ancf_solve(m, d->L, d->r, d->tmp, err, errSize);
-        if (st != ANCF_OK) break;
-        /* J dq = -r; a and v follow q through the Newmark relations (local pointers and
-         * factors: through d-> the compiler must reload them after every store) */
-        double s = 0.0, ca = 1.0 / (d->beta * h * h), cv = d->gamma / (d->beta * h);
-        const int *restrict co = m->coordOf;
-        const double *restrict dx = d->tmp;
-        double *restrict q1 = d->q1, *restrict a1 = d->a1, *restrict v1 = d->v1;
-        for (int i = 0; i < n; i++) {
-            int c = co[i];
-            double dq = -dx[i];
-            q1[c] += dq;
-            a1[c] += ca * dq;
-            v1[c] += cv * dq;
-            if (!(fabs(dq) <= s)) s = fabs(dq);
-        }
-        step = s;
-        sinceFactor++;
-        rp.iterations++;
-    }
     rp.residual = res;
     if (st == ANCF_OK && rp.iterations > df->slowIterations)
         rp.warnings |= 1u << ANCF_WARN_NEWTON_SLOW;
@@ -444,9 +627,15 @@ ancfStatus ancfDynamicsStep(ancfDynamics *d, const ancfPointLoad *loads, int loa
     sw = d->a0;
     d->a0 = d->a1;
     d->a1 = sw;
-    sw = d->f0;
-    d->f0 = d->f1;
-    d->f1 = sw;
+    if (exact) {
+        sw = d->f0;
+        d->f0 = d->f1;
+        d->f1 = sw;
+    } else { /* the fast scheme's implied force: (1-af) f1 = (1-am) M a1 - b0 - P */
+        for (size_t i = 0; i < nc; i++)
+            d->z[i] = -(d->b0[i] + d->P[i]) / (1.0 - d->af);
+    }
+    d->exactF0 = exact;
     memcpy(m->q, d->q0, nc * sizeof(double));
     memcpy(m->v, d->v0, nc * sizeof(double));
     d->t = t1;
