@@ -81,7 +81,7 @@ static uint64_t runHash(ancfScheme scheme, double force, long *steps) {
     return s == ANCF_OK ? h : 0;
 }
 
-static void rerun(ancfScheme scheme) {
+static void rerun(ancfScheme scheme, uint64_t golden) {
     long n1 = 0, n2 = 0, n3 = 0;
     uint64_t h1 = runHash(scheme, 120.0, &n1);
     uint64_t h2 = runHash(scheme, 120.0, &n2);
@@ -97,14 +97,20 @@ static void rerun(ancfScheme scheme) {
      * change that moves it changes the results: say so in its commit.  Elsewhere libm's sqrt
      * is still exact, but CHOLMOD's BLAS and the compiler's code may round differently, so only
      * the two-run check holds there. */
-    RT_CHECK(h1 == UINT64_C(0x1782f2020aacf15e));
+    RT_CHECK(h1 == golden);
+#else
+    (void)golden;
 #endif
 }
 
-static void test_rerun_bit_identical(void) { rerun(ANCF_SCHEME_NEWTON); }
+static void test_rerun_bit_identical(void) {
+    rerun(ANCF_SCHEME_NEWTON, UINT64_C(0x1782f2020aacf15e));
+}
 
 /* the fast scheme (ANCF_SCHEME_MODIFIED_NEWTON) likewise */
-static void test_rerun_bit_identical_fast(void) { rerun(ANCF_SCHEME_MODIFIED_NEWTON); }
+static void test_rerun_bit_identical_fast(void) {
+    rerun(ANCF_SCHEME_MODIFIED_NEWTON, UINT64_C(0x4b749b5a983291db));
+}
 
 int main(int argc, char **argv) {
     RT_RUN(test_rerun_bit_identical);
