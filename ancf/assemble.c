@@ -97,12 +97,12 @@ int ancf_force(const ancfMesh *m, const double *q, const double *v, double loadS
         double F[8], Kv[8], Mv[8], Mx[8];
         int damp = damping && (el->alpha > 0.0 || el->beta > 0.0);
         int dampK = damp && el->beta > 0.0, dampM = damp && el->alpha > 0.0;
-        ancfElementEval(q + base, dampK ? v + base : NULL, el->l, el->lambda0, el->EA, el->EI, F,
-                        dampK ? Kv : NULL, NULL, NULL);
+        ancf_element_eval(q + base, dampK ? v + base : NULL, el->l, el->lambda0, el->EA, el->EI, F,
+                          dampK ? Kv : NULL, NULL, NULL);
         double *fe = f + base;
         for (int k = 0; k < 8; k++)
             fe[k] -= F[k];
-        /* consistent gravity -rhoA l g [1/2, l/12, 1/2, -l/12] on z (ancfElementGravity) */
+        /* consistent gravity -rhoA l g [1/2, l/12, 1/2, -l/12] on z (ancf_element_gravity) */
         double wg = el->rhoA * el->l * g;
         fe[1] -= 0.5 * wg;
         fe[3] -= wg * el->l * (1.0 / 12.0);
@@ -189,8 +189,8 @@ void ancf_assemble(ancfMesh *m, const double *q, const double *v, double cM, dou
         const ancfElem *el = &m->elems[e];
         double s = cK + cC * el->beta;
         if (s == 0.0) continue;
-        ancfElementEval(q + 4 * el->nodeA, NULL, el->l, el->lambda0, el->EA, el->EI, F, NULL, K,
-                        NULL);
+        ancf_element_eval(q + 4 * el->nodeA, NULL, el->l, el->lambda0, el->EA, el->EI, F, NULL, K,
+                          NULL);
         const int *map = m->elemMap + 64 * e;
         for (int k = 0; k < 64; k++)
             if (map[k] >= 0) Ax[map[k]] += s * K[k];

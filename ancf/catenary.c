@@ -458,7 +458,7 @@ ancfStatus ancfCatenaryStaticHeight(const ancfCatenary *c, double x, double *z, 
     double l = c->cwS[hi] - c->cwS[lo];
     double xi = (x - a[0]) / (b[0] - a[0]), S[4], dS[4];
     for (int it = 0; it < 20; it++) {
-        ancfShape(xi, l, S, dS, NULL);
+        ancf_shape(xi, l, S, dS, NULL);
         double fx = S[0] * a[0] + S[1] * a[2] + S[2] * b[0] + S[3] * b[2] - x;
         double dx = (dS[0] * a[0] + dS[1] * a[2] + dS[2] * b[0] + dS[3] * b[2]) * l; /* dx/dxi */
         if (!(fabs(dx) > 0)) break;
@@ -467,7 +467,7 @@ ancfStatus ancfCatenaryStaticHeight(const ancfCatenary *c, double x, double *z, 
         if (xi > 1) xi = 1;
         if (fabs(fx) < 1e-12) break;
     }
-    ancfShape(xi, l, S, NULL, NULL);
+    ancf_shape(xi, l, S, NULL, NULL);
     *z = S[0] * a[1] + S[1] * a[3] + S[2] * b[1] + S[3] * b[3];
     return ANCF_OK;
 }

@@ -48,7 +48,7 @@ static const double G3W[3] = {0.27777777777777778, 0.44444444444444444, 0.277777
 static const double TB1[3][4] = {D1(GB0), D1(0.5), D1(GB2)};
 static const double TB2[3][4] = {D2(GB0), D2(0.5), D2(GB2)};
 
-void ancfShape(double xi, double l, double S[4], double dS[4], double ddS[4]) {
+void ancf_shape(double xi, double l, double S[4], double dS[4], double ddS[4]) {
     double x2 = xi * xi, x3 = x2 * xi;
     /* cubic Hermite functions of ancf.md; derivatives with respect to s = xi l */
     if (S) {
@@ -71,7 +71,7 @@ void ancfShape(double xi, double l, double S[4], double dS[4], double ddS[4]) {
     }
 }
 
-void ancfElementMass(double rhoA, double l, double M[64]) {
+void ancf_element_mass(double rhoA, double l, double M[64]) {
     /* rhoA l times the 4x4 block of ancf.md, Kronecker the 2x2 identity */
     const double m4[4][4] = {{13.0 / 35.0, 11.0 * l / 210.0, 9.0 / 70.0, -13.0 * l / 420.0},
                              {11.0 * l / 210.0, l * l / 105.0, 13.0 * l / 420.0, -l * l / 140.0},
@@ -86,7 +86,7 @@ void ancfElementMass(double rhoA, double l, double M[64]) {
         }
 }
 
-void ancfElementGravity(double rhoA, double l, double g, double Q[8]) {
+void ancf_element_gravity(double rhoA, double l, double g, double Q[8]) {
     /* int S^T (0, -rhoA g) ds = -rhoA l g [1/2, l/12, 1/2, -l/12] on the z entries */
     double w = rhoA * l * g;
     memset(Q, 0, 8 * sizeof(double));
@@ -113,8 +113,8 @@ static void addBlocks(double K[64], const double sp[4], const double spp[4], con
         }
 }
 
-void ancfElementEval(const double e[8], const double *ve, double l, double lambda0, double EA,
-                     double EI, double F[8], double *Kv, double *K, double *U) {
+void ancf_element_eval(const double e[8], const double *ve, double l, double lambda0, double EA,
+                       double EI, double F[8], double *Kv, double *K, double *U) {
     double energy = 0.0;
     double il = 1.0 / lambda0, ill = 1.0 / l;
     const double c1[4] = {ill, 1.0, ill, 1.0};             /* dS/ds = c1 dN/dxi */
@@ -228,13 +228,13 @@ void ancfElementEval(const double e[8], const double *ve, double l, double lambd
     if (U) *U = energy;
 }
 
-void ancfElementForces(const double e[8], double l, double lambda0, double EA, double EI,
-                       double F[8], double K[64], double *U) {
-    ancfElementEval(e, NULL, l, lambda0, EA, EI, F, NULL, K, U);
+void ancf_element_forces(const double e[8], double l, double lambda0, double EA, double EI,
+                         double F[8], double K[64], double *U) {
+    ancf_element_eval(e, NULL, l, lambda0, EA, EI, F, NULL, K, U);
 }
 
-void ancfElementTangentProduct(const double e[8], const double v[8], double l, double lambda0,
-                               double EA, double EI, double Kv[8]) {
+void ancf_element_tangent_product(const double e[8], const double v[8], double l, double lambda0,
+                                  double EA, double EI, double Kv[8]) {
     double F[8];
-    ancfElementEval(e, v, l, lambda0, EA, EI, F, Kv, NULL, NULL);
+    ancf_element_eval(e, v, l, lambda0, EA, EI, F, Kv, NULL, NULL);
 }

@@ -1,17 +1,17 @@
 /* element_batch.c - the elastic force F and the Rayleigh product K_t v of ANCF_BATCH elements
  * at once, for the fast scheme's force pass (ancf_force_split).
  *
- * The same formulas as ancfElementEval (element.c: strain choice A, 3 Gauss points, the
+ * The same formulas as ancf_element_eval (element.c: strain choice A, 3 Gauss points, the
  * 2-vectors a = r', b = r'' per point), written over arrays of ANCF_BATCH elements,
  * coordinate-major ("structure of arrays": entry k of element j at [k * ANCF_BATCH + j]), so
  * that every statement is a loop over the elements of the batch that the compiler turns into
  * vector instructions (no intrinsics: plain C loops; -fno-math-errno on this file lets sqrt
  * be a vector instruction, it changes no value).  Lanes are independent: an element's result
  * does not depend on its neighbours in the batch.  The bending terms are always evaluated (EI = 0
- * gives zero weights), so the loops have no branch; their results differ from ancfElementEval's
+ * gives zero weights), so the loops have no branch; their results differ from ancf_element_eval's
  * only by the order of a few additions (roundoff).
  *
- * Why: ancfElementEval is bound by the latency of one element's dependency chain (sqrt,
+ * Why: ancf_element_eval is bound by the latency of one element's dependency chain (sqrt,
  * division, the sums); the batch evaluates independent elements side by side.  Measured in
  * bench_catenary (dynamics.c gives the figures). */
 #include <math.h>
@@ -117,7 +117,7 @@ ANCF_CLONES
 void ancf_mass_batch(const double *restrict x, const double *restrict len,
                      const double *restrict rhoA, double *restrict y) {
     /* y = rhoA l (C(l) x on the x entries, the same on the z entries), C the 4x4 block of
-     * ancfElementMass; the same products as massTimes of assemble.c */
+     * ancf_element_mass; the same products as massTimes of assemble.c */
     for (int j = 0; j < NB; j++) {
         double l = len[j], m = rhoA[j] * l, l2 = l * l;
         double c00 = 13.0 / 35.0, c01 = l * (11.0 / 210.0), c02 = 9.0 / 70.0,

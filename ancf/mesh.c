@@ -323,7 +323,7 @@ ancfStatus ancf_resolve(const ancfMesh *m, ancfPoint p, ancfMatPt *mp, const cha
     if (xi > 1.0) xi = 1.0;
     mp->elem = w->firstElem + lo;
     mp->xi = xi;
-    ancfShape(xi, el->l, mp->S, NULL, NULL);
+    ancf_shape(xi, el->l, mp->S, NULL, NULL);
     return ANCF_OK;
 }
 

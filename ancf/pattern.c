@@ -243,7 +243,7 @@ ancfStatus ancfMeshFinalize(ancfMesh *m, char *err, size_t errSize) {
     double Ml[64];
     for (int e = 0; e < m->nElems; e++) {
         const ancfElem *el = &m->elems[e];
-        ancfElementMass(el->rhoA, el->l, Ml);
+        ancf_element_mass(el->rhoA, el->l, Ml);
         scatter(m->Mx, m->elemMap + 64 * e, Ml, 8, 1.0);
         scatter(m->MAx, m->elemMap + 64 * e, Ml, 8, el->alpha);
     }

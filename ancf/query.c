@@ -19,7 +19,7 @@ ancfStatus ancfWireEval(const ancfMesh *m, ancfPoint p, double r[2], double t[2]
         const ancfElem *el = &m->elems[mp.elem];
         const double *e = m->q + 4 * el->nodeA;
         double dS[4];
-        ancfShape(mp.xi, el->l, NULL, dS, NULL);
+        ancf_shape(mp.xi, el->l, NULL, dS, NULL);
         t[0] = dS[0] * e[0] + dS[1] * e[2] + dS[2] * e[4] + dS[3] * e[6];
         t[1] = dS[0] * e[1] + dS[1] * e[3] + dS[2] * e[5] + dS[3] * e[7];
     }
@@ -29,7 +29,7 @@ ancfStatus ancfWireEval(const ancfMesh *m, ancfPoint p, double r[2], double t[2]
 /* x(xi) of an element minus x0, and its derivative in xi. */
 static double elemX(const ancfElem *el, const double *e, double xi, double x0, double *dx) {
     double S[4], dS[4];
-    ancfShape(xi, el->l, S, dS, NULL);
+    ancf_shape(xi, el->l, S, dS, NULL);
     *dx = el->l * (dS[0] * e[0] + dS[1] * e[2] + dS[2] * e[4] + dS[3] * e[6]);
     return S[0] * e[0] + S[1] * e[2] + S[2] * e[4] + S[3] * e[6] - x0;
 }
@@ -132,14 +132,14 @@ void ancfMeshEnergy(const ancfMesh *m, double *kinetic, double *elastic, double 
         const ancfElem *el = &m->elems[e];
         const double *qe = m->q + 4 * el->nodeA, *ve = m->v + 4 * el->nodeA;
         double M[64], F[8], Q[8], u;
-        ancfElementMass(el->rhoA, el->l, M);
+        ancf_element_mass(el->rhoA, el->l, M);
         for (int i = 0; i < 8; i++)
             for (int j = 0; j < 8; j++)
                 T += 0.5 * ve[i] * M[i * 8 + j] * ve[j];
-        ancfElementEval(qe, NULL, el->l, el->lambda0, el->EA, el->EI, F, NULL, NULL, &u);
+        ancf_element_eval(qe, NULL, el->l, el->lambda0, el->EA, el->EI, F, NULL, NULL, &u);
         U += u;
         /* gravity potential = -(consistent gravity load) . e, zero at z = 0 */
-        ancfElementGravity(el->rhoA, el->l, m->g, Q);
+        ancf_element_gravity(el->rhoA, el->l, m->g, Q);
         for (int k = 0; k < 8; k++)
             V -= Q[k] * qe[k];
     }

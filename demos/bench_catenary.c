@@ -431,5 +431,6 @@ int main(int argc, char **argv) {
     o.steps = 8640;
     int rc = parseOptions(argc, argv, &o);
     if (rc >= 0) return rc;
-    return o.growth ? growth(&o) : compare(&o);
+    rc = o.growth ? growth(&o) : compare(&o);
+    return cliFinishOutput("bench_catenary", rc);
 }

@@ -17,7 +17,7 @@ static const double L0 = 0.5, LAM = 0.97, EA = 1.2e6, EI = 350.0;
 /* Total mass: a rigid translation e = [1,0,0,0,1,0,0,0] has e^T M e = rhoA l (exact). */
 static void test_mass_total(void) {
     double M[64];
-    ancfElementMass(1.35, 0.4873, M);
+    ancf_element_mass(1.35, 0.4873, M);
     for (int c = 0; c < 2; c++) {
         double e[8] = {0};
         e[c] = e[4 + c] = 1.0;
@@ -78,7 +78,7 @@ static void test_mass_total(void) {
 /* Consistent gravity: the z entries at the positions sum to -rhoA l g, the moments cancel. */
 static void test_gravity_total(void) {
     double Q[8];
-    ancfElementGravity(1.35, 0.4873, 9.81, Q);
+    ancf_element_gravity(1.35, 0.4873, 9.81, Q);
     RT_REL(Q[1] + Q[5], -1.35 * 0.4873 * 9.81, 1e-12);
     RT_NEAR(Q[3] + Q[7], 0.0, 1e-15);
     RT_CHECK(Q[0] == 0.0 && Q[2] == 0.0 && Q[4] == 0.0 && Q[6] == 0.0);
@@ -91,7 +91,7 @@ static void test_straight_tension(void) {
     double s = 1.003, c = cos(0.4), sn = sin(0.4);
     double e[8] = {0, 0, s * c, s * sn, s * L0 * c, s * L0 * sn, s * c, s * sn};
     double F[8], U;
-    ancfElementForces(e, L0, LAM, EA, EI, F, NULL, &U);
+    ancf_element_forces(e, L0, LAM, EA, EI, F, NULL, &U);
     double eps = s / LAM - 1.0, T = EA * eps;
     RT_REL(U, 0.5 * EA * eps * eps * LAM * L0, 1e-12);
     /* generalised force at node B's position = tension along the axis; slope entries are
@@ -107,13 +107,13 @@ static void test_straight_tension(void) {
  * objective). */
 static void test_rotation_invariance(void) {
     double F[8], U0, U1, er[8];
-    ancfElementForces(E0, L0, LAM, EA, EI, F, NULL, &U0);
+    ancf_element_forces(E0, L0, LAM, EA, EI, F, NULL, &U0);
     double th = 1.1, c = cos(th), s = sin(th);
     for (int k = 0; k < 4; k++) {
         er[2 * k] = c * E0[2 * k] - s * E0[2 * k + 1];
         er[2 * k + 1] = s * E0[2 * k] + c * E0[2 * k + 1];
     }
-    ancfElementForces(er, L0, LAM, EA, EI, F, NULL, &U1);
+    ancf_element_forces(er, L0, LAM, EA, EI, F, NULL, &U1);
     RT_REL(U1, U0, 1e-12);
 }
 
@@ -121,7 +121,7 @@ static void test_rotation_invariance(void) {
  * h^2 |U'''| ~ 1e-12 |U| scale, roundoff eps |U|/h ~ 1e-10 |U|; tolerance 1e-7 of max|F|. */
 static void test_force_is_energy_gradient(void) {
     double F[8], Fd[8], U;
-    ancfElementForces(E0, L0, LAM, EA, EI, F, NULL, &U);
+    ancf_element_forces(E0, L0, LAM, EA, EI, F, NULL, &U);
     double fmax = 0.0;
     for (int i = 0; i < 8; i++)
         fmax = fmax > fabs(F[i]) ? fmax : fabs(F[i]);
@@ -130,9 +130,9 @@ static void test_force_is_energy_gradient(void) {
         for (int k = 0; k < 8; k++)
             e[k] = E0[k];
         e[i] += h;
-        ancfElementForces(e, L0, LAM, EA, EI, Fd, NULL, &Up);
+        ancf_element_forces(e, L0, LAM, EA, EI, Fd, NULL, &Up);
         e[i] -= 2 * h;
-        ancfElementForces(e, L0, LAM, EA, EI, Fd, NULL, &Um);
+        ancf_element_forces(e, L0, LAM, EA, EI, Fd, NULL, &Um);
         RT_NEAR(F[i], (Up - Um) / (2 * h), 1e-7 * fmax);
     }
 }
@@ -145,7 +145,7 @@ static void test_jacobian_fd(void) {
     const double eis[2] = {EI, 0.0};
     for (int t = 0; t < 2; t++) {
         double F[8], K[64], Fp[8], Fm[8];
-        ancfElementForces(E0, L0, LAM, EA, eis[t], F, K, NULL);
+        ancf_element_forces(E0, L0, LAM, EA, eis[t], F, K, NULL);
         double kmax = 0.0, worst = 0.0;
         for (int i = 0; i < 64; i++)
             kmax = kmax > fabs(K[i]) ? kmax : fabs(K[i]);
@@ -154,9 +154,9 @@ static void test_jacobian_fd(void) {
             for (int k = 0; k < 8; k++)
                 e[k] = E0[k];
             e[j] += h;
-            ancfElementForces(e, L0, LAM, EA, eis[t], Fp, NULL, NULL);
+            ancf_element_forces(e, L0, LAM, EA, eis[t], Fp, NULL, NULL);
             e[j] -= 2 * h;
-            ancfElementForces(e, L0, LAM, EA, eis[t], Fm, NULL, NULL);
+            ancf_element_forces(e, L0, LAM, EA, eis[t], Fm, NULL, NULL);
             for (int i = 0; i < 8; i++) {
                 double fd = (Fp[i] - Fm[i]) / (2 * h);
                 double d = fabs(fd - K[i * 8 + j]);
@@ -169,7 +169,7 @@ static void test_jacobian_fd(void) {
                 RT_NEAR(K[i * 8 + j], K[j * 8 + i], 1e-12 * kmax);
         printf("  EI = %g: max |K - K_fd| / max|K| = %.2e\n", eis[t], worst / kmax);
         double v[8] = {0.3, -0.2, 0.11, 0.5, -0.7, 0.25, -0.05, 0.4}, Kv[8];
-        ancfElementTangentProduct(E0, v, L0, LAM, EA, eis[t], Kv);
+        ancf_element_tangent_product(E0, v, L0, LAM, EA, eis[t], Kv);
         for (int i = 0; i < 8; i++) {
             double s = 0.0;
             for (int j = 0; j < 8; j++)
@@ -184,17 +184,17 @@ static void test_jacobian_fd(void) {
 static void test_shape(void) {
     double S[4], dS[4], ddS[4], Sp[4], Sm[4], dSp[4], dSm[4];
     for (double xi = 0.0; xi <= 1.0; xi += 0.125) {
-        ancfShape(xi, L0, S, dS, ddS);
+        ancf_shape(xi, L0, S, dS, ddS);
         RT_NEAR(S[0] + S[2], 1.0, 1e-15);
         double h = 1e-6;
-        ancfShape(xi + h, L0, Sp, dSp, NULL);
-        ancfShape(xi - h, L0, Sm, dSm, NULL);
+        ancf_shape(xi + h, L0, Sp, dSp, NULL);
+        ancf_shape(xi - h, L0, Sm, dSm, NULL);
         for (int k = 0; k < 4; k++) {
             RT_NEAR(dS[k], (Sp[k] - Sm[k]) / (2 * h * L0), 1e-8);
             RT_NEAR(ddS[k], (dSp[k] - dSm[k]) / (2 * h * L0), 1e-6);
         }
     }
-    ancfShape(1.0, L0, S, dS, NULL);
+    ancf_shape(1.0, L0, S, dS, NULL);
     RT_NEAR(S[2], 1.0, 1e-15);
     RT_NEAR(dS[3], 1.0, 1e-15);
 }

@@ -414,6 +414,7 @@ write_fail() {
     expect_full 1 "conicity: $full" conicity
     expect_full 1 "catenary: $full" catenary --static-only --out "$scratch/w"
     expect_full 1 "bench_contact: $full" bench_contact --quick
+    expect_full 1 "bench_catenary: $full" bench_catenary --steps 5
 }
 
 # conicity --plot with names that hold quotes: gnuplot gets them escaped ('' in its
