@@ -84,6 +84,19 @@ static void massTimes(double rhoA, double l, const double *x, double *y, const d
     }
 }
 
+/* A taut spring's force se->f along the line between its ends, added to f: the tension pulls
+ * end a towards b and b towards a (nothing when slack or of zero length). */
+static void pullEnds(const ancfMesh *m, const ancfSpring *sp, const double *q,
+                     const ancfSpringEval *se, double *f) {
+    if (!se->taut || se->d <= 1e-12) return;
+    double ra[2], rb[2];
+    ancf_point_eval(m, &sp->a, q, NULL, ra, NULL);
+    ancf_point_eval(m, &sp->b, q, NULL, rb, NULL);
+    double nx = (rb[0] - ra[0]) / se->d, nz = (rb[1] - ra[1]) / se->d;
+    ancf_point_add(m, &sp->a, se->f * nx, se->f * nz, f);
+    ancf_point_add(m, &sp->b, -se->f * nx, -se->f * nz, f);
+}
+
 int ancf_force(const ancfMesh *m, const double *q, const double *v, double loadScale,
                const ancfPointLoad *loads, int nloads, int damping, double *f, const double *xm,
                double *ym) {
@@ -162,14 +175,7 @@ int ancf_force(const ancfMesh *m, const double *q, const double *v, double loadS
             ancf_point_add(m, &sp->a, 0.0, -0.5 * sp->def.mass * g, f);
             ancf_point_add(m, &sp->b, 0.0, -0.5 * sp->def.mass * g, f);
         }
-        if (!se.taut || se.d <= 1e-12) continue;
-        double ra[2], rb[2];
-        ancf_point_eval(m, &sp->a, q, NULL, ra, NULL);
-        ancf_point_eval(m, &sp->b, q, NULL, rb, NULL);
-        double nx = (rb[0] - ra[0]) / se.d, nz = (rb[1] - ra[1]) / se.d;
-        /* tension pulls a towards b and b towards a */
-        ancf_point_add(m, &sp->a, se.f * nx, se.f * nz, f);
-        ancf_point_add(m, &sp->b, -se.f * nx, -se.f * nz, f);
+        pullEnds(m, sp, q, &se, f);
     }
     for (int i = 0; i < nloads; i++) {
         ancfMatPt mp;
@@ -496,13 +502,7 @@ int ancf_force_split(const ancfMesh *m, const ancfSplitWork *w, const double *q,
         ancfSpringEval se;
         ancf_spring_eval(m, sp, q, v, &se);
         w->taut[i] = (unsigned char)se.taut;
-        if (!se.taut || se.d <= 1e-12) continue;
-        double ra[2], rb[2];
-        ancf_point_eval(m, &sp->a, q, NULL, ra, NULL);
-        ancf_point_eval(m, &sp->b, q, NULL, rb, NULL);
-        double nx = (rb[0] - ra[0]) / se.d, nz = (rb[1] - ra[1]) / se.d;
-        ancf_point_add(m, &sp->a, se.f * nx, se.f * nz, f);
-        ancf_point_add(m, &sp->b, -se.f * nx, -se.f * nz, f);
+        pullEnds(m, sp, q, &se, f);
     }
     return bad < ne ? bad : -1;
 }

@@ -356,6 +356,43 @@ static double residual(ancfDynamics *d, int *bad, int *where) {
     return fabs(d->r[*where]);
 }
 
+/* Assembles and factors the Newton matrix cM M + cK K_t + cC C at the current iterate.  On
+ * failure the message names the time t1 and the factor is marked stale. */
+static ancfStatus renewFactor(ancfDynamics *d, double t1, double cM, double cK, double cC,
+                              char *err, size_t errSize) {
+    ancfMesh *m = d->m;
+    ancf_assemble(m, d->q1, d->v1, cM, cK, cC, d->Ax);
+    ancfStatus st = ancf_factor(m, d->L, d->Ax, "ancfDynamicsStep", err, errSize);
+    if (st != ANCF_OK) {
+        char pre[48];
+        snprintf(pre, sizeof pre, "t = %.6f s: ", t1);
+        ancf_prefix_error(err, errSize, pre);
+        d->haveFactor = 0;
+        return st;
+    }
+    d->haveFactor = 1;
+    return ANCF_OK;
+}
+
+/* The Newton correction dq = -dx (n free coordinates, co their places in the state) applied
+ * to q1, and through the Newmark relations to a1 (ca = 1/(beta h^2)) and v1 (cv = gamma/(beta
+ * h)); returns max |dq| (NaN propagates as not <= s).  Restrict pointers in locals: through d->
+ * the compiler would reload them after every store. */
+static double applyCorrection(int n, const int *restrict co, const double *restrict dx,
+                              double *restrict q1, double *restrict a1, double *restrict v1,
+                              double ca, double cv) {
+    double s = 0.0;
+    for (int i = 0; i < n; i++) {
+        int c = co[i];
+        double dq = -dx[i];
+        q1[c] += dq;
+        a1[c] += ca * dq;
+        v1[c] += cv * dq;
+        if (!(fabs(dq) <= s)) s = fabs(dq);
+    }
+    return s;
+}
+
 /* The fast scheme's iterations (ANCF_SCHEME_MODIFIED_NEWTON, see the top of the file): on
  * success *exact says whether f1 holds the force of the accepted state (accepted on the
  * residual) or not (accepted on the correction: the caller keeps the implied force). */
@@ -430,32 +467,15 @@ static ancfStatus iterateFast(ancfDynamics *d, double t1, double tolScaled, doub
                         (switched || sinceFactor >= df->slowIterations || (it > 1 && res > prev)));
         if (refactor) {
             memcpy(d->tautAtFactor, d->split.taut, (size_t)m->nSprings);
-            ancf_assemble(m, q1, v1, cM, cK, cC, d->Ax);
-            ancfStatus st = ancf_factor(m, d->L, d->Ax, "ancfDynamicsStep", err, errSize);
-            if (st != ANCF_OK) {
-                char pre[48];
-                snprintf(pre, sizeof pre, "t = %.6f s: ", t1);
-                ancf_prefix_error(err, errSize, pre);
-                d->haveFactor = 0;
-                return st;
-            }
-            d->haveFactor = 1;
+            ancfStatus st = renewFactor(d, t1, cM, cK, cC, err, errSize);
+            if (st != ANCF_OK) return st;
             sinceFactor = 0;
             rp->factorizations++;
         }
         ancfStatus st = ancf_solve(m, d->L, r, d->tmp, err, errSize);
         if (st != ANCF_OK) return st;
-        double s = 0.0, ca = 1.0 / (d->beta * h * h), cv = d->gamma / (d->beta * h);
-        const double *restrict dx = d->tmp;
-        for (int i = 0; i < n; i++) {
-            int c = co[i];
-            double dq = -dx[i];
-            q1[c] += dq;
-            a1[c] += ca * dq;
-            v1[c] += cv * dq;
-            if (!(fabs(dq) <= s)) s = fabs(dq);
-        }
-        step = s;
+        step = applyCorrection(n, co, d->tmp, q1, a1, v1, 1.0 / (d->beta * h * h),
+                               d->gamma / (d->beta * h));
         sinceFactor++;
         rp->iterations++;
         if (step < df->tolCorrection) return ANCF_OK; /* accepted without a force evaluation */
@@ -575,36 +595,15 @@ ancfStatus ancfDynamicsStep(ancfDynamics *d, const ancfPointLoad *loads, int loa
                            (df->refactor == ANCF_REFACTOR_WHEN_SLOW &&
                             (sinceFactor >= df->slowIterations || (it > 1 && res > prev)));
             if (refactor) {
-                ancf_assemble(m, d->q1, d->v1, cM, cK, cC, d->Ax);
-                st = ancf_factor(m, d->L, d->Ax, "ancfDynamicsStep", err, errSize);
-                if (st != ANCF_OK) {
-                    char pre[48];
-                    snprintf(pre, sizeof pre, "t = %.6f s: ", t1);
-                    ancf_prefix_error(err, errSize, pre);
-                    d->haveFactor = 0;
-                    break;
-                }
-                d->haveFactor = 1;
+                if ((st = renewFactor(d, t1, cM, cK, cC, err, errSize)) != ANCF_OK) break;
                 sinceFactor = 0;
                 rp.factorizations++;
             }
             st = ancf_solve(m, d->L, d->r, d->tmp, err, errSize);
             if (st != ANCF_OK) break;
-            /* J dq = -r; a and v follow q through the Newmark relations (local pointers and
-             * factors: through d-> the compiler must reload them after every store) */
-            double s = 0.0, ca = 1.0 / (d->beta * h * h), cv = d->gamma / (d->beta * h);
-            const int *restrict co = m->coordOf;
-            const double *restrict dx = d->tmp;
-            double *restrict q1 = d->q1, *restrict a1 = d->a1, *restrict v1 = d->v1;
-            for (int i = 0; i < n; i++) {
-                int c = co[i];
-                double dq = -dx[i];
-                q1[c] += dq;
-                a1[c] += ca * dq;
-                v1[c] += cv * dq;
-                if (!(fabs(dq) <= s)) s = fabs(dq);
-            }
-            step = s;
+            /* J dq = -r; a and v follow q through the Newmark relations */
+            step = applyCorrection(n, m->coordOf, d->tmp, d->q1, d->a1, d->v1,
+                                   1.0 / (d->beta * h * h), d->gamma / (d->beta * h));
             sinceFactor++;
             rp.iterations++;
         }

@@ -31,22 +31,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "ancf_gauss.h"
 #include "ancf_internal.h"
-
-/* Gauss-Legendre points and weights on [0, 1]. */
-#define GB0 0.11270166537925831
-#define GB2 0.88729833462074169
-static const double G3W[3] = {0.27777777777777778, 0.44444444444444444, 0.27777777777777778};
-
-/* Shape-function derivatives in xi at the Gauss points, tabulated at compile time; the
- * element scales them by its length (dS/ds = dN/dxi / l for S1, S3, unscaled for S2, S4). */
-/* clang-format off */
-#define D1(x) {6.0 * (x) * (x) - 6.0 * (x), 1.0 - 4.0 * (x) + 3.0 * (x) * (x), \
-               6.0 * (x) - 6.0 * (x) * (x), 3.0 * (x) * (x) - 2.0 * (x)}
-#define D2(x) {12.0 * (x) - 6.0, 6.0 * (x) - 4.0, 6.0 - 12.0 * (x), 6.0 * (x) - 2.0}
-/* clang-format on */
-static const double TB1[3][4] = {D1(GB0), D1(0.5), D1(GB2)};
-static const double TB2[3][4] = {D2(GB0), D2(0.5), D2(GB2)};
 
 void ancf_shape(double xi, double l, double S[4], double dS[4], double ddS[4]) {
     double x2 = xi * xi, x3 = x2 * xi;
@@ -125,9 +111,10 @@ void ancf_element_eval(const double e[8], const double *ve, double l, double lam
 
     /* one loop over the 3 Gauss points for both terms: a = r', b = r'' and 1/|a| once */
     for (int p = 0; p < 3; p++) {
-        const double sp[4] = {TB1[p][0] * c1[0], TB1[p][1], TB1[p][2] * c1[2], TB1[p][3]};
-        const double spp[4] = {TB2[p][0] * c2[0], TB2[p][1] * c2[1], TB2[p][2] * c2[2],
-                               TB2[p][3] * c2[3]};
+        const double sp[4] = {ANCF_GAUSS_DN1[p][0] * c1[0], ANCF_GAUSS_DN1[p][1],
+                              ANCF_GAUSS_DN1[p][2] * c1[2], ANCF_GAUSS_DN1[p][3]};
+        const double spp[4] = {ANCF_GAUSS_DN2[p][0] * c2[0], ANCF_GAUSS_DN2[p][1] * c2[1],
+                               ANCF_GAUSS_DN2[p][2] * c2[2], ANCF_GAUSS_DN2[p][3] * c2[3]};
         double ax = sp[0] * e[0] + sp[1] * e[2] + sp[2] * e[4] + sp[3] * e[6];
         double az = sp[0] * e[1] + sp[1] * e[3] + sp[2] * e[5] + sp[3] * e[7];
         double bx = spp[0] * e[0] + spp[1] * e[2] + spp[2] * e[4] + spp[3] * e[6];
@@ -136,7 +123,7 @@ void ancf_element_eval(const double e[8], const double *ve, double l, double lam
 
         /* axial, eps = n/lambda0 - 1: F = Wa phi Sp^T a, phi = eps/(lambda0 n), and
          * K = Wa Sp^T [c3 a a^T + phi I] Sp, c3 = 1/(lambda0 n^3) */
-        double Wa = G3W[p] * l * EA * lambda0; /* ds0 = lambda0 ds */
+        double Wa = ANCF_GAUSS_W[p] * l * EA * lambda0; /* ds0 = lambda0 ds */
         double eps = n * il - 1.0;
         double phi = il * il - il * in;
         double c3 = il * in * ig;
@@ -146,7 +133,7 @@ void ancf_element_eval(const double e[8], const double *ve, double l, double lam
 
         /* bending, Kb = c/g with c = a x b: dKb/de = Sp^T u + Spp^T w,
          * u = p_a/g - 2 c a/g^2, w = p_b/g, p_a = dc/da = (bz, -bx), p_b = dc/db = (-az, ax) */
-        double Wb = G3W[p] * l * EI * il; /* (Kb/lambda0)^2 ds0 = Kb^2 ds / lambda0 */
+        double Wb = ANCF_GAUSS_W[p] * l * EI * il; /* (Kb/lambda0)^2 ds0 = Kb^2 ds / lambda0 */
         double c = ax * bz - az * bx, kb = c * ig;
         double pax = bz, paz = -bx, pbx = -az, pbz = ax;
         double ux = pax * ig - 2.0 * c * ax * ig * ig, uz = paz * ig - 2.0 * c * az * ig * ig;

@@ -16,18 +16,8 @@
  * bench_catenary (dynamics.c gives the figures). */
 #include <math.h>
 
+#include "ancf_gauss.h"
 #include "ancf_internal.h"
-
-#define GB0 0.11270166537925831
-#define GB2 0.88729833462074169
-static const double BW[3] = {0.27777777777777778, 0.44444444444444444, 0.27777777777777778};
-/* clang-format off */
-#define D1(x) {6.0 * (x) * (x) - 6.0 * (x), 1.0 - 4.0 * (x) + 3.0 * (x) * (x), \
-               6.0 * (x) - 6.0 * (x) * (x), 3.0 * (x) * (x) - 2.0 * (x)}
-#define D2(x) {12.0 * (x) - 6.0, 6.0 * (x) - 4.0, 6.0 - 12.0 * (x), 6.0 * (x) - 2.0}
-/* clang-format on */
-static const double BT1[3][4] = {D1(GB0), D1(0.5), D1(GB2)};
-static const double BT2[3][4] = {D2(GB0), D2(0.5), D2(GB2)};
 
 #define NB ANCF_BATCH
 
@@ -52,9 +42,10 @@ void ancf_element_batch(const double *restrict e, const double *restrict ve,
     for (int p = 0; p < 3; p++) {
         for (int j = 0; j < NB; j++) {
             double l = len[j], il = 1.0 / lambda0[j], ill = 1.0 / l;
-            double sp0 = BT1[p][0] * ill, sp1 = BT1[p][1], sp2 = BT1[p][2] * ill, sp3 = BT1[p][3];
-            double s0 = BT2[p][0] * (ill * ill), s1 = BT2[p][1] * ill, s2 = BT2[p][2] * (ill * ill),
-                   s3 = BT2[p][3] * ill;
+            double sp0 = ANCF_GAUSS_DN1[p][0] * ill, sp1 = ANCF_GAUSS_DN1[p][1],
+                   sp2 = ANCF_GAUSS_DN1[p][2] * ill, sp3 = ANCF_GAUSS_DN1[p][3];
+            double s0 = ANCF_GAUSS_DN2[p][0] * (ill * ill), s1 = ANCF_GAUSS_DN2[p][1] * ill,
+                   s2 = ANCF_GAUSS_DN2[p][2] * (ill * ill), s3 = ANCF_GAUSS_DN2[p][3] * ill;
             double e0 = e[0 * NB + j], e1 = e[1 * NB + j], e2 = e[2 * NB + j], e3 = e[3 * NB + j];
             double e4 = e[4 * NB + j], e5 = e[5 * NB + j], e6 = e[6 * NB + j], e7 = e[7 * NB + j];
             double v0 = ve[0 * NB + j], v1 = ve[1 * NB + j], v2 = ve[2 * NB + j],
@@ -66,9 +57,9 @@ void ancf_element_batch(const double *restrict e, const double *restrict ve,
             double bx = s0 * e0 + s1 * e2 + s2 * e4 + s3 * e6;
             double bz = s0 * e1 + s1 * e3 + s2 * e5 + s3 * e7;
             double g = ax * ax + az * az, n = sqrt(g), in = 1.0 / n, ig = in * in;
-            double Wa = BW[p] * l * EA[j] * lambda0[j];
+            double Wa = ANCF_GAUSS_W[p] * l * EA[j] * lambda0[j];
             double phi = il * il - il * in, c3 = il * in * ig;
-            double Wb = BW[p] * l * EI[j] * il;
+            double Wb = ANCF_GAUSS_W[p] * l * EI[j] * il;
             double c = ax * bz - az * bx, kb = c * ig;
             double pax = bz, paz = -bx, pbx = -az, pbz = ax;
             double ux = pax * ig - 2.0 * c * ax * ig * ig, uz = paz * ig - 2.0 * c * az * ig * ig;
