@@ -5,10 +5,11 @@
  * Contact search (wrWheelRailContact), per wheel:
  *  1. The vertical gap g(s) = z_wheel_surface(s) - z_rail(y(s)) is sampled on a uniform
  *     grid of step searchStep along the wheel profile (both in the rail frame: the wheel
- *     point is turned by roll and yaw, the rail height is a cubic spline of the inclined
- *     rail resampled at railSampleStep).  Points whose wheel slope exceeds maxWheelSlope
- *     (the vertical flange back) or that lie beyond the rail profile are not candidates.
- *     The grid is filled coarse-to-fine (coarseFactor, coarseMargin): only where the gap
+ *     point is turned by roll and yaw, the rail height interpolates the inclined rail
+ *     resampled at railSampleStep by the profiles' rule of wr_profile.h: a cubic spline, or
+ *     Steffen's monotone interpolation where the spline would overshoot).  Points whose wheel slope
+ * exceeds maxWheelSlope (the vertical flange back) or that lie beyond the rail profile are not
+ * candidates. The grid is filled coarse-to-fine (coarseFactor, coarseMargin): only where the gap
  *     can come near its minimum is it evaluated at every grid point; the result is that
  *     of the full grid.
  *  2. g* = the smallest grid gap, refined by golden-section search on the true g(s) around
@@ -255,12 +256,9 @@ wrStatus wrWheelRailCreate(const wrGeometryDef *def, const wrTrack *track, const
                      wrProfileGetName(rail));
         return WR_EINVAL;
     }
-    gsl_error_handler_t *old = gsl_set_error_handler_off();
-    wr->rinterp = gsl_interp_alloc(gsl_interp_cspline, wr->nr);
+    /* the profiles' interpolation rule (profile.c): no overshoot between the samples */
     wr->racc = gsl_interp_accel_alloc();
-    int rc =
-        wr->rinterp && wr->racc ? gsl_interp_init(wr->rinterp, wr->ry, wr->rz, wr->nr) : GSL_ENOMEM;
-    gsl_set_error_handler(old);
+    int rc = wr->racc ? wr_interp_build(wr->ry, wr->rz, wr->nr, &wr->rinterp, NULL) : GSL_ENOMEM;
     if (rc != GSL_SUCCESS) {
         wrWheelRailDestroy(wr);
         wr_set_error(err, errSize, "%s: the spline of the inclined rail cannot be built (%s)", fn,

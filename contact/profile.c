@@ -236,6 +236,98 @@ wrStatus wrProfileCreateFromPoints(const wrProfileSplineDef *def, wrProfileKind 
                                   errSize);
 }
 
+/* The interpolation rule (wr_internal.h, wr_profile.h).  Why: a natural cubic spline z(y)
+ * through the points of a near-vertical face (a rail's gauge face, canted, where successive
+ * points differ by microns in y and millimetres in z) overshoots between them: 22 mm within
+ * 15 um of y on MBench_UIC60_v3.prr canted 1:40 (issue 7), and the wheelset equilibrium
+ * converged onto that spike.  Steffen's interpolation (GSL, M. Steffen 1990) is monotone on
+ * every interval where the data are and has an extremum only at a data extremum, so no
+ * spike is possible; but it is only C1: its z'' is linear on each interval and jumps at the
+ * points, so its curvature is less accurate than the spline's where the spline is sound
+ * (measured on points sampled from the analytic S1002 and 60E1, in the note below).  Hence
+ * the spline is kept wherever it stays within what a curve of radius >= 1 mm can bulge over
+ * each chord (h^2/8R: 0.3 um for h = 0.05 mm, 1.25 um for 0.1 mm, far below any spike and far
+ * above the crown's legitimate 1e-9 m), and Steffen is used for the whole profile otherwise
+ * (not per interval: a mixed interpolant would lose C1 at the seams).  The spline's bulge on
+ * an interval is found exactly from its cubic (the roots of its derivative).
+ *
+ * Accuracy on points sampled every h from the closed forms (error vs the closed form,
+ * max over dense points; S1002 y in [-67.5, 60] mm without the vertical flange back, 60E1
+ * |y| <= 37 mm; both include the joints of their sections, where the closed form's own
+ * curvature jumps; "tread" = S1002 |y| <= 30 mm, 60E1 |y| <= 26 mm):
+ *                          |dz| m     |d slope|  |d kappa| 1/m  rms d kappa 1/m
+ *   S1002 h 0.1  cspline   4.8e-7     1.7e-2     42.9           0.94
+ *                steffen   5.6e-7     2.2e-2     58.5           1.42
+ *   S1002 h 0.4  cspline   5.3e-6     5.6e-2     36.9           1.72
+ *                steffen   4.9e-6     4.3e-2     83.2           5.06
+ *   60E1  h 0.1  cspline   6.8e-5     4.0        39.7           1.69
+ *                steffen   6.7e-5     4.6       178             5.57
+ *   tread S1002 h 0.1 cspline 3.7e-8 4.3e-4 7.4 (at the B/C joint) rms 0.30
+ *                     steffen 3.7e-8 4.6e-4 10.3                 rms 0.33
+ *   tread 60E1  h 0.1 cspline 2.3e-9 8.4e-5 5.3 (R300/R80 joint)  rms 0.19
+ *                     steffen 2.9e-9 1.2e-4 7.6                  rms 0.28
+ * (60E1's 6.8e-5 m and slope error 4 are at the R13/side tangent of the 1:20 side, slope 20,
+ * where dz/dy is large: both interpolants equally.)  The Hertz curvatures of the contact
+ * points come from the profiles' own evaluation (geometry.c), so with Steffen they are
+ * piecewise linear in y with jumps at the points: on the tread about 0.3 1/m rms against the
+ * crown's 3.33 1/m, i.e. ~10 % of the rail crown curvature, no worse than the spline's on
+ * the same data (0.19-0.30).  No smoothing of the curvature is applied (none is needed at
+ * this level; a file's noise shows in both, wr_profile.h). */
+static double cubicBulge(double h, double z0, double z1, double d0, double d1) {
+    /* Hermite cubic on [0, h]: its extrema inside beyond [min, max](z0, z1) */
+    double lo = z0 < z1 ? z0 : z1, hi = z0 < z1 ? z1 : z0, worst = 0.0;
+    /* z(t) = z0 + d0 t + c2 t^2 + c3 t^3 */
+    double del = (z1 - z0) / h;
+    double c2 = (3.0 * del - 2.0 * d0 - d1) / h, c3 = (d0 + d1 - 2.0 * del) / (h * h);
+    double A = 3.0 * c3, B = 2.0 * c2, C = d0, t[2];
+    int nt = 0;
+    if (fabs(A) < 1e-300) {
+        if (fabs(B) > 0.0) t[nt++] = -C / B;
+    } else {
+        double disc = B * B - 4.0 * A * C;
+        if (disc >= 0.0) {
+            double q = -0.5 * (B + (B >= 0 ? 1.0 : -1.0) * sqrt(disc));
+            t[nt++] = q / A;
+            if (q != 0.0) t[nt++] = C / q;
+        }
+    }
+    for (int k = 0; k < nt; k++) {
+        if (!(t[k] > 0.0 && t[k] < h)) continue;
+        double v = z0 + t[k] * (d0 + t[k] * (c2 + t[k] * c3));
+        double ex = v > hi ? v - hi : (v < lo ? lo - v : 0.0);
+        if (ex > worst) worst = ex;
+    }
+    return worst;
+}
+
+int wr_interp_build(const double *y, const double *z, size_t n, gsl_interp **out, int *steffen) {
+    *out = NULL;
+    if (steffen) *steffen = 0;
+    gsl_error_handler_t *old = gsl_set_error_handler_off();
+    gsl_interp *it = gsl_interp_alloc(gsl_interp_cspline, n);
+    int rc = it ? gsl_interp_init(it, y, z, n) : GSL_ENOMEM;
+    int bad = 0;
+    for (size_t i = 0; rc == GSL_SUCCESS && i + 1 < n && !bad; i++) {
+        double h = y[i + 1] - y[i], d0, d1;
+        gsl_interp_eval_deriv_e(it, y, z, y[i], NULL, &d0);
+        gsl_interp_eval_deriv_e(it, y, z, y[i + 1], NULL, &d1);
+        bad = !(cubicBulge(h, z[i], z[i + 1], d0, d1) <= h * h / (8.0 * WR_INTERP_RADIUS_MIN));
+    }
+    if (rc == GSL_SUCCESS && bad) {
+        gsl_interp_free(it);
+        it = gsl_interp_alloc(gsl_interp_steffen, n);
+        rc = it ? gsl_interp_init(it, y, z, n) : GSL_ENOMEM;
+        if (steffen) *steffen = 1;
+    }
+    gsl_set_error_handler(old);
+    if (rc != GSL_SUCCESS) {
+        if (it) gsl_interp_free(it);
+        return rc;
+    }
+    *out = it;
+    return GSL_SUCCESS;
+}
+
 wrStatus wr_profile_from_points(const char *who, const wrProfileSplineDef *def, wrProfileKind kind,
                                 const double *y, const double *z, size_t n, wrProfile **out,
                                 char *err, size_t errSize) {
@@ -305,10 +397,7 @@ wrStatus wr_profile_from_points(const char *who, const wrProfileSplineDef *def, 
     p->n = m;
     p->yMin = p->y[0];
     p->yMax = p->y[m - 1];
-    gsl_error_handler_t *old = gsl_set_error_handler_off();
-    p->interp = gsl_interp_alloc(gsl_interp_cspline, m);
-    int rc = p->interp ? gsl_interp_init(p->interp, p->y, p->z, m) : GSL_ENOMEM;
-    gsl_set_error_handler(old);
+    int rc = wr_interp_build(p->y, p->z, m, &p->interp, NULL);
     if (rc != GSL_SUCCESS) {
         wrProfileDestroy(p);
         wr_set_error(err, errSize, "%s: the spline cannot be built (%s)", who, gsl_strerror(rc));

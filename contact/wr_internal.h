@@ -10,6 +10,8 @@
 #include <stdint.h>
 #include <stdio.h>
 
+#include <gsl/gsl_interp.h>
+
 /* Writes a printf-style message of at most errSize - 1 characters into err (nothing when
  * err is NULL or errSize is 0). */
 void wr_set_error(char *err, size_t errSize, const char *fmt, ...)
@@ -102,6 +104,17 @@ int wr_profile_spline_def_check(const wrProfileSplineDef *d, const char *typeNam
 wrStatus wr_profile_from_points(const char *who, const wrProfileSplineDef *def, wrProfileKind kind,
                                 const double *y, const double *z, size_t n, wrProfile **out,
                                 char *err, size_t errSize);
+
+/* profile.c, for profile.c and geometry.c: the interpolation of a function z(y) through n >= 4
+ * points (y strictly increasing), the one rule of wr_profile.h ("Point profiles"): a natural
+ * cubic spline, unless on some interval it leaves the band [min, max] of that interval's two
+ * end values by more than h^2 / (8 WR_INTERP_RADIUS_MIN) (h the interval's length: what a
+ * circle of that radius bulges over its chord), in which case Steffen's monotone
+ * interpolation of the same points.  *out receives the gsl_interp (free with
+ * gsl_interp_free); *steffen (may be NULL) is 1 when the fallback was taken.  Returns a GSL
+ * status (GSL_SUCCESS, GSL_ENOMEM, GSL_EINVAL). */
+#define WR_INTERP_RADIUS_MIN 1e-3 /* m */
+int wr_interp_build(const double *y, const double *z, size_t n, gsl_interp **out, int *steffen);
 
 /* The section of a tilted rail (track.c; used by geometry.c and wrTrackRailGaugeOffset): the rail
  * profile sampled at u = u0 + k step (the last sample at u1), each point turned by the signed

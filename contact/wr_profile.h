@@ -19,10 +19,17 @@
  *   wheel: kappa = -z'' / (1 + z'^2)^1.5,   rail: kappa = +z'' / (1 + z'^2)^1.5.
  *
  * Analytic profiles are evaluated from their closed forms (exact slope and curvature).
- * Point profiles (files, wrProfileCreateFromPoints) are an interpolating natural cubic
- * spline (GSL cspline) through the points after removing points closer than minSpacing to
- * the previous kept point; no further smoothing is applied, so noise in the last digit of
- * a file shows in the curvature (about 0.1 1/m for 1e-6 mm noise at 0.1 mm spacing).
+ * Point profiles (files, wrProfileCreateFromPoints) interpolate the points after removing
+ * points closer than minSpacing to the previous kept point: a natural cubic spline (GSL
+ * cspline) when on every interval it stays within the band of the interval's two end values
+ * but for the bulge of a curve of radius 1 mm (h^2/8 mm for an interval of h), else, for the
+ * whole profile, Steffen's monotone interpolation (GSL steffen: no value between two points
+ * beyond theirs, extrema only at points), which is C1 only: its curvature is piecewise
+ * linear with jumps at the points (accuracy of both in profile.c).  So no interpolated
+ * spike is possible, whatever the later inclination (the contact search's resampled inclined
+ * rail follows the same rule, wr_geometry.h).  No further smoothing is applied, so noise in
+ * the last digit of a file shows in the curvature (about 0.1 1/m for 1e-6 mm noise at 0.1 mm
+ * spacing).
  *
  * A profile is immutable after creation; evaluation does not allocate and may be called
  * from several threads at once. */
