@@ -28,6 +28,7 @@ struct wrProfile {
     shapeKind shape;
     double yMin, yMax; /* m */
     char name[64];
+    unsigned warnings; /* raised when made (wrProfileGetWarnings) */
     /* spline */
     size_t n;
     double *y, *z;
@@ -43,6 +44,10 @@ static wrProfile *newProfile(wrProfileKind kind, shapeKind shape, const char *na
     p->shape = shape;
     snprintf(p->name, sizeof p->name, "%s", name);
     return p;
+}
+
+void wr_profile_add_warning(wrProfile *p, wrWarning w) {
+    if (p) p->warnings |= 1u << w;
 }
 
 void wr_profile_set_name(wrProfile *p, const char *name) {
@@ -476,6 +481,39 @@ void wrProfileEval(const wrProfile *p, double y, wrProfilePoint *out) {
     double k = d2z / pow(1.0 + dz * dz, 1.5);
     out->curvature = p->kind == WR_PROFILE_WHEEL ? -k : k;
     out->inside = inside;
+}
+
+unsigned wrProfileGetWarnings(const wrProfile *p) { return p->warnings; }
+
+/* The crossing of depth zc walking from y0 by steps dy (sign = direction); NaN when none. */
+static double depthCrossing(const wrProfile *p, double y0, double dy, double zc) {
+    double ya = y0, za = wrProfileZ(p, ya);
+    for (;;) {
+        double yb = ya + dy;
+        if (yb < p->yMin || yb > p->yMax) return NAN;
+        double zb = wrProfileZ(p, yb);
+        if (zb >= zc) return ya + (yb - ya) * (zc - za) / (zb - za);
+        ya = yb;
+        za = zb;
+    }
+}
+
+double wrProfileRailTilt(const wrProfile *p) {
+    if (p->kind != WR_PROFILE_RAIL) return NAN;
+    /* the highest point (smallest depth) on a 0.05 mm grid */
+    double step = 5e-5, yTop = p->yMin, zTop = HUGE_VAL;
+    for (double y = p->yMin; y <= p->yMax; y += step) {
+        double z = wrProfileZ(p, y);
+        if (z < zTop) {
+            zTop = z;
+            yTop = y;
+        }
+    }
+    double zc = zTop + 0.014;
+    double yg = depthCrossing(p, yTop, -step, zc), yf = depthCrossing(p, yTop, step, zc);
+    if (!(yg == yg) || !(yf == yf)) return NAN;
+    double m = 0.5 * (yg + yf), h = 0.002;
+    return -(wrProfileZ(p, m + h) - wrProfileZ(p, m - h)) / (2.0 * h);
 }
 
 double wrProfileZ(const wrProfile *p, double y) {

@@ -133,6 +133,16 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
     }
     if (!wr_profile_spline_def_check(&d.spline, "wrProfileFileDef.spline", err, errSize))
         return WR_EINVAL;
+    if (!wr_check_range("wrProfileFileDef.railCant", d.railCant, -0.1, WR_CLOSED, 0.1, WR_CLOSED,
+                        err, errSize))
+        return WR_EINVAL;
+    if (d.kind == WR_PROFILE_WHEEL && d.railCant != 0.0) {
+        wr_set_error(err, errSize,
+                     "wrProfileFileDef.railCant = %g applies to rail profiles only, expected 0 "
+                     "for a wheel",
+                     d.railCant);
+        return WR_EINVAL;
+    }
     FILE *f;
     wrStatus st = wr_open_text(path, "a profile file",
                                "a SIMPACK profile or lines 'y z' (wr_profile.h)", &f, err, errSize);
@@ -367,6 +377,15 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
         st = WR_EFORMAT;
         goto done;
     }
+    if (kind == WR_PROFILE_WHEEL && d.railCant != 0.0) {
+        wr_set_error(err, errSize,
+                     "%s: wrProfileFileDef.railCant = %g applies to rail profiles only, and the "
+                     "file's header says it is a wheel",
+                     path, d.railCant);
+        st = WR_EINVAL;
+        goto done;
+    }
+    double cc = cos(d.railCant), sc = sin(d.railCant);
     double toM = d.lengthScale;
     if (simpack && h.lenF > 0.0) toM = 1.0 / h.lenF;
     if (!simpack && unitLine) toM = 1.0 / plainUnit;
@@ -387,6 +406,11 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
         if (h.mirrorZ) z = -z;
         if (d.mirrorY) y = -y;
         if (d.mirrorZ) z = -z;
+        if (d.railCant != 0.0) { /* turned back by the cant already in the file */
+            double yr = y * cc - z * sc, zr = y * sc + z * cc;
+            y = yr;
+            z = zr;
+        }
         if (!isfinite(y * toM) || !isfinite(z * toM)) {
             wr_set_error(err, errSize,
                          "%s:%d: the point is not finite after the header's shift, rotation and "
@@ -486,6 +510,11 @@ wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile 
     if (st == WR_EINVAL) st = WR_EFORMAT;
     if (st != WR_OK) goto done;
     wr_profile_set_name(*out, baseName(path));
+    if (kind == WR_PROFILE_RAIL) {
+        double tilt = wrProfileRailTilt(*out);
+        if (tilt == tilt && fabs(tilt) > WR_PROFILE_TILT_MAX)
+            wr_profile_add_warning(*out, WR_WARN_RAIL_TILTED);
+    }
 
 done:
     fclose(f);

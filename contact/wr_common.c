@@ -41,6 +41,8 @@ const char *wrWarningName(wrWarning w) {
         return "WR_WARN_YAW_BEYOND_SECOND_ORDER";
     case WR_WARN_CREEP_BEYOND_FRICTION:
         return "WR_WARN_CREEP_BEYOND_FRICTION";
+    case WR_WARN_RAIL_TILTED:
+        return "WR_WARN_RAIL_TILTED";
     case WR_WARN_COUNT:
         break;
     }

@@ -46,6 +46,9 @@ typedef enum wrWarning {
                                         the contact search loses accuracy (wr_geometry.h) */
     WR_WARN_CREEP_BEYOND_FRICTION,   /* the linear creep theory's |F| exceeds mu N: it does not
                                         saturate, the force is beyond the friction limit */
+    WR_WARN_RAIL_TILTED,             /* a loaded rail profile's head is tilted by more than
+                                        WR_PROFILE_TILT_MAX: probably a file already canted, which
+                                        a track would cant again (wr_profile.h) */
     WR_WARN_COUNT
 } wrWarning;
 

@@ -99,6 +99,7 @@ wrStatus wr_fastsim_check_map(const char *fn, const wrCreepDef *def, size_t slip
  * thinning, a spline that cannot be built), WR_ENOMEM. */
 #define WR_PROFILE_DEF_MAGIC 0x5052464c /* "PRFL", the cookie of wrProfileSplineDef */
 void wr_profile_set_name(wrProfile *p, const char *name);
+void wr_profile_add_warning(wrProfile *p, wrWarning w); /* sets its bit of wrProfileGetWarnings */
 int wr_profile_spline_def_check(const wrProfileSplineDef *d, const char *typeName, char *err,
                                 size_t errSize);
 wrStatus wr_profile_from_points(const char *who, const wrProfileSplineDef *def, wrProfileKind kind,

@@ -114,6 +114,13 @@ typedef struct wrProfileFileDef {
                                   overrides it. */
     int mirrorY;               /* 1: y -> -y after the file's own transformations (0) */
     int mirrorZ;               /* 1: z -> -z after the file's own transformations (0) */
+    double railCant;           /* the inclination a rail file already has, rad, [-0.1, 0.1]
+                                  (0: untilted, as the convention above expects): > 0 when
+                                  canted toward the track centre like a track's
+                                  railInclination (1:40 = atan(1/40) = 0.025).  The points are
+                                  turned back by it after the mirrors (y' = y cos c - z sin c,
+                                  z' = y sin c + z cos c), so that a track cants the rail once.
+                                  Must be 0 for a wheel. */
     wrProfileSplineDef spline; /* spline building (wrDefaultProfileSplineDef()) */
     int cookie;                /* set by wrDefaultProfileFileDef; do not change */
 } wrProfileFileDef;
@@ -148,6 +155,28 @@ wrProfileFileDef wrDefaultProfileFileDef(void);
  * removing those closer than minSpacing). */
 wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile **out, char *err,
                        size_t errSize);
+
+/* A rail file that is already canted (MBench_UIC60_v3.prr says so in its comment) would be
+ * canted a second time by the track.  wrProfileLoad therefore estimates the tilt of every
+ * rail it loads (wrProfileRailTilt, after def.railCant) and raises WR_WARN_RAIL_TILTED
+ * (wrProfileGetWarnings) when it exceeds WR_PROFILE_TILT_MAX; it is a warning, not an error,
+ * because an asymmetric (worn) head is tilted too.  A caller either turns the file back with
+ * def.railCant or decides to use it as it is (conicity: --rail-cant).  The comment of a
+ * file is not parsed for words such as "canted": the geometry decides.
+ * WR_PROFILE_TILT_MAX: 0.01 rad, between an untilted head (60E1: 0; uic60_true.prr:
+ * < 1e-3) and the smallest cant in use (1:60 = 0.0167). */
+#define WR_PROFILE_TILT_MAX 0.01
+
+/* The tilt of a rail profile's head estimated from its shape, rad, > 0 when canted toward the
+ * track centre (as railInclination and railCant): minus the slope of the chord 2 mm either
+ * side of the head's centre line, the centre line being the midpoint of the first points
+ * 14 mm below the highest point on either side of it (an untilted symmetric head: 0; a
+ * head turned by c: about c).  NaN for a wheel or a head without both points at 14 mm. */
+double wrProfileRailTilt(const wrProfile *p);
+
+/* The bit mask (1u << WR_WARN_...) of the warnings raised when the profile was made:
+ * WR_WARN_RAIL_TILTED by wrProfileLoad (above); 0 for the analytic and point profiles. */
+unsigned wrProfileGetWarnings(const wrProfile *p);
 
 /* Frees a profile; NULL is a no-op. */
 void wrProfileDestroy(wrProfile *p);

@@ -32,6 +32,9 @@ typedef struct {
     const char *wheel, *rail, *plot;
     double gauge, flangeBack, incl, radius, amplitude, ymax, step, band, search; /* mm */
     int force, timing;
+    int wheelMirrorY, wheelMirrorZ, railMirrorY, railMirrorZ; /* the readers' mirrors */
+    double railCant; /* 1:N already in the rail file, 0 none; used when railCantGiven */
+    int railCantGiven;
 } options;
 
 enum {
@@ -49,13 +52,19 @@ enum {
     O_PLOT,
     O_FORCE,
     O_TIMING,
+    O_WHEEL_MIRROR_Y,
+    O_WHEEL_MIRROR_Z,
+    O_RAIL_MIRROR_Y,
+    O_RAIL_MIRROR_Z,
+    O_RAIL_CANT,
     O_COUNT
 };
 static const cliOption kOptions[O_COUNT] = {
-    {"wheel", 1},       {"rail", 1},           {"gauge-mm", 1},     {"flange-back-mm", 1},
-    {"inclination", 1}, {"radius-mm", 1},      {"amplitude-mm", 1}, {"ymax-mm", 1},
-    {"step-mm", 1},     {"search-step-mm", 1}, {"band-mm", 1},      {"plot", 1},
-    {"force", 0},       {"timing", 0}};
+    {"wheel", 1},         {"rail", 1},           {"gauge-mm", 1},       {"flange-back-mm", 1},
+    {"inclination", 1},   {"radius-mm", 1},      {"amplitude-mm", 1},   {"ymax-mm", 1},
+    {"step-mm", 1},       {"search-step-mm", 1}, {"band-mm", 1},        {"plot", 1},
+    {"force", 0},         {"timing", 0},         {"wheel-mirror-y", 0}, {"wheel-mirror-z", 0},
+    {"rail-mirror-y", 0}, {"rail-mirror-z", 0},  {"rail-cant", 1}};
 
 static void usage(FILE *f) {
     fprintf(
@@ -66,7 +75,18 @@ static void usage(FILE *f) {
         "  --wheel s1002|FILE       wheel profile: analytic S1002 (default) or a .prw /\n"
         "                           two-column file\n"
         "  --rail 60e1|FILE         rail profile: analytic 60E1 (default) or a .prr / two-column\n"
-        "                           file (untilted)\n"
+        "                           file (untilted, or say its cant with --rail-cant)\n"
+        "  --wheel-mirror-y, --wheel-mirror-z, --rail-mirror-y, --rail-mirror-z\n"
+        "                           with a profile file: mirror its y (z) after the file's\n"
+        "                           own transformations, for a file in another convention\n"
+        "                           than wr_profile.h's (y toward the field side, z down)\n"
+        "  --rail-cant N            with a rail file: the file is already canted 1:N toward\n"
+        "                           the track centre; it is turned back before --inclination\n"
+        "                           cants it.  0 (none) or [10, 1e6].  A rail file whose head\n"
+        "                           looks tilted (WR_WARN_RAIL_TILTED, wr_profile.h) is\n"
+        "                           refused (exit 2) unless --rail-cant is given; with\n"
+        "                           --rail-cant 0 it is used as it is and the warning is\n"
+        "                           listed in '# warnings'\n"
         "  --gauge-mm MM            track gauge, mm, [1000, 1700] (1435)\n"
         "  --flange-back-mm MM      flange-back spacing, mm, [900, 1700] (1360); with the gauge:\n"
         "                           gauge - 2 taping offset (70) - 100 <= flange-back <= gauge\n"
@@ -88,7 +108,9 @@ static void usage(FILE *f) {
         "                           program by that signal (exit status 128 + signal number)\n"
         "  --force                  with --plot: replace an existing FILE.png\n"
         "  --timing                 also print the sweep time and the contact search and\n"
-        "                           equilibrium solve times ('# ..._time' lines)\n"
+        "                           equilibrium solve times ('# ..._time' lines)\n");
+    fprintf(
+        f,
         "  -h, --help               this text\n"
         "Files in mm with the SIMPACK header honoured; see wr_profile.h for the conventions.\n"
         "Names of files and of the plot must not hold control characters (newline, tab ..).\n"
@@ -98,7 +120,8 @@ static void usage(FILE *f) {
         "trackYL_mm, trackYR_mm, wheelSL_mm, wheelSR_mm, railUL_mm, railUR_mm, nL, nR, flangeL,\n"
         "flangeR; then '# name value unit' lines: flange_contact_shift is 'none -' when no\n"
         "flange contact occurs within --ymax-mm; dr_at_amplitude is interpolated linearly in\n"
-        "the table; warnings lists the warnings the contact searches of the sweep raised, as\n"
+        "the table; warnings lists the warnings the contact searches of the sweep and the\n"
+        "profiles (WR_WARN_RAIL_TILTED, once) raised, as\n"
         "NAME=count[,NAME=count..] (wr_common.h), or 'none'.  Everything, the plot included,\n"
         "is computed before anything is printed: a failure prints only its error.  When the\n"
         "centred wheelset (y = 0) finds no contact equilibrium, the profiles, --gauge-mm and\n"
@@ -128,7 +151,8 @@ static int controlCharacter(const char *s) {
 
 /* Parses the options into o; returns -1 to go on, else the exit code. */
 static int parse(int argc, char **argv, options *o) {
-    *o = (options){"s1002", "60e1", NULL, 1435, 1360, 40, 460, 3, 10, 0.05, 0.02, 0.1, 0, 0};
+    *o = (options){"s1002", "60e1", NULL, 1435, 1360, 40, 460, 3, 10, 0.05,
+                   0.02,    0.1,    0,    0,    0,    0,  0,   0, 0,  0};
     cliParser p;
     cliParserInit(&p, "conicity", usage, kOptions, O_COUNT, argc, argv);
     const char *v;
@@ -183,10 +207,41 @@ static int parse(int argc, char **argv, options *o) {
         case O_TIMING:
             o->timing = 1;
             break;
+        case O_WHEEL_MIRROR_Y:
+            o->wheelMirrorY = 1;
+            break;
+        case O_WHEEL_MIRROR_Z:
+            o->wheelMirrorZ = 1;
+            break;
+        case O_RAIL_MIRROR_Y:
+            o->railMirrorY = 1;
+            break;
+        case O_RAIL_MIRROR_Z:
+            o->railMirrorZ = 1;
+            break;
+        case O_RAIL_CANT:
+            ok = cliParseNumber(&p, k, v, 0, 1e6, CLI_CLOSED, &o->railCant);
+            if (ok && o->railCant != 0 && o->railCant < 10)
+                ok = !cliUsageError(&p,
+                                    "--rail-cant %s is out of range, expected 0 (none) or "
+                                    "[10, 1e+06] (1:10 is 0.0997 rad, the library's 0.1 rad)",
+                                    v);
+            o->railCantGiven = 1;
+            break;
         }
     }
     if (!ok || cliRequires(&p, O_FORCE, O_PLOT, "it replaces an existing plot file"))
         return CLI_EXIT_USAGE;
+    /* the readers' options apply to files only, not to the analytic profiles */
+    static const int fileOption[5] = {O_WHEEL_MIRROR_Y, O_WHEEL_MIRROR_Z, O_RAIL_MIRROR_Y,
+                                      O_RAIL_MIRROR_Z, O_RAIL_CANT};
+    for (int i = 0; i < 5; i++) {
+        int wheelOpt = i < 2;
+        const char *name = wheelOpt ? o->wheel : o->rail;
+        if (cliGiven(&p, fileOption[i]) && !strcmp(name, wheelOpt ? "s1002" : "60e1"))
+            return cliUsageError(&p, "--%s applies to a profile file, not to the analytic --%s %s",
+                                 kOptions[fileOption[i]].name, wheelOpt ? "wheel" : "rail", name);
+    }
     /* names go into the output lines and, with --plot, into gnuplot's script: no control
      * characters (a newline would end a line of either) */
     const char *names[3] = {o->wheel, o->rail, o->plot};
@@ -225,22 +280,27 @@ static int parse(int argc, char **argv, options *o) {
     return -1;
 }
 
-static wrProfile *profile(const char *name, wrProfileKind kind) {
+/* The wheel or rail of the options; NULL with the message printed. */
+static wrProfile *profile(const options *o, wrProfileKind kind) {
+    int isWheel = kind == WR_PROFILE_WHEEL;
+    const char *name = isWheel ? o->wheel : o->rail;
     wrProfile *p = NULL;
     char err[WR_ERR_MAX] = "";
     wrStatus st;
-    if (kind == WR_PROFILE_WHEEL && !strcmp(name, "s1002"))
+    if (isWheel && !strcmp(name, "s1002"))
         st = wrProfileCreateS1002(&p, err, sizeof err);
-    else if (kind == WR_PROFILE_RAIL && !strcmp(name, "60e1"))
+    else if (!isWheel && !strcmp(name, "60e1"))
         st = wrProfileCreate60E1(&p, err, sizeof err);
     else {
         wrProfileFileDef d = wrDefaultProfileFileDef();
         d.kind = kind;
+        d.mirrorY = isWheel ? o->wheelMirrorY : o->railMirrorY;
+        d.mirrorZ = isWheel ? o->wheelMirrorZ : o->railMirrorZ;
+        if (!isWheel && o->railCant > 0) d.railCant = atan(1.0 / o->railCant);
         st = wrProfileLoad(name, &d, &p, err, sizeof err);
     }
     if (st != WR_OK)
-        fprintf(stderr, "conicity: --%s %s: %s\n", kind == WR_PROFILE_WHEEL ? "wheel" : "rail",
-                name, err);
+        fprintf(stderr, "conicity: --%s %s: %s\n", isWheel ? "wheel" : "rail", name, err);
     return p;
 }
 
@@ -373,7 +433,20 @@ int main(int argc, char **argv) {
     rc = CLI_EXIT_OK;
 
     /* set-up */
-    wrProfile *wheel = profile(o.wheel, WR_PROFILE_WHEEL), *rail = profile(o.rail, WR_PROFILE_RAIL);
+    wrProfile *wheel = profile(&o, WR_PROFILE_WHEEL), *rail = profile(&o, WR_PROFILE_RAIL);
+    unsigned railWarnings = rail ? wrProfileGetWarnings(rail) : 0;
+    if (rail && (railWarnings & (1u << WR_WARN_RAIL_TILTED)) && !o.railCantGiven) {
+        double tilt = wrProfileRailTilt(rail);
+        fprintf(stderr,
+                "conicity: --rail %s: the rail's head is tilted by %.4f rad (about 1:%.0f): the "
+                "file looks already canted, and --inclination would cant it again; give "
+                "--rail-cant N to turn it back from 1:N first, or --rail-cant 0 to use it as it "
+                "is\n",
+                o.rail, tilt, fabs(1.0 / tan(tilt)));
+        wrProfileDestroy(wheel);
+        wrProfileDestroy(rail);
+        return CLI_EXIT_USAGE;
+    }
     if (!wheel || !rail) { /* a bad --wheel / --rail value */
         wrProfileDestroy(wheel);
         wrProfileDestroy(rail);
@@ -460,7 +533,8 @@ int main(int argc, char **argv) {
     /* the warnings of the sweep's contact searches (not of the check at y = 0 before it) */
     long warned[WR_WARN_COUNT];
     for (int w = 0; w < WR_WARN_COUNT; w++)
-        warned[w] = wrWheelsetWarningCount(ws, (wrWarning)w) - warnedBefore[w];
+        warned[w] = wrWheelsetWarningCount(ws, (wrWarning)w) - warnedBefore[w] +
+                    ((railWarnings >> w) & 1u) + ((wrProfileGetWarnings(wheel) >> w) & 1u);
 
     /* the plot, also before any output */
     int plotted = 0;

@@ -1,7 +1,8 @@
 /* test_profile_io.c - the profile readers: SIMPACK header transformations, plain files,
  * vertical-side collapsing, and one test per kind of bad file (missing, empty, not
  * monotonic, NaN, unknown units, malformed line, implausible size (a wrong unit), a
- * truncated SIMPACK file, binary data, a directory), each error naming file and line.
+ * truncated SIMPACK file, binary data, a directory), each error naming file and line; a
+ * rail file already canted (found by its shape, turned back by railCant).
  * Fixtures: tests/data/bad/ (hand-written, see SOURCES-wrgeom.md) and files written here
  * into a temporary folder. */
 #include <math.h>
@@ -11,6 +12,7 @@
 #include <unistd.h>
 
 #include "rtest.h"
+#include "wr_common.h"
 #include "wr_profile.h"
 
 static char gTmp[256];
@@ -368,6 +370,71 @@ static void test_implausible_size(void) {
     }
 }
 
+/* A rail file already canted (MBench_UIC60_v3.prr: "already canted" in its comment) is found
+ * by its shape: wrProfileRailTilt about 1:40 and WR_WARN_RAIL_TILTED; turned back with
+ * railCant = atan(1/40) its head is level (the residual is the file's digitising: measured
+ * -5e-6 rad) and it no longer warns.  uic60_true.prr and the analytic 60E1 are level; a wheel
+ * has no tilt.  Tolerances: the estimate's 0.003 rad bound (the centre line it uses moves by
+ * < 1 mm with the cant on a R300 crown: 1/300) and 1e-3 rad for a level head (0.06 deg,
+ * a tenth of the warning's threshold). */
+static void test_rail_cant(void) {
+    char path[512], err[WR_ERR_MAX];
+    wrProfile *p = NULL;
+    wrProfileFileDef d = wrDefaultProfileFileDef();
+    RT_CHECK(d.railCant == 0.0);
+    snprintf(path, sizeof path, "%s/MBench_UIC60_v3.prr", RAILODE_TEST_DATA);
+    RT_CHECK(wrProfileLoad(path, &d, &p, err, sizeof err) == WR_OK && p);
+    if (p) {
+        double tilt = wrProfileRailTilt(p);
+        printf("  MBench_UIC60_v3.prr as read: tilt %.5f rad (1:40 = %.5f), warnings %s\n", tilt,
+               atan(1.0 / 40.0),
+               wrProfileGetWarnings(p) ? wrWarningName(WR_WARN_RAIL_TILTED) : "none");
+        RT_NEAR(tilt, atan(1.0 / 40.0), 0.003);
+        RT_CHECK(wrProfileGetWarnings(p) == 1u << WR_WARN_RAIL_TILTED);
+        wrProfileDestroy(p);
+    }
+    d.railCant = atan(1.0 / 40.0);
+    RT_CHECK(wrProfileLoad(path, &d, &p, err, sizeof err) == WR_OK && p);
+    if (p) {
+        printf("  MBench_UIC60_v3.prr with railCant 1:40: tilt %.6f rad\n", wrProfileRailTilt(p));
+        RT_NEAR(wrProfileRailTilt(p), 0.0, 1e-3);
+        RT_CHECK(wrProfileGetWarnings(p) == 0);
+        wrProfileDestroy(p);
+    }
+    d.railCant = 0.0;
+    snprintf(path, sizeof path, "%s/uic60_true.prr", RAILODE_TEST_DATA);
+    RT_CHECK(wrProfileLoad(path, &d, &p, err, sizeof err) == WR_OK && p);
+    if (p) {
+        RT_NEAR(wrProfileRailTilt(p), 0.0, 1e-3);
+        RT_CHECK(wrProfileGetWarnings(p) == 0);
+        wrProfileDestroy(p);
+    }
+    RT_CHECK(wrProfileCreate60E1(&p, err, sizeof err) == WR_OK && p);
+    if (p) {
+        RT_NEAR(wrProfileRailTilt(p), 0.0, 1e-3);
+        RT_CHECK(wrProfileGetWarnings(p) == 0);
+        wrProfileDestroy(p);
+    }
+    RT_CHECK(wrProfileCreateS1002(&p, err, sizeof err) == WR_OK && p);
+    if (p) {
+        RT_CHECK(isnan(wrProfileRailTilt(p)));
+        wrProfileDestroy(p);
+    }
+    /* errors: out of range, a wheel (said by the def, or by the file's header) */
+    d.railCant = 0.2;
+    RT_CHECK(wrProfileLoad(path, &d, &p, err, sizeof err) == WR_EINVAL && !p);
+    RT_CHECK(strstr(err, "wrProfileFileDef.railCant = 0.2 is out of range") != NULL);
+    d.railCant = 0.025;
+    d.kind = WR_PROFILE_WHEEL;
+    RT_CHECK(wrProfileLoad(path, &d, &p, err, sizeof err) == WR_EINVAL && !p);
+    RT_CHECK(strstr(err, "wrProfileFileDef.railCant") != NULL && strstr(err, "rail profiles only"));
+    d.kind = WR_PROFILE_KIND_FROM_FILE;
+    snprintf(path, sizeof path, "%s/MBench_S1002_v3.prw", RAILODE_TEST_DATA);
+    RT_CHECK(wrProfileLoad(path, &d, &p, err, sizeof err) == WR_EINVAL && !p);
+    RT_CHECK(strstr(err, path) && strstr(err, "wrProfileFileDef.railCant") &&
+             strstr(err, "header says it is a wheel"));
+}
+
 /* A SIMPACK file cut inside its point block (no point.end, no spline.end) is WR_EFORMAT
  * naming the file and its last line, never a partial profile; cut after point.end (no
  * spline.end) likewise. */
@@ -438,6 +505,7 @@ int main(int argc, char **argv) {
     RT_RUN(test_implausible_size);
     RT_RUN(test_truncated_simpack);
     RT_RUN(test_binary_and_directory);
+    RT_RUN(test_rail_cant);
     rmdir(gTmp);
     return rtFinish();
 }
