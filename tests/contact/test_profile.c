@@ -222,6 +222,44 @@ static void test_60e1_vs_manchester_untilted(void) {
     wrProfileDestroy(f);
 }
 
+/* No overshoot between points (wr_profile.h): points of a rail-like head whose gauge face is
+ * nearly vertical (0.1 mm steps on the crown, then the face falling 10 mm within 15 um of y,
+ * as the canted MBench_UIC60 file's gauge face does) make the natural spline bulge by
+ * 0.59 mm (measured with the fallback disabled); the profile must stay, on every interval,
+ * within the band of the interval's end values (Steffen's interpolation is monotone there:
+ * checked to 1e-12 m of rounding). */
+static void test_no_overshoot_on_steep_face(void) {
+    enum { NC = 40, NF = 12, N = NC + NF };
+    double y[N], z[N];
+    for (int i = 0; i < NF; i++) { /* the face: z from 10 mm down to the crown level */
+        y[i] = -1e-3 - 15e-6 * (double)(NF - 1 - i) / (NF - 1);
+        z[i] = 0.010 * (1.0 - (double)i / (NF - 1)) * (1.0 - (double)i / (NF - 1));
+    }
+    for (int i = 0; i < NC; i++) { /* the crown, R300 */
+        y[NF + i] = -0.9e-3 + 1e-4 * i;
+        z[NF + i] = y[NF + i] * y[NF + i] / 0.6;
+    }
+    wrProfile *p = NULL;
+    char err[WR_ERR_MAX];
+    wrProfileSplineDef sd = wrDefaultProfileSplineDef();
+    sd.minSpacing = 0.0;
+    RT_CHECK(wrProfileCreateFromPoints(&sd, WR_PROFILE_RAIL, y, z, N, &p, err, sizeof err) ==
+             WR_OK);
+    if (!p) return;
+    double worst = 0.0;
+    for (int i = 0; i + 1 < N; i++) {
+        double lo = fmin(z[i], z[i + 1]), hi = fmax(z[i], z[i + 1]);
+        for (int k = 1; k < 50; k++) {
+            double v = wrProfileZ(p, y[i] + (y[i + 1] - y[i]) * k / 50.0);
+            double ex = v > hi ? v - hi : (v < lo ? lo - v : 0.0);
+            if (ex > worst) worst = ex;
+        }
+    }
+    printf("  steep face: worst excursion beyond an interval's end values %.3g m\n", worst);
+    RT_NEAR(worst, 0.0, 1e-12);
+    wrProfileDestroy(p);
+}
+
 /* A spline through points of a known circle reproduces height, slope and curvature: a
  * natural cubic spline at 0.5 mm spacing on R = 300 mm errs by ~h^4/(384 R^3) in z
  * (1e-12 m) and by O(h^2/R^3) in curvature away from the ends; checked at 1e-9 m, 1e-6
@@ -308,6 +346,7 @@ int main(int argc, char **argv) {
     RT_RUN(test_60e1_vs_uic60_true);
     RT_RUN(test_60e1_vs_manchester_untilted);
     RT_RUN(test_spline_circle);
+    RT_RUN(test_no_overshoot_on_steep_face);
     RT_RUN(test_points_bad_input);
     return rtFinish();
 }
