@@ -33,6 +33,7 @@ struct wrProfile {
     size_t n;
     double *y, *z;
     gsl_interp *interp;
+    double *d2k; /* Steffen only: z'' at the points (second divided differences), else NULL */
     /* 60E1 */
     rail60e1 r;
 };
@@ -256,28 +257,34 @@ wrStatus wrProfileCreateFromPoints(const wrProfileSplineDef *def, wrProfileKind 
  * (not per interval: a mixed interpolant would lose C1 at the seams).  The spline's bulge on
  * an interval is found exactly from its cubic (the roots of its derivative).
  *
- * Accuracy on points sampled every h from the closed forms (error vs the closed form,
- * max over dense points; S1002 y in [-67.5, 60] mm without the vertical flange back, 60E1
- * |y| <= 37 mm; both include the joints of their sections, where the closed form's own
- * curvature jumps; "tread" = S1002 |y| <= 30 mm, 60E1 |y| <= 26 mm):
- *                          |dz| m     |d slope|  |d kappa| 1/m  rms d kappa 1/m
- *   S1002 h 0.1  cspline   4.8e-7     1.7e-2     42.9           0.94
- *                steffen   5.6e-7     2.2e-2     58.5           1.42
- *   S1002 h 0.4  cspline   5.3e-6     5.6e-2     36.9           1.72
- *                steffen   4.9e-6     4.3e-2     83.2           5.06
- *   60E1  h 0.1  cspline   6.8e-5     4.0        39.7           1.69
- *                steffen   6.7e-5     4.6       178             5.57
- *   tread S1002 h 0.1 cspline 3.7e-8 4.3e-4 7.4 (at the B/C joint) rms 0.30
- *                     steffen 3.7e-8 4.6e-4 10.3                 rms 0.33
- *   tread 60E1  h 0.1 cspline 2.3e-9 8.4e-5 5.3 (R300/R80 joint)  rms 0.19
- *                     steffen 2.9e-9 1.2e-4 7.6                  rms 0.28
- * (60E1's 6.8e-5 m and slope error 4 are at the R13/side tangent of the 1:20 side, slope 20,
- * where dz/dy is large: both interpolants equally.)  The Hertz curvatures of the contact
- * points come from the profiles' own evaluation (geometry.c), so with Steffen they are
- * piecewise linear in y with jumps at the points: on the tread about 0.3 1/m rms against the
- * crown's 3.33 1/m, i.e. ~10 % of the rail crown curvature, no worse than the spline's on
- * the same data (0.19-0.30).  No smoothing of the curvature is applied (none is needed at
- * this level; a file's noise shows in both, wr_profile.h). */
+ * Accuracy on points sampled every h from the closed forms, interpolant over the whole
+ * profile (S1002 y in [-67.5, 60] mm, 60E1 |y| <= 37 mm), errors against the closed form over
+ * a window, without +-0.5 mm around the joints of the closed form's sections (where its own
+ * curvature jumps and every interpolant errs; there up to 40-60 1/m at 0.1 mm for both).
+ * "steffen+k": Steffen with the curvature below (the points' second divided differences,
+ * interpolated linearly), which is what a Steffen profile reports:
+ *   window                h mm  interp     max dz   max dslope  max dkappa  rms dkappa (1/m)
+ *   S1002 tread -25..30   0.1   cspline    1.0e-13  3.1e-9      2.4e-4      3.1e-5
+ *                               steffen    3.4e-11  3.6e-6      0.20        0.033
+ *                               steffen+k  3.4e-11  3.6e-6      6.0e-4      1.4e-4
+ *   S1002 flange -62..-26 0.1   cspline    8.4e-10  1.8e-5      0.12        0.0079
+ *                               steffen    1.7e-8   1.7e-3      9.2         1.05
+ *                               steffen+k  1.7e-8   1.7e-3      0.38        0.037
+ *   60E1 head |y| <= 30   0.1   cspline    3.2e-11  7.0e-7      0.037       0.0013
+ *                               steffen    3.6e-10  3.7e-5      1.33        0.19
+ *                               steffen+k  3.6e-10  3.7e-5      0.014       0.0023
+ *   S1002 tread           0.4   cspline    2.7e-10  1.4e-6      0.023       0.0010
+ *                               steffen+k  2.2e-9   5.0e-5      0.0095      0.0022
+ *   60E1 head             0.4   cspline    3.8e-8   3.9e-4      2.18        0.18
+ *                               steffen+k  6.7e-8   6.3e-4      1.62        0.090
+ * So Steffen costs little in z and slope but its own curvature is poor (1.33 1/m against the
+ * crown's 3.33 1/m: 40 %), hence both the spline kept where it is sound and, for a Steffen
+ * profile, the curvature from the divided differences (no longer exactly Steffen's z'', a
+ * smoothing of it; continuous).  The Hertz curvatures of the contact points come from the
+ * profiles' own evaluation (geometry.c); the search's resampled inclined rail gives only
+ * heights and slopes.  None of the files of tests/data needs the fallback as read (their
+ * own splines are sound); their inclined resamplings do where a face turns near vertical
+ * (MBench_UIC60_v3.prr canted again to 1:35 or 1:40, the analytic 60E1's 1:20 side at 1:20). */
 static double cubicBulge(double h, double z0, double z1, double d0, double d1) {
     /* Hermite cubic on [0, h]: its extrema inside beyond [min, max](z0, z1) */
     double lo = z0 < z1 ? z0 : z1, hi = z0 < z1 ? z1 : z0, worst = 0.0;
@@ -402,7 +409,21 @@ wrStatus wr_profile_from_points(const char *who, const wrProfileSplineDef *def, 
     p->n = m;
     p->yMin = p->y[0];
     p->yMax = p->y[m - 1];
-    int rc = wr_interp_build(p->y, p->z, m, &p->interp, NULL);
+    int steffen = 0;
+    int rc = wr_interp_build(p->y, p->z, m, &p->interp, &steffen);
+    if (rc == GSL_SUCCESS && steffen) { /* its curvature: see evalInside */
+        p->d2k = malloc(m * sizeof *p->d2k);
+        if (!p->d2k) rc = GSL_ENOMEM;
+        for (size_t i = 1; p->d2k && i + 1 < m; i++)
+            p->d2k[i] = 2.0 *
+                        ((p->z[i + 1] - p->z[i]) / (p->y[i + 1] - p->y[i]) -
+                         (p->z[i] - p->z[i - 1]) / (p->y[i] - p->y[i - 1])) /
+                        (p->y[i + 1] - p->y[i - 1]);
+        if (p->d2k) {
+            p->d2k[0] = p->d2k[1];
+            p->d2k[m - 1] = p->d2k[m - 2];
+        }
+    }
     if (rc != GSL_SUCCESS) {
         wrProfileDestroy(p);
         wr_set_error(err, errSize, "%s: the spline cannot be built (%s)", who, gsl_strerror(rc));
@@ -415,6 +436,7 @@ wrStatus wr_profile_from_points(const char *who, const wrProfileSplineDef *def, 
 void wrProfileDestroy(wrProfile *p) {
     if (!p) return;
     if (p->interp) gsl_interp_free(p->interp);
+    free(p->d2k);
     free(p->y);
     free(p->z);
     free(p);
@@ -457,7 +479,16 @@ static void evalInside(const wrProfile *p, double y, double *z, double *dz, doub
         if (yy > p->yMax) yy = p->yMax;
         gsl_interp_eval_e(p->interp, p->y, p->z, yy, NULL, z);
         gsl_interp_eval_deriv_e(p->interp, p->y, p->z, yy, NULL, dz);
-        gsl_interp_eval_deriv2_e(p->interp, p->y, p->z, yy, NULL, d2z);
+        if (p->d2k) {
+            /* Steffen's own z'' is linear on each interval and jumps at the points (0.2 1/m
+               on the S1002 tread, 1.3 1/m on the 60E1 head at 0.1 mm spacing); the points'
+               second divided differences interpolated linearly are continuous and as
+               accurate as the cubic spline's (table above) */
+            size_t i = gsl_interp_bsearch(p->y, yy, 0, p->n - 1);
+            double u = (yy - p->y[i]) / (p->y[i + 1] - p->y[i]);
+            *d2z = (1.0 - u) * p->d2k[i] + u * p->d2k[i + 1];
+        } else
+            gsl_interp_eval_deriv2_e(p->interp, p->y, p->z, yy, NULL, d2z);
         break;
     }
     }

@@ -24,8 +24,10 @@
  * cspline) when on every interval it stays within the band of the interval's two end values
  * but for the bulge of a curve of radius 1 mm (h^2/8 mm for an interval of h), else, for the
  * whole profile, Steffen's monotone interpolation (GSL steffen: no value between two points
- * beyond theirs, extrema only at points), which is C1 only: its curvature is piecewise
- * linear with jumps at the points (accuracy of both in profile.c).  So no interpolated
+ * beyond theirs, extrema only at points), which is C1 only; a Steffen profile reports as
+ * d2z (and curvature) the points' second divided differences interpolated linearly, which are
+ * continuous and as accurate as the spline's, rather than Steffen's own z'', which jumps at
+ * the points (accuracy of each in profile.c).  So no interpolated
  * spike is possible, whatever the later inclination (the contact search's resampled inclined
  * rail follows the same rule, wr_geometry.h).  No further smoothing is applied, so noise in
  * the last digit of a file shows in the curvature (about 0.1 1/m for 1e-6 mm noise at 0.1 mm

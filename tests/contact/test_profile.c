@@ -255,8 +255,23 @@ static void test_no_overshoot_on_steep_face(void) {
             if (ex > worst) worst = ex;
         }
     }
-    printf("  steep face: worst excursion beyond an interval's end values %.3g m\n", worst);
+    /* the curvature of the crown (a Steffen profile: the divided differences of wr_profile.h),
+       away from the face by 3 intervals, against the parabola's (1/R) / (1 + (y/R)^2)^1.5:
+       both the divided differences and Steffen reproduce a parabola, so this checks the
+       curvature's wiring, to 1e-6 1/m (rounding of z at 1e-3 m over h^2 = 1e-8 m^2 gives
+       ~1e-7); the smoothing's accuracy on the S1002/60E1 curves is measured in profile.c */
+    double worstK = 0.0;
+    for (double t = -0.6e-3; t <= 2.8e-3; t += 0.037e-3) {
+        wrProfilePoint q;
+        wrProfileEval(p, t, &q);
+        double want = (1.0 / 0.3) / pow(1.0 + (t / 0.3) * (t / 0.3), 1.5);
+        if (fabs(q.curvature - want) > worstK) worstK = fabs(q.curvature - want);
+    }
+    printf("  steep face: worst excursion beyond an interval's end values %.3g m; crown "
+           "curvature within %.2g 1/m\n",
+           worst, worstK);
     RT_NEAR(worst, 0.0, 1e-12);
+    RT_NEAR(worstK, 0.0, 1e-6);
     wrProfileDestroy(p);
 }
 

@@ -135,8 +135,8 @@ static void test_every_pair_and_inclination(void) {
                     continue;
                 }
                 /* from the centre outward on each side, as conicity does */
-                wrStatus st = wrWheelsetGeometryFunctions(ws, y + NY / 2, NY / 2 + 1,
-                                                          rows + NY / 2, err, sizeof err);
+                wrStatus st = wrWheelsetGeometryFunctions(ws, y + NY / 2, NY / 2 + 1, rows + NY / 2,
+                                                          err, sizeof err);
                 double yneg[NY / 2 + 1];
                 wrGeometryRow rneg[NY / 2 + 1];
                 for (int k = 0; k <= NY / 2; k++)
