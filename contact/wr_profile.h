@@ -148,13 +148,14 @@ wrProfileFileDef wrDefaultProfileFileDef(void);
  * vertical sides of some rail files) are collapsed to the point the other body sees (the
  * smallest z of a rail, the largest of a wheel).
  * Errors: WR_EINVAL for a bad def (def.spline included; checked before the file is
- * opened), WR_EIO (cannot open, a directory, a read error), WR_EFORMAT naming the file and,
- * where there is one, the line (an empty file, binary data, no points, a non-number, NaN or
- * infinity, fewer than two columns, non-monotonic y, unknown units, bad header value, a
- * point.dist.min out of range, a header type contradicting def.kind, a SIMPACK block without
- * its .end (a truncated file), a profile whose size is implausible for its kind
- * (WR_PROFILE_WIDTH_MIN .. _MAX, *_HEIGHT_MAX: a wrong unit), fewer than 4 points left after
- * removing those closer than minSpacing). */
+ * opened) or a nonzero railCant for a wheel (said by def.kind or by the file's header), WR_EIO
+ * (cannot open, a directory, a read error), WR_EFORMAT naming the file and, where there is one, the
+ * line (an empty file, binary data, no points, a non-number, NaN or infinity, fewer than two
+ * columns, non-monotonic y, unknown units, bad header value, a point.dist.min out of range, a
+ * header type contradicting def.kind, a SIMPACK block without its .end (a truncated file), a
+ * profile whose size is implausible for its kind (WR_PROFILE_WIDTH_MIN .. _MAX, *_HEIGHT_MAX: a
+ * wrong unit), fewer than 4 points left after removing those closer than minSpacing).  Warnings:
+ * WR_WARN_RAIL_TILTED (below). */
 wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile **out, char *err,
                        size_t errSize);
 
