@@ -28,10 +28,12 @@ struct wrProfile {
     shapeKind shape;
     double yMin, yMax; /* m */
     char name[64];
+    unsigned warnings; /* raised when made (wrProfileGetWarnings) */
     /* spline */
     size_t n;
     double *y, *z;
     gsl_interp *interp;
+    double *d2k; /* Steffen only: z'' at the points (second divided differences), else NULL */
     /* 60E1 */
     rail60e1 r;
 };
@@ -43,6 +45,10 @@ static wrProfile *newProfile(wrProfileKind kind, shapeKind shape, const char *na
     p->shape = shape;
     snprintf(p->name, sizeof p->name, "%s", name);
     return p;
+}
+
+void wr_profile_add_warning(wrProfile *p, wrWarning w) {
+    if (p) p->warnings |= 1u << w;
 }
 
 void wr_profile_set_name(wrProfile *p, const char *name) {
@@ -236,6 +242,104 @@ wrStatus wrProfileCreateFromPoints(const wrProfileSplineDef *def, wrProfileKind 
                                   errSize);
 }
 
+/* The interpolation rule (wr_internal.h, wr_profile.h).  Why: a natural cubic spline z(y)
+ * through the points of a near-vertical face (a rail's gauge face, canted, where successive
+ * points differ by microns in y and millimetres in z) overshoots between them: 22 mm within
+ * 15 um of y on MBench_UIC60_v3.prr canted 1:40 (issue 7), and the wheelset equilibrium
+ * converged onto that spike.  Steffen's interpolation (GSL, M. Steffen 1990) is monotone on
+ * every interval where the data are and has an extremum only at a data extremum, so no
+ * spike is possible; but it is only C1: its z'' is linear on each interval and jumps at the
+ * points, so its curvature is less accurate than the spline's where the spline is sound
+ * (measured on points sampled from the analytic S1002 and 60E1, in the note below).  Hence
+ * the spline is kept wherever it stays within what a curve of radius >= 1 mm can bulge over
+ * each chord (h^2/8R: 0.3 um for h = 0.05 mm, 1.25 um for 0.1 mm, far below any spike and far
+ * above the crown's legitimate 1e-9 m), and Steffen is used for the whole profile otherwise
+ * (not per interval: a mixed interpolant would lose C1 at the seams).  The spline's bulge on
+ * an interval is found exactly from its cubic (the roots of its derivative).
+ *
+ * Accuracy on points sampled every h from the closed forms, interpolant over the whole
+ * profile (S1002 y in [-67.5, 60] mm, 60E1 |y| <= 37 mm), errors against the closed form over
+ * a window, without +-0.5 mm around the joints of the closed form's sections (where its own
+ * curvature jumps and every interpolant errs; there up to 40-60 1/m at 0.1 mm for both).
+ * "steffen+k": Steffen with the curvature below (the points' second divided differences,
+ * interpolated linearly), which is what a Steffen profile reports:
+ *   window                h mm  interp     max dz   max dslope  max dkappa  rms dkappa (1/m)
+ *   S1002 tread -25..30   0.1   cspline    1.0e-13  3.1e-9      2.4e-4      3.1e-5
+ *                               steffen    3.4e-11  3.6e-6      0.20        0.033
+ *                               steffen+k  3.4e-11  3.6e-6      6.0e-4      1.4e-4
+ *   S1002 flange -62..-26 0.1   cspline    8.4e-10  1.8e-5      0.12        0.0079
+ *                               steffen    1.7e-8   1.7e-3      9.2         1.05
+ *                               steffen+k  1.7e-8   1.7e-3      0.38        0.037
+ *   60E1 head |y| <= 30   0.1   cspline    3.2e-11  7.0e-7      0.037       0.0013
+ *                               steffen    3.6e-10  3.7e-5      1.33        0.19
+ *                               steffen+k  3.6e-10  3.7e-5      0.014       0.0023
+ *   S1002 tread           0.4   cspline    2.7e-10  1.4e-6      0.023       0.0010
+ *                               steffen+k  2.2e-9   5.0e-5      0.0095      0.0022
+ *   60E1 head             0.4   cspline    3.8e-8   3.9e-4      2.18        0.18
+ *                               steffen+k  6.7e-8   6.3e-4      1.62        0.090
+ * So Steffen costs little in z and slope but its own curvature is poor (1.33 1/m against the
+ * crown's 3.33 1/m: 40 %), hence both the spline kept where it is sound and, for a Steffen
+ * profile, the curvature from the divided differences (no longer exactly Steffen's z'', a
+ * smoothing of it; continuous).  The Hertz curvatures of the contact points come from the
+ * profiles' own evaluation (geometry.c); the search's resampled inclined rail gives only
+ * heights and slopes.  None of the files of tests/data needs the fallback as read (their
+ * own splines are sound); their inclined resamplings do where a face turns near vertical
+ * (MBench_UIC60_v3.prr canted again to 1:35 or 1:40, the analytic 60E1's 1:20 side at 1:20). */
+static double cubicBulge(double h, double z0, double z1, double d0, double d1) {
+    /* Hermite cubic on [0, h]: its extrema inside beyond [min, max](z0, z1) */
+    double lo = z0 < z1 ? z0 : z1, hi = z0 < z1 ? z1 : z0, worst = 0.0;
+    /* z(t) = z0 + d0 t + c2 t^2 + c3 t^3 */
+    double del = (z1 - z0) / h;
+    double c2 = (3.0 * del - 2.0 * d0 - d1) / h, c3 = (d0 + d1 - 2.0 * del) / (h * h);
+    double A = 3.0 * c3, B = 2.0 * c2, C = d0, t[2];
+    int nt = 0;
+    if (fabs(A) < 1e-300) {
+        if (fabs(B) > 0.0) t[nt++] = -C / B;
+    } else {
+        double disc = B * B - 4.0 * A * C;
+        if (disc >= 0.0) {
+            double q = -0.5 * (B + (B >= 0 ? 1.0 : -1.0) * sqrt(disc));
+            t[nt++] = q / A;
+            if (q != 0.0) t[nt++] = C / q;
+        }
+    }
+    for (int k = 0; k < nt; k++) {
+        if (!(t[k] > 0.0 && t[k] < h)) continue;
+        double v = z0 + t[k] * (d0 + t[k] * (c2 + t[k] * c3));
+        double ex = v > hi ? v - hi : (v < lo ? lo - v : 0.0);
+        if (ex > worst) worst = ex;
+    }
+    return worst;
+}
+
+int wr_interp_build(const double *y, const double *z, size_t n, gsl_interp **out, int *steffen) {
+    *out = NULL;
+    if (steffen) *steffen = 0;
+    gsl_error_handler_t *old = gsl_set_error_handler_off();
+    gsl_interp *it = gsl_interp_alloc(gsl_interp_cspline, n);
+    int rc = it ? gsl_interp_init(it, y, z, n) : GSL_ENOMEM;
+    int bad = 0;
+    for (size_t i = 0; rc == GSL_SUCCESS && i + 1 < n && !bad; i++) {
+        double h = y[i + 1] - y[i], d0, d1;
+        gsl_interp_eval_deriv_e(it, y, z, y[i], NULL, &d0);
+        gsl_interp_eval_deriv_e(it, y, z, y[i + 1], NULL, &d1);
+        bad = !(cubicBulge(h, z[i], z[i + 1], d0, d1) <= h * h / (8.0 * WR_INTERP_RADIUS_MIN));
+    }
+    if (rc == GSL_SUCCESS && bad) {
+        gsl_interp_free(it);
+        it = gsl_interp_alloc(gsl_interp_steffen, n);
+        rc = it ? gsl_interp_init(it, y, z, n) : GSL_ENOMEM;
+        if (steffen) *steffen = 1;
+    }
+    gsl_set_error_handler(old);
+    if (rc != GSL_SUCCESS) {
+        if (it) gsl_interp_free(it);
+        return rc;
+    }
+    *out = it;
+    return GSL_SUCCESS;
+}
+
 wrStatus wr_profile_from_points(const char *who, const wrProfileSplineDef *def, wrProfileKind kind,
                                 const double *y, const double *z, size_t n, wrProfile **out,
                                 char *err, size_t errSize) {
@@ -305,10 +409,21 @@ wrStatus wr_profile_from_points(const char *who, const wrProfileSplineDef *def, 
     p->n = m;
     p->yMin = p->y[0];
     p->yMax = p->y[m - 1];
-    gsl_error_handler_t *old = gsl_set_error_handler_off();
-    p->interp = gsl_interp_alloc(gsl_interp_cspline, m);
-    int rc = p->interp ? gsl_interp_init(p->interp, p->y, p->z, m) : GSL_ENOMEM;
-    gsl_set_error_handler(old);
+    int steffen = 0;
+    int rc = wr_interp_build(p->y, p->z, m, &p->interp, &steffen);
+    if (rc == GSL_SUCCESS && steffen) { /* its curvature: see evalInside */
+        p->d2k = malloc(m * sizeof *p->d2k);
+        if (!p->d2k) rc = GSL_ENOMEM;
+        for (size_t i = 1; p->d2k && i + 1 < m; i++)
+            p->d2k[i] = 2.0 *
+                        ((p->z[i + 1] - p->z[i]) / (p->y[i + 1] - p->y[i]) -
+                         (p->z[i] - p->z[i - 1]) / (p->y[i] - p->y[i - 1])) /
+                        (p->y[i + 1] - p->y[i - 1]);
+        if (p->d2k) {
+            p->d2k[0] = p->d2k[1];
+            p->d2k[m - 1] = p->d2k[m - 2];
+        }
+    }
     if (rc != GSL_SUCCESS) {
         wrProfileDestroy(p);
         wr_set_error(err, errSize, "%s: the spline cannot be built (%s)", who, gsl_strerror(rc));
@@ -321,6 +436,7 @@ wrStatus wr_profile_from_points(const char *who, const wrProfileSplineDef *def, 
 void wrProfileDestroy(wrProfile *p) {
     if (!p) return;
     if (p->interp) gsl_interp_free(p->interp);
+    free(p->d2k);
     free(p->y);
     free(p->z);
     free(p);
@@ -363,7 +479,16 @@ static void evalInside(const wrProfile *p, double y, double *z, double *dz, doub
         if (yy > p->yMax) yy = p->yMax;
         gsl_interp_eval_e(p->interp, p->y, p->z, yy, NULL, z);
         gsl_interp_eval_deriv_e(p->interp, p->y, p->z, yy, NULL, dz);
-        gsl_interp_eval_deriv2_e(p->interp, p->y, p->z, yy, NULL, d2z);
+        if (p->d2k) {
+            /* Steffen's own z'' is linear on each interval and jumps at the points (0.2 1/m
+               on the S1002 tread, 1.3 1/m on the 60E1 head at 0.1 mm spacing); the points'
+               second divided differences interpolated linearly are continuous and as
+               accurate as the cubic spline's (table above) */
+            size_t i = gsl_interp_bsearch(p->y, yy, 0, p->n - 1);
+            double u = (yy - p->y[i]) / (p->y[i + 1] - p->y[i]);
+            *d2z = (1.0 - u) * p->d2k[i] + u * p->d2k[i + 1];
+        } else
+            gsl_interp_eval_deriv2_e(p->interp, p->y, p->z, yy, NULL, d2z);
         break;
     }
     }
@@ -387,6 +512,39 @@ void wrProfileEval(const wrProfile *p, double y, wrProfilePoint *out) {
     double k = d2z / pow(1.0 + dz * dz, 1.5);
     out->curvature = p->kind == WR_PROFILE_WHEEL ? -k : k;
     out->inside = inside;
+}
+
+unsigned wrProfileGetWarnings(const wrProfile *p) { return p->warnings; }
+
+/* The crossing of depth zc walking from y0 by steps dy (sign = direction); NaN when none. */
+static double depthCrossing(const wrProfile *p, double y0, double dy, double zc) {
+    double ya = y0, za = wrProfileZ(p, ya);
+    for (;;) {
+        double yb = ya + dy;
+        if (yb < p->yMin || yb > p->yMax) return NAN;
+        double zb = wrProfileZ(p, yb);
+        if (zb >= zc) return ya + (yb - ya) * (zc - za) / (zb - za);
+        ya = yb;
+        za = zb;
+    }
+}
+
+double wrProfileRailTilt(const wrProfile *p) {
+    if (p->kind != WR_PROFILE_RAIL) return NAN;
+    /* the highest point (smallest depth) on a 0.05 mm grid */
+    double step = 5e-5, yTop = p->yMin, zTop = HUGE_VAL;
+    for (double y = p->yMin; y <= p->yMax; y += step) {
+        double z = wrProfileZ(p, y);
+        if (z < zTop) {
+            zTop = z;
+            yTop = y;
+        }
+    }
+    double zc = zTop + 0.014;
+    double yg = depthCrossing(p, yTop, -step, zc), yf = depthCrossing(p, yTop, step, zc);
+    if (!(yg == yg) || !(yf == yf)) return NAN;
+    double m = 0.5 * (yg + yf), h = 0.002;
+    return -(wrProfileZ(p, m + h) - wrProfileZ(p, m - h)) / (2.0 * h);
 }
 
 double wrProfileZ(const wrProfile *p, double y) {

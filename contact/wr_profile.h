@@ -19,10 +19,19 @@
  *   wheel: kappa = -z'' / (1 + z'^2)^1.5,   rail: kappa = +z'' / (1 + z'^2)^1.5.
  *
  * Analytic profiles are evaluated from their closed forms (exact slope and curvature).
- * Point profiles (files, wrProfileCreateFromPoints) are an interpolating natural cubic
- * spline (GSL cspline) through the points after removing points closer than minSpacing to
- * the previous kept point; no further smoothing is applied, so noise in the last digit of
- * a file shows in the curvature (about 0.1 1/m for 1e-6 mm noise at 0.1 mm spacing).
+ * Point profiles (files, wrProfileCreateFromPoints) interpolate the points after removing
+ * points closer than minSpacing to the previous kept point: a natural cubic spline (GSL
+ * cspline) when on every interval it stays within the band of the interval's two end values
+ * but for the bulge of a curve of radius 1 mm (h^2/8 mm for an interval of h), else, for the
+ * whole profile, Steffen's monotone interpolation (GSL steffen: no value between two points
+ * beyond theirs, extrema only at points), which is C1 only; a Steffen profile reports as
+ * d2z (and curvature) the points' second divided differences interpolated linearly, which are
+ * continuous and as accurate as the spline's, rather than Steffen's own z'', which jumps at
+ * the points (accuracy of each in profile.c).  So no interpolated
+ * spike is possible, whatever the later inclination (the contact search's resampled inclined
+ * rail follows the same rule, wr_geometry.h).  No further smoothing is applied, so noise in
+ * the last digit of a file shows in the curvature (about 0.1 1/m for 1e-6 mm noise at 0.1 mm
+ * spacing).
  *
  * A profile is immutable after creation; evaluation does not allocate and may be called
  * from several threads at once. */
@@ -107,6 +116,13 @@ typedef struct wrProfileFileDef {
                                   overrides it. */
     int mirrorY;               /* 1: y -> -y after the file's own transformations (0) */
     int mirrorZ;               /* 1: z -> -z after the file's own transformations (0) */
+    double railCant;           /* the inclination a rail file already has, rad, [-0.1, 0.1]
+                                  (0: untilted, as the convention above expects): > 0 when
+                                  canted toward the track centre like a track's
+                                  railInclination (1:40 = atan(1/40) = 0.025).  The points are
+                                  turned back by it after the mirrors (y' = y cos c - z sin c,
+                                  z' = y sin c + z cos c), so that a track cants the rail once.
+                                  Must be 0 for a wheel. */
     wrProfileSplineDef spline; /* spline building (wrDefaultProfileSplineDef()) */
     int cookie;                /* set by wrDefaultProfileFileDef; do not change */
 } wrProfileFileDef;
@@ -132,15 +148,38 @@ wrProfileFileDef wrDefaultProfileFileDef(void);
  * vertical sides of some rail files) are collapsed to the point the other body sees (the
  * smallest z of a rail, the largest of a wheel).
  * Errors: WR_EINVAL for a bad def (def.spline included; checked before the file is
- * opened), WR_EIO (cannot open, a directory, a read error), WR_EFORMAT naming the file and,
- * where there is one, the line (an empty file, binary data, no points, a non-number, NaN or
- * infinity, fewer than two columns, non-monotonic y, unknown units, bad header value, a
- * point.dist.min out of range, a header type contradicting def.kind, a SIMPACK block without
- * its .end (a truncated file), a profile whose size is implausible for its kind
- * (WR_PROFILE_WIDTH_MIN .. _MAX, *_HEIGHT_MAX: a wrong unit), fewer than 4 points left after
- * removing those closer than minSpacing). */
+ * opened) or a nonzero railCant for a wheel (said by def.kind or by the file's header), WR_EIO
+ * (cannot open, a directory, a read error), WR_EFORMAT naming the file and, where there is one, the
+ * line (an empty file, binary data, no points, a non-number, NaN or infinity, fewer than two
+ * columns, non-monotonic y, unknown units, bad header value, a point.dist.min out of range, a
+ * header type contradicting def.kind, a SIMPACK block without its .end (a truncated file), a
+ * profile whose size is implausible for its kind (WR_PROFILE_WIDTH_MIN .. _MAX, *_HEIGHT_MAX: a
+ * wrong unit), fewer than 4 points left after removing those closer than minSpacing).  Warnings:
+ * WR_WARN_RAIL_TILTED (below). */
 wrStatus wrProfileLoad(const char *path, const wrProfileFileDef *def, wrProfile **out, char *err,
                        size_t errSize);
+
+/* A rail file that is already canted (MBench_UIC60_v3.prr says so in its comment) would be
+ * canted a second time by the track.  wrProfileLoad therefore estimates the tilt of every
+ * rail it loads (wrProfileRailTilt, after def.railCant) and raises WR_WARN_RAIL_TILTED
+ * (wrProfileGetWarnings) when it exceeds WR_PROFILE_TILT_MAX; it is a warning, not an error,
+ * because an asymmetric (worn) head is tilted too.  A caller either turns the file back with
+ * def.railCant or decides to use it as it is (conicity: --rail-cant).  The comment of a
+ * file is not parsed for words such as "canted": the geometry decides.
+ * WR_PROFILE_TILT_MAX: 0.01 rad, between an untilted head (60E1: 0; uic60_true.prr:
+ * < 1e-3) and the smallest cant in use (1:60 = 0.0167). */
+#define WR_PROFILE_TILT_MAX 0.01
+
+/* The tilt of a rail profile's head estimated from its shape, rad, > 0 when canted toward the
+ * track centre (as railInclination and railCant): minus the slope of the chord 2 mm either
+ * side of the head's centre line, the centre line being the midpoint of the first points
+ * 14 mm below the highest point on either side of it (an untilted symmetric head: 0; a
+ * head turned by c: about c).  NaN for a wheel or a head without both points at 14 mm. */
+double wrProfileRailTilt(const wrProfile *p);
+
+/* The bit mask (1u << WR_WARN_...) of the warnings raised when the profile was made:
+ * WR_WARN_RAIL_TILTED by wrProfileLoad (above); 0 for the analytic and point profiles. */
+unsigned wrProfileGetWarnings(const wrProfile *p);
 
 /* Frees a profile; NULL is a no-op. */
 void wrProfileDestroy(wrProfile *p);

@@ -222,6 +222,59 @@ static void test_60e1_vs_manchester_untilted(void) {
     wrProfileDestroy(f);
 }
 
+/* No overshoot between points (wr_profile.h): points of a rail-like head whose gauge face is
+ * nearly vertical (0.1 mm steps on the crown, then the face falling 10 mm within 15 um of y,
+ * as the canted MBench_UIC60 file's gauge face does) make the natural spline bulge by
+ * 0.59 mm (measured with the fallback disabled); the profile must stay, on every interval,
+ * within the band of the interval's end values (Steffen's interpolation is monotone there:
+ * checked to 1e-12 m of rounding). */
+static void test_no_overshoot_on_steep_face(void) {
+    enum { NC = 40, NF = 12, N = NC + NF };
+    double y[N], z[N];
+    for (int i = 0; i < NF; i++) { /* the face: z from 10 mm down to the crown level */
+        y[i] = -1e-3 - 15e-6 * (double)(NF - 1 - i) / (NF - 1);
+        z[i] = 0.010 * (1.0 - (double)i / (NF - 1)) * (1.0 - (double)i / (NF - 1));
+    }
+    for (int i = 0; i < NC; i++) { /* the crown, R300 */
+        y[NF + i] = -0.9e-3 + 1e-4 * i;
+        z[NF + i] = y[NF + i] * y[NF + i] / 0.6;
+    }
+    wrProfile *p = NULL;
+    char err[WR_ERR_MAX];
+    wrProfileSplineDef sd = wrDefaultProfileSplineDef();
+    sd.minSpacing = 0.0;
+    RT_CHECK(wrProfileCreateFromPoints(&sd, WR_PROFILE_RAIL, y, z, N, &p, err, sizeof err) ==
+             WR_OK);
+    if (!p) return;
+    double worst = 0.0;
+    for (int i = 0; i + 1 < N; i++) {
+        double lo = fmin(z[i], z[i + 1]), hi = fmax(z[i], z[i + 1]);
+        for (int k = 1; k < 50; k++) {
+            double v = wrProfileZ(p, y[i] + (y[i + 1] - y[i]) * k / 50.0);
+            double ex = v > hi ? v - hi : (v < lo ? lo - v : 0.0);
+            if (ex > worst) worst = ex;
+        }
+    }
+    /* the curvature of the crown (a Steffen profile: the divided differences of wr_profile.h),
+       away from the face by 3 intervals, against the parabola's (1/R) / (1 + (y/R)^2)^1.5:
+       both the divided differences and Steffen reproduce a parabola, so this checks the
+       curvature's wiring, to 1e-6 1/m (rounding of z at 1e-3 m over h^2 = 1e-8 m^2 gives
+       ~1e-7); the smoothing's accuracy on the S1002/60E1 curves is measured in profile.c */
+    double worstK = 0.0;
+    for (double t = -0.6e-3; t <= 2.8e-3; t += 0.037e-3) {
+        wrProfilePoint q;
+        wrProfileEval(p, t, &q);
+        double want = (1.0 / 0.3) / pow(1.0 + (t / 0.3) * (t / 0.3), 1.5);
+        if (fabs(q.curvature - want) > worstK) worstK = fabs(q.curvature - want);
+    }
+    printf("  steep face: worst excursion beyond an interval's end values %.3g m; crown "
+           "curvature within %.2g 1/m\n",
+           worst, worstK);
+    RT_NEAR(worst, 0.0, 1e-12);
+    RT_NEAR(worstK, 0.0, 1e-6);
+    wrProfileDestroy(p);
+}
+
 /* A spline through points of a known circle reproduces height, slope and curvature: a
  * natural cubic spline at 0.5 mm spacing on R = 300 mm errs by ~h^4/(384 R^3) in z
  * (1e-12 m) and by O(h^2/R^3) in curvature away from the ends; checked at 1e-9 m, 1e-6
@@ -308,6 +361,7 @@ int main(int argc, char **argv) {
     RT_RUN(test_60e1_vs_uic60_true);
     RT_RUN(test_60e1_vs_manchester_untilted);
     RT_RUN(test_spline_circle);
+    RT_RUN(test_no_overshoot_on_steep_face);
     RT_RUN(test_points_bad_input);
     return rtFinish();
 }
