@@ -33,7 +33,7 @@ endif()
 if(RAILODE_BUILD_DEMOS)
   foreach(class help unknown missing_value repeated conflicts range underflow non_numeric
                 out_exists out_force out_default out_interrupt plot_file plot_quoting
-                plot_interrupt write_fail warnings)
+                plot_interrupt write_fail warnings profiles)
     add_test(NAME demos.cli_${class}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demos/test_cli.sh
                      $<TARGET_FILE_DIR:catenary> ${class})

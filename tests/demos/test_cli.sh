@@ -4,7 +4,7 @@
 # BINDIR holds the five programs (build/demos); CLASS is one of the functions below
 # (help unknown missing_value repeated conflicts range underflow non_numeric out_exists
 # out_force out_default out_interrupt plot_file plot_quoting plot_interrupt write_fail
-# warnings).  Every check asserts the exit
+# warnings profiles).  Every check asserts the exit
 # code AND that stderr names the option (or, for the output folder, what is on disk
 # afterwards).  The programs
 # run in a scratch folder, each under a time limit, so that a check that wrongly lets a
@@ -504,10 +504,32 @@ warnings() {
         <<<"$out" || fail "catenary printed no warnings line: $(tail -3 <<<"$out")"
 }
 
+# Profile files in other conventions: a rail file already canted (MBench_UIC60_v3.prr, whose
+# own comment says 1:40) is refused unless --rail-cant says what to do with it, and then
+# gives an equivalent conicity in the plausible range; the profile-file options need a file.
+profiles() {
+    local rail="$data/MBench_UIC60_v3.prr" out
+    expect 2 "--rail $rail: the rail's head is tilted" conicity --rail "$rail"
+    expect 2 "give --rail-cant N" conicity --rail "$rail"
+    expect 2 "--rail-cant 5 is out of range" conicity --rail "$rail" --rail-cant 5
+    expect 2 "--rail-cant applies to a profile file" conicity --rail-cant 40
+    expect 2 "--wheel-mirror-y applies to a profile file" conicity --wheel-mirror-y
+    expect 2 "--rail-mirror-z applies to a profile file" conicity --rail-mirror-z
+    checks=$((checks + 2))
+    out=$(timeout 60 "$bin/conicity" --rail "$rail" --rail-cant 40 2>/dev/null)
+    local e
+    e=$(sed -n 's/^# equivalent_conicity \([0-9.]*\) -$/\1/p' <<<"$out")
+    awk -v e="$e" 'BEGIN { exit !(e >= 0.15 && e <= 0.25) }' ||
+        fail "conicity on the turned-back MBench rail: equivalent conicity '$e', expected 0.15-0.25"
+    out=$(timeout 60 "$bin/conicity" --rail "$rail" --rail-cant 0 2>/dev/null)
+    grep -q "^# warnings .*WR_WARN_RAIL_TILTED=1" <<<"$out" ||
+        fail "conicity --rail-cant 0 did not list WR_WARN_RAIL_TILTED: $(grep '^# warnings' <<<"$out")"
+}
+
 case "$class" in
 help | unknown | missing_value | repeated | conflicts | range | underflow | non_numeric | \
     out_exists | out_force | out_default | out_interrupt | plot_file | plot_quoting | \
-    plot_interrupt | write_fail | warnings) "$class" ;;
+    plot_interrupt | write_fail | warnings | profiles) "$class" ;;
 *)
     echo "test_cli.sh: unknown class '$class'" >&2
     exit 2
