@@ -319,8 +319,7 @@ ancfStatus ancfModalAnalysis(ancfMesh *m, int count, double *freqs, double *mode
  * symmetric effective matrix (CHOLMOD).  rhoInf = 1 is the undamped trapezoidal rule;
  * lower values damp the high frequencies.  Two schemes solve these equations
  * (ancfDynamicsDef.scheme): the reference Newton, and a fast modified Newton that needs no
- * force at the accepted state (about 2.2x faster per step on EN 50318, within 1.4e-6 m of
- * the tight reference).  Method, convergence tests and figures: dynamics.c. */
+ * force at the accepted state.  Method, convergence tests and measured figures: dynamics.c. */
 typedef enum ancfRefactor {
     ANCF_REFACTOR_EVERY_ITERATION = 0, /* full Newton */
     ANCF_REFACTOR_EVERY_STEP = 1,      /* modified Newton within the step */
@@ -362,7 +361,8 @@ typedef struct ancfDynamicsDef {
     /* ANCF_SCHEME_MODIFIED_NEWTON only: a step is accepted after the first correction
      * |dq|_inf below tolCorrection [m], (0, inf); 1e-5 [choice] from the accuracy study of
      * dynamics.c: over the 8640-step EN 50318 run the contact wire under the load and at
-     * the supports stays within 1.4e-6 m of the tight reference (target 2e-6 m) */
+     * the supports stays within 1.4e-6 m of the tight reference (target 2e-6 m); tolStep and
+     * ANCF_WARN_NEWTON_STAGNATED do not apply to this scheme */
     double tolCorrection;
     int cookie; /* set by ancfDefaultDynamicsDef; do not change */
 } ancfDynamicsDef;
@@ -372,7 +372,8 @@ ancfDynamicsDef ancfDefaultDynamicsDef(void);
 typedef struct ancfStepReport {
     int iterations;     /* Newton corrections of this step */
     int factorizations; /* numeric factorisations done in this step */
-    double residual;    /* final |residual|_inf [N] */
+    double residual;    /* final |residual|_inf [N]; in the fast scheme, a step accepted on
+                           tolCorrection reports the residual before its last correction */
     double tolerance;   /* residual tolerance applied [N]: max(tolResidual, roundoff floor) */
     unsigned warnings;  /* bit mask (1u << ancfWarning) raised by this step */
 } ancfStepReport;

@@ -20,12 +20,9 @@
  * nothing.
  *
  * Convergence.  A step is converged when the residual is below max(tolResidual, roundoff
- * floor), or the last correction below tolStep, or (the scaled test, ancfDynamicsDef) the
- * last correction below tolDisplacement and the residual below tolLoadFraction of the
- * step's largest nodal load.  The absolute test alone is ruled by the stiff axial direction:
- * on the EN 50318 line the largest residual sits in x at the load point, where EA/l ~ 3.5e7
- * N/m makes 0.1 N a displacement of 3e-9 m, and the roundoff floor (~2e-5 N, positions 600 m
- * from the origin) is what ends the iteration.  With a factor reused across steps the
+ * floor), or the last correction below tolStep, or the scaled test below holds.  On the
+ * EN 50318 line the largest residual sits in x at the load point.  With a factor reused across
+ * steps the
  * correction after the second iteration is ~1e-6 m and the residual ~1e-2 N; the scaled test
  * accepts there.  Accepting after the first correction is not possible without another
  * force evaluation: the next step needs f(q1) of the accepted state (the af f0 term).
@@ -91,10 +88,11 @@
  * entries per column) without index loads: 190 us, slower; not kept.
  * Measured, EN 50318, 8640 steps, against the tight reference (bench_catenary
  * --tol-displacement 0), largest |dz| of the contact wire under the load / at any support:
- *     tolCorrection 1e-5, no renewal on switches   2.00 corr./step  0.000 fact./step  2.47 / 1.44
- * um tolCorrection 1e-5 (default)                 2.00             0.064             1.35 / 0.95 um
- *     tolCorrection 3e-6                           2.25             0.114             0.71 / 0.62
- * um tolCorrection 1e-2 (one correction), no ren. 1.02             0.000             4571 / 4375 um
+ *     tolCorrection                          corr./step  fact./step  |dz| (um)
+ *     1e-5, no renewal on switches           2.00        0.000       2.47 / 1.44
+ *     1e-5 (default)                         2.00        0.064       1.35 / 0.95
+ *     3e-6                                   2.25        0.114       0.71 / 0.62
+ *     1e-2 (one correction), no renewal      1.02        0.000       4571 / 4375
  * Time per step (default run, this 2-core machine shared with other jobs, both schemes in one
  * run): reference median 1.50 ms (real-time factor 0.54), fast 0.63 ms (1.24), speed-up 2.40
  * (median) and 2.32 (mean).  Where the fast step goes (perf): triangular solves ~30 %, the
@@ -119,7 +117,11 @@ struct ancfDynamics {
     double *r, *tmp;           /* free-size work */
     double *Ax;                /* effective matrix values */
     cholmod_factor *L;
-    int haveFactor;
+    /* A failed step keeps the factor it started with: the first renewal of a step factors
+     * into Lspare and swaps it in; a failure swaps back (both numeric, made at create time,
+     * so a step allocates nothing).  haveFactor0 and tautAtStart hold the rest. */
+    cholmod_factor *Lspare;
+    int haveFactor, haveFactor0, renewedInStep;
     double tolRes;  /* max(tolResidual, roundoff floor) [N] */
     double wScale;  /* largest nodal weight (elements, point masses) [N] ... */
     double wScaleG; /* ... for this gravity [m/s^2] (recomputed when the mesh's changes) */
@@ -130,6 +132,7 @@ struct ancfDynamics {
     double *ma, *b0, *z; /* M a1, the step's constant af f0 - am M a0, implied-force offset */
     int exactF0;         /* 1: f0 holds f(q0, v0); 0: f0 = (1-am)/(1-af) M a0 + z */
     unsigned char *tautAtFactor; /* per spring: taut when the factor was made */
+    unsigned char *tautAtStart;  /* ... at the start of the step */
 };
 
 ancfDynamicsDef ancfDefaultDynamicsDef(void) {
@@ -155,6 +158,7 @@ ancfDynamicsDef ancfDefaultDynamicsDef(void) {
 void ancfDynamicsDestroy(ancfDynamics *d) {
     if (!d) return;
     if (d->L) cholmod_free_factor(&d->L, &d->m->cc);
+    if (d->Lspare) cholmod_free_factor(&d->Lspare, &d->m->cc);
     free(d->q0);
     free(d->v0);
     free(d->a0);
@@ -173,6 +177,7 @@ void ancfDynamicsDestroy(ancfDynamics *d) {
     free(d->b0);
     free(d->z);
     free(d->tautAtFactor);
+    free(d->tautAtStart);
     ancf_split_free(&d->split);
     free(d);
 }
@@ -298,7 +303,8 @@ ancfStatus ancfDynamicsCreate(ancfMesh *m, const ancfDynamicsDef *def, ancfDynam
         d->b0 = calloc(nc, sizeof(double));
         d->z = calloc(nc, sizeof(double));
         d->tautAtFactor = calloc(m->nSprings > 0 ? (size_t)m->nSprings : 1, 1);
-        ok = ok && d->tautAtFactor && d->ma && d->b0 && d->z &&
+        d->tautAtStart = calloc(m->nSprings > 0 ? (size_t)m->nSprings : 1, 1);
+        ok = ok && d->tautAtFactor && d->tautAtStart && d->ma && d->b0 && d->z &&
              ancf_split_init(m, &d->split) == ANCF_OK;
     }
     for (size_t k = 0; k < sizeof full / sizeof full[0]; k++)
@@ -314,6 +320,12 @@ ancfStatus ancfDynamicsCreate(ancfMesh *m, const ancfDynamicsDef *def, ancfDynam
     if ((st = restart(d, err, errSize)) != ANCF_OK) {
         ancfDynamicsDestroy(d);
         return st;
+    }
+    d->Lspare = cholmod_copy_factor(d->L, &m->cc); /* numeric like L: no allocation later */
+    if (!d->Lspare) {
+        ancf_set_error(err, errSize, "ancfDynamicsCreate: out of memory");
+        ancfDynamicsDestroy(d);
+        return ANCF_ENOMEM;
     }
     *out = d;
     return ANCF_OK;
@@ -356,22 +368,42 @@ static double residual(ancfDynamics *d, int *bad, int *where) {
     return fabs(d->r[*where]);
 }
 
-/* Assembles and factors the Newton matrix cM M + cK K_t + cC C at the current iterate.  On
- * failure the message names the time t1 and the factor is marked stale. */
+/* Assembles and factors the Newton matrix cM M + cK K_t + cC C at the current iterate; the
+ * step's first renewal goes into the spare factor (stepBegin, stepFailed).  On failure the
+ * message names the time t1 and the factor is marked stale. */
 static ancfStatus renewFactor(ancfDynamics *d, double t1, double cM, double cK, double cC,
                               char *err, size_t errSize) {
     ancfMesh *m = d->m;
-    ancf_assemble(m, d->q1, d->v1, cM, cK, cC, d->Ax);
-    ancfStatus st = ancf_factor(m, d->L, d->Ax, "ancfDynamicsStep", err, errSize);
-    if (st != ANCF_OK) {
-        char pre[48];
-        snprintf(pre, sizeof pre, "t = %.6f s: ", t1);
-        ancf_prefix_error(err, errSize, pre);
-        d->haveFactor = 0;
-        return st;
+    if (!d->renewedInStep) {
+        cholmod_factor *sw = d->L;
+        d->L = d->Lspare;
+        d->Lspare = sw;
+        d->renewedInStep = 1;
     }
-    d->haveFactor = 1;
-    return ANCF_OK;
+    ancf_assemble(m, d->q1, d->v1, cM, cK, cC, d->Ax);
+    char who[64];
+    snprintf(who, sizeof who, "ancfDynamicsStep: t = %.6f s", t1);
+    ancfStatus st = ancf_factor(m, d->L, d->Ax, who, err, errSize);
+    d->haveFactor = st == ANCF_OK;
+    return st;
+}
+
+/* What a failed step must give back besides the state: the factor it started with, whether
+ * that was current, and the dropper states it was made for. */
+static void stepBegin(ancfDynamics *d) {
+    d->haveFactor0 = d->haveFactor;
+    d->renewedInStep = 0;
+    if (d->tautAtStart) memcpy(d->tautAtStart, d->tautAtFactor, (size_t)d->m->nSprings);
+}
+
+static void stepFailed(ancfDynamics *d) {
+    if (d->renewedInStep) {
+        cholmod_factor *sw = d->L;
+        d->L = d->Lspare;
+        d->Lspare = sw;
+    }
+    d->haveFactor = d->haveFactor0;
+    if (d->tautAtStart) memcpy(d->tautAtFactor, d->tautAtStart, (size_t)d->m->nSprings);
 }
 
 /* The Newton correction dq = -dx (n free coordinates, co their places in the state) applied
@@ -531,6 +563,7 @@ ancfStatus ancfDynamicsStep(ancfDynamics *d, const ancfPointLoad *loads, int loa
     }
     double tolScaled = df->tolLoadFraction * fScale;
 
+    stepBegin(d);
     /* predictor a1 = a0 */
     for (size_t i = 0; i < nc; i++) {
         d->a1[i] = d->a0[i];
@@ -614,7 +647,10 @@ ancfStatus ancfDynamicsStep(ancfDynamics *d, const ancfPointLoad *loads, int loa
     d->iterations += rp.iterations;
     d->factorizations += rp.factorizations;
     if (rep) *rep = rp;
-    if (st != ANCF_OK) return st; /* q0, v0, a0, f0 and the mesh keep the start of the step */
+    if (st != ANCF_OK) { /* q0, v0, a0, f0, the mesh and the factor keep the step's start */
+        stepFailed(d);
+        return st;
+    }
     /* accept: the end state becomes the start of the next step */
     double *sw;
     sw = d->q0;

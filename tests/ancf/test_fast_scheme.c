@@ -45,6 +45,10 @@ typedef struct Trace {
     int slackSteps; /* steps that ended with a slack dropper */
 } Trace;
 
+/* When >= 0: run() first tries this step with a 1e8 N blow, which must fail after renewing
+ * the factor (counted in gBlowFailures, gBlowFactorizations), then takes the step as usual. */
+static int gBlowAt = -1, gBlowFailures, gBlowFactorizations;
+
 /* One run from scratch with dd (the scheme and tolerances); 0 on failure. */
 static int run(const ancfDynamicsDef *dd, double force, Trace *tr) {
     char err[ANCF_ERR_MAX] = "";
@@ -74,6 +78,12 @@ static int run(const ancfDynamicsDef *dd, double force, Trace *tr) {
         ancfPointLoad load = {{cw, 0.0}, 0.0, force};
         s = ancfWireLocateX(m, cw, 50.0 + speed * (k + 0.5) * dd->h, &load.p.s, err, sizeof err);
         ancfStepReport rep;
+        if (s == ANCF_OK && k == gBlowAt) {
+            ancfPointLoad blow = load;
+            blow.fz = 1e8;
+            if (ancfDynamicsStep(d, &blow, 1, &rep, NULL, 0) != ANCF_OK) gBlowFailures++;
+            gBlowFactorizations += rep.factorizations;
+        }
         if (s == ANCF_OK) s = ancfDynamicsStep(d, &load, 1, &rep, err, sizeof err);
         if (s != ANCF_OK) {
             printf("  step %d: %s\n", k, err);
@@ -146,7 +156,7 @@ static void test_fast_vs_tight_reference(void) {
                "steps with a slack dropper %d\n",
                STEPS, (double)ref.iters / STEPS, ref.facts, (double)fast.iters / STEPS, fast.facts,
                fast.slackSteps);
-        /* droppers switch in this run: the fast scheme's low-rank correction is exercised */
+        /* droppers switch in this run: the fast scheme's factor renewal on a switch is used */
         RT_CHECK(fast.slackSteps > 0);
         printf("  largest |fast - reference|: under the load %.3e m, at the supports %.3e m, "
                "any node (x, z) at the end %.3e m (tolerance 2e-6 m)\n",
@@ -157,6 +167,10 @@ static void test_fast_vs_tight_reference(void) {
         /* the fast scheme does less: fewer corrections than the reference's, plus one force
          * evaluation per step saved */
         RT_CHECK(fast.iters < ref.iters);
+        /* and its work stays where it was measured (2.00 corrections and ~0.03 factorisations
+         * per step here): a regression of the scheme's cost fails */
+        RT_CHECK(fast.iters <= 2.2 * STEPS);
+        RT_CHECK(fast.facts <= 0.1 * STEPS);
     }
     free(ref.q);
     free(fast.q);
@@ -174,6 +188,32 @@ static void test_rerun_bit_identical(void) {
     free(t1.q);
     free(t2.q);
     free(t3.q);
+}
+
+/* A failed step leaves no trace: a step refused (a 1e8 N blow that fails after renewing the
+ * factor) and then taken with the normal load ends bit-identical to a run that never failed,
+ * in both schemes: the factor the step started with, whether it was current and the dropper
+ * states it was made for are given back with the state (CONTRIBUTING.md). */
+static void test_failed_step_leaves_no_trace(void) {
+    ancfDynamicsDef defs[2] = {ancfDefaultDynamicsDef(), fastDef()};
+    for (int k = 0; k < 2; k++) {
+        static Trace clean, blown;
+        gBlowAt = -1;
+        int ok = run(&defs[k], 120.0, &clean);
+        gBlowAt = 100;
+        gBlowFailures = gBlowFactorizations = 0;
+        ok = ok && run(&defs[k], 120.0, &blown);
+        gBlowAt = -1;
+        RT_CHECK(ok);
+        printf("  %s: the blow failed %d time(s) after %d factorisation(s); hash %016llx, clean "
+               "%016llx\n",
+               k ? "fast" : "reference", gBlowFailures, gBlowFactorizations,
+               (unsigned long long)blown.hash, (unsigned long long)clean.hash);
+        RT_CHECK(gBlowFailures == 1 && gBlowFactorizations > 0);
+        RT_CHECK(blown.hash == clean.hash);
+        free(clean.q);
+        free(blown.q);
+    }
 }
 
 /* A pinned-pinned 10 m wire of 4 elements (x = 0..10 m), tensioned by the element stretch
@@ -283,6 +323,7 @@ static void test_bad_def_fields(void) {
 int main(int argc, char **argv) {
     RT_RUN(test_fast_vs_tight_reference);
     RT_RUN(test_rerun_bit_identical);
+    RT_RUN(test_failed_step_leaves_no_trace);
     RT_RUN(test_failure_singular);
     RT_RUN(test_failure_noconv);
     RT_RUN(test_failure_nan);
