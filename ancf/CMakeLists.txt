@@ -6,3 +6,12 @@ target_include_directories(ancf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ancf PRIVATE railode_cholmod PUBLIC ${RAILODE_LIBM})
 # the batched element loop: sqrt as a vector instruction (errno is never read; no value changes)
 set_source_files_properties(element_batch.c PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+
+# For the tests: the same library with the baseline (SSE2) copy of the batched loop alone, so
+# that the determinism test holds it to the same golden hashes as the copy the CPU picks.
+if(RAILODE_BUILD_TESTS)
+  add_library(ancf_baseline STATIC ${ANCF_SOURCES})
+  target_include_directories(ancf_baseline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(ancf_baseline PRIVATE ANCF_NO_CLONES)
+  target_link_libraries(ancf_baseline PRIVATE railode_cholmod PUBLIC ${RAILODE_LIBM})
+endif()

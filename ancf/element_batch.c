@@ -23,7 +23,8 @@
 
 /* On x86-64 with GCC, a 4-wide (AVX2) copy beside the baseline 2-wide (SSE2) one, chosen at
  * load time by the CPU: the same operations (no FMA: -ffp-contract=off), so the same bits. */
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__) &&       \
+    !defined(ANCF_NO_CLONES) /* ANCF_NO_CLONES: the baseline copy alone (tests/CMakeLists.txt) */
 #define ANCF_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define ANCF_CLONES

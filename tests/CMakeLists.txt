@@ -24,6 +24,13 @@ endfunction()
 
 railode_tests(ancf ancf)
 railode_tests(contact wrcontact)
+# the determinism test once more against the baseline copy of the batched element loop
+# (ancf/CMakeLists.txt): both copies must give the same golden hashes
+add_executable(ancf_test_determinism_baseline ${CMAKE_CURRENT_SOURCE_DIR}/ancf/test_determinism.c)
+target_include_directories(ancf_test_determinism_baseline PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ancf_test_determinism_baseline PRIVATE ancf_baseline)
+add_test(NAME ancf.test_determinism_baseline COMMAND ancf_test_determinism_baseline)
+set_tests_properties(ancf.test_determinism_baseline PROPERTIES LABELS unit TIMEOUT 600)
 if(TARGET railode)
   railode_tests(plugin railode)
 endif()
