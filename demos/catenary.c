@@ -285,6 +285,7 @@ static int prepareOutput(const Options *o, char *dir) {
         }
     }
     int made = 0;
+    cliSignalsHold(1); /* from the mkdir through the last registration: no signal between */
     for (int k = 0; !made && k < 100; k++) {
         if (k == 0)
             snprintf(gTmpDir, sizeof gTmpDir, "%s.%ld.partial", dir, (long)getpid());
@@ -294,7 +295,9 @@ static int prepareOutput(const Options *o, char *dir) {
         if (!made && errno != EEXIST) break;
     }
     if (!made) {
-        fprintf(stderr, "catenary: cannot create the folder %s: %s\n", gTmpDir, strerror(errno));
+        int e = errno;
+        cliSignalsHold(0);
+        fprintf(stderr, "catenary: cannot create the folder %s: %s\n", gTmpDir, strerror(e));
         return CLI_EXIT_FAILED;
     }
     char message[2 * PATH_SIZE + 160];
@@ -309,8 +312,10 @@ static int prepareOutput(const Options *o, char *dir) {
     if (!registered || !cliCleanupAdd("catenary", gTmpDir, 1)) {
         cliCleanupNow();
         rmdir(gTmpDir);
+        cliSignalsHold(0);
         return CLI_EXIT_FAILED;
     }
+    cliSignalsHold(0);
     return -1;
 }
 

@@ -10,6 +10,7 @@
 #include <math.h>
 #include <signal.h>
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/wait.h>
@@ -253,11 +254,19 @@ int cliFinishOutput(const char *program, int rc) {
 
 static const int kCleanupSignals[3] = {SIGINT, SIGTERM, SIGHUP};
 static char gCleanupPath[CLI_CLEANUP_MAX][CLI_CLEANUP_PATH];
-static int gCleanupFolder[CLI_CLEANUP_MAX];
+static volatile sig_atomic_t gCleanupFolder[CLI_CLEANUP_MAX];
 static volatile sig_atomic_t gCleanupCount; /* an entry is complete before it is counted */
-static volatile pid_t gCleanupChild;
+static volatile sig_atomic_t gCleanupChild; /* a pid_t */
 static char gCleanupText[8192];
-static size_t gCleanupTextLength;
+static volatile sig_atomic_t gCleanupTextLength;
+/* The dispositions the handler replaced, restored when the paths are forgotten: a signal
+ * ignored at the start (nohup, a shell's background job) is left ignored, and a forked
+ * child that calls cliCleanupForget passes the inherited dispositions on to what it runs. */
+static struct sigaction gCleanupBefore[3];
+static int gCleanupInstalled[3];
+
+_Static_assert(sizeof(pid_t) <= sizeof(sig_atomic_t), "a pid fits in a sig_atomic_t");
+_Static_assert(sizeof gCleanupText <= SIG_ATOMIC_MAX, "the message length fits");
 
 /* Blocks the three signals, keeping the earlier mask in *old (restored with SIG_SETMASK). */
 static void holdSignals(int how, sigset_t *old) {
@@ -271,7 +280,7 @@ static void holdSignals(int how, sigset_t *old) {
 void cliSignalsHold(int hold) { holdSignals(hold ? SIG_BLOCK : SIG_UNBLOCK, NULL); }
 
 static void removeRegistered(void) {
-    pid_t child = gCleanupChild;
+    pid_t child = (pid_t)gCleanupChild;
     if (child > 0) {
         kill(child, SIGTERM);
         while (waitpid(child, NULL, 0) < 0 && errno == EINTR)
@@ -285,21 +294,36 @@ static void removeRegistered(void) {
     }
 }
 
-static void setCleanupHandler(void (*handler)(int)) {
+/* Installs the handler on each of the signals that is not ignored, keeping the earlier
+ * dispositions.  Called with the signals held. */
+static void installCleanupHandler(void (*handler)(int)) {
     struct sigaction sa;
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = handler;
     sigemptyset(&sa.sa_mask);
     for (int i = 0; i < 3; i++)
         sigaddset(&sa.sa_mask, kCleanupSignals[i]);
-    for (int i = 0; i < 3; i++)
-        sigaction(kCleanupSignals[i], &sa, NULL);
+    for (int i = 0; i < 3; i++) {
+        struct sigaction before;
+        if (gCleanupInstalled[i] || sigaction(kCleanupSignals[i], NULL, &before) != 0) continue;
+        if (!(before.sa_flags & SA_SIGINFO) && before.sa_handler == SIG_IGN) continue;
+        if (sigaction(kCleanupSignals[i], &sa, &gCleanupBefore[i]) == 0) gCleanupInstalled[i] = 1;
+    }
+}
+
+/* Puts back the dispositions installCleanupHandler replaced.  Called with the signals held. */
+static void restoreDispositions(void) {
+    for (int i = 0; i < 3; i++) {
+        if (!gCleanupInstalled[i]) continue;
+        sigaction(kCleanupSignals[i], &gCleanupBefore[i], NULL);
+        gCleanupInstalled[i] = 0;
+    }
 }
 
 static void onCleanupSignal(int sig) {
     int saved = errno;
     removeRegistered();
-    ssize_t w = write(STDERR_FILENO, gCleanupText, gCleanupTextLength);
+    ssize_t w = write(STDERR_FILENO, gCleanupText, (size_t)gCleanupTextLength);
     (void)w;
     struct sigaction sa;
     memset(&sa, 0, sizeof sa);
@@ -310,26 +334,31 @@ static void onCleanupSignal(int sig) {
 }
 
 int cliCleanupAdd(const char *program, const char *path, int folder) {
+    size_t length = strlen(path);
+    sigset_t old;
+    holdSignals(SIG_BLOCK, &old); /* the entry, its count and the handler go in at once */
     int n = gCleanupCount;
-    if (n >= CLI_CLEANUP_MAX || strlen(path) >= CLI_CLEANUP_PATH) {
+    int ok = n < CLI_CLEANUP_MAX && length < CLI_CLEANUP_PATH;
+    if (ok) {
+        memcpy(gCleanupPath[n], path, length + 1);
+        gCleanupFolder[n] = folder != 0;
+        gCleanupCount = n + 1;
+        installCleanupHandler(onCleanupSignal);
+    }
+    sigprocmask(SIG_SETMASK, &old, NULL);
+    if (!ok)
         fprintf(stderr, "%s: cannot register %s for removal on a signal: %s\n", program, path,
                 n >= CLI_CLEANUP_MAX ? "too many partial files" : "the name is too long");
-        return 0;
-    }
-    memcpy(gCleanupPath[n], path, strlen(path) + 1);
-    gCleanupFolder[n] = folder;
-    gCleanupCount = n + 1;
-    if (n == 0) setCleanupHandler(onCleanupSignal);
-    return 1;
+    return ok;
 }
 
-void cliCleanupChild(pid_t child) { gCleanupChild = child; }
+void cliCleanupChild(pid_t child) { gCleanupChild = (sig_atomic_t)child; }
 
 void cliCleanupMessage(const char *message) {
     sigset_t old;
     holdSignals(SIG_BLOCK, &old);
     snprintf(gCleanupText, sizeof gCleanupText, "%s", message);
-    gCleanupTextLength = strlen(gCleanupText);
+    gCleanupTextLength = (sig_atomic_t)strlen(gCleanupText);
     sigprocmask(SIG_SETMASK, &old, NULL);
 }
 
@@ -338,7 +367,7 @@ void cliCleanupForget(void) {
     holdSignals(SIG_BLOCK, &old);
     gCleanupCount = 0;
     gCleanupChild = 0;
-    setCleanupHandler(SIG_DFL);
+    restoreDispositions();
     sigprocmask(SIG_SETMASK, &old, NULL);
 }
 
@@ -348,7 +377,7 @@ void cliCleanupNow(void) {
     removeRegistered();
     gCleanupCount = 0;
     gCleanupChild = 0;
-    setCleanupHandler(SIG_DFL);
+    restoreDispositions();
     sigprocmask(SIG_SETMASK, &old, NULL);
 }
 

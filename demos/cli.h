@@ -120,16 +120,24 @@ int cliFinishOutput(const char *program, int rc);
 /* Partial output removed on SIGINT, SIGTERM and SIGHUP.  A program registers the files and
  * folders it is writing (in the order they are to be removed: a folder's files before the
  * folder) and, when it writes through a child process, that child; the first registration
- * installs the handler.  On one of the signals the handler ends the child (SIGTERM, then
- * waits for it), removes the registered paths (unlink, a folder by rmdir), writes the
- * message on stderr and ends the program by that signal (exit status 128 + n).  The handler
- * calls only async-signal-safe functions: paths and message are copied here, beforehand. */
+ * installs the handler on each of the signals that was not ignored (a signal ignored at the
+ * start, as under nohup or in a shell's background job, stays ignored: it neither removes
+ * the output nor ends the program).  On one of the signals the handler ends the child
+ * (SIGTERM, then waits for it), removes the registered paths (unlink, a folder by rmdir),
+ * writes the message on stderr and ends the program by that signal (exit status 128 + n).
+ * The handler calls only async-signal-safe functions: paths and message are copied here,
+ * beforehand, with the signals held.  A program creates a path and registers it with the
+ * signals held (cliSignalsHold), so that no signal falls between the two.  The child is
+ * cleared (cliCleanupChild(0)) before it is reaped, with the signals held, so that the
+ * handler never signals a pid that may have been reused: wait for its end without reaping
+ * it (waitid with WNOWAIT), hold, clear, reap, release. */
 #define CLI_CLEANUP_MAX 8     /* registered paths */
 #define CLI_CLEANUP_PATH 4240 /* bytes of a path, with its terminating 0 */
 
 /* Registers a file (folder 0) or an empty-once-its-files-are-gone folder (folder 1) for
  * removal; 1 on success, 0 when the path is too long or the list full (printed as
- * "PROGRAM: ..." on stderr). */
+ * "PROGRAM: ..." on stderr).  Holds the signals while it stores the entry and installs the
+ * handler; the mask is then as it was. */
 int cliCleanupAdd(const char *program, const char *path, int folder);
 
 /* The child process to end before the paths are removed (0: none). */
@@ -140,11 +148,12 @@ void cliCleanupChild(pid_t child);
 void cliCleanupMessage(const char *message);
 
 /* Removes the registered paths now (a failed run), forgets them and the child, and restores
- * the default handlers. */
+ * the dispositions the handler replaced. */
 void cliCleanupNow(void);
 
 /* Forgets the registered paths and the child (the output is complete, or renamed into
- * place) and restores the default handlers. */
+ * place) and restores the dispositions the handler replaced (a forked child calls it to
+ * get back, for the program it executes, the dispositions this program inherited). */
 void cliCleanupForget(void);
 
 /* Holds (hold 1) or releases (hold 0) SIGINT, SIGTERM and SIGHUP: a signal that arrives

@@ -333,12 +333,16 @@ out_default() {
 
 # interrupt SIGNAL STATUS DIR ARGS...: starts a full run into DIR, sends SIGNAL once the
 # dynamics are under way, and checks the exit status, the message and that no partial
-# folder is left.
+# folder is left.  A background job of a shell without job control starts with SIGINT
+# ignored, which the programs leave ignored: the run gets SIGINT back first.
 interrupt() {
     local sig=$1 status=$2 dir=$3
     shift 3
     checks=$((checks + 1))
-    "$bin/catenary" --out "$dir" "$@" >/dev/null 2>"$scratch/int.err" &
+    (
+        trap - INT
+        exec "$bin/catenary" --out "$dir" "$@"
+    ) >/dev/null 2>"$scratch/int.err" &
     local pid=$! _
     for _ in $(seq 1 400); do # up to 20 s for the moving load to start writing
         compgen -G "$dir.*.partial/uplift.csv" >/dev/null && break
@@ -354,7 +358,37 @@ interrupt() {
     no_leftovers
 }
 
+# survive SIGNAL DIR: a run into DIR that started with SIGNAL ignored (nohup, a background
+# job) gets SIGNAL once the dynamics are under way, leaves it ignored and completes DIR.
+survive() {
+    local sig=$1 dir=$2 _
+    checks=$((checks + 1))
+    (
+        trap '' "$sig"
+        exec "$bin/catenary" --out "$dir" --spans 4
+    ) >/dev/null 2>"$scratch/int.err" &
+    local pid=$!
+    for _ in $(seq 1 400); do
+        compgen -G "$dir.*.partial/uplift.csv" >/dev/null && break
+        sleep 0.05
+    done
+    compgen -G "$dir.*.partial/uplift.csv" >/dev/null || fail "the run never started writing"
+    kill "-$sig" "$pid" || fail "the run into $dir ended before SIG$sig came"
+    wait "$pid"
+    local rc=$?
+    [ "$rc" -eq 0 ] || fail "catenary with SIG$sig ignored got SIG$sig: exit $rc, expected 0 ($(
+        cat "$scratch/int.err"))"
+    ! grep -q "interrupted" "$scratch/int.err" ||
+        fail "a run with SIG$sig ignored was interrupted: $(cat "$scratch/int.err")"
+    for f in parameters.json droppers.csv uplift.csv; do
+        [ -s "$dir/$f" ] || fail "the run with SIG$sig ignored did not complete $dir/$f"
+    done
+    no_leftovers
+}
+
 out_interrupt() {
+    survive HUP "$scratch/h"
+    survive INT "$scratch/n"
     interrupt INT 130 "$scratch/i"
     [ ! -e i ] || fail "an interrupted run left $scratch/i"
     # a folder that never existed is not said to be "as it was"
@@ -449,8 +483,10 @@ plot_signal() {
     checks=$((checks + 1))
     rm -rf tmp
     mkdir tmp
-    TMPDIR="$scratch/tmp" PATH="$scratch/slowbin:$PATH" "$bin/conicity" --plot s.png \
-        >/dev/null 2>"$scratch/int.err" &
+    (
+        trap - INT # as in interrupt: a background job starts with SIGINT ignored
+        TMPDIR="$scratch/tmp" PATH="$scratch/slowbin:$PATH" exec "$bin/conicity" --plot s.png
+    ) >/dev/null 2>"$scratch/int.err" &
     local pid=$!
     for _ in $(seq 1 400); do
         compgen -G "s.png.*.partial" >/dev/null && break
@@ -471,7 +507,57 @@ plot_signal() {
     no_leftovers
 }
 
+# plot_survive SIGNAL: conicity --plot started with SIGNAL ignored gets SIGNAL while gnuplot
+# runs, and so does gnuplot, which inherits the ignored SIGNAL: the plot completes.
+plot_survive() {
+    local sig=$1 _
+    checks=$((checks + 1))
+    rm -rf tmp go gnuplot.pid
+    mkdir tmp
+    (
+        trap '' "$sig"
+        TMPDIR="$scratch/tmp" PATH="$scratch/waitbin:$PATH" exec "$bin/conicity" --plot w.png
+    ) >/dev/null 2>"$scratch/int.err" &
+    local pid=$!
+    for _ in $(seq 1 400); do
+        [ -s gnuplot.pid ] && compgen -G "w.png.*.partial" >/dev/null && break
+        sleep 0.05
+    done
+    [ -s gnuplot.pid ] || fail "the stand-in gnuplot never started"
+    local gp
+    gp=$(cat gnuplot.pid)
+    kill "-$sig" "$gp" 2>/dev/null || fail "the stand-in gnuplot ended before SIG$sig came"
+    sleep 0.2
+    kill -0 "$gp" 2>/dev/null || fail "the stand-in gnuplot did not inherit the ignored SIG$sig"
+    kill "-$sig" "$pid" || fail "conicity --plot ended before SIG$sig came"
+    sleep 0.2
+    touch go
+    wait "$pid"
+    local rc=$?
+    [ "$rc" -eq 0 ] || fail "conicity --plot with SIG$sig ignored got SIG$sig: exit $rc, expected 0 ($(
+        cat int.err))"
+    [ "$(cat w.png 2>/dev/null)" = "PNG" ] || fail "conicity --plot with SIG$sig ignored wrote no w.png"
+    [ -z "$(ls tmp)" ] || fail "the plot left its data file: $(ls tmp)"
+    rm -f w.png go gnuplot.pid
+    no_leftovers
+}
+
 plot_interrupt() {
+    mkdir waitbin
+    cat >waitbin/gnuplot <<'END'
+#!/bin/sh
+out=$(sed -n "s/^set output '\(.*\)'$/\1/p")
+echo PNG >"$out"
+echo $$ >gnuplot.pid
+i=0
+while [ ! -e go ] && [ $i -lt 600 ]; do
+    sleep 0.05
+    i=$((i + 1))
+done
+END
+    chmod +x waitbin/gnuplot
+    plot_survive HUP
+    plot_survive INT
     mkdir slowbin
     cat >slowbin/gnuplot <<'END'
 #!/bin/sh
