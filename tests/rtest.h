@@ -77,6 +77,18 @@ static char **rt_argv_ = NULL;
         }                                                                                          \
     } while (0)
 
+/* FNV-1a (64 bit) of n bytes, continuing from h (start with RT_HASH_START): the hash of the
+ * determinism tests, bit for bit over the state they claim to cover. */
+#define RT_HASH_START 0xcbf29ce484222325ULL
+static inline unsigned long long rtHash(unsigned long long h, const void *data, size_t n) {
+    const unsigned char *p = data;
+    for (size_t i = 0; i < n; i++) {
+        h ^= p[i];
+        h *= 0x100000001b3ULL;
+    }
+    return h;
+}
+
 static inline int rtFinish(void) {
     (void)rt_argv_;
     printf("%d tests, %d checks: %d passed, %d failed\n", rt_tests_, rt_checks_,

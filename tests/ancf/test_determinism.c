@@ -14,31 +14,14 @@
 
 #include "ancf_catenary.h"
 #include "rtest.h"
-
-#define FNV_OFFSET 0xcbf29ce484222325ULL
-#define FNV_PRIME 0x100000001b3ULL
-
-static uint64_t fnv1a(uint64_t h, const void *data, size_t n) {
-    const unsigned char *p = data;
-    for (size_t i = 0; i < n; i++) {
-        h ^= p[i];
-        h *= FNV_PRIME;
-    }
-    return h;
-}
+#include "short_run.h"
 
 /* One run from scratch; returns the hash (0 and a failed check when the run fails). */
 static uint64_t runHash(ancfScheme scheme, double force, long *steps) {
     char err[ANCF_ERR_MAX] = "";
-    ancfCatenaryDef def = ancfDefaultCatenaryDef();
-    def.spanCount = 3;
-    ancfCatenary *cat = NULL;
-    ancfStatus s = ancfCatenaryCreate(&def, &cat, err, sizeof err);
-    RT_CHECK(s == ANCF_OK);
-    if (s != ANCF_OK) {
-        printf("  %s\n", err);
-        return 0;
-    }
+    ancfCatenary *cat = shortRunCatenary();
+    if (!cat) return 0;
+    ancfStatus s = ANCF_OK;
     ancfMesh *m = ancfCatenaryMesh(cat);
     int cw = ancfCatenaryContactWire(cat);
     ancfDynamicsDef dd = ancfDefaultDynamicsDef();
@@ -46,11 +29,12 @@ static uint64_t runHash(ancfScheme scheme, double force, long *steps) {
     ancfDynamics *d = NULL;
     s = ancfDynamicsCreate(m, &dd, &d, err, sizeof err);
     RT_CHECK(s == ANCF_OK);
-    uint64_t h = FNV_OFFSET;
-    const double speed = 250.0 / 3.6;
+    uint64_t h = RT_HASH_START;
+    const double speed = SHORT_RUN_SPEED;
     for (int k = 0; s == ANCF_OK && k < 400; k++) {
         ancfPointLoad load = {{cw, 0.0}, 0.0, force};
-        s = ancfWireLocateX(m, cw, 50.0 + speed * (k + 0.5) * dd.h, &load.p.s, err, sizeof err);
+        s = ancfWireLocateX(m, cw, SHORT_RUN_X0 + speed * (k + 0.5) * dd.h, &load.p.s, err,
+                            sizeof err);
         ancfStepReport rep;
         if (s == ANCF_OK) s = ancfDynamicsStep(d, &load, 1, &rep, err, sizeof err);
         if (s != ANCF_OK) {
@@ -58,11 +42,11 @@ static uint64_t runHash(ancfScheme scheme, double force, long *steps) {
             break;
         }
         /* field by field: the struct's padding bytes are not part of the result */
-        h = fnv1a(h, &rep.iterations, sizeof rep.iterations);
-        h = fnv1a(h, &rep.factorizations, sizeof rep.factorizations);
-        h = fnv1a(h, &rep.residual, sizeof rep.residual);
-        h = fnv1a(h, &rep.tolerance, sizeof rep.tolerance);
-        h = fnv1a(h, &rep.warnings, sizeof rep.warnings);
+        h = rtHash(h, &rep.iterations, sizeof rep.iterations);
+        h = rtHash(h, &rep.factorizations, sizeof rep.factorizations);
+        h = rtHash(h, &rep.residual, sizeof rep.residual);
+        h = rtHash(h, &rep.tolerance, sizeof rep.tolerance);
+        h = rtHash(h, &rep.warnings, sizeof rep.warnings);
     }
     RT_CHECK(s == ANCF_OK);
     int nq = 4 * ancfMeshNodeCount(m);
@@ -70,8 +54,8 @@ static uint64_t runHash(ancfScheme scheme, double force, long *steps) {
     RT_CHECK(q && v);
     if (q && v) {
         ancfMeshGetState(m, q, v);
-        h = fnv1a(h, q, sizeof(double) * nq);
-        h = fnv1a(h, v, sizeof(double) * nq);
+        h = rtHash(h, q, sizeof(double) * nq);
+        h = rtHash(h, v, sizeof(double) * nq);
     }
     ancfDynamicsCounters(d, steps, NULL, NULL);
     free(q);

@@ -22,20 +22,9 @@
 
 #include "ancf_catenary.h"
 #include "rtest.h"
+#include "short_run.h"
 
 #define STEPS 400
-#define FNV_OFFSET 0xcbf29ce484222325ULL
-#define FNV_PRIME 0x100000001b3ULL
-
-static uint64_t fnv1a(uint64_t h, const void *data, size_t n) {
-    const unsigned char *p = data;
-    for (size_t i = 0; i < n; i++) {
-        h ^= p[i];
-        h *= FNV_PRIME;
-    }
-    return h;
-}
-
 typedef struct Trace {
     double z[STEPS][5]; /* height under the load, then at the 4 supports */
     double *q;          /* final state, 4 per node */
@@ -52,15 +41,9 @@ static int gBlowAt = -1, gBlowFailures, gBlowFactorizations;
 /* One run from scratch with dd (the scheme and tolerances); 0 on failure. */
 static int run(const ancfDynamicsDef *dd, double force, Trace *tr) {
     char err[ANCF_ERR_MAX] = "";
-    ancfCatenaryDef def = ancfDefaultCatenaryDef();
-    def.spanCount = 3;
-    ancfCatenary *cat = NULL;
-    ancfStatus s = ancfCatenaryCreate(&def, &cat, err, sizeof err);
-    RT_CHECK(s == ANCF_OK);
-    if (s != ANCF_OK) {
-        printf("  %s\n", err);
-        return 0;
-    }
+    ancfCatenary *cat = shortRunCatenary();
+    if (!cat) return 0;
+    ancfStatus s = ANCF_OK;
     ancfMesh *m = ancfCatenaryMesh(cat);
     int cw = ancfCatenaryContactWire(cat);
     double sSup[4];
@@ -72,11 +55,12 @@ static int run(const ancfDynamicsDef *dd, double force, Trace *tr) {
     ancfDynamics *d = NULL;
     s = ancfDynamicsCreate(m, dd, &d, err, sizeof err);
     RT_CHECK(s == ANCF_OK);
-    uint64_t h = FNV_OFFSET;
-    const double speed = 250.0 / 3.6;
+    uint64_t h = RT_HASH_START;
+    const double speed = SHORT_RUN_SPEED;
     for (int k = 0; s == ANCF_OK && k < STEPS; k++) {
         ancfPointLoad load = {{cw, 0.0}, 0.0, force};
-        s = ancfWireLocateX(m, cw, 50.0 + speed * (k + 0.5) * dd->h, &load.p.s, err, sizeof err);
+        s = ancfWireLocateX(m, cw, SHORT_RUN_X0 + speed * (k + 0.5) * dd->h, &load.p.s, err,
+                            sizeof err);
         ancfStepReport rep;
         if (s == ANCF_OK && k == gBlowAt) {
             ancfPointLoad blow = load;
@@ -91,9 +75,9 @@ static int run(const ancfDynamicsDef *dd, double force, Trace *tr) {
         }
         /* the tight reference accepts on tolStep (ANCF_WARN_NEWTON_STAGNATED), by design */
         if (dd->scheme == ANCF_SCHEME_MODIFIED_NEWTON) RT_CHECK(rep.warnings == 0u);
-        h = fnv1a(h, &rep.iterations, sizeof rep.iterations);
-        h = fnv1a(h, &rep.factorizations, sizeof rep.factorizations);
-        h = fnv1a(h, &rep.residual, sizeof rep.residual);
+        h = rtHash(h, &rep.iterations, sizeof rep.iterations);
+        h = rtHash(h, &rep.factorizations, sizeof rep.factorizations);
+        h = rtHash(h, &rep.residual, sizeof rep.residual);
         int slack = 0;
         for (int i = 0; i < ancfMeshSpringCount(m); i++) {
             double len, f;
@@ -117,8 +101,8 @@ static int run(const ancfDynamicsDef *dd, double force, Trace *tr) {
     RT_CHECK(tr->q && v);
     if (tr->q && v) {
         ancfMeshGetState(m, tr->q, v);
-        h = fnv1a(h, tr->q, sizeof(double) * tr->nq);
-        h = fnv1a(h, v, sizeof(double) * tr->nq);
+        h = rtHash(h, tr->q, sizeof(double) * tr->nq);
+        h = rtHash(h, v, sizeof(double) * tr->nq);
     }
     free(v);
     tr->hash = h;
