@@ -368,6 +368,39 @@ static double residual(ancfDynamics *d, int *bad, int *where) {
     return fabs(d->r[*where]);
 }
 
+/* The failures of an iteration, in the words of both schemes: a non-finite force or state
+ * (element bad, free coordinate where), and no convergence in maxIterations corrections. */
+static ancfStatus nonFinite(const ancfMesh *m, double t1, int bad, int where, int it, char *err,
+                            size_t errSize) {
+    char w[128];
+    ancf_coord_name(m, m->coordOf[where], w, sizeof w);
+    ancf_set_error(err, errSize,
+                   "ancfDynamicsStep: t = %.6f s: non-finite force or state (element %d, %s) at "
+                   "iteration %d",
+                   t1, bad, w, it);
+    return ANCF_ENAN;
+}
+
+static ancfStatus noConvergence(const ancfMesh *m, double t1, const char *scheme, int maxIterations,
+                                double res, int where, double step, char *err, size_t errSize) {
+    char w[128];
+    ancf_coord_name(m, m->coordOf[where], w, sizeof w);
+    ancf_set_error(err, errSize,
+                   "ancfDynamicsStep: t = %.6f s: %s did not converge in %d iterations: residual "
+                   "%.3g N at %s, last step %.3g m",
+                   t1, scheme, maxIterations, res, w, step);
+    return ANCF_ENOCONV;
+}
+
+/* One progress line per Newton iteration to the mesh's log sink, when there is one. */
+static void logIteration(const ancfMesh *m, double t1, int it, double res, double step) {
+    if (!m->log) return;
+    char line[128];
+    snprintf(line, sizeof line, "dynamics: t = %.6f s iteration %d: residual %.3e N, step %.3e m",
+             t1, it, res, step);
+    m->log(m->logUser, line);
+}
+
 /* Assembles and factors the Newton matrix cM M + cK K_t + cC C at the current iterate; the
  * step's first renewal goes into the spare factor (stepBegin, stepFailed).  On failure the
  * message names the time t1 and the factor is marked stale. */
@@ -458,35 +491,15 @@ static ancfStatus iterateFast(ancfDynamics *d, double t1, double tolScaled, doub
         int where = ancf_argmax_abs(r, n);
         res = fabs(r[where]);
         rp->residual = res;
-        if (bad >= 0 || !isfinite(res)) {
-            char w[128];
-            ancf_coord_name(m, m->coordOf[where], w, sizeof w);
-            ancf_set_error(err, errSize,
-                           "ancfDynamicsStep: t = %.6f s: non-finite force or state (element %d, "
-                           "%s) at iteration %d",
-                           t1, bad, w, it);
-            return ANCF_ENAN;
-        }
-        if (m->log) {
-            char line[128];
-            snprintf(line, sizeof line,
-                     "dynamics: t = %.6f s iteration %d: residual %.3e N, step %.3e m", t1, it, res,
-                     step);
-            m->log(m->logUser, line);
-        }
+        if (bad >= 0 || !isfinite(res)) return nonFinite(m, t1, bad, where, it, err, errSize);
+        logIteration(m, t1, it, res, step);
         if (res < d->tolRes || (step < df->tolDisplacement && res < tolScaled)) {
             *exact = 1;
             return ANCF_OK;
         }
-        if (it >= df->maxIterations) {
-            char w[128];
-            ancf_coord_name(m, m->coordOf[where], w, sizeof w);
-            ancf_set_error(err, errSize,
-                           "ancfDynamicsStep: t = %.6f s: modified Newton did not converge in %d "
-                           "iterations: residual %.3g N at %s, last step %.3g m",
-                           t1, df->maxIterations, res, w, step);
-            return ANCF_ENOCONV;
-        }
+        if (it >= df->maxIterations)
+            return noConvergence(m, t1, "modified Newton", df->maxIterations, res, where, step, err,
+                                 errSize);
         /* WHEN_SLOW also renews the factor when a spring (a dropper) went slack or taut since
          * it was made: the stale factor keeps (or lacks) the dropper's 1e5 N/m, and the
          * corrections then contract by only ~0.7 near the load (dynamics.c, top) */
@@ -584,23 +597,10 @@ ancfStatus ancfDynamicsStep(ancfDynamics *d, const ancfPointLoad *loads, int loa
             prev = res;
             res = residual(d, &bad, &where);
             if (bad >= 0 || !isfinite(res)) {
-                char w[128];
-                ancf_coord_name(m, m->coordOf[where], w, sizeof w);
-                ancf_set_error(
-                    err, errSize,
-                    "ancfDynamicsStep: t = %.6f s: non-finite force or state (element %d, "
-                    "%s) at iteration %d",
-                    t1, bad, w, it);
-                st = ANCF_ENAN;
+                st = nonFinite(m, t1, bad, where, it, err, errSize);
                 break;
             }
-            if (m->log) {
-                char line[128];
-                snprintf(line, sizeof line,
-                         "dynamics: t = %.6f s iteration %d: residual %.3e N, step %.3e m", t1, it,
-                         res, step);
-                m->log(m->logUser, line);
-            }
+            logIteration(m, t1, it, res, step);
             int byResidual = res < d->tolRes,
                 byScaled = step < df->tolDisplacement && res < tolScaled;
             if (byResidual || byScaled || step < df->tolStep) {
@@ -608,13 +608,8 @@ ancfStatus ancfDynamicsStep(ancfDynamics *d, const ancfPointLoad *loads, int loa
                 break;
             }
             if (it >= df->maxIterations) {
-                char w[128];
-                ancf_coord_name(m, m->coordOf[where], w, sizeof w);
-                ancf_set_error(err, errSize,
-                               "ancfDynamicsStep: t = %.6f s: Newton did not converge in %d "
-                               "iterations: residual %.3g N at %s, last step %.3g m",
-                               t1, df->maxIterations, res, w, step);
-                st = ANCF_ENOCONV;
+                st = noConvergence(m, t1, "Newton", df->maxIterations, res, where, step, err,
+                                   errSize);
                 break;
             }
             /* WHEN_SLOW renews the factor when the step needed slowIterations corrections, or
