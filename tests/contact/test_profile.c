@@ -4,19 +4,14 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "data_profile.h"
 #include "rtest.h"
 #include "wr_profile.h"
 
 static wrProfile *loadData(const char *name, wrProfileKind kind) {
-    char path[512], err[WR_ERR_MAX] = "";
-    snprintf(path, sizeof path, "%s/%s", RAILODE_TEST_DATA, name);
     wrProfileFileDef d = wrDefaultProfileFileDef();
     d.kind = kind;
-    wrProfile *p = NULL;
-    wrStatus st = wrProfileLoad(path, &d, &p, err, sizeof err);
-    if (st != WR_OK) fprintf(stderr, "load %s: %s %s\n", name, wrStatusName(st), err);
-    RT_CHECK(st == WR_OK && p != NULL);
-    return p;
+    return loadDataProfile(name, &d);
 }
 
 /* F(-70) = 9.5193 mm and F(60) = -2.6357 mm (wheel_rail.md "Checks"); the tolerance is

@@ -27,6 +27,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "data_profile.h"
 #include "rtest.h"
 #include "wr_geometry.h"
 #include "wr_profile.h"
@@ -36,15 +37,9 @@
 #define TOL_SURFACE 1e-7
 
 static wrProfile *load(const char *name, double railCant) {
-    char path[512], err[WR_ERR_MAX] = "";
-    snprintf(path, sizeof path, "%s/%s", RAILODE_TEST_DATA, name);
     wrProfileFileDef d = wrDefaultProfileFileDef();
     d.railCant = railCant;
-    wrProfile *p = NULL;
-    wrStatus st = wrProfileLoad(path, &d, &p, err, sizeof err);
-    if (st != WR_OK) fprintf(stderr, "load %s: %s %s\n", name, wrStatusName(st), err);
-    RT_CHECK(st == WR_OK && p != NULL);
-    return p;
+    return loadDataProfile(name, &d);
 }
 
 /* The placed rail profile at u: y = y0 + side u cos a + w sin a, z = z0 + side u sin a - w cos a
