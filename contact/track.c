@@ -67,6 +67,10 @@ wrStatus wrTrackCreate(const wrTrackDef *def, wrTrack **out, char *err, size_t e
         !wr_check_range("wrTrackDef.railInclination", def->railInclination, 0.0, WR_CLOSED, 0.1,
                         WR_CLOSED, err, errSize) ||
         !wr_check_range("wrTrackDef.gaugeDepth", def->gaugeDepth, 0.005, WR_CLOSED, 0.03, WR_CLOSED,
+                        err, errSize) ||
+        !wr_check_range("wrTrackDef.fadeStart", def->fadeStart, -INFINITY, WR_OPEN, INFINITY,
+                        WR_OPEN, err, errSize) ||
+        !wr_check_range("wrTrackDef.fadeLength", def->fadeLength, 0.0, WR_CLOSED, 1e6, WR_CLOSED,
                         err, errSize))
         return WR_EINVAL;
     wrTrack *t = calloc(1, sizeof *t);
@@ -125,6 +129,43 @@ static void buildFrame(const wrTrack *t, wrSide side, double s, const double p[3
     f->lateral0 = side * 0.5 * t->def.gauge;
 }
 
+/* The fade-in (wr_track.h, wrTrackDef.fadeStart/fadeLength) applied to the irregularity at s:
+ * c -> w c, c' -> w' c + w c', c'' -> w'' c + 2 w' c' + w c'' for each rail's y and z. */
+static void fade(const wrTrackDef *d, double s, wrRailIrregularity *ir) {
+    double L = d->fadeLength, u = (s - d->fadeStart) / L;
+    if (u >= 1.0) return;
+    double w = 0.0, w1 = 0.0, w2 = 0.0;
+    if (u > 0.0) {
+        double u2 = u * u;
+        w = u2 * u * (10.0 - 15.0 * u + 6.0 * u2);
+        w1 = 30.0 * u2 * (1.0 - u) * (1.0 - u) / L;
+        w2 = 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u) / (L * L);
+    }
+    double *c[4] = {&ir->yL, &ir->zL, &ir->yR, &ir->zR};
+    double *c1[4] = {&ir->dyL, &ir->dzL, &ir->dyR, &ir->dzR};
+    double *c2[4] = {&ir->d2yL, &ir->d2zL, &ir->d2yR, &ir->d2zR};
+    for (int i = 0; i < 4; i++) {
+        double v = *c[i], v1 = *c1[i], v2 = *c2[i];
+        *c2[i] = w2 * v + 2.0 * w1 * v1 + w * v2;
+        *c1[i] = w1 * v + w * v1;
+        *c[i] = w * v;
+    }
+}
+
+wrStatus wrTrackIrregularityAt(const wrTrack *track, double s, wrRailIrregularity *out, char *err,
+                               size_t errSize) {
+    if (!track || !out) {
+        wr_set_error(err, errSize, "wrTrackIrregularityAt: track and out must not be NULL");
+        return WR_EINVAL;
+    }
+    memset(out, 0, sizeof *out);
+    if (!track->def.irregularity) return WR_OK;
+    wrStatus st = wrIrregularityEval(track->def.irregularity, s, out, err, errSize);
+    if (st != WR_OK) return st;
+    if (track->def.fadeLength > 0.0) fade(&track->def, s, out);
+    return WR_OK;
+}
+
 wrStatus wrTrackRailFrames(const wrTrack *track, double s, wrRailFrame *left, wrRailFrame *right,
                            char *err, size_t errSize) {
     if (!track) {
@@ -134,11 +175,9 @@ wrStatus wrTrackRailFrames(const wrTrack *track, double s, wrRailFrame *left, wr
     if (!wr_check_range("wrTrackRailFrames: s", s, -INFINITY, WR_OPEN, INFINITY, WR_OPEN, err,
                         errSize))
         return WR_EINVAL;
-    wrRailIrregularity ir = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
-    if (track->def.irregularity) {
-        wrStatus st = wrIrregularityEval(track->def.irregularity, s, &ir, err, errSize);
-        if (st != WR_OK) return st;
-    }
+    wrRailIrregularity ir;
+    wrStatus st = wrTrackIrregularityAt(track, s, &ir, err, errSize);
+    if (st != WR_OK) return st;
     const double *o = track->def.origin;
     double hg = 0.5 * track->def.gauge;
     double pL[3] = {o[0] + s, o[1] + hg + ir.yL, o[2] + ir.zL};

@@ -16,6 +16,7 @@
 #ifndef WR_TRACK_H
 #define WR_TRACK_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 #include "wr_common.h"
@@ -207,10 +208,22 @@ typedef struct wrTrackDef {
                                0.005..0.03 (0.014 m, EN 13848-1) */
     const wrIrregularity *irregularity; /* borrowed, may be NULL (ideal track); must outlive
                                 the track.  Its s is the track's s. */
-    int cookie;                         /* set by wrDefaultTrackDef; do not change */
+    /* A fade-in of the irregularity, so that a vehicle can start at rest in equilibrium on the
+     * ideal track and run onto the irregular one without an impact: the irregularity is
+     * multiplied by w(s) = 0 for s <= fadeStart, the quintic smoothstep 10 u^3 - 15 u^4 +
+     * 6 u^5 of u = (s - fadeStart) / fadeLength in between (w, w' and w'' continuous), 1 for
+     * s >= fadeStart + fadeLength; the slopes and curvatures of the rails include w's
+     * derivatives (product rule).  fadeLength [m], [0, 1e6]: 0 (default) = no fade, the whole
+     * irregularity everywhere; fadeStart [m], finite: 0.  A fade of 50 m or more keeps the
+     * ramp's own wavelengths beyond the vehicle-dynamics band (wheel_rail.md: 1..120 m waves
+     * stay, the ramp adds no content at 1..30 m). */
+    double fadeStart;
+    double fadeLength;
+    int cookie; /* set by wrDefaultTrackDef; do not change */
 } wrTrackDef;
 
-/* Straight, at the origin, standard gauge, 1:40, gaugeDepth 0.014 m, no irregularity. */
+/* Straight, at the origin, standard gauge, 1:40, gaugeDepth 0.014 m, no irregularity, no
+ * fade. */
 wrTrackDef wrDefaultTrackDef(void);
 
 typedef struct wrTrack wrTrack;
@@ -264,6 +277,11 @@ typedef struct wrRailFrame {
  * rails within gauge/2 of each other; WR_ENAN from the irregularity.  Does not allocate. */
 wrStatus wrTrackRailFrames(const wrTrack *track, double s, wrRailFrame *left, wrRailFrame *right,
                            char *err, size_t errSize);
+
+/* The irregularity of both rails at s as the track applies it (with its fade-in; all zero
+ * for an ideal track).  Errors as wrIrregularityEval's (s outside a measured record). */
+wrStatus wrTrackIrregularityAt(const wrTrack *track, double s, wrRailIrregularity *out, char *err,
+                               size_t errSize);
 
 /* Maps a point of the ideal track cross-section (trackY [m] lateral from the track centre,
  * positive left; trackZ [m] up from the top-of-rail plane: wrContactPoint.trackY/trackZ)

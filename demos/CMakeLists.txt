@@ -21,4 +21,5 @@ railode_demo(wheelset wrcontact)       # one wheelset pose: contact points, Hert
 if(TARGET railode)
   railode_demo(en50318 railode)          # EN 50318 reference case: pantograph + catenary, ranges
   railode_demo(bench_pantograph railode) # benchmark: the EN 50318 run, fast and reference schemes
+  railode_demo(bench_vehicle railode)    # benchmark: the vehicle alone on its track; critical speed
 endif()

@@ -477,6 +477,12 @@ long roStepperWarningCount(const roStepper *st, roWarning w);
 /* Wall time [s] spent since the start in: the catenary's steps, dWorldStep, the force
  * producers and contacts (the coupling).  Any may be NULL. */
 void roStepperTimings(const roStepper *st, double *catenary, double *ode, double *coupling);
+/* The coupling's wall time [s] since the start split by what the force producers are: the
+ * pantographs (springs, uplift, contact), the wheel-rail contacts (geometry, Hertz, creep),
+ * the suspension elements, and the rest (a vehicle's speed motor and bookkeeping); their
+ * sum is the coupling time less the NaN checks.  Any may be NULL. */
+void roStepperProducerTimings(const roStepper *st, double *pantograph, double *wheelRail,
+                              double *suspension, double *other);
 
 /* The pantograph's state after the last macro step. */
 void roPantographGetState(const roPantograph *p, roPantographState *s);

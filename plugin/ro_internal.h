@@ -44,7 +44,18 @@ typedef struct ro_producer {
      * roStepperDestroy (the last producer first) */
     void (*destroy)(void *self);
     void *self;
+    /* what it is, for the split of the coupling's wall time (roStepperProducerTimings) */
+    int kind;
 } ro_producer;
+
+/* ro_producer.kind */
+enum {
+    RO_PRODUCER_OTHER = 0,
+    RO_PRODUCER_PANTOGRAPH,
+    RO_PRODUCER_WHEEL_RAIL,
+    RO_PRODUCER_SUSPENSION,
+    RO_PRODUCER_KINDS
+};
 
 #define RO_MAX_PRODUCERS 64
 
@@ -103,6 +114,7 @@ struct roStepper {
     int loadCount, loadCapacity;
     long warningCount[RO_WARN_COUNT];
     double timeCatenary, timeOde, timeCoupling;
+    double timeKind[RO_PRODUCER_KINDS]; /* the producers' before and after calls by kind [s] */
 };
 
 /* Adds one sub-step's contact force f [N] (upward on the wire) at point p to the macro

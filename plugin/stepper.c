@@ -133,8 +133,9 @@ roStatus roStepperAddPantograph(roStepper *st, const roPantographDef *def, roPan
     if (s != RO_OK) return s;
     p->index = st->pantoCount;
     st->panto[st->pantoCount++] = p;
-    ro_producer pr = {ro_pantograph_before, ro_pantograph_after, NULL, ro_pantograph_destroy_self,
-                      p};
+    ro_producer pr = {
+        ro_pantograph_before,  ro_pantograph_after, NULL, ro_pantograph_destroy_self, p,
+        RO_PRODUCER_PANTOGRAPH};
     s = ro_stepper_add_producer(st, pr, err, errSize);
     if (s != RO_OK) {
         st->pantoCount--;
@@ -155,6 +156,7 @@ roStatus ro_stepper_add_producer(roStepper *st, ro_producer pr, char *err, size_
                      RO_MAX_PRODUCERS);
         return RO_EINVAL;
     }
+    if (pr.kind < 0 || pr.kind >= RO_PRODUCER_KINDS) pr.kind = RO_PRODUCER_OTHER;
     st->producers[st->producerCount++] = pr;
     return RO_OK;
 }
@@ -315,6 +317,30 @@ static roStatus checkBodies(const roStepper *st, double t, int forces, char *err
     return RO_OK;
 }
 
+/* Every producer's before (after = 0) or after (after = 1) call for the sub-step at t, in the
+ * fixed order, with the wall time charged to the producers' kinds (a clock reading where
+ * the kind changes, not one per producer: the vehicle's 23 producers come in 3 runs). */
+static roStatus callProducers(roStepper *st, int after, double t, char *err, size_t errSize) {
+    roStatus s = RO_OK;
+    int kind = -1;
+    double tk = 0.0;
+    for (int k = 0; k < st->producerCount && s == RO_OK; k++) {
+        const ro_producer *pr = &st->producers[k];
+        if (pr->kind != kind) {
+            double n = nowSeconds();
+            if (kind >= 0) st->timeKind[kind] += n - tk;
+            kind = pr->kind;
+            tk = n;
+        }
+        if (!after)
+            s = pr->before(pr->self, st, t, st->h, err, errSize);
+        else if (pr->after)
+            s = pr->after(pr->self, st, t, st->h, err, errSize);
+    }
+    if (kind >= 0) st->timeKind[kind] += nowSeconds() - tk;
+    return s;
+}
+
 /* One macro step of the whole model. */
 roStatus roStepperStep(roStepper *st, char *err, size_t errSize) {
     if (!st) {
@@ -332,8 +358,7 @@ roStatus roStepperStep(roStepper *st, char *err, size_t errSize) {
     for (int j = 0; j < st->def.subSteps; j++) {
         double t = st->time + j * st->h;
         double t0 = nowSeconds();
-        for (int k = 0; k < st->producerCount && s == RO_OK; k++)
-            s = st->producers[k].before(st->producers[k].self, st, t, st->h, err, errSize);
+        s = callProducers(st, 0, t, err, errSize);
         if (s == RO_OK) s = checkBodies(st, t, 1, err, errSize);
         for (int k = 0; k < st->producerCount && s == RO_OK; k++)
             if (st->producers[k].check)
@@ -341,9 +366,7 @@ roStatus roStepperStep(roStepper *st, char *err, size_t errSize) {
         double t1 = nowSeconds();
         if (s == RO_OK) dWorldStep(st->world, st->h);
         double t2 = nowSeconds();
-        for (int k = 0; k < st->producerCount && s == RO_OK; k++)
-            if (st->producers[k].after)
-                s = st->producers[k].after(st->producers[k].self, st, t, st->h, err, errSize);
+        if (s == RO_OK) s = callProducers(st, 1, t, err, errSize);
         dJointGroupEmpty(st->contacts);
         if (s == RO_OK) s = checkBodies(st, t + st->h, 0, err, errSize);
         for (int k = 0; k < st->producerCount && s == RO_OK; k++)
@@ -401,4 +424,11 @@ void roStepperTimings(const roStepper *st, double *catenary, double *ode, double
     if (catenary) *catenary = st ? st->timeCatenary : NAN;
     if (ode) *ode = st ? st->timeOde : NAN;
     if (coupling) *coupling = st ? st->timeCoupling : NAN;
+}
+void roStepperProducerTimings(const roStepper *st, double *pantograph, double *wheelRail,
+                              double *suspension, double *other) {
+    if (pantograph) *pantograph = st ? st->timeKind[RO_PRODUCER_PANTOGRAPH] : NAN;
+    if (wheelRail) *wheelRail = st ? st->timeKind[RO_PRODUCER_WHEEL_RAIL] : NAN;
+    if (suspension) *suspension = st ? st->timeKind[RO_PRODUCER_SUSPENSION] : NAN;
+    if (other) *other = st ? st->timeKind[RO_PRODUCER_OTHER] : NAN;
 }

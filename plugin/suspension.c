@@ -413,7 +413,8 @@ roStatus roStepperAddSuspension(roStepper *st, const roSuspensionDef *def, roSus
         for (int i = 0; i < 3; i++)
             e->def.nominal[i] = now.displacement[i];
     relativeRotation(e, e->nominalRot);
-    ro_producer pr = {suspensionBefore, NULL, suspensionCheck, suspensionDestroy, e};
+    ro_producer pr = {suspensionBefore,  NULL, suspensionCheck,
+                      suspensionDestroy, e,    RO_PRODUCER_SUSPENSION};
     s = ro_stepper_add_producer(st, pr, err, errSize);
     if (s != RO_OK) {
         free(e);

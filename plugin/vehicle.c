@@ -165,6 +165,45 @@ static roStatus makeGeometry(const roVehicleDef *def, wrWheelset **geo, char *er
     return RO_OK;
 }
 
+/* The vehicle is placed in its static state on the design track, so the rails under its
+ * wheelsets at the start must be the design rails: an irregularity there would put the
+ * wheels into the rails (or above them) at t = 0, an impact that is no part of the run.
+ * RO_VEHICLE_START_DEVIATION [m]: 1 um [choice: under the Hertz approach of ~0.1 mm of a
+ * static wheel load it changes the load by ~1.5 %, F ~ delta^1.5]. */
+#define RO_VEHICLE_START_DEVIATION 1e-6
+static roStatus startOnDesignTrack(const roVehicleDef *def, char *err, size_t errSize) {
+    const wrTrack *track = def->wheelset.track;
+    wrRailFrame f;
+    char sub[RO_ERR_MAX] = "";
+    if (wrTrackRailFrames(track, 0.0, &f, NULL, sub, sizeof sub) != WR_OK) {
+        ro_set_error(err, errSize, "roVehicleDef.wheelset.track at s = 0: %s", sub);
+        return RO_EINVAL;
+    }
+    double originX = f.p[0];
+    for (int k = 0; k < 4; k++) {
+        double x = def->startX + (k < 2 ? 0.5 : -0.5) * def->bogieSpacing +
+                   (k % 2 == 0 ? 0.5 : -0.5) * def->wheelbase;
+        wrRailIrregularity ir;
+        if (wrTrackIrregularityAt(track, x - originX, &ir, sub, sizeof sub) != WR_OK) {
+            ro_set_error(err, errSize,
+                         "roVehicleDef.startX = %g m: the track under wheelset %d (s = %g m): %s",
+                         def->startX, k, x - originX, sub);
+            return RO_EINVAL;
+        }
+        double dev = fmax(fmax(fabs(ir.yL), fabs(ir.zL)), fmax(fabs(ir.yR), fabs(ir.zR)));
+        if (dev > RO_VEHICLE_START_DEVIATION) {
+            ro_set_error(err, errSize,
+                         "roVehicleDef.startX = %g m: the track's irregularity under wheelset %d "
+                         "(s = %g m) is %.3g mm, expected at most %g mm: the vehicle starts in "
+                         "its static state on the design track; let the irregularity begin "
+                         "ahead of it (wrTrackDef.fadeStart, fadeLength)",
+                         def->startX, k, x - originX, 1e3 * dev, 1e3 * RO_VEHICLE_START_DEVIATION);
+            return RO_EINVAL;
+        }
+    }
+    return RO_OK;
+}
+
 roStatus roVehicleDefValidate(const roVehicleDef *def, char *err, size_t errSize) {
     if (!def || def->cookie != RO_COOKIE_VEHICLE) {
         ro_set_error(err, errSize,
@@ -240,7 +279,8 @@ roStatus roVehicleDefValidate(const roVehicleDef *def, char *err, size_t errSize
     wrWheelset *geo = NULL;
     roStatus s = makeGeometry(def, &geo, err, errSize);
     wrWheelsetDestroy(geo);
-    return s;
+    if (s != RO_OK) return s;
+    return startOnDesignTrack(def, err, errSize);
 }
 
 /* The vehicle as a force producer: it adds no force (its wheelsets and elements are
@@ -374,7 +414,7 @@ roStatus roStepperAddVehicle(roStepper *st, const roVehicleDef *def, roVehicle *
     v->wheelsetHeight = zw;
     v->rollingRadius = rRoll;
     v->st = st;
-    ro_producer pr = {vehicleBefore, vehicleAfter, NULL, vehicleDestroySelf, v};
+    ro_producer pr = {vehicleBefore, vehicleAfter, NULL, vehicleDestroySelf, v, RO_PRODUCER_OTHER};
     roStatus s = ro_stepper_add_producer(st, pr, err, errSize);
     if (s != RO_OK) {
         free(v);

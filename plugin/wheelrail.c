@@ -313,7 +313,8 @@ roStatus roStepperAddWheelset(roStepper *st, dBodyID wheelset, const roWheelsetD
     /* the wheelset spins fast (~60 rad/s at 100 km/h): ODE's first-order rotation update
      * turns the axle of a spinning body that any torque tilts (a held yaw of 0.2 mrad drifted
      * by 3 % in 0.4 s at 22 rad/s); full finite rotations keep it */
-    ro_producer pr = {wheelsetBefore, NULL, wheelsetCheck, wheelsetDestroySelf, ws};
+    ro_producer pr = {wheelsetBefore,      NULL, wheelsetCheck,
+                      wheelsetDestroySelf, ws,   RO_PRODUCER_WHEEL_RAIL};
     s = ro_stepper_add_producer(st, pr, err, errSize);
     if (s != RO_OK) {
         wheelsetDestroy(ws);

@@ -212,6 +212,76 @@ static void test_frame_follows_vertical_sine(void) {
     wrIrregularityDestroy(irr);
 }
 
+/* The fade-in (wrTrackDef.fadeStart/fadeLength): before the start the ideal track exactly,
+ * after the fade the unfaded frames bit for bit, at the fade's middle half the deviation
+ * (the smoothstep is 1/2 there), and everywhere the frame's slope and curvature agree with
+ * central differences of the rail's own position (the product rule in the derivatives). */
+static void test_fade_in(void) {
+    char err[WR_ERR_MAX] = "";
+    double A = 0.005, lam = 20.0, s0 = 40.0, L = 50.0;
+    const double sign[4] = {0.3, 1, -0.2, 1};
+    wrIrregularity *irr = sineIrregularity(A, lam, sign);
+    RT_CHECK(irr != NULL);
+    if (!irr) return;
+    wrTrackDef def = wrDefaultTrackDef();
+    def.irregularity = irr;
+    wrTrack *full = NULL, *faded = NULL;
+    RT_CHECK(wrTrackCreate(&def, &full, err, sizeof err) == WR_OK);
+    def.fadeStart = s0;
+    def.fadeLength = L;
+    RT_CHECK(wrTrackCreate(&def, &faded, err, sizeof err) == WR_OK);
+    if (full && faded) {
+        wrRailFrame a, b, r;
+        RT_CHECK(wrTrackRailFrames(faded, 39.9, &a, &r, err, sizeof err) == WR_OK);
+        RT_CHECK(a.p[1] == 0.7175 && a.p[2] == 0.0 && a.t1[0] == 1.0 && a.longCurvature == 0.0);
+        RT_CHECK(r.p[1] == -0.7175 && r.p[2] == 0.0);
+        for (double s = 90.0; s < 120.0; s += 1.37) {
+            RT_CHECK(wrTrackRailFrames(faded, s, &a, NULL, err, sizeof err) == WR_OK);
+            RT_CHECK(wrTrackRailFrames(full, s, &b, NULL, err, sizeof err) == WR_OK);
+            RT_CHECK(memcmp(a.p, b.p, sizeof a.p) == 0 && memcmp(a.t1, b.t1, sizeof a.t1) == 0 &&
+                     memcmp(a.t2, b.t2, sizeof a.t2) == 0 && memcmp(a.n, b.n, sizeof a.n) == 0 &&
+                     a.longCurvature == b.longCurvature);
+        }
+        double mid = s0 + 0.5 * L;
+        RT_CHECK(wrTrackRailFrames(faded, mid, &a, NULL, err, sizeof err) == WR_OK);
+        RT_CHECK(wrTrackRailFrames(full, mid, &b, NULL, err, sizeof err) == WR_OK);
+        RT_NEAR(a.p[2], 0.5 * b.p[2], 1e-15);
+        RT_NEAR(a.p[1] - 0.7175, 0.5 * (b.p[1] - 0.7175), 1e-15);
+        double worstSlope = 0.0, worstCurv = 0.0, h = 1e-3;
+        for (double s = s0 - 1.0; s <= s0 + L + 1.0; s += 0.731) {
+            wrRailFrame m, c, p;
+            RT_CHECK(wrTrackRailFrames(faded, s - h, &m, NULL, err, sizeof err) == WR_OK);
+            RT_CHECK(wrTrackRailFrames(faded, s, &c, NULL, err, sizeof err) == WR_OK);
+            RT_CHECK(wrTrackRailFrames(faded, s + h, &p, NULL, err, sizeof err) == WR_OK);
+            double dz = (p.p[2] - m.p[2]) / (2 * h), dy = (p.p[1] - m.p[1]) / (2 * h);
+            double d2z = (p.p[2] - 2 * c.p[2] + m.p[2]) / (h * h);
+            double q = 1.0 + dz * dz;
+            worstSlope = fmax(worstSlope, fabs(c.t1[2] / c.t1[0] - dz));
+            worstSlope = fmax(worstSlope, fabs(c.t1[1] / c.t1[0] - dy));
+            worstCurv = fmax(worstCurv, fabs(c.longCurvature + d2z / (q * sqrt(q))));
+        }
+        /* central differences err by h^2/6 z''' ~ 1e-6 x 5e-3 x (2 pi / 20)^3 ~ 2e-10 in the
+         * slope; the second difference's rounding, ~4e-16 x 1 / h^2, ~1e-9 in curvature */
+        printf("  fade-in over %g m from s = %g m: slope vs central difference %.2e, curvature "
+               "%.2e 1/m (peak curvature %.2e)\n",
+               L, s0, worstSlope, worstCurv, A * pow(2 * M_PI / lam, 2));
+        RT_CHECK(worstSlope < 1e-8);
+        RT_CHECK(worstCurv < 1e-6);
+    }
+    def.fadeLength = -1.0;
+    wrTrack *bad = NULL;
+    RT_CHECK(wrTrackCreate(&def, &bad, err, sizeof err) == WR_EINVAL && bad == NULL);
+    RT_CHECK(strstr(err, "wrTrackDef.fadeLength") != NULL);
+    printf("  %s\n", err);
+    def.fadeLength = 10.0;
+    def.fadeStart = NAN;
+    RT_CHECK(wrTrackCreate(&def, &bad, err, sizeof err) == WR_EINVAL && bad == NULL);
+    RT_CHECK(strstr(err, "wrTrackDef.fadeStart") != NULL);
+    wrTrackDestroy(full);
+    wrTrackDestroy(faded);
+    wrIrregularityDestroy(irr);
+}
+
 /* Lateral sine y = A sin(k s) on the left rail only: the left frame yaws,
  * t1 = (1, y', 0)/sqrt(1 + y'^2), t2 = (-y', 1, 0)/sqrt(...); the right rail stays ideal. */
 static void test_frame_follows_lateral_sine(void) {
@@ -461,5 +531,6 @@ int main(int argc, char **argv) {
     RT_RUN(test_frame_follows_lateral_sine);
     RT_RUN(test_frame_follows_crosslevel);
     RT_RUN(test_bad_inputs);
+    RT_RUN(test_fade_in);
     return rtFinish();
 }

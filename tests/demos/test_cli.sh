@@ -70,6 +70,8 @@ programs=(catenary bench_catenary creep conicity bench_contact wheelset)
 # en50318 and bench_pantograph share the loops over the programs (help, unknown); their other
 # checks are the en50318_CLASS functions at the end, run with CLASS.
 programs+=(en50318 bench_pantograph)
+# bench_vehicle likewise: its own checks are the vehicle_CLASS functions at the end.
+programs+=(bench_vehicle)
 
 help() {
     for p in "${programs[@]}"; do
@@ -1019,6 +1021,34 @@ en50318_warnings() {
 }
 
 if declare -F "en50318_$class" >/dev/null; then "en50318_$class"; fi
+
+# --- bench_vehicle: the checks of each class ----------------------------------------------
+vehicle_missing_value() {
+    expect 2 "option --preset needs a value" bench_vehicle --preset
+}
+vehicle_repeated() {
+    expect 2 "option --speed-kmh is given twice" bench_vehicle --speed-kmh 1 --speed-kmh 2
+}
+vehicle_conflicts() {
+    expect 2 "--critical-speed and --speed-kmh cannot be used together" bench_vehicle \
+        --critical-speed --speed-kmh 200
+    expect 2 "--from-kmh needs --critical-speed" bench_vehicle --from-kmh 100
+}
+vehicle_range() {
+    expect 2 "--speed-kmh 0 is out of range, expected (0, 500]" bench_vehicle --speed-kmh 0
+    expect 2 "--primary-half-spacing 1.3 is out of range" bench_vehicle --primary-half-spacing 1.3
+    expect 2 "--duration 2 is out of range, expected [3, 60]" bench_vehicle --critical-speed \
+        --duration 2
+    expect 2 "--preset 'tgv'" bench_vehicle --preset tgv
+}
+vehicle_non_numeric() {
+    expect 2 "--sub-steps 'ten' is not a whole number" bench_vehicle --sub-steps ten
+}
+vehicle_write_fail() {
+    expect_full 1 "bench_vehicle: writing the results to stdout failed" bench_vehicle \
+        --length 1 --compare-steps 0
+}
+if declare -F "vehicle_$class" >/dev/null; then "vehicle_$class"; fi
 
 case "$class" in
 help | unknown | missing_value | repeated | conflicts | range | underflow | non_numeric | \

@@ -168,6 +168,37 @@ static void refused(Rig *r, const roVehicleDef *d, const char *field) {
 }
 
 /* (4) Bad definitions, one per error class. */
+/* A vehicle placed on an irregular stretch is refused (its static state is on the design
+ * track), naming startX and the fade-in that fixes it; with the irregularity faded in ahead
+ * of the leading wheelset it is built. */
+static void test_start_on_irregular_track(void) {
+    Rig r;
+    char err[RO_ERR_MAX] = "";
+    RT_CHECK(rigCreate(&r, err));
+    wrIrregularityDef id = wrDefaultIrregularityDef();
+    RT_CHECK(wrIrregularityGenerate(&id, &r.irr, err, sizeof err) == WR_OK);
+    wrTrackDef td = wrDefaultTrackDef();
+    td.irregularity = r.irr;
+    wrTrackDestroy(r.track);
+    r.track = NULL;
+    RT_CHECK(wrTrackCreate(&td, &r.track, err, sizeof err) == WR_OK);
+    roVehicleDef d = roDefaultVehicleDef();
+    give(&r, &d);
+    roStatus s = roStepperAddVehicle(r.st, &d, &r.veh, err, sizeof err);
+    printf("  %s\n", err);
+    RT_CHECK(s == RO_EINVAL && r.veh == NULL);
+    RT_CHECK(strstr(err, "roVehicleDef.startX") && strstr(err, "fadeStart"));
+    wrTrackDestroy(r.track);
+    td.fadeStart = 0.5 * (d.bogieSpacing + d.wheelbase) + 0.5;
+    td.fadeLength = 50.0;
+    RT_CHECK(wrTrackCreate(&td, &r.track, err, sizeof err) == WR_OK);
+    give(&r, &d);
+    s = roStepperAddVehicle(r.st, &d, &r.veh, err, sizeof err);
+    RT_CHECK(s == RO_OK);
+    if (s != RO_OK) printf("  %s\n", err);
+    rigDestroy(&r);
+}
+
 static void test_bad_definitions(void) {
     Rig r;
     char err[RO_ERR_MAX] = "";
@@ -240,6 +271,7 @@ static void test_bad_definitions(void) {
 int main(int argc, char **argv) {
     dInitODE2(0);
     RT_RUN(test_bad_definitions);
+    RT_RUN(test_start_on_irregular_track);
     RT_RUN(test_static_manchester);
     RT_RUN(test_static_seed);
     RT_RUN(test_rolling);

@@ -14,6 +14,7 @@ typedef struct Rig {
     roStepper *st;
     wrProfile *wheel, *rail;
     wrTrack *track;
+    wrIrregularity *irr; /* of the track, NULL for the ideal one */
     roVehicle *veh;
 } Rig;
 
@@ -21,6 +22,7 @@ static void rigDestroy(Rig *r) {
     roStepperDestroy(r->st);
     if (r->world) dWorldDestroy(r->world);
     wrTrackDestroy(r->track);
+    wrIrregularityDestroy(r->irr);
     wrProfileDestroy(r->wheel);
     wrProfileDestroy(r->rail);
     memset(r, 0, sizeof *r);
