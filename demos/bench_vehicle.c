@@ -37,13 +37,13 @@
 #include "cli.h"
 #include "railode.h"
 
-#define BLOCK 50       /* macro steps per block of the fast / full alternation */
-#define SHIFT 2e-3     /* lateral disturbance of the leading wheelset [m] (issue: 2 mm) */
-#define DECAY 0.5      /* stable: last second's peak below DECAY x the first second's */
-#define MAX_KMH 500.0  /* bound of the speeds */
+#define BLOCK 50         /* macro steps per block of the fast / full alternation */
+#define SHIFT 2e-3       /* lateral disturbance of the leading wheelset [m] (issue: 2 mm) */
+#define DECAY 0.5        /* stable: last second's peak below DECAY x the first second's */
+#define MAX_KMH 500.0    /* bound of the speeds */
 #define FADE_GAP 1.0     /* the irregularity's fade-in starts this far ahead of wheelset 0 [m] */
 #define FADE_LENGTH 50.0 /* and is complete after [m] (wr_track.h: beyond the 1..30 m band) */
-#define FLANGE 0.35    /* contact angle [rad] from which a contact is a flange contact: */
+#define FLANGE 0.35      /* contact angle [rad] from which a contact is a flange contact: */
 /* S1002 on 60E1 1:40 has tread contact angles below 0.1 rad and jumps to the flange
  * root above 0.4 rad (conicity: the contact angle function), so 0.35 (20 deg) separates
  * them on any of the usual profile pairs */
@@ -66,11 +66,21 @@ enum {
     O_DURATION,
     O_COUNT
 };
-static const cliOption kOptions[O_COUNT] = {
-    {"preset", 1},        {"speed-kmh", 1},      {"length", 1},         {"irregularity", 1},
-    {"seed", 1},          {"sub-steps", 1},      {"compare-steps", 1},  {"anti-roll-stiffness", 1},
-    {"primary-half-spacing", 1}, {"secondary-half-spacing", 1}, {"critical-speed", 0}, {"from-kmh", 1},      {"step-kmh", 1},       {"resolution-kmh", 1},
-    {"duration", 1}};
+static const cliOption kOptions[O_COUNT] = {{"preset", 1},
+                                            {"speed-kmh", 1},
+                                            {"length", 1},
+                                            {"irregularity", 1},
+                                            {"seed", 1},
+                                            {"sub-steps", 1},
+                                            {"compare-steps", 1},
+                                            {"anti-roll-stiffness", 1},
+                                            {"primary-half-spacing", 1},
+                                            {"secondary-half-spacing", 1},
+                                            {"critical-speed", 0},
+                                            {"from-kmh", 1},
+                                            {"step-kmh", 1},
+                                            {"resolution-kmh", 1},
+                                            {"duration", 1}};
 static const char *const kPresets[] = {"seed", "manchester"};
 static const char *const kIrregularities[] = {"none", "low", "high"};
 
@@ -243,12 +253,13 @@ static int benchRun(const Setup *s, const char *preset, double V, double length,
     for (int i = 0; i < 3; i++)
         printf("%s %s %.3f / %.3f / %.3f", i ? ";" : "", names[i], 1e3 * signalRms(&dz[i]),
                1e3 * dz[i].min, 1e3 * dz[i].max);
-    printf("\n  car body roll %.2f .. %.2f mrad; wheelsets' lateral position on the track (from the "
-           "rails' mean) %.3f .. %.3f mm (rms %.3f); largest wheel load Q %.1f kN (static %.1f), "
-           "lateral force |Y| %.1f kN, |Y/Q| %.3f; flange contacts (contact angle > %.2f rad) in "
-           "%ld of %ld wheel samples\n",
-           1e3 * roll.min, 1e3 * roll.max, 1e3 * yw.min, 1e3 * yw.max, 1e3 * signalRms(&yw),
-           1e-3 * qMax, 1e-3 * q0, 1e-3 * yMax, yqMax, FLANGE, flange, 2 * yw.n);
+    printf(
+        "\n  car body roll %.2f .. %.2f mrad; wheelsets' lateral position on the track (from the "
+        "rails' mean) %.3f .. %.3f mm (rms %.3f); largest wheel load Q %.1f kN (static %.1f), "
+        "lateral force |Y| %.1f kN, |Y/Q| %.3f; flange contacts (contact angle > %.2f rad) in "
+        "%ld of %ld wheel samples\n",
+        1e3 * roll.min, 1e3 * roll.max, 1e3 * yw.min, 1e3 * yw.max, 1e3 * signalRms(&yw),
+        1e-3 * qMax, 1e-3 * q0, 1e-3 * yMax, yqMax, FLANGE, flange, 2 * yw.n);
     modelDestroy(&m);
     if (!ok || compare == 0) return ok ? CLI_EXIT_OK : CLI_EXIT_FAILED;
 
@@ -394,29 +405,50 @@ int main(int argc, char **argv) {
         if (k < 0) return cliExitCode(k);
         int good = 1;
         switch (k) {
-        case O_PRESET: good = cliParseChoice(&p, k, v, kPresets, 2, &preset); break;
-        case O_SPEED: good = cliParseNumber(&p, k, v, 0, MAX_KMH, CLI_OPEN_LO, &kmh); break;
-        case O_LENGTH: good = cliParseNumber(&p, k, v, 0, 1e5, CLI_OPEN_LO, &length); break;
+        case O_PRESET:
+            good = cliParseChoice(&p, k, v, kPresets, 2, &preset);
+            break;
+        case O_SPEED:
+            good = cliParseNumber(&p, k, v, 0, MAX_KMH, CLI_OPEN_LO, &kmh);
+            break;
+        case O_LENGTH:
+            good = cliParseNumber(&p, k, v, 0, 1e5, CLI_OPEN_LO, &length);
+            break;
         case O_IRREGULARITY:
             good = cliParseChoice(&p, k, v, kIrregularities, 3, &irregularity);
             break;
-        case O_SEED: good = cliParseInt(&p, k, v, 0, 2147483647, &seed); break;
-        case O_SUB_STEPS: good = cliParseInt(&p, k, v, 1, 100, &subSteps); break;
-        case O_COMPARE_STEPS: good = cliParseInt(&p, k, v, 0, 100000, &compare); break;
-        case O_ANTI_ROLL: good = cliParseNumber(&p, k, v, 0, 1e10, CLI_CLOSED, &antiRoll); break;
+        case O_SEED:
+            good = cliParseInt(&p, k, v, 0, 2147483647, &seed);
+            break;
+        case O_SUB_STEPS:
+            good = cliParseInt(&p, k, v, 1, 100, &subSteps);
+            break;
+        case O_COMPARE_STEPS:
+            good = cliParseInt(&p, k, v, 0, 100000, &compare);
+            break;
+        case O_ANTI_ROLL:
+            good = cliParseNumber(&p, k, v, 0, 1e10, CLI_CLOSED, &antiRoll);
+            break;
         case O_PRIMARY_SPACING:
             good = cliParseNumber(&p, k, v, 0, 1.25, CLI_OPEN_LO, &primaryB);
             break;
         case O_SECONDARY_SPACING:
             good = cliParseNumber(&p, k, v, 0, 1.45, CLI_OPEN_LO, &secondaryB);
             break;
-        case O_CRITICAL: break;
-        case O_FROM: good = cliParseNumber(&p, k, v, 0, MAX_KMH, CLI_OPEN_LO, &from); break;
-        case O_STEP: good = cliParseNumber(&p, k, v, 0, MAX_KMH, CLI_OPEN_LO, &step); break;
+        case O_CRITICAL:
+            break;
+        case O_FROM:
+            good = cliParseNumber(&p, k, v, 0, MAX_KMH, CLI_OPEN_LO, &from);
+            break;
+        case O_STEP:
+            good = cliParseNumber(&p, k, v, 0, MAX_KMH, CLI_OPEN_LO, &step);
+            break;
         case O_RESOLUTION:
             good = cliParseNumber(&p, k, v, 0, 100, CLI_OPEN_LO, &resolution);
             break;
-        case O_DURATION: good = cliParseNumber(&p, k, v, 3, 60, CLI_CLOSED, &duration); break;
+        case O_DURATION:
+            good = cliParseNumber(&p, k, v, 3, 60, CLI_CLOSED, &duration);
+            break;
         }
         if (!good) return CLI_EXIT_USAGE;
     }

@@ -58,8 +58,9 @@ typedef struct Options {
     double elementLength;
     int spans, extraSpans;
     double steadyArmStiffness, steadyArmMass;
-    int dropperSet; /* 0 standard, 1 alternative */
-    int ends;       /* ancfCatenaryEnds */
+    int dropperSet;       /* 0 standard, 1 alternative */
+    int ends;             /* ancfCatenaryEnds */
+    int messengerSupport; /* ancfCatenarySupport */
     double alpha, beta;
     double upliftForce, contactStiffness, contactDamping;
     int filterOrder;
@@ -84,6 +85,7 @@ enum {
     O_STEADY_ARM_MASS,
     O_DROPPER_SET,
     O_WIRE_ENDS,
+    O_MESSENGER_SUPPORT,
     O_RAYLEIGH_ALPHA,
     O_RAYLEIGH_BETA,
     O_UPLIFT_FORCE,
@@ -113,6 +115,7 @@ static const cliOption kOptions[O_COUNT] = {{"speed-kmh", 1},
                                             {"steady-arm-mass", 1},
                                             {"dropper-set", 1},
                                             {"wire-ends", 1},
+                                            {"messenger-support", 1},
                                             {"rayleigh-alpha", 1},
                                             {"rayleigh-beta", 1},
                                             {"uplift-force", 1},
@@ -134,7 +137,8 @@ static const char *const kSchemes[] = {"reference", "fast"};
 static const char *const kPredictions[] = {"extrapolate", "hold"};
 static const char *const kGeometries[] = {"strip", "planar"}; /* roContactGeometry order */
 static const char *const kDropperSets[] = {"standard", "alternative"};
-static const char *const kWireEnds[] = {"weight", "fixed"}; /* ancfCatenaryEnds order */
+static const char *const kWireEnds[] = {"weight", "fixed"};          /* ancfCatenaryEnds order */
+static const char *const kMessengerSupports[] = {"fixed", "spring"}; /* ancfCatenarySupport */
 
 /* The alternative dropper positions of en50318.md [choice]: a set seen in secondary sources
  * (the standard set, 4.5 m from each support and equally spaced between, is the default of
@@ -212,6 +216,9 @@ static void usage(FILE *f) {
             "  --wire-ends ENDS          weight (default: left ends anchored, right ends held\n"
             "                            by a constant force) or fixed (both anchored, the\n"
             "                            tension held by pre-strain)\n"
+            "  --messenger-support S     fixed (default) or spring: the messenger wire on a\n"
+            "                            vertical spring of %g N/m at each support (both\n"
+            "                            in en50318.md)\n"
             "  --steady-arm-stiffness N/M  vertical steady-arm stiffness [N/m], [0, 1e10]\n"
             "                            (default %g)\n"
             "  --steady-arm-mass KG      mass at a steady arm [kg], [0, 100] (default %g)\n"
@@ -229,8 +236,9 @@ static void usage(FILE *f) {
             "  --timing                  also print wall times and the real-time factor\n"
             "  --progress                progress on stderr (the default when it is a terminal)\n"
             "  -h, --help                this text\n",
-            cd.elementLength, cd.spanCount, EN_EXTRA_SPANS, cd.steadyArmStiffness, cd.steadyArmMass,
-            cd.contactWire.alpha, cd.contactWire.beta, td.order, td.cutoff);
+            cd.elementLength, cd.spanCount, EN_EXTRA_SPANS, cd.messengerSupportStiffness,
+            cd.steadyArmStiffness, cd.steadyArmMass, cd.contactWire.alpha, cd.contactWire.beta,
+            td.order, td.cutoff);
     fprintf(f,
             "Files: parameters.json, force_<V>kmh.csv per speed V (time, head x from the first\n"
             "support of the spans, raw and filtered force, head displacement, uplift at the\n"
@@ -301,6 +309,7 @@ static int parseOptions(int argc, char **argv, Options *o) {
     o->steadyArmStiffness = cd.steadyArmStiffness;
     o->steadyArmMass = cd.steadyArmMass;
     o->ends = (int)cd.ends;
+    o->messengerSupport = (int)cd.messengerSupport;
     o->alpha = cd.contactWire.alpha;
     o->beta = cd.contactWire.beta;
     o->upliftForce = pd.upliftForce;
@@ -357,6 +366,9 @@ static int parseOptions(int argc, char **argv, Options *o) {
             break;
         case O_WIRE_ENDS:
             ok = cliParseChoice(&p, k, v, kWireEnds, 2, &o->ends);
+            break;
+        case O_MESSENGER_SUPPORT:
+            ok = cliParseChoice(&p, k, v, kMessengerSupports, 2, &o->messengerSupport);
             break;
         case O_RAYLEIGH_ALPHA:
             ok = cliParseNumber(&p, k, v, 0, 1000, CLI_CLOSED, &o->alpha);
@@ -504,6 +516,7 @@ static void buildModel(const Options *o, Model *m) {
     m->cat.steadyArmStiffness = o->steadyArmStiffness;
     m->cat.steadyArmMass = o->steadyArmMass;
     m->cat.ends = (ancfCatenaryEnds)o->ends;
+    m->cat.messengerSupport = (ancfCatenarySupport)o->messengerSupport;
     m->cat.stagger = o->stagger;
     m->cat.contactWire.alpha = m->cat.messengerWire.alpha = o->alpha;
     m->cat.contactWire.beta = m->cat.messengerWire.beta = o->beta;

@@ -808,6 +808,8 @@ en50318_non_numeric() {
     expect 2 "--prediction 'guess' is not one of extrapolate, hold" en50318 --prediction guess
     expect 2 "--dropper-set 'other' is not one of standard, alternative" en50318 \
         --dropper-set other
+    expect 2 "--messenger-support 'none' is not one of fixed, spring" en50318 \
+        --messenger-support none
     expect 2 "--wire-ends 'free' is not one of weight, fixed" en50318 --wire-ends free
     expect 2 "--contact-geometry 'round' is not one of strip, planar" en50318 \
         --contact-geometry round

@@ -16,8 +16,9 @@
 
 #define V_CRIT (302.0 / 3.6) /* m/s, bench_vehicle --critical-speed --preset manchester */
 #define SHIFT 2e-3           /* the disturbance of the leading wheelset [m] */
-#define FLANGE 0.35          /* contact angle [rad] beyond which a contact is on the flange
-                                (S1002/60E1: tread below 0.1 rad, flange root above 0.4) */
+#define FLANGE                                                                                     \
+    0.35 /* contact angle [rad] beyond which a contact is on the flange                            \
+            (S1002/60E1: tread below 0.1 rad, flange root above 0.4) */
 
 /* A flange contact on wheelset w (either wheel, a point in contact) in the last sub-step. */
 static int onFlange(const roVehicleState *s, int w) {
@@ -32,8 +33,7 @@ static int onFlange(const roVehicleState *s, int w) {
 static int allFinite(const roVehicleState *s) {
     for (int b = 0; b < RO_VEHICLE_BODY_COUNT; b++)
         for (int i = 0; i < 3; i++)
-            if (!isfinite(s->body[b].position[i]) || !isfinite(s->body[b].velocity[i]))
-                return 0;
+            if (!isfinite(s->body[b].position[i]) || !isfinite(s->body[b].velocity[i])) return 0;
     return 1;
 }
 
