@@ -13,20 +13,25 @@
  * of the run, one with each (roWheelsetDef.fastContact), stepped in alternating blocks of
  * 50 macro steps so that both meet the same load of a shared machine.
  *
- * --critical-speed: the critical speed of the preset on perfect straight track by a speed
- * sweep with a decay criterion (the method is printed with the result): at each speed the
+ * --critical-speed [--method sweep]: the critical speed of the preset on perfect straight track by
+ * a speed sweep with a decay criterion (the method is printed with the result): at each speed the
  * vehicle runs `duration` seconds after a lateral shift of 2 mm of the leading wheelset; it
  * is stable at that speed when the largest |y| of that wheelset over the last second is
  * below half its largest |y| over the first second (a disturbance that decays), unstable
  * otherwise (it grows, or settles on a limit cycle).  The sweep steps up from --from-kmh by
  * --step-kmh to the first unstable speed, then bisects between it and the last stable one
- * down to --resolution-kmh.
+ * down to --resolution-kmh.  --method falling: the nonlinear critical speed, where a limit
+ * cycle dies as the speed falls slowly from --from-kmh (roVehicleSetSpeed each macro step):
+ * with S1002 on 60E1 the hunting bifurcation is subcritical, so a cycle lives below the speed
+ * at which a small disturbance first grows.
  *
  *   bench_vehicle [--preset seed|manchester] [--speed-kmh V] [--length M]
  *                 [--irregularity none|low|high] [--seed N] [--sub-steps N]
  *                 [--compare-steps N] [--anti-roll-stiffness NM/RAD]
  *   bench_vehicle --critical-speed [--preset ...] [--from-kmh V] [--step-kmh V]
- *                 [--resolution-kmh V] [--duration S] [--sub-steps N]     (see --help)
+ *                 [--resolution-kmh V] [--duration S] [--sub-steps N]
+ *   bench_vehicle --critical-speed --method falling [--from-kmh V] [--rate-kmh-s R]
+ *                                                                       (see --help)
  *
  * Timings are of this machine and this build; compare runs on the same machine. */
 #include <math.h>
@@ -64,6 +69,8 @@ enum {
     O_STEP,
     O_RESOLUTION,
     O_DURATION,
+    O_METHOD,
+    O_RATE,
     O_COUNT
 };
 static const cliOption kOptions[O_COUNT] = {{"preset", 1},
@@ -80,7 +87,10 @@ static const cliOption kOptions[O_COUNT] = {{"preset", 1},
                                             {"from-kmh", 1},
                                             {"step-kmh", 1},
                                             {"resolution-kmh", 1},
-                                            {"duration", 1}};
+                                            {"duration", 1},
+                                            {"method", 1},
+                                            {"rate-kmh-s", 1}};
+static const char *const kMethods[] = {"sweep", "falling"};
 static const char *const kPresets[] = {"seed", "manchester"};
 static const char *const kIrregularities[] = {"none", "low", "high"};
 
@@ -115,10 +125,17 @@ static void usage(FILE *f) {
         "                          a speed sweep with a decay criterion (2 mm shift of\n"
         "                          wheelset 0; stable when the last second's largest |y| is\n"
         "                          below half the first second's)\n"
-        "  --from-kmh V            first speed of the sweep [km/h], (0, 500] (default 100)\n"
-        "  --step-kmh V            step of the sweep [km/h], (0, 500] (default 50)\n"
-        "  --resolution-kmh V      bisection down to this [km/h], (0, 100] (default 2)\n"
-        "  --duration S            simulated time per speed [s], [3, 60] (default 6)\n"
+        "  --method M              sweep (default: a speed sweep with the decay criterion)\n"
+        "                          or falling (the nonlinear critical speed: from a limit\n"
+        "                          cycle at --from-kmh the speed falls at --rate-kmh-s until\n"
+        "                          the cycle dies, its largest |y| over 1 s below 1 mm)\n"
+        "  --from-kmh V            first speed [km/h], (0, 500] (default: sweep 100, steps\n"
+        "                          up; falling 400, falls from there)\n"
+        "  --step-kmh V            sweep: its step [km/h], (0, 500] (default 50)\n"
+        "  --resolution-kmh V      sweep: bisection down to this [km/h], (0, 100] (default 2)\n"
+        "  --duration S            sweep: simulated time per speed [s], [3, 60] (default 6)\n"
+        "  --rate-kmh-s R          falling: how fast the speed falls [km/h per s], [0.1, 100]\n"
+        "                          (default 5)\n"
         "  -h, --help              this text\n"
         "A benchmark: it always prints its timings.\n");
 }
@@ -394,10 +411,89 @@ static int criticalSpeed(const Setup *s, const char *preset, double from, double
     return CLI_EXIT_OK;
 }
 
+/* The nonlinear critical speed by a run with slowly falling speed: from a limit cycle at
+ * `from` (2 mm shift, 3 s to settle) the speed motor's target falls at `rate` km/h per s
+ * (roVehicleSetSpeed every macro step) until the largest |y| of wheelset 0 over the last
+ * second is below DEAD; the speed at which that peak last exceeded half the cycle's
+ * amplitude is where the cycle started to die. */
+#define DEAD 1e-3
+static int fallingSpeed(const Setup *s, const char *preset, double from, double rate) {
+    printf("bench_vehicle --critical-speed --method falling: %s preset on perfect straight "
+           "track, %d ODE sub-steps per 1 ms; wheelset 0 shifted %.0f mm at %.1f km/h, 3 s to "
+           "settle, then the speed falls at %g km/h per s until the largest |y| of wheelset 0 "
+           "over 1 s is below %.1f mm\n",
+           preset, s->subSteps, 1e3 * SHIFT, from, rate, 1e3 * DEAD);
+    Model m;
+    if (!modelInit(&m, s, from / 3.6, 1)) {
+        fprintf(stderr, "bench_vehicle: %s\n", m.err);
+        modelDestroy(&m);
+        return CLI_EXIT_FAILED;
+    }
+    dBodyID w0 = roVehicleBody(m.veh, RO_VEHICLE_WHEELSET(0));
+    const dReal *p0 = dBodyGetPosition(w0);
+    dBodySetPosition(w0, p0[0], p0[1] + SHIFT, p0[2]);
+    double H = roStepperMacroStep(m.st), wall0 = cliNow();
+    int perSecond = (int)lround(1.0 / H), n = 0, ok = 1;
+    double *win = calloc((size_t)perSecond, sizeof(double)); /* |y| over the last second */
+    if (!win) {
+        modelDestroy(&m);
+        return CLI_EXIT_FAILED;
+    }
+    double amp = 0.0, kmh = from, vDying = NAN, lastReport = 0.0;
+    int dead = 0;
+    for (long k = 0; ok && !dead && kmh > 0.2 * from; k++) {
+        double t = (double)k * H;
+        if (t > 3.0) {
+            kmh = from - rate * (t - 3.0);
+            if (roVehicleSetSpeed(m.veh, kmh / 3.6, m.err, sizeof m.err) != RO_OK) break;
+        }
+        ok = modelStep(&m);
+        win[n] = fabs(dBodyGetPosition(w0)[1]);
+        n = (n + 1) % perSecond;
+        if (k + 1 < perSecond || (k + 1) % (perSecond / 2) != 0) continue;
+        double peak = 0.0;
+        for (int i = 0; i < perSecond; i++)
+            peak = fmax(peak, win[i]);
+        if (fabs(t - 3.0) < 0.5 * H || (t < 3.0 && t + H >= 3.0)) amp = peak;
+        if (t < 3.0 + H) continue;
+        if (amp < 2.0 * SHIFT) {
+            printf("  no limit cycle at %.1f km/h (largest |y| %.2f mm after 3 s): start above "
+                   "the critical speed (--from-kmh)\n",
+                   from, 1e3 * amp);
+            free(win);
+            modelDestroy(&m);
+            return CLI_EXIT_OK;
+        }
+        if (peak > 0.5 * amp) vDying = kmh;
+        if (t - lastReport >= 5.0 - 1e-9) {
+            printf("  %6.1f km/h: largest |y| over the last second %.2f mm\n", kmh, 1e3 * peak);
+            lastReport = t;
+        }
+        dead = peak < DEAD;
+    }
+    free(win);
+    if (!ok) {
+        fprintf(stderr, "bench_vehicle: %s\n", m.err);
+        modelDestroy(&m);
+        return CLI_EXIT_FAILED;
+    }
+    if (dead)
+        printf("  limit cycle of %.2f mm at the start; it began to die below %.1f km/h (largest "
+               "|y| over 1 s under half the cycle's) and was gone at %.1f km/h: nonlinear "
+               "critical speed about %.0f km/h (%.1f m/s), within the fall of the last second "
+               "(%g km/h); wall time %.1f s\n",
+               1e3 * amp, vDying, kmh, vDying, vDying / 3.6, rate, cliNow() - wall0);
+    else
+        printf("  the limit cycle lasted down to %.1f km/h\n", kmh);
+    modelDestroy(&m);
+    return CLI_EXIT_OK;
+}
+
 int main(int argc, char **argv) {
     int preset = 0, irregularity = 1, subSteps = 10, compare = 500, seed = 1;
     double kmh = 250.0, length = 600.0, antiRoll = NAN, primaryB = NAN, secondaryB = NAN;
-    double from = 100.0, step = 50.0, resolution = 2.0, duration = 6.0;
+    double from = NAN, step = 50.0, resolution = 2.0, duration = 6.0, rate = 5.0;
+    int method = 0;
     cliParser p;
     cliParserInit(&p, "bench_vehicle", usage, kOptions, O_COUNT, argc, argv);
     const char *v;
@@ -449,12 +545,18 @@ int main(int argc, char **argv) {
         case O_DURATION:
             good = cliParseNumber(&p, k, v, 3, 60, CLI_CLOSED, &duration);
             break;
+        case O_METHOD:
+            good = cliParseChoice(&p, k, v, kMethods, 2, &method);
+            break;
+        case O_RATE:
+            good = cliParseNumber(&p, k, v, 0.1, 100, CLI_CLOSED, &rate);
+            break;
         }
         if (!good) return CLI_EXIT_USAGE;
     }
     int critical = cliGiven(&p, O_CRITICAL);
     static const int runOnly[] = {O_SPEED, O_LENGTH, O_IRREGULARITY, O_SEED, O_COMPARE_STEPS};
-    static const int sweepOnly[] = {O_FROM, O_STEP, O_RESOLUTION, O_DURATION};
+    static const int sweepOnly[] = {O_FROM, O_STEP, O_RESOLUTION, O_DURATION, O_METHOD, O_RATE};
     for (size_t i = 0; i < sizeof runOnly / sizeof *runOnly; i++)
         if (critical && cliConflicts(&p, O_CRITICAL, runOnly[i],
                                      "the sweep runs on perfect track at its own speeds"))
@@ -462,6 +564,13 @@ int main(int argc, char **argv) {
     for (size_t i = 0; i < sizeof sweepOnly / sizeof *sweepOnly; i++)
         if (cliRequires(&p, sweepOnly[i], O_CRITICAL, "it sets the speed sweep"))
             return CLI_EXIT_USAGE;
+    if (method == 0 && cliGiven(&p, O_RATE))
+        return cliUsageError(&p, "--rate-kmh-s belongs to --method falling");
+    if (method == 1 &&
+        (cliGiven(&p, O_STEP) || cliGiven(&p, O_RESOLUTION) || cliGiven(&p, O_DURATION)))
+        return cliUsageError(&p, "--step-kmh, --resolution-kmh and --duration belong to "
+                                 "--method sweep");
+    if (isnan(from)) from = method == 0 ? 100.0 : 400.0;
 
     dInitODE2(0);
     Setup s;
@@ -493,7 +602,9 @@ int main(int argc, char **argv) {
     s.vd.wheelset.wheel = s.wheel;
     s.vd.wheelset.rail = s.rail;
     s.vd.wheelset.track = s.track;
-    if (critical)
+    if (critical && method == 1)
+        rc = fallingSpeed(&s, kPresets[preset], from, rate);
+    else if (critical)
         rc = criticalSpeed(&s, kPresets[preset], from, step, resolution, duration);
     else
         rc = benchRun(&s, kPresets[preset], kmh / 3.6, length, compare);

@@ -715,8 +715,8 @@ typedef struct roVehicleDef {
      * leading bogie, on the roof] */
     double roofPoint[3];
     double startX; /* track position x of the car body's centre at the start [m], finite; 0 */
-    /* forward speed at the start [m/s], [0, 150]: 0 (at rest); every body moves at it and the
-     * wheelsets spin at speed / rolling radius */
+    /* forward speed at the start [m/s], [0, RO_VEHICLE_SPEED_MAX]: 0 (at rest); every body moves at
+     * it and the wheelsets spin at speed / rolling radius */
     double speed;
     /* the wheel-rail contact of every wheelset (profiles and track borrowed, given by the
      * caller: required): roDefaultWheelsetDef() (S1002 / 60E1 1:40 on 1435 mm, r0 0.46 m)
@@ -744,6 +744,10 @@ typedef struct roVehicleDef {
     const char *name; /* for messages (copied), may be NULL: "vehicle" */
     int cookie;       /* set by the Default functions below; do not change */
 } roVehicleDef;
+
+/* The bound of roVehicleDef.speed and roVehicleSetSpeed [m/s]: 540 km/h, above any service
+ * speed; it catches a speed given in km/h (250 read as m/s) */
+#define RO_VEHICLE_SPEED_MAX 150.0
 
 /* roVehicleDef.speedControl */
 #define RO_SPEED_FREE 0
@@ -832,6 +836,12 @@ typedef struct roVehicleState {
 
 /* Fills *out (zeros and NaN time for NULL v; nothing for NULL out). */
 void roVehicleGetState(const roVehicle *v, roVehicleState *out);
+/* A new target speed [m/s], [0, RO_VEHICLE_SPEED_MAX], for the speed motor of a vehicle with
+ * RO_SPEED_HELD, from the next sub-step on: the motor reaches it as fast as its force bound
+ * (tractionForceMax) allows and then holds it; call it every macro step for a ramp (a run
+ * with slowly falling speed, bench_vehicle --critical-speed --method falling).  EINVAL for a
+ * NULL vehicle, a speed out of range, or RO_SPEED_FREE (no motor). */
+roStatus roVehicleSetSpeed(roVehicle *v, double speed, char *err, size_t errSize);
 /* Suspension element i (0 .. elementCount - 1 in roVehicleState's order), NULL out of range. */
 roSuspension *roVehicleElement(const roVehicle *v, int i);
 

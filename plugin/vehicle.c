@@ -261,7 +261,7 @@ roStatus roVehicleDefValidate(const roVehicleDef *def, char *err, size_t errSize
     TRY(outside("roofPoint[2]", def->roofPoint[2], -def->carBodyHeight,
                 def->roofHeight - def->carBodyHeight, "car body", err, errSize));
     TRY(chk("startX", def->startX, -INFINITY, 1, INFINITY, 1, err, errSize));
-    TRY(chk("speed", def->speed, 0, 0, 150, 0, err, errSize));
+    TRY(chk("speed", def->speed, 0, 0, RO_VEHICLE_SPEED_MAX, 0, err, errSize));
     if (def->speedControl != RO_SPEED_FREE && def->speedControl != RO_SPEED_HELD) {
         ro_set_error(err, errSize,
                      "roVehicleDef.speedControl = %d is out of range, expected RO_SPEED_FREE "
@@ -611,4 +611,22 @@ void roVehicleGetState(const roVehicle *v, roVehicleState *out) {
     for (int i = 0; i < v->elCount; i++)
         roSuspensionGetState(v->el[i], &out->element[i]);
     out->motorForce = v->motor ? v->motorForce : 0.0;
+}
+
+roStatus roVehicleSetSpeed(roVehicle *v, double speed, char *err, size_t errSize) {
+    if (!v) {
+        ro_set_error(err, errSize, "roVehicleSetSpeed: vehicle is NULL");
+        return RO_EINVAL;
+    }
+    if (!v->motor) {
+        ro_set_error(err, errSize,
+                     "roVehicleSetSpeed: %s has no speed motor (roVehicleDef.speedControl is "
+                     "RO_SPEED_FREE)",
+                     v->name);
+        return RO_EINVAL;
+    }
+    TRY(ro_check_range("roVehicleSetSpeed", "speed", speed, 0.0, 0, RO_VEHICLE_SPEED_MAX, 0, err,
+                       errSize));
+    dJointSetLMotorParam(v->motor, dParamVel, speed);
+    return RO_OK;
 }

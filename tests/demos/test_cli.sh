@@ -1035,6 +1035,12 @@ vehicle_conflicts() {
     expect 2 "--critical-speed and --speed-kmh cannot be used together" bench_vehicle \
         --critical-speed --speed-kmh 200
     expect 2 "--from-kmh needs --critical-speed" bench_vehicle --from-kmh 100
+    expect 2 "--rate-kmh-s belongs to --method falling" bench_vehicle --critical-speed \
+        --rate-kmh-s 2
+    expect 2 "belong to --method sweep" bench_vehicle --critical-speed --method falling \
+        --duration 5
+    expect 2 "--method 'bisect' is not one of sweep, falling" bench_vehicle --critical-speed \
+        --method bisect
 }
 vehicle_range() {
     expect 2 "--speed-kmh 0 is out of range, expected (0, 500]" bench_vehicle --speed-kmh 0

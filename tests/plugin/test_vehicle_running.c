@@ -213,6 +213,76 @@ static void test_lateral_offset(void) {
     rigDestroy(&r);
 }
 
+/* (5) roVehicleSetSpeed: a step from 30 to 28 m/s is reached at the rate the traction bound
+ * allows (a = F_max / m_total: the motor pulls at its bound, within 1 %, until it is there),
+ * then held; a ramp followed step by step stays on it; bad calls are refused naming why. */
+static void test_set_speed(void) {
+    Rig r;
+    char err[RO_ERR_MAX] = "";
+    roVehicleDef d = roDefaultVehicleDef();
+    d.tractionForceMax = 2e4; /* a = 0.45 m/s^2 on 44 482 kg: 2 m/s in 4.4 s */
+    int ok = rigCreateVehicle(&r, d, 30.0, err);
+    RT_CHECK(ok);
+    if (!ok) {
+        printf("  %s\n", err);
+        rigDestroy(&r);
+        return;
+    }
+    /* the wheelsets' spin slows with them: their spin inertia counts as 4 I_y / r0^2 of mass */
+    double r0 = d.wheelset.geometry.wheelRadius;
+    double mTot =
+        d.carBodyMass + 2 * d.bogieMass + 4 * d.wheelsetMass + 4 * d.wheelsetInertia[1] / (r0 * r0);
+    RT_CHECK(roVehicleSetSpeed(r.veh, 28.0, err, sizeof err) == RO_OK);
+    roStatus st = RO_OK;
+    roVehicleState s;
+    double tReach = NAN, forceDev = 0.0;
+    for (int n = 0; n < 6000 && st == RO_OK; n++) {
+        st = roStepperStep(r.st, err, sizeof err);
+        roVehicleGetState(r.veh, &s);
+        double v = s.body[0].velocity[0];
+        if (isnan(tReach) && v < 28.0 + 1e-6) tReach = s.time;
+        if (n > 10 && v > 28.2) forceDev = fmax(forceDev, fabs(s.motorForce + d.tractionForceMax));
+    }
+    RT_CHECK(st == RO_OK);
+    double tWant = 2.0 * mTot / d.tractionForceMax;
+    printf("  30 -> 28 m/s with a 20 kN bound: reached after %.3f s (2 m_eff / F_max = %.3f s), "
+           "motor force off -20 kN by at most %.1f N on the way; at %.1f s: %.9f m/s\n",
+           tReach, tWant, forceDev, s.time, s.body[0].velocity[0]);
+    /* measured 0.5 % longer: the longitudinal creep of the braked wheelsets (they lag the
+     * car body through the suspension) is not in the momentum estimate; 1 % allowed */
+    RT_REL(tReach, tWant, 0.01);
+    RT_CHECK(forceDev < 0.01 * d.tractionForceMax);
+    RT_NEAR(s.body[0].velocity[0], 28.0, 1e-6);
+    /* a ramp of -0.2 m/s^2 set every macro step */
+    double worst = 0.0;
+    for (int n = 0; n < 2000 && st == RO_OK; n++) {
+        double target = 28.0 - 0.2 * (n + 1) * 1e-3;
+        RT_CHECK(roVehicleSetSpeed(r.veh, target, err, sizeof err) == RO_OK);
+        st = roStepperStep(r.st, err, sizeof err);
+        roVehicleGetState(r.veh, &s);
+        worst = fmax(worst, fabs(s.body[0].velocity[0] - target));
+    }
+    printf("  ramp -0.2 m/s^2 over 2 s: off the target by at most %.2e m/s\n", worst);
+    RT_CHECK(st == RO_OK);
+    RT_NEAR(worst, 0.0, 1e-5);
+    RT_CHECK(roVehicleSetSpeed(r.veh, -1.0, err, sizeof err) == RO_EINVAL);
+    RT_CHECK(strstr(err, "roVehicleSetSpeed: speed = -1 is out of range") != NULL);
+    printf("  %s\n", err);
+    RT_CHECK(roVehicleSetSpeed(r.veh, 250.0, err, sizeof err) == RO_EINVAL);
+    RT_CHECK(roVehicleSetSpeed(NULL, 20.0, err, sizeof err) == RO_EINVAL);
+    rigDestroy(&r);
+    d = roDefaultVehicleDef();
+    d.speedControl = RO_SPEED_FREE;
+    ok = rigCreateVehicle(&r, d, 30.0, err);
+    RT_CHECK(ok);
+    if (ok) {
+        RT_CHECK(roVehicleSetSpeed(r.veh, 20.0, err, sizeof err) == RO_EINVAL);
+        RT_CHECK(strstr(err, "RO_SPEED_FREE") != NULL);
+        printf("  %s\n", err);
+    }
+    rigDestroy(&r);
+}
+
 /* (4) RO_SPEED_FREE: no motor (force 0), the vehicle coasts at its start speed; the two
  * new fields refused out of range with the field named. */
 static void test_free_and_fields(void) {
@@ -303,6 +373,7 @@ int main(int argc, char **argv) {
     RT_RUN(test_determinism);
     RT_RUN(test_lateral_offset);
     RT_RUN(test_free_and_fields);
+    RT_RUN(test_set_speed);
     RT_RUN(test_instability_stops);
     dCloseODE();
     return rtFinish();
