@@ -515,8 +515,8 @@ dBodyID roPantographBody(const roPantograph *p, int level);
  * the wheelset, the wheel and the likely cause) when a wheel leaves its rail
  * (RO_ENOCONTACT: no point of the wheel above its rail, its flange climbed over the rail
  * head, lifted more than liftLimit, turned beyond the search's range) or the state
- * diverges (RO_ENAN: a NaN or infinity in the body or the forces, a penetration beyond
- * maxPenetration); never by an ODE abort.
+ * diverges (RO_ENAN: a NaN or infinity in the body or the forces; RO_EUNSTABLE: a
+ * penetration beyond maxPenetration); never by an ODE abort.
  *
  * Frames: world = track frame (x along the straight track, y left, z up).  Contact frame of a
  * point (wr_creep.h): t1 along the rail, n the contact normal (rail to wheel), t2 = n x t1. */
@@ -549,7 +549,7 @@ typedef struct roWheelsetDef {
      * RO_WHEEL_CREEP_SPEED_MIN [choice] (wheelrail.c: creepage is undefined at standstill;
      * below it the creep force is a viscous law of the slip velocity) */
     double creepSpeedMin;
-    /* a penetration beyond this stops the run (RO_ENAN) [m], (0, 0.01]: 1e-3 [choice]: ten
+    /* a penetration beyond this stops the run (RO_EUNSTABLE) [m], (0, 0.01]: 1e-3 [choice]: ten
      * times the 0.1 mm approach of a 100 kN wheel load, 30 times its force (N ~ d^1.5) */
     double maxPenetration;
     /* a wheel whose smallest gap exceeds this has left its rail (RO_ENOCONTACT) [m],
@@ -741,6 +741,12 @@ typedef struct roVehicleDef {
      * adhesion limit of the Manchester vehicle's weight, 0.3 x 44 482 kg x 9.81 = 131 kN: the
      * motor cannot ask more than dry wheels could transmit] */
     double tractionForceMax;
+    /* a car body roll beyond this (its angle about the track's x axis, from the world z) stops
+     * the run with RO_EUNSTABLE [rad], (0, 1.5]: 0.15 [choice: 8.6 deg, more than the 8 deg
+     * of a tilting train's car body; no suspension of a non-tilting vehicle lets it roll a
+     * third as far, so beyond it the vehicle is rolling over (the seed preset does, see
+     * roSeedVehicleDef), and its results mean nothing] */
+    double rollLimit;
     const char *name; /* for messages (copied), may be NULL: "vehicle" */
     int cookie;       /* set by the Default functions below; do not change */
 } roVehicleDef;

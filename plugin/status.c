@@ -27,6 +27,8 @@ const char *roStatusName(roStatus s) {
         return "RO_ENAN";
     case RO_ENOCONTACT:
         return "RO_ENOCONTACT";
+    case RO_EUNSTABLE:
+        return "RO_EUNSTABLE";
     }
     return "RO_UNKNOWN";
 }

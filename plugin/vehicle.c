@@ -93,6 +93,7 @@ roVehicleDef roDefaultVehicleDef(void) {
     d.wheelset.creepSpeedMin = 2.0; /* [choice], railode.h */
     d.speedControl = RO_SPEED_HELD; /* [choice], railode.h */
     d.tractionForceMax = 1.3e5;     /* [choice]: 0.3 x the weight, railode.h */
+    d.rollLimit = 0.15;             /* [choice], railode.h */
     d.name = NULL;
     d.cookie = RO_COOKIE_VEHICLE;
     return d;
@@ -270,6 +271,7 @@ roStatus roVehicleDefValidate(const roVehicleDef *def, char *err, size_t errSize
         return RO_EINVAL;
     }
     TRY(chk("tractionForceMax", def->tractionForceMax, 0, 1, 1e7, 0, err, errSize));
+    TRY(chk("rollLimit", def->rollLimit, 0, 1, 1.5, 0, err, errSize));
     char sub[RO_ERR_MAX] = "";
     if (roWheelsetDefValidate(&def->wheelset, sub, sizeof sub) != RO_OK) {
         ro_set_error(err, errSize, "roVehicleDef.wheelset: %s", sub);
@@ -299,13 +301,22 @@ static roStatus vehicleBefore(void *self, roStepper *st, double t, double h, cha
 static roStatus vehicleAfter(void *self, roStepper *st, double t, double h, char *err,
                              size_t errSize) {
     (void)st;
-    (void)t;
-    (void)h;
-    (void)err;
-    (void)errSize;
     roVehicle *v = self;
     /* the joint's force on body1 (the car body), world frame */
     if (v->motor) v->motorForce = v->motorFeedback.f1[0];
+    /* the car body's roll about x: its z axis (column 2 of ODE's rows of 4) against the
+     * world's, in the y-z plane */
+    const dReal *R = dBodyGetRotation(v->body[0]);
+    double roll = atan2(R[9], R[10]);
+    if (fabs(roll) > v->def.rollLimit) {
+        ro_set_error(err, errSize,
+                     "t = %.6f s: %s: the car body has rolled %.3f rad, beyond rollLimit %.3g "
+                     "rad: the vehicle is rolling over (a suspension whose roll stiffness is "
+                     "below gravity's overturning moment, as the seed preset's, or a lateral "
+                     "impact)",
+                     t + h, v->name, roll, v->def.rollLimit);
+        return RO_EUNSTABLE;
+    }
     return RO_OK;
 }
 static void vehicleDestroySelf(void *self) { free(self); }

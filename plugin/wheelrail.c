@@ -480,7 +480,7 @@ static roStatus wheelForces(roWheelset *ws, int k, double t, char *err, size_t e
                          "too long for its stiffness, or an impact too hard)",
                          t, ws->name, sideName(k), p.penetration, d->maxPenetration,
                          p.contactAngle);
-            return RO_ENAN;
+            return RO_EUNSTABLE;
         }
         vq[0] = v[0] + om[1] * r[2] - om[2] * r[1];
         vq[1] = v[1] + om[2] * r[0] - om[0] * r[2];

@@ -46,6 +46,7 @@ static void test_status_vocabulary(void) {
     RT_CHECK(RO_EFORMAT == 5 && RO_ENOCONV == 6 && RO_ESINGULAR == 7 && RO_ENAN == 8);
     RT_CHECK(RO_ENOCONTACT == 9);
     RT_CHECK(strcmp(roStatusName(RO_ENOCONTACT), "RO_ENOCONTACT") == 0);
+    RT_CHECK(strcmp(roStatusName(RO_EUNSTABLE), "RO_EUNSTABLE") == 0);
     RT_CHECK(strcmp(roStatusName(RO_EINVAL), "RO_EINVAL") == 0);
     RT_CHECK(strcmp(roStatusName((roStatus)42), "RO_UNKNOWN") == 0);
 }

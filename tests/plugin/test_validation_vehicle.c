@@ -152,7 +152,10 @@ static double shortWaveRms(const double *v, int len, int n) {
 /* One preset over the seed's 600 m at 250 km/h on the German low-level spectrum (seed 1,
  * wavelengths 1..120 m), faded in from 1 m ahead of the leading wheelset over 50 m. */
 typedef struct IrregularRun {
-    int ok;
+    int ok;          /* the run went to its end */
+    roStatus status; /* of the last step */
+    double tEnd;     /* the stepper's time at the end [s] */
+    char err[RO_ERR_MAX];
     double rollMax;     /* |car body roll| [rad] */
     double followWorst; /* |wheelset 0 height change - rail level change| [m] while the
                            wheelset is within 2 mm of the track's centre line (further out
@@ -228,8 +231,11 @@ static IrregularRun irregularRun(roVehicleDef d, const char *name) {
         }
     }
     out.ok = st == RO_OK;
-    RT_CHECK(out.ok);
-    if (!out.ok) printf("  %s: %s\n", name, err);
+    out.status = st;
+    out.tEnd = roStepperTime(r.st);
+    snprintf(out.err, sizeof out.err, "%s", err);
+    if (!out.ok)
+        printf("  %s stopped after %.3f s (x = %.1f m): %s\n", name, out.tEnd, V * out.tEnd, err);
     out.fb = sqrt(4.0 * d.primaryStiffness[2] / d.bogieMass) / (2.0 * M_PI);
     int avg = (int)lround(1.0 / (2.0 * out.fb) / roStepperMacroStep(r.st));
     for (int i = 0; i < 3; i++) {
@@ -260,6 +266,7 @@ static IrregularRun irregularRun(roVehicleDef d, const char *name) {
  * the bogie's smaller than the wheelset's), the car body stays upright. */
 static void test_manchester_irregular(void) {
     IrregularRun a = irregularRun(roDefaultVehicleDef(), "Manchester preset");
+    RT_CHECK(a.ok);
     if (!a.ok) return;
     RT_CHECK(a.followWorst < 2e-4 && a.followSamples > 1000);
     RT_CHECK(a.shortRms[1] < a.shortRms[0]);
@@ -267,11 +274,12 @@ static void test_manchester_irregular(void) {
     RT_CHECK(a.rollMax < 0.01);
 }
 
-/* (4) The seed preset over the same run: completes (no crash, no NaN: the run is not
- * stopped), and rolls over as its static roll stiffness predicts (railode.h
- * roSeedVehicleDef: the secondary's 4 k_z b^2 below m_c g h): the reported instability of
- * the documented parameters in 3-D, not tuned away.  The prediction is computed here from
- * the definition, and the run must show it: a car body roll beyond 0.1 rad. */
+/* (4) The seed preset over the same run rolls over as its static roll stiffness predicts
+ * (railode.h roSeedVehicleDef: the secondary's 4 k_z b^2 below m_c g h): the reported
+ * instability of the documented parameters in 3-D, not tuned away.  The prediction is
+ * computed here from the definition; the run must show it and stop cleanly, with
+ * RO_EUNSTABLE naming the roll (roVehicleDef.rollLimit), not crash or run on with the car
+ * body on its side; up to there the wheelset followed its rails. */
 static void test_seed_irregular(void) {
     roVehicleDef d = roSeedVehicleDef();
     double kRoll = 4.0 * d.secondaryStiffness[2] * d.secondaryHalfSpacing * d.secondaryHalfSpacing;
@@ -280,11 +288,14 @@ static void test_seed_irregular(void) {
            "m/rad: %s predicted\n",
            1e-3 * kRoll, 1e-3 * kGrav, kRoll < kGrav ? "unstable in roll" : "stable");
     IrregularRun a = irregularRun(d, "seed preset");
-    if (!a.ok) return;
     RT_CHECK(kRoll < kGrav);
+    RT_CHECK(!a.ok && a.status == RO_EUNSTABLE && strstr(a.err, "rolled") != NULL);
     RT_CHECK(a.rollMax > 0.1);
     RT_CHECK(a.followWorst < 2e-4 && a.followSamples > 1000);
+    /* until it rolls over: the seed's Fig. 10, the bogie's vertical motion smaller than the
+     * wheelset's (its primary is soft: f_b = 1.15 Hz), above 2 f_b and in all */
     RT_CHECK(a.shortRms[1] < a.shortRms[0]);
+    RT_CHECK(a.rms[1] < a.rms[0]);
 }
 
 int main(int argc, char **argv) {

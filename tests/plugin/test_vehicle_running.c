@@ -363,7 +363,7 @@ static void instability(double vy, double vz, roStatus want, const char *cause) 
  * diverging contact, ENAN) and an upward throw of 6 m/s (the wheels lift off beyond
  * liftLimit: left the rail, ENOCONTACT). */
 static void test_instability_stops(void) {
-    instability(3.0, 0.0, RO_ENAN, "maxPenetration");
+    instability(3.0, 0.0, RO_EUNSTABLE, "maxPenetration");
     instability(0.0, 6.0, RO_ENOCONTACT, "left its rail");
 }
 

@@ -368,9 +368,9 @@ static void test_klingel_cone(void) {
 static int contains(const char *s, const char *what) { return strstr(s, what) != NULL; }
 
 /* (4) A wheel leaving its rail stops the run with RO_ENOCONTACT naming the time, the wheel and
- * the cause; a NaN and a penetration runaway with RO_ENAN; never an abort.  The push: an ODE
- * linear motor along y whose force is capped at 60 kN, 3.4 times the wheelset's weight (Y/Q
- * far beyond Nadal's limit ~1.3 for S1002's 70 degree flank at mu 0.3). */
+ * the cause; a NaN with RO_ENAN, a penetration runaway with RO_EUNSTABLE; never an abort.  The
+ * push: an ODE linear motor along y whose force is capped at 60 kN, 3.4 times the wheelset's weight
+ * (Y/Q far beyond Nadal's limit ~1.3 for S1002's 70 degree flank at mu 0.3). */
 static void test_derailment_stops_the_run(void) {
     RigOptions o = defaultOptions();
     o.V = 10.0;
@@ -427,7 +427,7 @@ static void test_derailment_stops_the_run(void) {
         dBodySetLinearVel(r.body, 10.0, 0, -30.0);
         s = roStepperStep(r.st, err, sizeof err);
         printf("  thrown down at 30 m/s: %s: %s\n", roStatusName(s), err);
-        RT_CHECK(s == RO_ENAN);
+        RT_CHECK(s == RO_EUNSTABLE);
         RT_CHECK(contains(err, "penetration"));
     }
     rigDestroy(&r);
