@@ -796,6 +796,14 @@ typedef struct roVehicle roVehicle;
  * (ESTATE on the next step). */
 roStatus roStepperAddVehicle(roStepper *st, const roVehicleDef *def, roVehicle **out, char *err,
                              size_t errSize);
+/* The longest ODE sub-step h the builder accepts, as omega h with omega = sqrt(k_z / m_w) the
+ * wheelset's bounce on its two static Hertz contacts (k_z = sum 1.5 N cos^2(contact angle) /
+ * penetration; 3.2e9 N/m on the seed preset, omega h = 0.13 at 0.1 ms): 0.3 [choice: the
+ * explicit Hertz force's error is first order in h, 0.28 % of the normal force at 0.1 ms and
+ * 0.66 % at 0.2 ms (omega h = 0.26; wheelrail.c's convergence study); a longer step is
+ * refused (EINVAL) because its results are wrong without being unstable: at 1 ms (omega h =
+ * 1.3) a wheel load of 100 times the static one was seen] */
+#define RO_VEHICLE_CONTACT_OMEGA_H 0.3
 /* Body `which` (RO_VEHICLE_CAR_BODY, RO_VEHICLE_BOGIE(i), RO_VEHICLE_WHEELSET(i)), NULL out
  * of range. */
 dBodyID roVehicleBody(const roVehicle *v, int which);

@@ -323,7 +323,7 @@ static void vehicleDestroySelf(void *self) { free(self); }
 
 /* The static wheelset: axle height z_w and rolling radius (header comment). */
 static roStatus staticWheelset(const roVehicleDef *def, double Q0, double *zw, double *rRoll,
-                               char *err, size_t errSize) {
+                               double *kz, char *err, size_t errSize) {
     wrWheelset *geo = NULL;
     TRY(makeGeometry(def, &geo, err, errSize));
     wrWheelsetPose pose = {0.0, 0.0, 0.0, 0.0};
@@ -339,6 +339,7 @@ static roStatus staticWheelset(const roVehicleDef *def, double Q0, double *zw, d
         return ws == WR_ENOCONTACT ? RO_ENOCONTACT : RO_EINVAL;
     }
     double drop = 0.0, r = 0.0;
+    *kz = 0.0;
     for (int k = 0; k < 2; k++) {
         const wrContactPoint *p = &set[k].pt[set[k].main];
         double c = cos(p->contactAngle);
@@ -354,6 +355,8 @@ static roStatus staticWheelset(const roVehicleDef *def, double Q0, double *zw, d
         }
         drop += 0.5 * hc.penetration / c;
         r += 0.5 * p->rollingRadius;
+        /* Hertz N ~ delta^1.5: dN/d delta = 1.5 N / delta, vertically times cos^2 */
+        if (hc.penetration > 0.0) *kz += 1.5 * hd.N * c * c / hc.penetration;
     }
     *zw = def->wheelset.geometry.wheelRadius + pose.z - drop;
     *rRoll = r;
@@ -410,8 +413,19 @@ roStatus roStepperAddVehicle(roStepper *st, const roVehicleDef *def, roVehicle *
     double Fs = def->carBodyMass * g / 4.0;
     double Fp = (0.5 * def->carBodyMass + def->bogieMass) * g / 4.0;
     double Q0 = Fp + 0.5 * def->wheelsetMass * g;
-    double zw, rRoll;
-    TRY(staticWheelset(def, Q0, &zw, &rRoll, err, errSize));
+    double zw, rRoll, kz;
+    TRY(staticWheelset(def, Q0, &zw, &rRoll, &kz, err, errSize));
+    /* the explicit Hertz force's sub-step (railode.h, RO_VEHICLE_CONTACT_OMEGA_H) */
+    double omega = sqrt(kz / def->wheelsetMass);
+    if (omega * st->h > RO_VEHICLE_CONTACT_OMEGA_H) {
+        ro_set_error(err, errSize,
+                     "roStepperAddVehicle: ODE sub-step %g s too long for the wheel-rail "
+                     "contact (%.3g N/m on %g kg): omega h = %.3g, expected at most %g, a "
+                     "sub-step of at most %.3g s (roStepperDef.subSteps)",
+                     st->h, kz, def->wheelsetMass, omega * st->h, RO_VEHICLE_CONTACT_OMEGA_H,
+                     RO_VEHICLE_CONTACT_OMEGA_H / omega);
+        return RO_EINVAL;
+    }
 
     roVehicle *v = calloc(1, sizeof *v);
     if (!v) {

@@ -199,6 +199,35 @@ static void test_start_on_irregular_track(void) {
     rigDestroy(&r);
 }
 
+/* A sub-step too long for the explicit Hertz contact is refused naming it and the longest one
+ * accepted; the stepper's default (0.1 ms) and 0.2 ms are accepted (RO_VEHICLE_CONTACT_OMEGA_H). */
+static void test_sub_step_too_long(void) {
+    const int subSteps[3] = {1, 5, 10};
+    const roStatus want[3] = {RO_EINVAL, RO_OK, RO_OK};
+    for (int i = 0; i < 3; i++) {
+        Rig r;
+        char err[RO_ERR_MAX] = "";
+        memset(&r, 0, sizeof r);
+        wrTrackDef td = wrDefaultTrackDef();
+        RT_CHECK(wrProfileCreateS1002(&r.wheel, err, sizeof err) == WR_OK);
+        RT_CHECK(wrProfileCreate60E1(&r.rail, err, sizeof err) == WR_OK);
+        RT_CHECK(wrTrackCreate(&td, &r.track, err, sizeof err) == WR_OK);
+        r.world = dWorldCreate();
+        dWorldSetGravity(r.world, 0, 0, -GRAV);
+        roStepperDef sd = roDefaultStepperDef();
+        sd.subSteps = subSteps[i];
+        RT_CHECK(roStepperCreate(r.world, NULL, &sd, &r.st, err, sizeof err) == RO_OK);
+        roVehicleDef d = roSeedVehicleDef();
+        give(&r, &d);
+        roStatus s = roStepperAddVehicle(r.st, &d, &r.veh, err, sizeof err);
+        printf("  %2d sub-steps per 1 ms: %s%s%s\n", subSteps[i], roStatusName(s),
+               err[0] ? ": " : "", err);
+        RT_CHECK(s == want[i]);
+        if (s != RO_OK) RT_CHECK(strstr(err, "too long") && strstr(err, "roStepperDef.subSteps"));
+        rigDestroy(&r);
+    }
+}
+
 static void test_bad_definitions(void) {
     Rig r;
     char err[RO_ERR_MAX] = "";
@@ -272,6 +301,7 @@ int main(int argc, char **argv) {
     dInitODE2(0);
     RT_RUN(test_bad_definitions);
     RT_RUN(test_start_on_irregular_track);
+    RT_RUN(test_sub_step_too_long);
     RT_RUN(test_static_manchester);
     RT_RUN(test_static_seed);
     RT_RUN(test_rolling);
