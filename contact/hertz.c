@@ -10,16 +10,20 @@
  * (Hertz's "approach" is the penetration of this library).  When A > B the roles of x and y
  * swap (b >= a).  Because a ~ N^(1/3) and penetration ~ N^(2/3), the whole solution is fixed
  * by A, B, E* once: a = a1 N^(1/3), b = b1 N^(1/3), N = C penetration^1.5.
- * wrHertzShapeCompute does the transcendental solve once per geometry: it solves for
- * k' = b/a (or a/b) on a log scale by safeguarded (Illinois) regula falsi to a relative
- * accuracy of 1e-13 in B/A, using D(e) = (K - E)/e^2 so that no cancellation occurs near the
- * circle.  wrHertzAtForce and wrHertzAtPenetration are then closed-form and cheap. */
+ * wrHertzShapeComputeExact does the transcendental solve: it solves for k' = b/a (or a/b) on
+ * a log scale by safeguarded (Illinois) regula falsi to a relative accuracy of 1e-13 in B/A,
+ * using D(e) = (K - E)/e^2 so that no cancellation occurs near the circle (two GSL elliptic
+ * integrals per iteration).  wrHertzShapeCompute, called per contact and sub-step by the
+ * vehicle, interpolates a table of that solve instead (cubic Hermite over ln(B/A), made once;
+ * see "The shape table" below), within 1e-9 of it.  wrHertzAtForce and wrHertzAtPenetration
+ * are then closed-form and cheap. */
 #include "wr_hertz.h"
 #include "wr_internal.h"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_sf_ellint.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -79,56 +83,49 @@ wrStatus wrHertzModulus(double E1, double nu1, double E2, double nu2, double *Es
     return WR_OK;
 }
 
-/* K(k) and D(k) = (K - E)/k^2 for modulus k in [0, 1); returns 0 on a GSL failure. */
-static int ellipticKD(double k, double *K, double *D) {
+/* K and D = (K - E)/k^2 for the complementary modulus kp = sqrt(1 - k^2) in (0, 1], by
+ * Carlson's integrals K = RF(0, kp^2, 1), D = RD(0, kp^2, 1)/3 (DLMF 19.25.1, from
+ * E = RF - k^2 RD/3): taking kp itself, not k, keeps the full relative accuracy of K and D
+ * for a slender ellipse (kp = 1e-5 at B/A = 1e8 puts k within 5e-11 of 1, where a rounded k
+ * would leave kp with only 6 correct digits).  0 on a GSL failure. */
+static int ellipticKD(double kp, double *K, double *D) {
     gsl_sf_result rk, rd;
-    /* GSL's default error handler aborts: never hand it a modulus outside [0, 1) */
-    if (!(k >= 0.0 && k < 1.0)) return 0;
-    if (gsl_sf_ellint_Kcomp_e(k, GSL_PREC_DOUBLE, &rk) != GSL_SUCCESS) return 0;
-    if (gsl_sf_ellint_Dcomp_e(k, GSL_PREC_DOUBLE, &rd) != GSL_SUCCESS) return 0;
+    /* GSL's default error handler aborts: never hand it an argument outside its domain */
+    if (!(kp > 0.0 && kp <= 1.0)) return 0;
+    double y = kp * kp;
+    if (gsl_sf_ellint_RF_e(0.0, y, 1.0, GSL_PREC_DOUBLE, &rk) != GSL_SUCCESS) return 0;
+    if (gsl_sf_ellint_RD_e(0.0, y, 1.0, GSL_PREC_DOUBLE, &rd) != GSL_SUCCESS) return 0;
     *K = rk.val;
-    *D = rd.val;
+    *D = rd.val / 3.0;
     return isfinite(*K) && isfinite(*D) && *D > 0.0;
 }
 
-/* ln of the curvature ratio (large/small) that belongs to the axis ratio kp = minor/major:
- * ratio = [E/(1 - e^2) - K]/(K - E) = (K/D - 1)/kp^2, since E - kp^2 K = e^2 (K - D). */
+/* ln of the curvature ratio (large/small) that belongs to the axis ratio kp = minor/major,
+ * t = ln(kp): ratio = [E/(1 - e^2) - K]/(K - E) = (K/D - 1)/kp^2, since
+ * E - kp^2 K = e^2 (K - D). */
 static int logRatioOf(double t, double *out) {
-    double kp = exp(t);
-    double k = sqrt((1.0 - kp) * (1.0 + kp));
     double K, D;
-    if (!ellipticKD(k, &K, &D)) return 0;
+    if (!ellipticKD(exp(t), &K, &D)) return 0;
     *out = log(K / D - 1.0) - 2.0 * t;
     return isfinite(*out);
 }
 
-wrStatus wrHertzShapeCompute(double A, double B, double Estar, wrHertzShape *s, char *err,
-                             size_t errSize) {
-    if (!s) return nullArgument("wrHertzShapeCompute", "shape", err, errSize);
-    if (!wr_check_range("wrHertzShapeCompute: A", A, 0.0, WR_OPEN, INFINITY, WR_OPEN, err,
-                        errSize) ||
-        !wr_check_range("wrHertzShapeCompute: B", B, 0.0, WR_OPEN, INFINITY, WR_OPEN, err,
-                        errSize) ||
-        !wr_check_range("wrHertzShapeCompute: Estar", Estar, WR_HERTZ_ESTAR_MIN, WR_CLOSED,
-                        WR_HERTZ_ESTAR_MAX, WR_CLOSED, err, errSize))
-        return WR_EINVAL;
-    double r = B >= A ? B / A : A / B; /* large over small curvature, >= 1 */
-    if (!wr_check_range("wrHertzShapeCompute: B/A", B / A, HERTZ_RATIO_MIN, WR_CLOSED,
-                        HERTZ_RATIO_MAX, WR_CLOSED, err, errSize))
-        return WR_EINVAL;
-    double target = log(r);
+/* The exact eccentricity solve for ln(r) = target >= 0 (r the large over the small
+ * curvature): kp = k' = minor/major, K(e) and D(e) = (K - E)/e^2.  WR_ENAN (a non-finite
+ * value) or WR_ENOCONV (no bracketed root) on failure. */
+static wrStatus solveExact(double target, double *kpOut, double *KOut, double *DOut) {
     double kp = 1.0, K = 0.5 * M_PI, D = 0.25 * M_PI;
     if (target > 1e-15) {
         /* bracket t = ln(kp) in [lo, 0]: g(t) = logRatio(t) - target decreases with t */
         double hi = 0.0, ghi = -target;
         double lo = -(2.0 / 3.0) * target - 1.0, glo;
-        if (!logRatioOf(lo, &glo)) goto numeric;
+        if (!logRatioOf(lo, &glo)) return WR_ENAN;
         while (glo - target <= 0.0) {
             hi = lo;
             ghi = glo - target;
             lo -= 2.0;
-            if (lo < -40.0) goto noBracket;
-            if (!logRatioOf(lo, &glo)) goto numeric;
+            if (lo < -40.0) return WR_ENOCONV;
+            if (!logRatioOf(lo, &glo)) return WR_ENAN;
         }
         glo -= target;
         /* Illinois regula falsi: near-linear in t, converges superlinearly */
@@ -137,7 +134,7 @@ wrStatus wrHertzShapeCompute(double A, double B, double Estar, wrHertzShape *s, 
         for (int it = 0; it < 200; it++) {
             t = (lo * ghi - hi * glo) / (ghi - glo);
             double gt;
-            if (!logRatioOf(t, &gt)) goto numeric;
+            if (!logRatioOf(t, &gt)) return WR_ENAN;
             gt -= target;
             if (fabs(gt) < 1e-13 || hi - lo < 1e-15) break;
             if (gt > 0.0) {
@@ -153,14 +150,45 @@ wrStatus wrHertzShapeCompute(double A, double B, double Estar, wrHertzShape *s, 
             }
         }
         kp = exp(t);
-        if (!ellipticKD(sqrt((1.0 - kp) * (1.0 + kp)), &K, &D)) goto numeric;
+        if (!ellipticKD(kp, &K, &D)) return WR_ENAN;
     }
+    *kpOut = kp;
+    *KOut = K;
+    *DOut = D;
+    return WR_OK;
+}
+
+/* The inputs of both solvers and their ranges, the error naming fn. */
+static wrStatus checkShapeInput(const char *fn, double A, double B, double Estar,
+                                const wrHertzShape *s, char *err, size_t errSize) {
+    if (!s) return nullArgument(fn, "shape", err, errSize);
+    if (A > 0.0 && A < INFINITY && B > 0.0 && B < INFINITY && Estar >= WR_HERTZ_ESTAR_MIN &&
+        Estar <= WR_HERTZ_ESTAR_MAX && B / A >= HERTZ_RATIO_MIN && B / A <= HERTZ_RATIO_MAX)
+        return WR_OK; /* the common case without formatting a field name */
+    char what[64];
+    snprintf(what, sizeof what, "%s: A", fn);
+    if (!wr_check_range(what, A, 0.0, WR_OPEN, INFINITY, WR_OPEN, err, errSize)) return WR_EINVAL;
+    snprintf(what, sizeof what, "%s: B", fn);
+    if (!wr_check_range(what, B, 0.0, WR_OPEN, INFINITY, WR_OPEN, err, errSize)) return WR_EINVAL;
+    snprintf(what, sizeof what, "%s: Estar", fn);
+    if (!wr_check_range(what, Estar, WR_HERTZ_ESTAR_MIN, WR_CLOSED, WR_HERTZ_ESTAR_MAX, WR_CLOSED,
+                        err, errSize))
+        return WR_EINVAL;
+    snprintf(what, sizeof what, "%s: B/A", fn);
+    if (!wr_check_range(what, B / A, HERTZ_RATIO_MIN, WR_CLOSED, HERTZ_RATIO_MAX, WR_CLOSED, err,
+                        errSize))
+        return WR_EINVAL;
+    return WR_OK;
+}
+
+/* The shape from the axis ratio kp = minor/major, K(e), the major semi-axis at N = 1 and
+ * ref = cbrt(3/(4 E* (A + B))) (both solvers); WR_ENAN when a result is not finite. */
+static wrStatus fillShape(double A, double B, double Estar, double kp, double K, double major,
+                          double ref, wrHertzShape *s) {
     s->A = A;
     s->B = B;
     s->Estar = Estar;
     s->e = sqrt((1.0 - kp) * (1.0 + kp));
-    /* major semi-axis at N = 1: a^3 = 3 (K - E)/(2 pi E* e^2 A_small) = 3 D/(2 pi E* A_small) */
-    double major = cbrt(3.0 * D / (2.0 * M_PI * Estar * (B >= A ? A : B)));
     if (B >= A) {
         s->a1 = major;
         s->b1 = kp * major;
@@ -170,26 +198,122 @@ wrStatus wrHertzShapeCompute(double A, double B, double Estar, wrHertzShape *s, 
     }
     s->ratio = s->a1 / s->b1;
     s->penetration1 = 3.0 * K / (2.0 * M_PI * major * Estar);
-    s->C = pow(s->penetration1, -1.5);
-    double ref = cbrt(3.0 / (4.0 * Estar * (A + B)));
+    s->C = 1.0 / (s->penetration1 * sqrt(s->penetration1)); /* penetration1^-1.5 */
     s->m = s->a1 / ref;
     s->n = s->b1 / ref;
     if (!(isfinite(s->a1) && isfinite(s->b1) && isfinite(s->penetration1) && isfinite(s->C) &&
           isfinite(s->m) && isfinite(s->n) && s->C > 0.0))
-        goto numeric;
+        return WR_ENAN;
     return WR_OK;
-numeric:
-    wr_set_error(err, errSize,
-                 "wrHertzShapeCompute: the eccentricity solve gave a non-finite value for B/A = "
-                 "%g",
-                 B / A);
-    return WR_ENAN;
-noBracket:
-    wr_set_error(err, errSize,
-                 "wrHertzShapeCompute: the eccentricity equation has no bracketed root for B/A = "
-                 "%g (ln(b/a) below -40)",
-                 B / A);
-    return WR_ENOCONV;
+}
+
+static wrStatus shapeFailed(const char *fn, wrStatus st, double A, double B, char *err,
+                            size_t errSize) {
+    if (st == WR_ENOCONV)
+        wr_set_error(err, errSize,
+                     "%s: the eccentricity equation has no bracketed root for B/A = %g "
+                     "(ln(b/a) below -40)",
+                     fn, B / A);
+    else
+        wr_set_error(err, errSize,
+                     "%s: the eccentricity solve gave a non-finite value for B/A = %g", fn, B / A);
+    return st;
+}
+
+wrStatus wrHertzShapeComputeExact(double A, double B, double Estar, wrHertzShape *s, char *err,
+                                  size_t errSize) {
+    const char *fn = "wrHertzShapeComputeExact";
+    wrStatus st = checkShapeInput(fn, A, B, Estar, s, err, errSize);
+    if (st != WR_OK) return st;
+    double r = B >= A ? B / A : A / B; /* large over small curvature, >= 1 */
+    double kp, K, D;
+    st = solveExact(log(r), &kp, &K, &D);
+    if (st != WR_OK) return shapeFailed(fn, st, A, B, err, errSize);
+    /* major semi-axis at N = 1: a^3 = 3 (K - E)/(2 pi E* e^2 A_small) = 3 D/(2 pi E* A_small) */
+    double major = cbrt(3.0 * D / (2.0 * M_PI * Estar * (B >= A ? A : B)));
+    double ref = cbrt(3.0 / (4.0 * Estar * (A + B)));
+    st = fillShape(A, B, Estar, kp, K, major, ref, s);
+    return st == WR_OK ? WR_OK : shapeFailed(fn, st, A, B, err, errSize);
+}
+
+/* The shape table.  The solved quantities as functions of t = ln r (r = large over small
+ * curvature, >= 1):
+ *     kp(t) = minor/major axis, K(t) = K(e), mc(t) = major/ref = cbrt(2 D (1 + r)/pi)
+ * with ref = cbrt(3/(4 E* (A + B))): major = cbrt(3 D/(2 pi E* A_small)) and
+ * A + B = A_small (1 + r).  All three are analytic in t on [0, ln 1e8] (near the circle
+ * k^2 = 4t/3 + O(t^2)).  They are tabulated at t_j = j H, H = 1/64, with their exact
+ * derivatives and interpolated by cubic Hermite polynomials, whose error is
+ * H^4 max|f''''|/384 (the worst relative deviation from the exact solve is printed by
+ * test_hertz, which requires 1e-9 over 20 000 ratios).  The table is made once, at first
+ * use, under pthread_once: every value by the exact solve, every derivative in closed form
+ * in the modulus k,
+ *     dK/dk = k (K - D)/kp^2,  dD/dk = (K - D (1 + kp^2))/(k kp^2),  dkp/dk = -k/kp,
+ *     dt/dk = (dK/dk - dD/dk)/(K - D) - (dD/dk)/D + 2 k/kp^2
+ * (from dK/dk = (E - kp^2 K)/(k kp^2), dE/dk = (E - K)/k = -k D, E = K - k^2 D and
+ * t = ln((K - D)/D) - 2 ln kp; Abramowitz & Stegun 17.3.43-44), then d/dt = (d/dk)/(dt/dk);
+ * at t = 0 (k = 0) their limits from the series K = pi/2 (1 + k^2/4), D = pi/4 (1 + 3k^2/8),
+ * t = 3k^2/4 + O(k^4): dkp/dt = -2/3, dK/dt = pi/6, dmc/dt = 1/3.  The cost of a shape is
+ * then one log, two cbrt-free Hermite sums and one cbrt instead of ~10 iterations of two
+ * elliptic integrals each. */
+#define HT_H (1.0 / 64.0)
+#define HT_N 1180 /* intervals: HT_N HT_H = 18.4375 >= ln(HERTZ_RATIO_MAX) = 18.42 */
+
+typedef struct {
+    double f[3], d[3]; /* kp, K, mc and their derivatives d/dt times HT_H */
+} htNode;
+
+static htNode htTable[HT_N + 1];
+static int htOk; /* 1 once the table is made; else the exact solve answers */
+static pthread_once_t htOnce = PTHREAD_ONCE_INIT;
+
+static void htBuild(void) {
+    for (int j = 0; j <= HT_N; j++) {
+        double t = j * HT_H, r = exp(t), kp, K, D;
+        if (solveExact(t, &kp, &K, &D) != WR_OK) return;
+        htNode *q = &htTable[j];
+        double mc = cbrt(2.0 * D * (1.0 + r) / M_PI);
+        q->f[0] = kp;
+        q->f[1] = K;
+        q->f[2] = mc;
+        if (j == 0) { /* the circle's limits (above) */
+            q->d[0] = -2.0 / 3.0 * HT_H;
+            q->d[1] = M_PI / 6.0 * HT_H;
+            q->d[2] = 1.0 / 3.0 * HT_H;
+            continue;
+        }
+        double k = sqrt((1.0 - kp) * (1.0 + kp)), kp2 = kp * kp;
+        double dK = k * (K - D) / kp2, dD = (K - D * (1.0 + kp2)) / (k * kp2);
+        double dt = (dK - dD) / (K - D) - dD / D + 2.0 * k / kp2;
+        q->d[0] = -k / kp / dt * HT_H;
+        q->d[1] = dK / dt * HT_H;
+        q->d[2] = mc * (dD / D / dt + r / (1.0 + r)) / 3.0 * HT_H;
+        for (int i = 0; i < 3; i++)
+            if (!isfinite(q->f[i]) || !isfinite(q->d[i])) return;
+    }
+    htOk = 1;
+}
+
+wrStatus wrHertzShapeCompute(double A, double B, double Estar, wrHertzShape *s, char *err,
+                             size_t errSize) {
+    const char *fn = "wrHertzShapeCompute";
+    wrStatus st = checkShapeInput(fn, A, B, Estar, s, err, errSize);
+    if (st != WR_OK) return st;
+    pthread_once(&htOnce, htBuild);
+    if (!htOk) return wrHertzShapeComputeExact(A, B, Estar, s, err, errSize);
+    double r = B >= A ? B / A : A / B; /* large over small curvature, >= 1 */
+    double u = log(r) * (1.0 / HT_H);
+    int j = (int)u;
+    if (j >= HT_N) j = HT_N - 1;
+    double x = u - j, y = 1.0 - x; /* the cubic Hermite basis on [t_j, t_j+1] */
+    double h00 = (1.0 + 2.0 * x) * y * y, h10 = x * y * y, h01 = x * x * (3.0 - 2.0 * x),
+           h11 = -x * x * y;
+    const htNode *a = &htTable[j], *b = &htTable[j + 1];
+    double v[3];
+    for (int i = 0; i < 3; i++)
+        v[i] = h00 * a->f[i] + h10 * a->d[i] + h01 * b->f[i] + h11 * b->d[i];
+    double ref = cbrt(3.0 / (4.0 * Estar * (A + B)));
+    st = fillShape(A, B, Estar, v[0], v[1], v[2] * ref, ref, s);
+    return st == WR_OK ? WR_OK : shapeFailed(fn, st, A, B, err, errSize);
 }
 
 /* WR_ENAN unless every output of a loaded contact is a finite number. */

@@ -87,6 +87,14 @@ typedef struct wrHertzShape {
 wrStatus wrHertzShapeCompute(double A, double B, double Estar, wrHertzShape *shape, char *err,
                              size_t errSize);
 
+/* The reference of wrHertzShapeCompute: the same shape by the exact eccentricity solve
+ * (elliptic integrals to 1e-13 in ln(B/A)) at every call, ~20x dearer.  wrHertzShapeCompute
+ * interpolates a table of this solve (made at its first call, thread-safe) and agrees with it
+ * within 1e-9 relative in a1, b1, penetration1, C, m, n (1e-9 absolute in e) over the whole
+ * range (test_hertz).  Same ranges and errors, the messages naming this function. */
+wrStatus wrHertzShapeComputeExact(double A, double B, double Estar, wrHertzShape *shape, char *err,
+                                  size_t errSize);
+
 /* The chain contact point -> curvatures -> ellipse: wrHertzCurvatures of the point's
  * rollingRadius, contactAngle, wheelProfileCurvature and railProfileCurvature with
  * railLongCurvature (1/m, 0 for a straight rail; wrRailFrame.longCurvature of wr_track.h),

@@ -1,9 +1,11 @@
 /* test_hertz.c - Hertz normal contact: the m, n spot values, the circular (Johnson) limit,
  * the eccentricity equation checked with an independent elliptic-integral evaluation, the
- * force-approach law, Hunt-Crossley damping and the wheel-rail order of magnitude. */
+ * force-approach law, Hunt-Crossley damping, the wheel-rail order of magnitude, and the
+ * shape table of wrHertzShapeCompute against the exact solve over the whole range. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <time.h>
 
 #include "rtest.h"
 #include "wr_hertz.h"
@@ -196,6 +198,79 @@ static void test_wheel_rail_magnitude(void) {
     RT_REL(c.dNdPenetration * 1e-3, 6.6e5, 0.05);
 }
 
+/* The table of wrHertzShapeCompute against its reference, the exact solve
+ * (wrHertzShapeComputeExact, itself checked against AGM integrals above), over 20 000 ratios
+ * B/A log-spaced over the whole range 1e-8 .. 1e8 (a spacing incommensurate with the table's,
+ * so that every position inside an interval is met) and 2 000 within 1e-3 of the circle.
+ * Required within 1e-9 relative (the brief of the table: semi-axes and the force law) in
+ * a1, b1, penetration1 and C, and in m, n; e within 1e-9 absolute (e -> 0 at the circle).
+ * The worst figures and the cost of both are printed (the cost never checked). */
+static double nowSeconds(void) {
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static double relDiff(double a, double b) { return fabs(a - b) / fabs(b); }
+
+static void test_table_against_exact_solve(void) {
+    char err[WR_ERR_MAX];
+    double es = estarSteel(), worst[4] = {0, 0, 0, 0}, worstAt[4] = {0, 0, 0, 0};
+    long n = 0, bad = 0;
+    enum { NLOG = 20000, NNEAR = 2000 };
+    for (int i = 0; i < NLOG + NNEAR; i++) {
+        double ratio = i < NLOG ? pow(10.0, -8.0 + 16.0 * (i + 0.5) / NLOG)
+                                : 1.0 + 1e-3 * ((i - NLOG) - 0.5 * NNEAR) / (0.5 * NNEAR);
+        double A = 1.3, B = A * ratio;
+        wrHertzShape t, x;
+        if (wrHertzShapeCompute(A, B, es, &t, err, sizeof err) != WR_OK ||
+            wrHertzShapeComputeExact(A, B, es, &x, err, sizeof err) != WR_OK) {
+            bad++;
+            continue;
+        }
+        n++;
+        double d[4] = {fmax(relDiff(t.a1, x.a1), relDiff(t.b1, x.b1)),
+                       fmax(relDiff(t.penetration1, x.penetration1), relDiff(t.C, x.C)),
+                       fmax(relDiff(t.m, x.m), relDiff(t.n, x.n)), fabs(t.e - x.e)};
+        for (int q = 0; q < 4; q++)
+            if (d[q] > worst[q]) {
+                worst[q] = d[q];
+                worstAt[q] = ratio;
+            }
+    }
+    printf(
+        "  table vs exact solve, %ld ratios 1e-8 .. 1e8: worst relative a1/b1 %.2e (B/A = %.4g), "
+        "penetration1/C %.2e (%.4g), m/n %.2e (%.4g); e absolute %.2e (%.4g)\n",
+        n, worst[0], worstAt[0], worst[1], worstAt[1], worst[2], worstAt[2], worst[3], worstAt[3]);
+    RT_CHECK(bad == 0);
+    RT_CHECK(worst[0] < 1e-9);
+    RT_CHECK(worst[1] < 1e-9);
+    RT_CHECK(worst[2] < 1e-9);
+    RT_CHECK(worst[3] < 1e-9);
+    /* cost per call on wheel-rail ratios (B/A 0.5 .. 30), both timed in this run */
+    enum { CALLS = 20000 };
+    double sink = 0.0, tt[2];
+    for (int m = 0; m < 2; m++) {
+        double t0 = nowSeconds();
+        for (int i = 0; i < CALLS; i++) {
+            wrHertzShape s;
+            double B = 0.5 + 29.5 * (i % 997) / 997.0;
+            wrStatus st = m == 0 ? wrHertzShapeCompute(1.0, B, es, &s, err, sizeof err)
+                                 : wrHertzShapeComputeExact(1.0, B, es, &s, err, sizeof err);
+            sink += st == WR_OK ? s.C : 0.0;
+        }
+        tt[m] = 1e9 * (nowSeconds() - t0) / CALLS;
+    }
+    printf("  cost per shape: table %.0f ns, exact solve %.0f ns, ratio %.1f (sink %g)\n", tt[0],
+           tt[1], tt[1] / tt[0], sink > 0 ? 1.0 : 0.0);
+    /* the reference names itself in its errors */
+    wrHertzShape s;
+    RT_CHECK(wrHertzShapeComputeExact(-1.0, 1.0, es, &s, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "wrHertzShapeComputeExact: A"));
+    RT_CHECK(wrHertzShapeCompute(1.0, 1e9, es, &s, err, sizeof err) == WR_EINVAL &&
+             strstr(err, "wrHertzShapeCompute: B/A"));
+}
+
 /* Bad input: clear WR_EINVAL, no crash, message names the quantity. */
 static void test_hertz_bad_input(void) {
     char err[WR_ERR_MAX];
@@ -308,6 +383,7 @@ int main(int argc, char **argv) {
     RT_RUN(test_circular_contact);
     RT_RUN(test_eccentricity_equation);
     RT_RUN(test_extreme_ratios);
+    RT_RUN(test_table_against_exact_solve);
     RT_RUN(test_force_approach_law);
     RT_RUN(test_hunt_crossley_damping);
     RT_RUN(test_wheel_rail_magnitude);
