@@ -148,6 +148,7 @@ struct wrFastContact {
     double yLo, yHi, invh;
     size_t nt, nb;
     double *ky, *rc;
+    double *kyNext; /* kyNext[j] = ky[j + 1], and +inf for the last interval (the walk's end) */
     size_t *bucket;
     double railErr;
     /* warm start of the coarse pass (step 3b of the header comment) */
@@ -158,6 +159,10 @@ struct wrFastContact {
     double abMax, sMax, fMax; /* over the candidates: ab, |s|, R (|z'| + z'^2 / 2) */
     int refValid;
     size_t refMin;              /* coarse index of the smallest gap at the reference pose */
+    double thrMax;              /* the largest skip threshold while the reference holds */
+    size_t *checkList, nCheck;  /* coarse indices that may be evaluated while it holds */
+    size_t *hugeList, nHuge;    /* grid indices of coarse points whose gap is HUGE_VAL while
+                                   it holds (non-candidates, far off the rail) */
     double refPose[5];          /* y, z, roll, cos(yaw), yaw^2 of the reference pose */
     double *slopeMax;           /* max |rail slope| per block of SLOPE_BLOCK */
     double *curvMax;            /* max |rail z''| per block */
@@ -183,10 +188,13 @@ void wrFastContactDestroy(wrFastContact *fc) {
     free(fc->rangeB);
     free(fc->rc);
     free(fc->ky);
+    free(fc->kyNext);
     free(fc->bucket);
     free(fc->refG);
     free(fc->refY);
     free(fc->refS);
+    free(fc->checkList);
+    free(fc->hugeList);
     free(fc->ab);
     free(fc->slopeMax);
     free(fc->curvMax);
@@ -200,16 +208,33 @@ void wrFastContactDestroy(wrFastContact *fc) {
 /* The rail table's height at Y (yLo <= Y <= yHi): the knot interval from the bucket of Y,
  * then at most a few steps forward (where the steep rail packs its knots closer than a
  * bucket), and its Hermite cubic. */
-static inline double railZ(const wrFastContact *fc, double Y) {
-    size_t b = (size_t)((Y - fc->yLo) * fc->invh);
-    if (b >= fc->nb) b = fc->nb - 1;
-    size_t j = fc->bucket[b];
-    while (j + 1 < fc->nt && Y >= fc->ky[j + 1])
+typedef struct {
+    double yLo, yHi, invh;
+    size_t nb;
+    const size_t *bucket;
+    const double *ky, *kyNext, *rc, *ih;
+} railTab;
+
+/* The table's fields as values: a loop that stores gaps keeps them in registers (a store
+ * through a double pointer could otherwise alias them and force a reload per point). */
+static inline railTab railTabOf(const wrFastContact *fc) {
+    railTab t = {fc->yLo,    fc->yHi, fc->invh,           fc->nb, fc->bucket, fc->ky,
+                 fc->kyNext, fc->rc,  fc->rc + 4 * fc->nt};
+    return t;
+}
+
+static inline double railZAt(railTab r, double Y) {
+    size_t b = (size_t)((Y - r.yLo) * r.invh);
+    if (b >= r.nb) b = r.nb - 1;
+    size_t j = r.bucket[b];
+    while (Y >= r.kyNext[j]) /* the last interval's +inf ends the walk */
         j++;
-    const double *c = fc->rc + 4 * j;
-    double t = (Y - fc->ky[j]) * fc->rc[4 * fc->nt + j]; /* the interval's 1/h */
+    const double *c = r.rc + 4 * j;
+    double t = (Y - r.ky[j]) * r.ih[j]; /* the interval's 1/h */
     return c[0] + t * (c[1] + t * (c[2] + t * c[3]));
 }
+
+static inline double railZ(const wrFastContact *fc, double Y) { return railZAt(railTabOf(fc), Y); }
 
 /* The rail table: the knots of the inner wrWheelRail's rail (the same wr_rail_section and
  * the same shift into the rail frame as geometry.c, so bit-identical knots and range), on
@@ -237,6 +262,13 @@ static wrStatus buildRailTable(wrFastContact *fc, const wrGeometryDef *def, cons
         fc->ky[k] = sec.y[sec.lo + k] + Yo;
     wr_rail_section_free(&sec);
     fc->nt = nk - 1;
+    fc->kyNext = malloc((nk - 1) * sizeof *fc->kyNext);
+    if (!fc->kyNext) {
+        wr_set_error(err, errSize, "%s: out of memory", fn);
+        return WR_ENOMEM;
+    }
+    for (size_t j = 0; j + 1 < nk; j++)
+        fc->kyNext[j] = j + 2 < nk ? fc->ky[j + 1] : INFINITY;
     fc->yLo = fc->ky[0];
     fc->yHi = fc->ky[nk - 1];
     wrRailHeight a = wrWheelRailRailHeight(fc->wr, fc->ky[0]);
@@ -388,8 +420,10 @@ wrStatus wrFastContactCreate(const wrFastContactDef *fastDef, const wrGeometryDe
     fc->refG = malloc(fc->nco * sizeof *fc->refG);
     fc->refY = malloc(fc->nco * sizeof *fc->refY);
     fc->refS = malloc(fc->nco * sizeof *fc->refS);
+    fc->checkList = malloc(fc->nco * sizeof *fc->checkList);
+    fc->hugeList = malloc(fc->nco * sizeof *fc->hugeList);
     fc->ab = malloc(ng * sizeof *fc->ab);
-    if (!fc->refG || !fc->refY || !fc->refS || !fc->ab) {
+    if (!fc->refG || !fc->refY || !fc->refS || !fc->checkList || !fc->hugeList || !fc->ab) {
         wrFastContactDestroy(fc);
         wr_set_error(err, errSize, "%s: out of memory", fn);
         return WR_ENOMEM;
@@ -446,17 +480,35 @@ static void wheelPoint(const fastPose *c, double s, double wz, double f1, double
     }
 }
 
+/* The gap of grid point g at pose c on rail r, all by value (see railTab); HUGE_VAL when no
+ * candidate.  wheelPoint with the pose-free products precomputed in the same order (so the
+ * same values); R is NaN for a non-candidate, which the range test then rejects. */
+static inline double gapOf(railTab r, fastPose c, const gridPoint *g) {
+    double lift = 1.0 - g->hf1f1 * c.psi2;
+    double a = c.sigma * (g->s * c.cpsi - g->Rf1 * c.psi2), b = -g->R * lift;
+    double Y = c.y + c.cphi * a - c.sphi * b;
+    double Z = c.z + c.sphi * a + c.cphi * b;
+    if (!(Y >= r.yLo && Y <= r.yHi)) return HUGE_VAL;
+    return Z - railZAt(r, Y);
+}
+
 /* Grid gap at i from the tables; HUGE_VAL when no candidate. */
 static inline double gridGap(const wrFastContact *fc, const fastPose *c, size_t i) {
-    /* wheelPoint with the pose-free products precomputed in the same order (so the same
-       values); R is NaN for a non-candidate, which the range test then rejects */
-    const gridPoint *g = fc->gp + i;
-    double lift = 1.0 - g->hf1f1 * c->psi2;
-    double a = c->sigma * (g->s * c->cpsi - g->Rf1 * c->psi2), b = -g->R * lift;
-    double Y = c->y + c->cphi * a - c->sphi * b;
-    double Z = c->z + c->sphi * a + c->cphi * b;
-    if (!(Y >= fc->yLo && Y <= fc->yHi)) return HUGE_VAL;
-    return Z - railZ(fc, Y);
+    return gapOf(railTabOf(fc), *c, fc->gp + i);
+}
+
+/* gridAt for every i in [i0, i1], in one loop whose pose and table stay in registers. */
+static void gridRun(wrFastContact *fc, const fastPose *c, size_t i0, size_t i1) {
+    const railTab r = railTabOf(fc);
+    const fastPose cc = *c;
+    const gridPoint *gp = fc->gp;
+    double *gg = fc->gg;
+    unsigned *stamp = fc->stamp, gen = fc->gen;
+    for (size_t i = i0; i <= i1; i++) {
+        if (stamp[i] == gen && gg[i] != NOT_COMPUTED) continue;
+        gg[i] = gapOf(r, cc, gp + i);
+        stamp[i] = gen;
+    }
 }
 
 /* The grid gap at i of this evaluation, computed and held on demand. */
@@ -557,8 +609,7 @@ static void bisectCell(wrFastContact *fc, const fastPose *c, size_t lo, size_t h
     if (gl0 < HUGE_VAL && gh0 < HUGE_VAL && (gl0 > gh0 ? gl0 : gh0) + quad + lin < Tc) {
         /* the whole cell lies below T_c (the bound holds above the chord too): the bisection
            would evaluate every point; do so directly */
-        for (size_t i = lo + 1; i < hi; i++)
-            gridAt(fc, c, i);
+        gridRun(fc, c, lo + 1, hi - 1);
         return;
     }
     size_t mid = lo + (hi - lo) / 2;
@@ -644,7 +695,7 @@ static double coarsePass(wrFastContact *fc, const fastPose *c) {
         for (size_t ci = 0; ci < fc->nco; ci++) {
             size_t i = ci * k < n - 1 ? ci * k : n - 1;
             double g = gridAt(fc, c, i), Y = NAN;
-            if (g < HUGE_VAL) {
+            if (fc->cand[i]) {
                 double Z;
                 wheelPoint(c, fc->ws[i], fc->wz[i], fc->wdz[i], 0.0, &Y, &Z, NULL, NULL);
             }
@@ -664,6 +715,34 @@ static double coarsePass(wrFastContact *fc, const fastPose *c) {
         fc->refPose[3] = c->cpsi;
         fc->refPose[4] = c->psi2;
         fc->refValid = gc < HUGE_VAL;
+        /* the coarse points that no warm pass of this reference can need: a warm pass skips
+           point ci when g0 - mZ - S mY - 1e-12 >= thr, with mY, mZ <= move < WARM_MAX_MOVE
+           (each term of mY, mZ is bounded by the same term of move) and thr = max(gub, 0) +
+           contactBand + coarseMargin, gub the gap at refMin, within WARM_MAX_MOVE (1 +
+           refS[refMin]) of its reference value: so thr <= thrMax below, and a point with
+           g0 - WARM_MAX_MOVE (1 + S) - 1e-9 >= thrMax is skipped by every warm pass whose thr
+           does not exceed thrMax (the others run the full loop); the 1e-9 m covers rounding.
+           Non-candidates, and candidates off the rail by more than 2 WARM_MAX_MOVE, have the
+           gap HUGE_VAL in every such pass (gridGap's NaN R, its range test): it is stored
+           without the evaluation. */
+        fc->nCheck = fc->nHuge = 0;
+        if (fc->refValid) {
+            double S0 = fc->refS[fc->refMin];
+            fc->thrMax = S0 < HUGE_VAL
+                             ? fmax(fc->refG[fc->refMin] + WARM_MAX_MOVE * (1.0 + S0), 0.0) +
+                                   fc->def.contactBand + fc->def.coarseMargin
+                             : -HUGE_VAL;
+            for (size_t ci = 0; ci < fc->nco; ci++) {
+                size_t i = ci * k < n - 1 ? ci * k : n - 1;
+                double g0 = fc->refG[ci], S = fc->refS[ci], Y = fc->refY[ci];
+                if (!fc->cand[i] || (g0 == HUGE_VAL && (Y + 2.0 * WARM_MAX_MOVE < fc->yLo ||
+                                                        Y - 2.0 * WARM_MAX_MOVE > fc->yHi)))
+                    fc->hugeList[fc->nHuge++] = i;
+                else if (!(g0 < HUGE_VAL && S < HUGE_VAL &&
+                           g0 - WARM_MAX_MOVE * (1.0 + S) - 1e-9 >= fc->thrMax))
+                    fc->checkList[fc->nCheck++] = ci;
+            }
+        }
         /* every cell's dip bound, valid while the reference holds: its rail span widened by
            the largest |dY| (< WARM_MAX_MOVE), |sin roll| by the largest |d roll| (move >=
            abMax |d roll|), yaw^2 by the largest change (move >= fMax |d yaw^2|) */
@@ -680,18 +759,45 @@ static double coarsePass(wrFastContact *fc, const fastPose *c) {
     size_t im = fc->refMin * k < n - 1 ? fc->refMin * k : n - 1;
     double gub = gridAt(fc, c, im);
     double thr = (gub > 0 ? gub : 0.0) + fc->def.contactBand + fc->def.coarseMargin;
-    for (size_t ci = 0; ci < fc->nco; ci++) {
+    int listed = thr <= fc->thrMax; /* the lists of the reference apply */
+    if (listed)
+        for (size_t q = 0; q < fc->nHuge; q++) {
+            size_t i = fc->hugeList[q];
+            fc->gg[i] = HUGE_VAL;
+            fc->stamp[i] = fc->gen;
+        }
+    size_t nci = listed ? fc->nCheck : fc->nco;
+    /* the fields as values (gridRun's reason) */
+    const railTab r = railTabOf(fc);
+    const fastPose cc = *c;
+    const gridPoint *gp = fc->gp;
+    const double *refG = fc->refG, *refS = fc->refS, *ws = fc->ws, *wz = fc->wz, *wdz = fc->wdz,
+                 *ab = fc->ab;
+    const size_t *checkList = fc->checkList;
+    const unsigned char *cand = fc->cand;
+    const double r0 = fc->def.wheelRadius;
+    double *gg = fc->gg;
+    unsigned *stamp = fc->stamp, gen = fc->gen;
+    for (size_t q = 0; q < nci; q++) {
+        size_t ci = listed ? checkList[q] : q;
         size_t i = ci * k < n - 1 ? ci * k : n - 1;
-        double g0 = fc->refG[ci];
-        if (g0 < HUGE_VAL && fc->cand[i]) {
+        double g0 = refG[ci];
+        if (g0 < HUGE_VAL && cand[i]) {
             /* |dY|, |dZ| <= d(y|z) + |d roll| (|a| + |b|) + |da| + |db| (wheelPoint's a, b) */
-            double R = fc->def.wheelRadius + fc->wz[i], f1 = fabs(fc->wdz[i]);
-            double dab = fabs(fc->ws[i]) * dcpsi + R * f1 * dpsi2 + 0.5 * R * f1 * f1 * dpsi2;
-            double mY = dy + fc->ab[i] * dphi + dab, mZ = dz + fc->ab[i] * dphi + dab;
-            double S = fc->refS[ci];
+            double R = r0 + wz[i], f1 = fabs(wdz[i]);
+            double dab = fabs(ws[i]) * dcpsi + R * f1 * dpsi2 + 0.5 * R * f1 * f1 * dpsi2;
+            double mY = dy + ab[i] * dphi + dab, mZ = dz + ab[i] * dphi + dab;
+            double S = refS[ci];
             if (S < HUGE_VAL && g0 - mZ - S * mY - 1e-12 >= thr) continue; /* skipped */
         }
-        double g = gridAt(fc, c, i);
+        double g; /* gridAt */
+        if (stamp[i] == gen && gg[i] != NOT_COMPUTED)
+            g = gg[i];
+        else {
+            g = gapOf(r, cc, gp + i);
+            gg[i] = g;
+            stamp[i] = gen;
+        }
         if (g < gc) gc = g;
     }
     return gc;
