@@ -94,6 +94,8 @@
 
 #define WR_FAST_CONTACT_DEF_MAGIC 0x46415354 /* "FAST" */
 #define NOT_COMPUTED 1e30
+#define BELOW_BAND -1e30  /* a point of a sampled cell (fast.c 3c) not evaluated: below T */
+#define SAMPLE_STRIDE 2   /* grid steps between the samples of a sampled cell (fast.c 3c) */
 #define PARABOLA_ITERS 6  /* steps of the parabolic refinement of a zone minimum (fast.c 4.) */
 #define PARABOLA_TOL 1e-8 /* m: bracket width at which it stops */
 #define SLOPE_BLOCK 5e-4  /* m: block of the rail's slope bound (warm start) */
@@ -163,11 +165,15 @@ struct wrFastContact {
     size_t *checkList, nCheck;  /* coarse indices that may be evaluated while it holds */
     size_t *hugeList, nHuge;    /* grid indices of coarse points whose gap is HUGE_VAL while
                                    it holds (non-candidates, far off the rail) */
+    unsigned char *coarseKind;  /* per coarse point: 0 skipped, 1 HUGE_VAL, 2 checked (above) */
+    size_t *cellList, nCell;    /* the coarse cells the fine pass can need while it holds */
+    int listed;                 /* this evaluation's coarse pass used the lists */
     double refPose[5];          /* y, z, roll, cos(yaw), yaw^2 of the reference pose */
     double *slopeMax;           /* max |rail slope| per block of SLOPE_BLOCK */
     double *curvMax;            /* max |rail z''| per block */
     double *cellF1, *cellF2;    /* per coarse cell: max |z'|, |z''| of its candidate wheel points */
     double *cellQuad, *cellLin; /* per coarse cell: its dip bound (cellDip) at the reference */
+    unsigned *cellSampled;      /* per coarse cell: gen when this evaluation samples it (3c) */
     size_t nBlocks;
     long warmPasses;
     long fallbacks;
@@ -195,6 +201,8 @@ void wrFastContactDestroy(wrFastContact *fc) {
     free(fc->refS);
     free(fc->checkList);
     free(fc->hugeList);
+    free(fc->coarseKind);
+    free(fc->cellList);
     free(fc->ab);
     free(fc->slopeMax);
     free(fc->curvMax);
@@ -202,6 +210,7 @@ void wrFastContactDestroy(wrFastContact *fc) {
     free(fc->cellF2);
     free(fc->cellQuad);
     free(fc->cellLin);
+    free(fc->cellSampled);
     free(fc);
 }
 
@@ -390,7 +399,8 @@ wrStatus wrFastContactCreate(const wrFastContactDef *fastDef, const wrGeometryDe
     fc->cellF2 = calloc(fc->ng / (size_t)def->coarseFactor + 2, sizeof *fc->cellF2);
     fc->cellQuad = calloc(fc->ng / (size_t)def->coarseFactor + 2, sizeof *fc->cellQuad);
     fc->cellLin = calloc(fc->ng / (size_t)def->coarseFactor + 2, sizeof *fc->cellLin);
-    if (!fc->cellF1 || !fc->cellF2 || !fc->cellQuad || !fc->cellLin) {
+    fc->cellSampled = calloc(fc->ng / (size_t)def->coarseFactor + 2, sizeof *fc->cellSampled);
+    if (!fc->cellF1 || !fc->cellF2 || !fc->cellQuad || !fc->cellLin || !fc->cellSampled) {
         wrFastContactDestroy(fc);
         wr_set_error(err, errSize, "%s: out of memory", fn);
         return WR_ENOMEM;
@@ -422,8 +432,11 @@ wrStatus wrFastContactCreate(const wrFastContactDef *fastDef, const wrGeometryDe
     fc->refS = malloc(fc->nco * sizeof *fc->refS);
     fc->checkList = malloc(fc->nco * sizeof *fc->checkList);
     fc->hugeList = malloc(fc->nco * sizeof *fc->hugeList);
+    fc->coarseKind = malloc(fc->nco);
+    fc->cellList = malloc(fc->nco * sizeof *fc->cellList);
     fc->ab = malloc(ng * sizeof *fc->ab);
-    if (!fc->refG || !fc->refY || !fc->refS || !fc->checkList || !fc->hugeList || !fc->ab) {
+    if (!fc->refG || !fc->refY || !fc->refS || !fc->checkList || !fc->hugeList || !fc->coarseKind ||
+        !fc->cellList || !fc->ab) {
         wrFastContactDestroy(fc);
         wr_set_error(err, errSize, "%s: out of memory", fn);
         return WR_ENOMEM;
@@ -497,14 +510,14 @@ static inline double gridGap(const wrFastContact *fc, const fastPose *c, size_t 
     return gapOf(railTabOf(fc), *c, fc->gp + i);
 }
 
-/* gridAt for every i in [i0, i1], in one loop whose pose and table stay in registers. */
-static void gridRun(wrFastContact *fc, const fastPose *c, size_t i0, size_t i1) {
+/* gridAt for i = i0, i0 + stride, .. <= i1, in one loop whose pose and table stay in registers. */
+static void gridRun(wrFastContact *fc, const fastPose *c, size_t i0, size_t i1, size_t stride) {
     const railTab r = railTabOf(fc);
     const fastPose cc = *c;
     const gridPoint *gp = fc->gp;
     double *gg = fc->gg;
     unsigned *stamp = fc->stamp, gen = fc->gen;
-    for (size_t i = i0; i <= i1; i++) {
+    for (size_t i = i0; i <= i1; i += stride) {
         if (stamp[i] == gen && gg[i] != NOT_COMPUTED) continue;
         gg[i] = gapOf(r, cc, gp + i);
         stamp[i] = gen;
@@ -528,11 +541,11 @@ static double gridPeek(const wrFastContact *fc, const fastPose *c, size_t i) {
 
 /* Exact gap at an off-grid s (wheel profile evaluated, rail from the table). */
 static double exactGap(const wrFastContact *fc, const fastPose *c, double s) {
-    wrProfilePoint wp;
-    wrProfileEval(fc->wheel, s, &wp);
-    if (fabs(wp.dz) > fc->def.maxWheelSlope) return HUGE_VAL;
+    double wz, wdz;
+    wr_profile_eval_z(fc->wheel, s, &wz, &wdz);
+    if (fabs(wdz) > fc->def.maxWheelSlope) return HUGE_VAL;
     double Y, Z;
-    wheelPoint(c, s, wp.z, wp.dz, 0.0, &Y, &Z, NULL, NULL);
+    wheelPoint(c, s, wz, wdz, 0.0, &Y, &Z, NULL, NULL);
     if (!(Y >= fc->yLo && Y <= fc->yHi)) return HUGE_VAL;
     return Z - railZ(fc, Y);
 }
@@ -609,7 +622,7 @@ static void bisectCell(wrFastContact *fc, const fastPose *c, size_t lo, size_t h
     if (gl0 < HUGE_VAL && gh0 < HUGE_VAL && (gl0 > gh0 ? gl0 : gh0) + quad + lin < Tc) {
         /* the whole cell lies below T_c (the bound holds above the chord too): the bisection
            would evaluate every point; do so directly */
-        gridRun(fc, c, lo + 1, hi - 1);
+        gridRun(fc, c, lo + 1, hi - 1, 1);
         return;
     }
     size_t mid = lo + (hi - lo) / 2;
@@ -691,6 +704,7 @@ static double coarsePass(wrFastContact *fc, const fastPose *c) {
     double move = fmax(dy, dz) + fc->abMax * dphi + fc->sMax * dcpsi + fc->fMax * dpsi2;
     int warm = fc->refValid && move < WARM_MAX_MOVE; /* else refresh the reference */
     double gc = HUGE_VAL;
+    fc->listed = 0;
     if (!warm) {
         for (size_t ci = 0; ci < fc->nco; ci++) {
             size_t i = ci * k < n - 1 ? ci * k : n - 1;
@@ -735,12 +749,23 @@ static double coarsePass(wrFastContact *fc, const fastPose *c) {
             for (size_t ci = 0; ci < fc->nco; ci++) {
                 size_t i = ci * k < n - 1 ? ci * k : n - 1;
                 double g0 = fc->refG[ci], S = fc->refS[ci], Y = fc->refY[ci];
+                fc->coarseKind[ci] = 0;
                 if (!fc->cand[i] || (g0 == HUGE_VAL && (Y + 2.0 * WARM_MAX_MOVE < fc->yLo ||
-                                                        Y - 2.0 * WARM_MAX_MOVE > fc->yHi)))
+                                                        Y - 2.0 * WARM_MAX_MOVE > fc->yHi))) {
                     fc->hugeList[fc->nHuge++] = i;
-                else if (!(g0 < HUGE_VAL && S < HUGE_VAL &&
-                           g0 - WARM_MAX_MOVE * (1.0 + S) - 1e-9 >= fc->thrMax))
+                    fc->coarseKind[ci] = 1;
+                } else if (!(g0 < HUGE_VAL && S < HUGE_VAL &&
+                             g0 - WARM_MAX_MOVE * (1.0 + S) - 1e-9 >= fc->thrMax)) {
                     fc->checkList[fc->nCheck++] = ci;
+                    fc->coarseKind[ci] = 2;
+                }
+            }
+            /* the cells that fillGrid can need in a listed pass: not both ends skipped
+               (then it passes over the cell), not both HUGE_VAL (then it needs none) */
+            fc->nCell = 0;
+            for (size_t a = 0, q = 0; a < n - 1; a += k, q++) {
+                unsigned ka = fc->coarseKind[q], kb = fc->coarseKind[q + 1];
+                if (!(ka == 0 && kb == 0) && !(ka == 1 && kb == 1)) fc->cellList[fc->nCell++] = q;
             }
         }
         /* every cell's dip bound, valid while the reference holds: its rail span widened by
@@ -760,6 +785,7 @@ static double coarsePass(wrFastContact *fc, const fastPose *c) {
     double gub = gridAt(fc, c, im);
     double thr = (gub > 0 ? gub : 0.0) + fc->def.contactBand + fc->def.coarseMargin;
     int listed = thr <= fc->thrMax; /* the lists of the reference apply */
+    fc->listed = listed;
     if (listed)
         for (size_t q = 0; q < fc->nHuge; q++) {
             size_t i = fc->hugeList[q];
@@ -815,7 +841,13 @@ static long fillGrid(wrFastContact *fc, const fastPose *c) {
         double gc = coarsePass(fc, c);
         if (!(gc < HUGE_VAL)) return -1;
         double Tc = (gc > 0 ? gc : 0.0) + fc->def.contactBand;
-        for (size_t a = 0; a < n - 1; a += k) {
+        /* the zone level T = max(g*, 0) + contactBand is at least Tlo (3c) */
+        double Tlo = gc > 0 ? fc->def.contactBand : Tc;
+        /* every cell, or in a listed pass those of the reference's list (the others are
+           passed over by the rules below) */
+        size_t nCells = fc->listed ? fc->nCell : (n - 1 + k - 1) / k;
+        for (size_t qi = 0; qi < nCells; qi++) {
+            size_t q = fc->listed ? fc->cellList[qi] : qi, a = q * k;
             size_t b = a + k < n - 1 ? a + k : n - 1;
             int sa = fc->stamp[a] == fc->gen, sb = fc->stamp[b] == fc->gen;
             if (!sa && !sb) continue; /* both skipped: >= Tc + coarseMargin (coarsePass) */
@@ -835,14 +867,20 @@ static long fillGrid(wrFastContact *fc, const fastPose *c) {
                 double gmin = ga < gb ? ga : gb;
                 need = gmin - fc->def.coarseMargin < Tc;
                 if (need) { /* geometry.c's rule needs it: does the local bound? */
-                    quad = fc->cellQuad[a / k];
-                    lin = fc->cellLin[a / k];
+                    quad = fc->cellQuad[q];
+                    lin = fc->cellLin[q];
                     need = gmin - (quad + lin) < Tc;
                 }
             }
             if (!need) continue;
             size_t from = a > 0 ? a - 1 : a, to = b + 1 < n ? b + 1 : b;
-            bisectCell(fc, c, a, b, quad, lin, Tc);
+            if (b - a == k && k % (2 * SAMPLE_STRIDE) == 0 && ga < HUGE_VAL && gb < HUGE_VAL &&
+                (ga > gb ? ga : gb) + quad + lin < Tlo) {
+                /* wholly inside the zone: sampled every SAMPLE_STRIDE points only (3c) */
+                gridRun(fc, c, a + SAMPLE_STRIDE, b - 1, SAMPLE_STRIDE);
+                fc->cellSampled[q] = fc->gen;
+            } else
+                bisectCell(fc, c, a, b, quad, lin, Tc);
             addRange(fc, from, to);
         }
     }
@@ -850,18 +888,25 @@ static long fillGrid(wrFastContact *fc, const fastPose *c) {
        geometry.c's grid), so that the zone scan reads gg alone; the smallest gap lies in a
        fine cell (the coarse minimum's cell is one) */
     long best = -1;
-    double gbest = HUGE_VAL;
-    for (size_t r = 0; r < fc->nRanges; r++)
-        for (size_t i = fc->rangeA[r]; i <= fc->rangeB[r]; i++) {
-            if (fc->stamp[i] != fc->gen) {
-                fc->gg[i] = NOT_COMPUTED;
-                fc->stamp[i] = fc->gen;
-            }
-            if (fc->gg[i] < gbest) {
-                gbest = fc->gg[i];
+    double gbest = HUGE_VAL, *gg = fc->gg;
+    unsigned *stamp = fc->stamp, gen = fc->gen;
+    const unsigned *sampled = fc->cellSampled;
+    for (size_t r = 0; r < fc->nRanges; r++) {
+        size_t kq = fc->rangeA[r] / k, kr = fc->rangeA[r] % k; /* i's cell, place in it */
+        for (size_t i = fc->rangeA[r], ib = fc->rangeB[r]; i <= ib; i++) {
+            if (stamp[i] != gen) {
+                gg[i] = k > 1 && sampled[kq] == gen ? BELOW_BAND : NOT_COMPUTED;
+                stamp[i] = gen;
+            } else if (gg[i] < gbest) {
+                gbest = gg[i];
                 best = (long)i;
             }
+            if (++kr == k) {
+                kr = 0;
+                kq++;
+            }
         }
+    }
     return best;
 }
 
@@ -920,6 +965,32 @@ static void makePoint(const wrFastContact *fc, const fastPose *c, double yaw, do
     p->trackX = p->railX;
 }
 
+/* A neighbour's gap for descend: a sampled cell's point not evaluated is evaluated (and
+ * held); a point not held (not below T_c, fast.c 3a) is HUGE_VAL, never a step. */
+static double descentValue(wrFastContact *fc, const fastPose *c, size_t j) {
+    if (fc->stamp[j] != fc->gen) return HUGE_VAL;
+    if (fc->gg[j] == BELOW_BAND) fc->gg[j] = gridGap(fc, c, j);
+    return fc->gg[j] == NOT_COMPUTED ? HUGE_VAL : fc->gg[j];
+}
+
+/* From the held grid point k, steps to the lower neighbour until neither is lower: the grid
+ * minimum that the samples of a sampled cell (fast.c 3c) only bracket; both neighbours of
+ * the result are held, as refineAround needs.  Without a sampled cell nearby no neighbour is
+ * lower (k is the smallest held gap of its zone) and k is returned. */
+static size_t descend(wrFastContact *fc, const fastPose *c, size_t k) {
+    for (;;) {
+        double g0 = fc->gg[k];
+        double gm = k > 0 ? descentValue(fc, c, k - 1) : HUGE_VAL;
+        double gp = k + 1 < fc->ng ? descentValue(fc, c, k + 1) : HUGE_VAL;
+        if (gm < g0 && gm <= gp)
+            k--;
+        else if (gp < g0)
+            k++;
+        else
+            return k;
+    }
+}
+
 static wrStatus fallback(wrFastContact *fc, const wrWheelPose *pose, wrContactSet *out, char *err,
                          size_t errSize) {
     fc->fallbacks++;
@@ -963,10 +1034,13 @@ wrStatus wrFastContactEvaluate(wrFastContact *fc, const wrWheelPose *pose, wrCon
                   pose->roll};
     if (++fc->gen == 0) { /* the stamps wrapped: clear them once */
         memset(fc->stamp, 0, fc->ng * sizeof *fc->stamp);
+        memset(fc->cellSampled, 0,
+               (fc->ng / (size_t)fc->def.coarseFactor + 2) * sizeof *fc->cellSampled);
         fc->gen = 1;
     }
     long kmin = fillGrid(fc, &c);
     if (kmin < 0) return fallback(fc, pose, out, err, errSize);
+    kmin = (long)descend(fc, &c, (size_t)kmin);
     double gstar, sg;
     if (!refineAround(fc, &c, (size_t)kmin, &gstar, &sg))
         return fallback(fc, pose, out, err, errSize);
@@ -985,26 +1059,63 @@ wrStatus wrFastContactEvaluate(wrFastContact *fc, const wrWheelPose *pose, wrCon
                 i++;
                 continue;
             }
-            size_t i0 = i; /* a run ends inside its range: beyond it every gap is >= T_c */
-            while (i + 1 <= rb && gg[i + 1] < T)
+            size_t i0 = i;     /* a run ends inside its range: beyond it every gap is >= T_c */
+            size_t kbest = i0; /* its first smallest evaluated gap (i0 is one) */
+            while (i + 1 <= rb && gg[i + 1] < T) {
                 i++;
+                if (gg[i] < gg[kbest] && gg[i] != BELOW_BAND) kbest = i;
+            }
             size_t i1 = i++;
             /* the neighbours that bound the zone (geometry.c has them from its fine cells) */
             if (i0 > 0) gridAt(fc, &c, i0 - 1);
             if (i1 + 1 < ng) gridAt(fc, &c, i1 + 1);
             if (nz == WR_MAX_CONTACTS) return fallback(fc, pose, out, err, errSize);
-            double A = 0, M = 0, h = fc->step;
-            size_t kbest = i0;
+            double A = 0, M = 0, h = fc->step, sMin = fc->sMin;
             size_t from = i0 > 0 && gg[i0 - 1] < HUGE_VAL ? i0 - 1 : i0;
             size_t to = i1 + 1 < ng && gg[i1 + 1] < HUGE_VAL ? i1 + 1 : i1;
-            for (size_t k = from; k < to; k++) { /* from .. to are held now */
+            const size_t K = (size_t)fc->def.coarseFactor;
+            const unsigned *sampled = fc->cellSampled, gen = fc->gen;
+            size_t kq = from / K, kr = from % K; /* k's cell and place in it */
+            for (size_t k = from; k < to;) {     /* from .. to are held now */
+                if (kr == 0 && k + K <= to && sampled[kq] == gen) {
+                    /* a sampled cell: its trapezoid sums from its samples (fast.c 3c) */
+                    const size_t q = SAMPLE_STRIDE;
+                    double H = (double)q * h, w = 1.0 / ((double)q * (double)q);
+                    double f0 = T - gg[k], f2 = T - gg[k + K];
+                    double s0 = sMin + (double)k * h, s2 = sMin + (double)(k + K) * h;
+                    double odd = 0, even = 0, modd = 0, meven = 0; /* interior samples' sums */
+                    for (size_t j = q; j < K; j += 2 * q) {
+                        double f = T - gg[k + j];
+                        odd += f;
+                        modd += (sMin + (double)(k + j) * h) * f;
+                    }
+                    for (size_t j = 2 * q; j < K; j += 2 * q) {
+                        double f = T - gg[k + j];
+                        even += f;
+                        meven += (sMin + (double)(k + j) * h) * f;
+                    }
+                    double ends = f0 + f2, mends = s0 * f0 + s2 * f2;
+                    double S = H / 3.0 * (ends + 4.0 * odd + 2.0 * even),
+                           Tr = H * (0.5 * ends + odd + even);
+                    double Sm = H / 3.0 * (mends + 4.0 * modd + 2.0 * meven),
+                           Tm = H * (0.5 * mends + modd + meven);
+                    A += S + w * (Tr - S);
+                    M += Sm + w * (Tm - Sm) + h * h * (f0 - f2) / 6.0;
+                    k += K;
+                    kq++;
+                    continue;
+                }
                 double a, m;
                 posPart(T - gg[k], T - gg[k + 1], h, &a, &m);
                 A += a;
-                M += m + a * (fc->sMin + (double)k * h);
+                M += m + a * (sMin + (double)k * h);
+                k++;
+                if (++kr == K) {
+                    kr = 0;
+                    kq++;
+                }
             }
-            for (size_t k = i0; k <= i1; k++)
-                if (gg[k] < gg[kbest]) kbest = k;
+            kbest = descend(fc, &c, kbest);
             double s = A > 0 ? M / A : fc->sMin + (double)kbest * h, sAt = sg, g = gstar;
             if (!((size_t)kmin >= i0 && (size_t)kmin <= i1) &&
                 !refineAround(fc, &c, kbest, &g, &sAt))

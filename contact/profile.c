@@ -514,6 +514,16 @@ void wrProfileEval(const wrProfile *p, double y, wrProfilePoint *out) {
     out->inside = inside;
 }
 
+void wr_profile_eval_z(const wrProfile *p, double y, double *z, double *dz) {
+    double d2z;
+    if (y < p->yMin || y > p->yMax || !(y == y)) { /* wrProfileEval's extension */
+        double ye = y < p->yMin ? p->yMin : p->yMax;
+        evalInside(p, ye, z, dz, &d2z);
+        if (y == y) *z += *dz * (y - ye);
+    } else
+        evalInside(p, y, z, dz, &d2z);
+}
+
 unsigned wrProfileGetWarnings(const wrProfile *p) { return p->warnings; }
 
 /* The crossing of depth zc walking from y0 by steps dy (sign = direction); NaN when none. */
