@@ -94,7 +94,6 @@
 
 #define WR_FAST_CONTACT_DEF_MAGIC 0x46415354 /* "FAST" */
 #define NOT_COMPUTED 1e30
-#define BELOW_BAND -1e30  /* a point of a sampled cell (fast.c 3c) not evaluated: below T */
 #define SAMPLE_STRIDE 2   /* grid steps between the samples of a sampled cell (fast.c 3c) */
 #define PARABOLA_ITERS 6  /* steps of the parabolic refinement of a zone minimum (fast.c 4.) */
 #define PARABOLA_TOL 1e-8 /* m: bracket width at which it stops */
@@ -173,7 +172,8 @@ struct wrFastContact {
     double *curvMax;            /* max |rail z''| per block */
     double *cellF1, *cellF2;    /* per coarse cell: max |z'|, |z''| of its candidate wheel points */
     double *cellQuad, *cellLin; /* per coarse cell: its dip bound (cellDip) at the reference */
-    unsigned *cellSampled;      /* per coarse cell: gen when this evaluation samples it (3c) */
+    unsigned *sampled; /* per grid point: gen when it starts a cell this evaluation samples (3c);
+                          the points of such a cell other than its samples are not held */
     size_t nBlocks;
     long warmPasses;
     long fallbacks;
@@ -210,7 +210,7 @@ void wrFastContactDestroy(wrFastContact *fc) {
     free(fc->cellF2);
     free(fc->cellQuad);
     free(fc->cellLin);
-    free(fc->cellSampled);
+    free(fc->sampled);
     free(fc);
 }
 
@@ -399,8 +399,8 @@ wrStatus wrFastContactCreate(const wrFastContactDef *fastDef, const wrGeometryDe
     fc->cellF2 = calloc(fc->ng / (size_t)def->coarseFactor + 2, sizeof *fc->cellF2);
     fc->cellQuad = calloc(fc->ng / (size_t)def->coarseFactor + 2, sizeof *fc->cellQuad);
     fc->cellLin = calloc(fc->ng / (size_t)def->coarseFactor + 2, sizeof *fc->cellLin);
-    fc->cellSampled = calloc(fc->ng / (size_t)def->coarseFactor + 2, sizeof *fc->cellSampled);
-    if (!fc->cellF1 || !fc->cellF2 || !fc->cellQuad || !fc->cellLin || !fc->cellSampled) {
+    fc->sampled = calloc(fc->ng, sizeof *fc->sampled);
+    if (!fc->cellF1 || !fc->cellF2 || !fc->cellQuad || !fc->cellLin || !fc->sampled) {
         wrFastContactDestroy(fc);
         wr_set_error(err, errSize, "%s: out of memory", fn);
         return WR_ENOMEM;
@@ -878,7 +878,7 @@ static long fillGrid(wrFastContact *fc, const fastPose *c) {
                 (ga > gb ? ga : gb) + quad + lin < Tlo) {
                 /* wholly inside the zone: sampled every SAMPLE_STRIDE points only (3c) */
                 gridRun(fc, c, a + SAMPLE_STRIDE, b - 1, SAMPLE_STRIDE);
-                fc->cellSampled[q] = fc->gen;
+                fc->sampled[a] = fc->gen;
             } else
                 bisectCell(fc, c, a, b, quad, lin, Tc);
             addRange(fc, from, to);
@@ -890,23 +890,26 @@ static long fillGrid(wrFastContact *fc, const fastPose *c) {
     long best = -1;
     double gbest = HUGE_VAL, *gg = fc->gg;
     unsigned *stamp = fc->stamp, gen = fc->gen;
-    const unsigned *sampled = fc->cellSampled;
-    for (size_t r = 0; r < fc->nRanges; r++) {
-        size_t kq = fc->rangeA[r] / k, kr = fc->rangeA[r] % k; /* i's cell, place in it */
+    const unsigned *sampled = fc->sampled;
+    for (size_t r = 0; r < fc->nRanges; r++)
         for (size_t i = fc->rangeA[r], ib = fc->rangeB[r]; i <= ib; i++) {
+            if (sampled[i] == gen) { /* a sampled cell [i, i + k] inside the range: its samples */
+                for (size_t j = i; j < i + k; j += SAMPLE_STRIDE)
+                    if (gg[j] < gbest) {
+                        gbest = gg[j];
+                        best = (long)j;
+                    }
+                i += k - 1; /* on to its end, a coarse point */
+                continue;
+            }
             if (stamp[i] != gen) {
-                gg[i] = k > 1 && sampled[kq] == gen ? BELOW_BAND : NOT_COMPUTED;
+                gg[i] = NOT_COMPUTED;
                 stamp[i] = gen;
             } else if (gg[i] < gbest) {
                 gbest = gg[i];
                 best = (long)i;
             }
-            if (++kr == k) {
-                kr = 0;
-                kq++;
-            }
         }
-    }
     return best;
 }
 
@@ -968,8 +971,12 @@ static void makePoint(const wrFastContact *fc, const fastPose *c, double yaw, do
 /* A neighbour's gap for descend: a sampled cell's point not evaluated is evaluated (and
  * held); a point not held (not below T_c, fast.c 3a) is HUGE_VAL, never a step. */
 static double descentValue(wrFastContact *fc, const fastPose *c, size_t j) {
-    if (fc->stamp[j] != fc->gen) return HUGE_VAL;
-    if (fc->gg[j] == BELOW_BAND) fc->gg[j] = gridGap(fc, c, j);
+    if (fc->stamp[j] != fc->gen) {
+        size_t K = (size_t)fc->def.coarseFactor;
+        if (K < 2 || fc->sampled[j - j % K] != fc->gen) return HUGE_VAL;
+        fc->gg[j] = gridGap(fc, c, j); /* inside a sampled cell: below T, now held */
+        fc->stamp[j] = fc->gen;
+    }
     return fc->gg[j] == NOT_COMPUTED ? HUGE_VAL : fc->gg[j];
 }
 
@@ -1034,8 +1041,7 @@ wrStatus wrFastContactEvaluate(wrFastContact *fc, const wrWheelPose *pose, wrCon
                   pose->roll};
     if (++fc->gen == 0) { /* the stamps wrapped: clear them once */
         memset(fc->stamp, 0, fc->ng * sizeof *fc->stamp);
-        memset(fc->cellSampled, 0,
-               (fc->ng / (size_t)fc->def.coarseFactor + 2) * sizeof *fc->cellSampled);
+        memset(fc->sampled, 0, fc->ng * sizeof *fc->sampled);
         fc->gen = 1;
     }
     long kmin = fillGrid(fc, &c);
@@ -1060,10 +1066,20 @@ wrStatus wrFastContactEvaluate(wrFastContact *fc, const wrWheelPose *pose, wrCon
                 continue;
             }
             size_t i0 = i;     /* a run ends inside its range: beyond it every gap is >= T_c */
-            size_t kbest = i0; /* its first smallest evaluated gap (i0 is one) */
-            while (i + 1 <= rb && gg[i + 1] < T) {
+            size_t kbest = i0; /* its first smallest held gap (i0 is one) */
+            const unsigned *sampled = fc->sampled, gen = fc->gen;
+            const size_t K = (size_t)fc->def.coarseFactor;
+            for (;;) {
+                if (sampled[i] == gen) { /* a sampled cell, wholly below T: its samples */
+                    for (size_t j = i + SAMPLE_STRIDE; j < i + K; j += SAMPLE_STRIDE)
+                        if (gg[j] < gg[kbest]) kbest = j;
+                    i += K; /* its end, a coarse point below T */
+                    if (gg[i] < gg[kbest]) kbest = i;
+                    continue;
+                }
+                if (!(i + 1 <= rb && gg[i + 1] < T)) break;
                 i++;
-                if (gg[i] < gg[kbest] && gg[i] != BELOW_BAND) kbest = i;
+                if (gg[i] < gg[kbest]) kbest = i;
             }
             size_t i1 = i++;
             /* the neighbours that bound the zone (geometry.c has them from its fine cells) */
@@ -1073,11 +1089,8 @@ wrStatus wrFastContactEvaluate(wrFastContact *fc, const wrWheelPose *pose, wrCon
             double A = 0, M = 0, h = fc->step, sMin = fc->sMin;
             size_t from = i0 > 0 && gg[i0 - 1] < HUGE_VAL ? i0 - 1 : i0;
             size_t to = i1 + 1 < ng && gg[i1 + 1] < HUGE_VAL ? i1 + 1 : i1;
-            const size_t K = (size_t)fc->def.coarseFactor;
-            const unsigned *sampled = fc->cellSampled, gen = fc->gen;
-            size_t kq = from / K, kr = from % K; /* k's cell and place in it */
-            for (size_t k = from; k < to;) {     /* from .. to are held now */
-                if (kr == 0 && k + K <= to && sampled[kq] == gen) {
+            for (size_t k = from; k < to;) { /* from .. to are held now */
+                if (sampled[k] == gen && k + K <= to) {
                     /* a sampled cell: its trapezoid sums from its samples (fast.c 3c) */
                     const size_t q = SAMPLE_STRIDE;
                     double H = (double)q * h, w = 1.0 / ((double)q * (double)q);
@@ -1102,7 +1115,6 @@ wrStatus wrFastContactEvaluate(wrFastContact *fc, const wrWheelPose *pose, wrCon
                     A += S + w * (Tr - S);
                     M += Sm + w * (Tm - Sm) + h * h * (f0 - f2) / 6.0;
                     k += K;
-                    kq++;
                     continue;
                 }
                 double a, m;
@@ -1110,10 +1122,6 @@ wrStatus wrFastContactEvaluate(wrFastContact *fc, const wrWheelPose *pose, wrCon
                 A += a;
                 M += m + a * (sMin + (double)k * h);
                 k++;
-                if (++kr == K) {
-                    kr = 0;
-                    kq++;
-                }
             }
             kbest = descend(fc, &c, kbest);
             double s = A > 0 ? M / A : fc->sMin + (double)kbest * h, sAt = sg, g = gstar;
