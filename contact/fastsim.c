@@ -42,22 +42,30 @@ static double boundShape(const fsCtx *k, double ay, double x) {
 }
 
 /* One strip at lateral position y: adds nothing, returns the strip's sums (already times dx)
- * in out = {Fx, Fy, Mz, slipping length} and marks its cells in map (may be NULL). */
+ * in out = {Fx, Fy, Mz, slipping length} and marks its cells in map (may be NULL).
+ * The context's fields are read into locals once (a store to map, an unsigned char, may
+ * alias anything and would otherwise force their reload in every cell), the step h and the
+ * step's midpoint x_m come from dx (h = dx/2, then dx) rather than from differences of the
+ * cell centres, and the bound's 1/a^2 is one multiplication: the same sums to round-off.
+ * Every operation is odd or even in (y, eta, phi) as before, so the mirror symmetry of the
+ * strip pairs stays bitwise exact. */
 static void fsStrip(const fsCtx *k, double y, unsigned char *map, double out[4]) {
-    double ay = k->a * sqrt(fmax(0.0, 1.0 - (y / k->b) * (y / k->b)));
-    double dx = 2.0 * ay / k->nx;
-    double wx = k->xi * k->iL1 - k->phi * y * k->iL3; /* x slip rate of this strip, per metre */
+    const double a = k->a, b = k->b, gScale = k->gScale;
+    const int nx = k->nx, elliptic = k->elliptic;
+    double ay = a * sqrt(fmax(0.0, 1.0 - (y / b) * (y / b)));
+    double dx = 2.0 * ay / nx;
+    double wx = k->xi * k->iL1 - k->phi * y * k->iL3;  /* x slip rate of this strip, per metre */
+    double we = k->eta * k->iL2, wp = k->phi * k->iL3; /* y slip rate: we + wp x_m */
+    double ia2 = 1.0 / (a * a);
     double px = 0.0, py = 0.0, fx = 0.0, fy = 0.0, mz = 0.0;
     int nslip = 0;
-    double xprev = ay;
-    for (int i = 0; i < k->nx; i++) {
-        double x = ay - (i + 0.5) * dx;
-        double h = xprev - x;
-        double xm = 0.5 * (xprev + x);
-        xprev = x;
+    double h = 0.5 * dx, x = ay - 0.5 * dx, xm = ay - 0.25 * dx; /* the first half step */
+    for (int i = 0; i < nx; i++) {
         px -= h * wx;
-        py -= h * (k->eta * k->iL2 + k->phi * xm * k->iL3);
-        double g = k->gScale * boundShape(k, ay, x);
+        py -= h * (we + wp * xm);
+        double sh = (ay - x) * (ay + x) * ia2; /* 1 - x^2/a^2 - y^2/b^2 (boundShape) */
+        if (sh < 0.0) sh = 0.0;
+        double g = gScale * (elliptic ? sqrt(sh) : sh);
         double p2 = px * px + py * py;
         int slip = p2 > g * g;
         if (slip) { /* slide: traction on the bound, along its own direction */
@@ -70,11 +78,142 @@ static void fsStrip(const fsCtx *k, double y, unsigned char *map, double out[4])
         fx += px;
         fy += py;
         mz += x * py - y * px;
+        h = dx; /* the next full step, from x to the next centre */
+        xm = x - 0.5 * dx;
+        x = ay - (i + 1.5) * dx;
     }
     out[0] = fx * dx;
     out[1] = fy * dx;
     out[2] = mz * dx;
     out[3] = nslip * dx;
+}
+
+/* The strips at y and -y together, each exactly as fsStrip computes it (the same operations
+ * in the same order, so the same bits): they share ay, the cell centres and the bound, and
+ * their two recursions, each a chain of dependent operations (the slip's sqrt and division
+ * above all), run interleaved, which a processor overlaps.  outA, mapA: y; outB, mapB: -y. */
+static void fsStripPair(const fsCtx *k, double y, unsigned char *mapA, unsigned char *mapB,
+                        double outA[4], double outB[4]) {
+    const double a = k->a, b = k->b, gScale = k->gScale;
+    const int nx = k->nx, elliptic = k->elliptic;
+    const double yA = y, yB = -y;
+    double ay = a * sqrt(fmax(0.0, 1.0 - (y / b) * (y / b)));
+    double dx = 2.0 * ay / nx;
+    double wxA = k->xi * k->iL1 - k->phi * yA * k->iL3;
+    double wxB = k->xi * k->iL1 - k->phi * yB * k->iL3;
+    double we = k->eta * k->iL2, wp = k->phi * k->iL3;
+    double ia2 = 1.0 / (a * a);
+    double pxA = 0.0, pyA = 0.0, fxA = 0.0, fyA = 0.0, mzA = 0.0;
+    double pxB = 0.0, pyB = 0.0, fxB = 0.0, fyB = 0.0, mzB = 0.0;
+    int nA = 0, nB = 0;
+    double h = 0.5 * dx, x = ay - 0.5 * dx, xm = ay - 0.25 * dx;
+    for (int i = 0; i < nx; i++) {
+        double wy = h * (we + wp * xm);
+        pxA -= h * wxA;
+        pyA -= wy;
+        pxB -= h * wxB;
+        pyB -= wy;
+        double sh = (ay - x) * (ay + x) * ia2;
+        if (sh < 0.0) sh = 0.0;
+        double g = gScale * (elliptic ? sqrt(sh) : sh), g2 = g * g;
+        double p2A = pxA * pxA + pyA * pyA, p2B = pxB * pxB + pyB * pyB;
+        int slipA = p2A > g2, slipB = p2B > g2;
+        if (slipA) {
+            double f = g / sqrt(p2A);
+            pxA *= f;
+            pyA *= f;
+            nA++;
+        }
+        if (slipB) {
+            double f = g / sqrt(p2B);
+            pxB *= f;
+            pyB *= f;
+            nB++;
+        }
+        if (mapA) mapA[i] = (unsigned char)slipA;
+        if (mapB) mapB[i] = (unsigned char)slipB;
+        fxA += pxA;
+        fyA += pyA;
+        mzA += x * pyA - yA * pxA;
+        fxB += pxB;
+        fyB += pyB;
+        mzB += x * pyB - yB * pxB;
+        h = dx;
+        xm = x - 0.5 * dx;
+        x = ay - (i + 1.5) * dx;
+    }
+    outA[0] = fxA * dx;
+    outA[1] = fyA * dx;
+    outA[2] = mzA * dx;
+    outA[3] = nA * dx;
+    outB[0] = fxB * dx;
+    outB[1] = fyB * dx;
+    outB[2] = mzB * dx;
+    outB[3] = nB * dx;
+}
+
+/* Two mirror pairs together (y0, -y0, y1, -y1), each strip exactly as fsStrip computes it:
+ * four independent recursions interleaved (fsStripPair's reason, twice over).  out[q] and
+ * map[q] (may be NULL) for the strips y0, -y0, y1, -y1 in that order. */
+static void fsStripQuad(const fsCtx *k, double y0, double y1, unsigned char *map[4],
+                        double out[4][4]) {
+    const double a = k->a, b = k->b, gScale = k->gScale;
+    const int nx = k->nx, elliptic = k->elliptic;
+    const double ys[4] = {y0, -y0, y1, -y1};
+    double ay[2], dx[2], h[2], x[2], xm[2];
+    for (int q = 0; q < 2; q++) {
+        double y = q ? y1 : y0;
+        ay[q] = a * sqrt(fmax(0.0, 1.0 - (y / b) * (y / b)));
+        dx[q] = 2.0 * ay[q] / nx;
+        h[q] = 0.5 * dx[q];
+        x[q] = ay[q] - 0.5 * dx[q];
+        xm[q] = ay[q] - 0.25 * dx[q];
+    }
+    double wx[4], px[4] = {0, 0, 0, 0}, py[4] = {0, 0, 0, 0}, fx[4] = {0, 0, 0, 0},
+                  fy[4] = {0, 0, 0, 0}, mz[4] = {0, 0, 0, 0};
+    int ns[4] = {0, 0, 0, 0};
+    for (int q = 0; q < 4; q++)
+        wx[q] = k->xi * k->iL1 - k->phi * ys[q] * k->iL3;
+    double we = k->eta * k->iL2, wp = k->phi * k->iL3;
+    double ia2 = 1.0 / (a * a);
+    for (int i = 0; i < nx; i++) {
+        double g[2];
+        for (int q = 0; q < 2; q++) {
+            double sh = (ay[q] - x[q]) * (ay[q] + x[q]) * ia2;
+            if (sh < 0.0) sh = 0.0;
+            g[q] = gScale * (elliptic ? sqrt(sh) : sh);
+        }
+        for (int q = 0; q < 4; q++) {
+            int pq = q / 2;
+            double wy = h[pq] * (we + wp * xm[pq]);
+            px[q] -= h[pq] * wx[q];
+            py[q] -= wy;
+            double p2 = px[q] * px[q] + py[q] * py[q];
+            int slip = p2 > g[pq] * g[pq];
+            if (slip) {
+                double f = g[pq] / sqrt(p2);
+                px[q] *= f;
+                py[q] *= f;
+                ns[q]++;
+            }
+            if (map[q]) map[q][i] = (unsigned char)slip;
+            fx[q] += px[q];
+            fy[q] += py[q];
+            mz[q] += x[pq] * py[q] - ys[q] * px[q];
+        }
+        for (int q = 0; q < 2; q++) {
+            h[q] = dx[q];
+            xm[q] = x[q] - 0.5 * dx[q];
+            x[q] = ay[q] - (i + 1.5) * dx[q];
+        }
+    }
+    for (int q = 0; q < 4; q++) {
+        double d = dx[q / 2];
+        out[q][0] = fx[q] * d;
+        out[q][1] = fy[q] * d;
+        out[q][2] = mz[q] * d;
+        out[q][3] = ns[q] * d;
+    }
 }
 
 wrStatus wr_fastsim_check_map(const char *fn, const wrCreepDef *d, size_t slipMapSize, char *err,
@@ -139,11 +278,28 @@ wrStatus wr_creep_fastsim_kernel(const wrCreepDef *d, const wrCreepage *c, const
 
     /* strips in mirror pairs: exact y-mirror symmetry of the sums */
     double F[4] = {0.0, 0.0, 0.0, 0.0};
-    for (int j = 0; j < ny / 2; j++) {
+    int j = 0;
+    for (; j + 1 < ny / 2; j += 2) { /* two pairs at a time, added in the order j, j + 1 */
+        double sQ[4][4];
+        unsigned char *mq[4] = {NULL, NULL, NULL, NULL};
+        if (slipMap) {
+            mq[0] = slipMap + (size_t)j * nx;
+            mq[1] = slipMap + (size_t)(ny - 1 - j) * nx;
+            mq[2] = slipMap + (size_t)(j + 1) * nx;
+            mq[3] = slipMap + (size_t)(ny - 2 - j) * nx;
+        }
+        fsStripQuad(&k, (j + 0.5 - 0.5 * ny) * dy, (j + 1.5 - 0.5 * ny) * dy, mq, sQ);
+        for (int q = 0; q < 4; q++)
+            F[q] += sQ[0][q] + sQ[1][q];
+        for (int q = 0; q < 4; q++)
+            F[q] += sQ[2][q] + sQ[3][q];
+    }
+    for (; j < ny / 2; j++) {
         int jm = ny - 1 - j;
         double sA[4], sB[4];
-        fsStrip(&k, (j + 0.5 - 0.5 * ny) * dy, slipMap ? slipMap + (size_t)j * nx : NULL, sA);
-        fsStrip(&k, (jm + 0.5 - 0.5 * ny) * dy, slipMap ? slipMap + (size_t)jm * nx : NULL, sB);
+        /* y_jm = -y_j exactly (half-integers times dy) */
+        fsStripPair(&k, (j + 0.5 - 0.5 * ny) * dy, slipMap ? slipMap + (size_t)j * nx : NULL,
+                    slipMap ? slipMap + (size_t)jm * nx : NULL, sA, sB);
         for (int q = 0; q < 4; q++)
             F[q] += sA[q] + sB[q];
     }

@@ -29,7 +29,7 @@
 #include "wr_hertz.h"
 
 /* The sweep's hash on x86-64 with glibc (see above); printed by every run. */
-#define GOLDEN_HASH 0x62c4daebb54c5c22ull
+#define GOLDEN_HASH 0xc5f2819103d5caeeull
 
 typedef struct {
     uint64_t h;
