@@ -128,6 +128,15 @@ typedef struct {
     double s, R, Rf1, hf1f1;
 } gridPoint;
 
+/* A point of the check list with the terms of its skip bound, each rounded as coarsePass's
+ * full loop rounds it (so the same bound to the bit): its grid index, g0, S, ab, |s|,
+ * R |z'| and R z'^2/2; bounded = 0 where that loop evaluates the point unconditionally. */
+typedef struct checkPt {
+    size_t i;
+    double g0, S, ab, sAbs, rf1, rff;
+    int bounded;
+} checkPt;
+
 struct wrFastContact {
     wrGeometryDef def;
     wrWheelRail *wr; /* the full search: fallback and reference */
@@ -149,7 +158,7 @@ struct wrFastContact {
     double yLo, yHi, invh;
     size_t nt, nb;
     double *ky, *rc;
-    double *kyNext; /* kyNext[j] = ky[j + 1], and +inf for the last interval (the walk's end) */
+    struct railIv *iv; /* interval j's knot, 1/h, next knot and Hermite coefficients, together */
     size_t *bucket;
     double railErr;
     /* warm start of the coarse pass (step 3b of the header comment) */
@@ -162,6 +171,7 @@ struct wrFastContact {
     size_t refMin;              /* coarse index of the smallest gap at the reference pose */
     double thrMax;              /* the largest skip threshold while the reference holds */
     size_t *checkList, nCheck;  /* coarse indices that may be evaluated while it holds */
+    struct checkPt *checkPts;   /* the same with their bound's terms (coarsePass) */
     size_t *hugeList, nHuge;    /* grid indices of coarse points whose gap is HUGE_VAL while
                                    it holds (non-candidates, far off the rail) */
     unsigned char *coarseKind;  /* per coarse point: 0 skipped, 1 HUGE_VAL, 2 checked (above) */
@@ -194,12 +204,13 @@ void wrFastContactDestroy(wrFastContact *fc) {
     free(fc->rangeB);
     free(fc->rc);
     free(fc->ky);
-    free(fc->kyNext);
+    free(fc->iv);
     free(fc->bucket);
     free(fc->refG);
     free(fc->refY);
     free(fc->refS);
     free(fc->checkList);
+    free(fc->checkPts);
     free(fc->hugeList);
     free(fc->coarseKind);
     free(fc->cellList);
@@ -217,30 +228,34 @@ void wrFastContactDestroy(wrFastContact *fc) {
 /* The rail table's height at Y (yLo <= Y <= yHi): the knot interval from the bucket of Y,
  * then at most a few steps forward (where the steep rail packs its knots closer than a
  * bucket), and its Hermite cubic. */
+/* One knot interval of the rail table in one cache line: its knot y0, 1/h, the next knot
+ * (+inf for the last interval: the walk's end) and the Hermite coefficients in t. */
+typedef struct railIv {
+    double y0, ih, yNext, c[4], pad;
+} railIv;
+
 typedef struct {
     double yLo, yHi, invh;
     size_t nb;
     const size_t *bucket;
-    const double *ky, *kyNext, *rc, *ih;
+    const railIv *iv;
 } railTab;
 
 /* The table's fields as values: a loop that stores gaps keeps them in registers (a store
  * through a double pointer could otherwise alias them and force a reload per point). */
 static inline railTab railTabOf(const wrFastContact *fc) {
-    railTab t = {fc->yLo,    fc->yHi, fc->invh,           fc->nb, fc->bucket, fc->ky,
-                 fc->kyNext, fc->rc,  fc->rc + 4 * fc->nt};
+    railTab t = {fc->yLo, fc->yHi, fc->invh, fc->nb, fc->bucket, fc->iv};
     return t;
 }
 
 static inline double railZAt(railTab r, double Y) {
     size_t b = (size_t)((Y - r.yLo) * r.invh);
     if (b >= r.nb) b = r.nb - 1;
-    size_t j = r.bucket[b];
-    while (Y >= r.kyNext[j]) /* the last interval's +inf ends the walk */
-        j++;
-    const double *c = r.rc + 4 * j;
-    double t = (Y - r.ky[j]) * r.ih[j]; /* the interval's 1/h */
-    return c[0] + t * (c[1] + t * (c[2] + t * c[3]));
+    const railIv *v = r.iv + r.bucket[b];
+    while (Y >= v->yNext) /* the last interval's +inf ends the walk */
+        v++;
+    double t = (Y - v->y0) * v->ih;
+    return v->c[0] + t * (v->c[1] + t * (v->c[2] + t * v->c[3]));
 }
 
 static inline double railZ(const wrFastContact *fc, double Y) { return railZAt(railTabOf(fc), Y); }
@@ -271,13 +286,6 @@ static wrStatus buildRailTable(wrFastContact *fc, const wrGeometryDef *def, cons
         fc->ky[k] = sec.y[sec.lo + k] + Yo;
     wr_rail_section_free(&sec);
     fc->nt = nk - 1;
-    fc->kyNext = malloc((nk - 1) * sizeof *fc->kyNext);
-    if (!fc->kyNext) {
-        wr_set_error(err, errSize, "%s: out of memory", fn);
-        return WR_ENOMEM;
-    }
-    for (size_t j = 0; j + 1 < nk; j++)
-        fc->kyNext[j] = j + 2 < nk ? fc->ky[j + 1] : INFINITY;
     fc->yLo = fc->ky[0];
     fc->yHi = fc->ky[nk - 1];
     wrRailHeight a = wrWheelRailRailHeight(fc->wr, fc->ky[0]);
@@ -292,6 +300,20 @@ static wrStatus buildRailTable(wrFastContact *fc, const wrGeometryDef *def, cons
         c[3] = 2.0 * (a.railZ - b.railZ) + d0 + d1;
         fc->rc[4 * fc->nt + j] = 1.0 / h; /* after all the coefficients */
         a = b;
+    }
+    fc->iv = malloc(fc->nt * sizeof *fc->iv);
+    if (!fc->iv) {
+        wr_set_error(err, errSize, "%s: out of memory", fn);
+        return WR_ENOMEM;
+    }
+    for (size_t j = 0; j < fc->nt; j++) {
+        railIv *v = fc->iv + j;
+        v->y0 = fc->ky[j];
+        v->ih = fc->rc[4 * fc->nt + j];
+        v->yNext = j + 1 < fc->nt ? fc->ky[j + 1] : INFINITY;
+        for (int q = 0; q < 4; q++)
+            v->c[q] = fc->rc[4 * j + q];
+        v->pad = 0.0;
     }
     fc->nb = (size_t)ceil((fc->yHi - fc->yLo) / step) + 1;
     fc->invh = 1.0 / step;
@@ -431,12 +453,13 @@ wrStatus wrFastContactCreate(const wrFastContactDef *fastDef, const wrGeometryDe
     fc->refY = malloc(fc->nco * sizeof *fc->refY);
     fc->refS = malloc(fc->nco * sizeof *fc->refS);
     fc->checkList = malloc(fc->nco * sizeof *fc->checkList);
+    fc->checkPts = malloc(fc->nco * sizeof *fc->checkPts);
     fc->hugeList = malloc(fc->nco * sizeof *fc->hugeList);
     fc->coarseKind = malloc(fc->nco);
     fc->cellList = malloc(fc->nco * sizeof *fc->cellList);
     fc->ab = malloc(ng * sizeof *fc->ab);
-    if (!fc->refG || !fc->refY || !fc->refS || !fc->checkList || !fc->hugeList || !fc->coarseKind ||
-        !fc->cellList || !fc->ab) {
+    if (!fc->refG || !fc->refY || !fc->refS || !fc->checkList || !fc->checkPts || !fc->hugeList ||
+        !fc->coarseKind || !fc->cellList || !fc->ab) {
         wrFastContactDestroy(fc);
         wr_set_error(err, errSize, "%s: out of memory", fn);
         return WR_ENOMEM;
@@ -756,6 +779,16 @@ static double coarsePass(wrFastContact *fc, const fastPose *c) {
                     fc->coarseKind[ci] = 1;
                 } else if (!(g0 < HUGE_VAL && S < HUGE_VAL &&
                              g0 - WARM_MAX_MOVE * (1.0 + S) - 1e-9 >= fc->thrMax)) {
+                    checkPt *e = fc->checkPts + fc->nCheck;
+                    double R = fc->def.wheelRadius + fc->wz[i], f1 = fabs(fc->wdz[i]);
+                    e->i = i;
+                    e->g0 = g0;
+                    e->S = S;
+                    e->ab = fc->ab[i];
+                    e->sAbs = fabs(fc->ws[i]);
+                    e->rf1 = R * f1;
+                    e->rff = 0.5 * R * f1 * f1;
+                    e->bounded = g0 < HUGE_VAL && S < HUGE_VAL; /* a candidate here */
                     fc->checkList[fc->nCheck++] = ci;
                     fc->coarseKind[ci] = 2;
                 }
@@ -792,20 +825,39 @@ static double coarsePass(wrFastContact *fc, const fastPose *c) {
             fc->gg[i] = HUGE_VAL;
             fc->stamp[i] = fc->gen;
         }
-    size_t nci = listed ? fc->nCheck : fc->nco;
     /* the fields as values (gridRun's reason) */
     const railTab r = railTabOf(fc);
     const fastPose cc = *c;
     const gridPoint *gp = fc->gp;
-    const double *refG = fc->refG, *refS = fc->refS, *ws = fc->ws, *wz = fc->wz, *wdz = fc->wdz,
-                 *ab = fc->ab;
-    const size_t *checkList = fc->checkList;
-    const unsigned char *cand = fc->cand;
-    const double r0 = fc->def.wheelRadius;
     double *gg = fc->gg;
     unsigned *stamp = fc->stamp, gen = fc->gen;
-    for (size_t q = 0; q < nci; q++) {
-        size_t ci = listed ? checkList[q] : q;
+    if (listed) {
+        const checkPt *e = fc->checkPts;
+        for (size_t q = 0, nq = fc->nCheck; q < nq; q++, e++) {
+            size_t i = e->i;
+            if (e->bounded) { /* the full loop's bound, term by term */
+                double dab = e->sAbs * dcpsi + e->rf1 * dpsi2 + e->rff * dpsi2;
+                double mY = dy + e->ab * dphi + dab, mZ = dz + e->ab * dphi + dab;
+                if (e->g0 - mZ - e->S * mY - 1e-12 >= thr) continue; /* skipped */
+            }
+            double g; /* gridAt */
+            if (stamp[i] == gen && gg[i] != NOT_COMPUTED)
+                g = gg[i];
+            else {
+                g = gapOf(r, cc, gp + i);
+                gg[i] = g;
+                stamp[i] = gen;
+            }
+            if (g < gc) gc = g;
+        }
+        return gc;
+    }
+    size_t nci = fc->nco;
+    const double *refG = fc->refG, *refS = fc->refS, *ws = fc->ws, *wz = fc->wz, *wdz = fc->wdz,
+                 *ab = fc->ab;
+    const unsigned char *cand = fc->cand;
+    const double r0 = fc->def.wheelRadius;
+    for (size_t ci = 0; ci < nci; ci++) {
         size_t i = ci * k < n - 1 ? ci * k : n - 1;
         double g0 = refG[ci];
         if (g0 < HUGE_VAL && cand[i]) {
