@@ -39,7 +39,24 @@
  *     (per 0.5 mm block, from the cubics' exact derivative extrema).  A coarse point whose
  *     bound keeps it above T_c(upper bound) + coarseMargin is not evaluated: it cannot be
  *     the coarse minimum nor make a cell needed, so T_c and the fine cells are geometry.c's.
- *     The reference is refreshed when the pose has moved by WARM_MAX_MOVE (0.5 mm).
+ *     The reference is refreshed when the pose has moved by WARM_MAX_MOVE (0.5 mm).  At
+ *     the refresh the coarse points that no warm pass of that reference can need (their
+ *     bound clears the largest threshold the reference allows) are dropped from a check
+ *     list, the points whose gap is HUGE_VAL throughout (non-candidates, candidates off
+ *     the rail by more than 2 WARM_MAX_MOVE) go to a list stored without evaluation, and
+ *     the fine pass walks only the cells that can be needed; a warm pass whose threshold
+ *     exceeds that bound runs over every point, as before (coarsePass);
+ *   c. a coarse cell whose gap lies wholly below Tlo <= T (Tlo = contactBand, or T_c when
+ *     the coarse minimum overlaps; by its dip bound, as in a) is inside the zone whatever
+ *     the final T: its interior values only enter the centroid's sums, the fine-grid
+ *     trapezoid sums of f = T - g and of s f.  It is evaluated at every SAMPLE_STRIDE-th
+ *     point (3 of its 7 interior points) and those sums are estimated: Simpson's rule I
+ *     on the samples, then the Richardson step to the fine trapezoid T_h = I + (T_2h - I)/4,
+ *     and M_h = Trap_h(s f) + h^2 (f_a - f_b)/6 (an identity of the linear pieces): exact
+ *     for a quadratic gap.  The grid minimum inside such a cell is found by a descent from
+ *     its smallest sample (descend, which evaluates the points it steps on; a no-op where no
+ *     cell is sampled).  This is the only step whose result is not the full search's to
+ *     rounding: the centroids move by up to 1.5e-7 m (a stride of 4 gave 1.1e-6 m).
  *   Grid values are never taken from an earlier pose, so the result depends on the pose
  *   alone.  No pass touches the whole grid (1300 points on S1002).
  *  4. Each zone's minimum: geometry.c refines it by 48 golden-section steps of the exact
@@ -51,7 +68,7 @@
  *     O(g'' (h^2 g'''/g'')^2): far below 1 nm on the tread and the flange (measured below).
  *  5. The contact points are made from the exact profiles as geometry.c's makePoint does
  *     (wheel at the centroid and at the minimum, rail curvature there), with the same
- *     formulas, so the only differences to the full search are those of 2 and 4.
+ *     formulas, so the only differences to the full search are those of 2, 3c and 4.
  *
  * Fallback: the full search answers (and is counted) when step 3 finds more than
  * WR_MAX_CONTACTS zones (its dropping rule is not repeated here), when a zone's minimum
@@ -64,23 +81,24 @@
  * S1002/60E1 1:40 and MBench_S1002/MBench_UIC60 turned back by its detected cant, 7245
  * poses per wheel): the same zones everywhere (717 flange contacts found by both), normal
  * force within 4.6e-5 of the wheel's total (S1002) and 1.4e-5 (MBench), minimum gap within
- * 4.3e-11 m, contact positions (wheelS, railY) within 1e-16 m, contact angle within 1.5e-12
- * rad, rolling radius within 2e-14 m.  The force difference is the parabolic refinement's
- * (its minimum gap against 48 golden steps).
+ * 4.3e-11 m, contact positions (wheelS, railY) within 1.5e-7 m (S1002) and 3.7e-8 m (MBench),
+ * contact angle within 3.0e-6 rad, rolling radius within 2.4e-8 m, penetration within
+ * 2.5e-10 m.  The force difference is the parabolic refinement's (its minimum gap against
+ * 48 golden steps); the position, angle and radius differences are the sampled cells'
+ * centroid sums (3c).
  * Cost: bench_contact prints both, timed in one run; test_fast_contact prints both on a
- * time-loop trajectory.  Machine instructions per evaluation (valgrind, S1002/60E1, the
- * wheelset hunting +-3 mm, 1 mrad roll, 2 mrad yaw at 1 Hz in 0.1 ms sub-steps around a 3 mm
- * shift): pressed 10 um below touching 37 k (fast) vs 297 k (full), 8.0 x; 100 um (~100 kN)
- * 54 k vs 329 k, 6.1 x; on the flange (7.5 mm, 50 um) 22 k vs 142 k, 6.6 x.  Timed on that
- * trajectory (test_fast_contact, 2-core machine shared with other jobs): 5.7 .. 8.9 x on
- * S1002/60E1 (about 5 us against 28 .. 60 us), 8.3 .. 13 x on the MBench pair (whose spline
- * wheel makes the full search dearer); the ratio grows with the machine's load.  Below the
- * 10 x target on the analytic pair: what remains is spread over the ~100 .. 200 grid
- * points inside a loaded tread zone, which the centroid integrates at the full grid's
- * resolution, the coarse points near the contact, and the bookkeeping (bounds, bisection,
- * zone scan), some 50 instructions per grid point; a further factor needs the zone's
- * interior integrated on a coarser sub-grid (then the centroids are no longer the full
- * search's to rounding).
+ * time-loop trajectory.  Machine instructions per evaluation (valgrind, S1002/60E1 left
+ * wheel): the wheelset hunting +-3 mm, 1 mrad roll, 2 mrad yaw at 1 Hz in 0.1 ms sub-steps
+ * around the centre, pressed 100 um below touching (~100 kN; the first 2000 steps): 38 k
+ * (fast) vs 342 k (full), 9.0 x (before 3b's lists, 3c and the loops' register-held fields:
+ * 62.6 k, 5.5 x); the wheelset centred with 1 um of that motion, 70 um: 32 k vs 309 k,
+ * 9.6 x.  Timed on the hunting trajectory (test_fast_contact, 2-core machine shared with
+ * other jobs): 7.8 .. 8.2 x on S1002/60E1 with the full search at 25 .. 27 us (quiet
+ * machine), 10 .. 12 x with it at 40 .. 48 us (loaded: the ratio grows with the load);
+ * 11 .. 18 x on the MBench pair (whose spline wheel makes the full search dearer).  What
+ * remains is about 50 instructions per evaluated grid point (the gap: wheel point and rail
+ * cubic) over the ~100 .. 250 points near a contact, and the bookkeeping of the cells and
+ * scans.
 
  * Determinism: an evaluation reads only the pose and the tables (the stamp only selects
  * which workspace values are current), so repeated calls are bit-identical. */

@@ -9,8 +9,10 @@
  * tables made at creation: the wheel profile at every grid point, and the inclined rail's
  * interpolation as one cubic per knot interval reached in O(1).  It evaluates fewer grid
  * points (a bisecting fine pass, and a coarse pass warm-started from a reference pose that
- * skips the points a bound proves far above the contact band), and refines each zone's
- * minimum by a few parabolic steps instead of 48 golden-section ones.  The contact points
+ * skips the points a bound proves far above the contact band), samples the coarse cells that
+ * lie wholly inside a contact zone at every 2nd point and estimates their share of the
+ * zone's centroid (Simpson and Richardson), and refines each zone's minimum by a few
+ * parabolic steps instead of 48 golden-section ones.  The contact points
  * are then made from the exact profiles, as the full search makes them.  The warm start
  * only decides which points need not be evaluated, never a value: the result depends on
  * the pose alone, so repeats are bit-identical whatever was evaluated in between.

@@ -16,15 +16,16 @@
  *     S1002/60E1, 1.4e-5 on MBench, from the parabolic refinement of the minimum gap);
  *   - the worst differences of contact position (wheelS, railY), contact angle, rolling
  *     radius and penetration are printed; the position is checked within 1 um (a
- *     hundredth of the 0.1 mm search step; measured 1e-16 m: the fast path's centroids are
- *     the full search's to rounding, its zone minimum within 5e-11 m);
+ *     hundredth of the 0.1 mm search step; measured 1.5e-7 m on S1002/60E1, 3.7e-8 m on
+ *     MBench: the centroid sums of the cells the fast path samples, fast.c 3c; its zone
+ *     minimum within 5e-11 m);
  *   - no warning and no fallback.
  * Also: repeats are bit-identical (a pose evaluated again after others), the fallback
  * answers and is counted where no wheel point lies above the rail, a bad definition is
  * rejected with its message, and the cost of both on one time-loop trajectory (medians of
  * alternated batches) is printed with the ratio, never checked (a test does not pass or
- * fail on time; that the fast path is taken is the fallback count's check; measured 5.7 on
- * S1002/60E1 and 8.3 .. 8.7 on MBench at light load, fast.c; the target is 10). */
+ * fail on time; that the fast path is taken is the fallback count's check; the target is
+ * 10; measured figures in fast.c). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
