@@ -107,6 +107,7 @@
 
 #include <limits.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -177,7 +178,7 @@ struct wrFastContact {
     size_t nt, nb;
     double *ky, *rc;
     struct railIv *iv; /* interval j's knot, 1/h, next knot and Hermite coefficients, together */
-    size_t *bucket;
+    uint32_t *bucket;  /* 4 bytes, not 8: with 8 wheels the tables compete for the caches */
     double railErr;
     /* warm start of the coarse pass (step 3b of the header comment) */
     size_t nco;               /* coarse points: grid index min(ci coarseFactor, ng - 1) */
@@ -255,7 +256,7 @@ typedef struct railIv {
 typedef struct {
     double yLo, yHi, invh;
     size_t nb;
-    const size_t *bucket;
+    const uint32_t *bucket;
     const railIv *iv;
 } railTab;
 
@@ -344,7 +345,7 @@ static wrStatus buildRailTable(wrFastContact *fc, const wrGeometryDef *def, cons
         double y = fc->yLo + (double)b * step;
         while (j + 1 < fc->nt && fc->ky[j + 1] <= y)
             j++;
-        fc->bucket[b] = j;
+        fc->bucket[b] = (uint32_t)j;
     }
     /* the largest |slope| of every block of SLOPE_BLOCK: on each interval the derivative of
        the cubic is a quadratic in t, extreme at the ends or its vertex */
