@@ -584,7 +584,7 @@ static double gridPeek(const wrFastContact *fc, const fastPose *c, size_t i) {
 /* Exact gap at an off-grid s (wheel profile evaluated, rail from the table). */
 static double exactGap(const wrFastContact *fc, const fastPose *c, double s) {
     double wz, wdz;
-    wr_profile_eval_z(fc->wheel, s, &wz, &wdz);
+    wr_profile_eval_z(fc->wheel, s, &wz, &wdz, NULL);
     if (fabs(wdz) > fc->def.maxWheelSlope) return HUGE_VAL;
     double Y, Z;
     wheelPoint(c, s, wz, wdz, 0.0, &Y, &Z, NULL, NULL);
@@ -1019,7 +1019,7 @@ static void makePoint(const wrFastContact *fc, const fastPose *c, double yaw, do
     p->wheelProfileCurvature = wp.curvature;
     wrProfileEval(fc->rail, railCoordinate(fc, Y, Z), &rp);
     p->railProfileCurvature = rp.curvature;
-    wrProfileEval(fc->wheel, s, &wp);
+    wr_profile_eval_z(fc->wheel, s, &wp.z, &wp.dz, &wp.d2z); /* no curvature needed here */
     wheelPoint(c, s, wp.z, wp.dz, wp.d2z, &Y, &Z, &dY, &dZ);
     double m = dZ / dY, q = sqrt(1.0 + m * m);
     p->side = (wrSide)(int)c->sigma;

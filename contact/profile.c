@@ -514,14 +514,16 @@ void wrProfileEval(const wrProfile *p, double y, wrProfilePoint *out) {
     out->inside = inside;
 }
 
-void wr_profile_eval_z(const wrProfile *p, double y, double *z, double *dz) {
-    double d2z;
+void wr_profile_eval_z(const wrProfile *p, double y, double *z, double *dz, double *d2z) {
+    double dd;
     if (y < p->yMin || y > p->yMax || !(y == y)) { /* wrProfileEval's extension */
         double ye = y < p->yMin ? p->yMin : p->yMax;
-        evalInside(p, ye, z, dz, &d2z);
+        evalInside(p, ye, z, dz, &dd);
         if (y == y) *z += *dz * (y - ye);
+        dd = 0.0;
     } else
-        evalInside(p, y, z, dz, &d2z);
+        evalInside(p, y, z, dz, &dd);
+    if (d2z) *d2z = dd;
 }
 
 unsigned wrProfileGetWarnings(const wrProfile *p) { return p->warnings; }

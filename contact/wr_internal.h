@@ -100,9 +100,9 @@ wrStatus wr_fastsim_check_map(const char *fn, const wrCreepDef *def, size_t slip
 #define WR_PROFILE_DEF_MAGIC 0x5052464c /* "PRFL", the cookie of wrProfileSplineDef */
 void wr_profile_set_name(wrProfile *p, const char *name);
 void wr_profile_add_warning(wrProfile *p, wrWarning w); /* sets its bit of wrProfileGetWarnings */
-/* z and dz of wrProfileEval at y, bit-identical, without its curvature (the fast contact's
- * refinement needs no curvature: it saves the pow of 1/(1 + z'^2)^1.5). */
-void wr_profile_eval_z(const wrProfile *p, double y, double *z, double *dz);
+/* z, dz and d2z (may be NULL) of wrProfileEval at y, bit-identical, without its curvature
+ * (where the fast contact needs no curvature: it saves the pow of 1/(1 + z'^2)^1.5). */
+void wr_profile_eval_z(const wrProfile *p, double y, double *z, double *dz, double *d2z);
 int wr_profile_spline_def_check(const wrProfileSplineDef *d, const char *typeName, char *err,
                                 size_t errSize);
 wrStatus wr_profile_from_points(const char *who, const wrProfileSplineDef *def, wrProfileKind kind,
