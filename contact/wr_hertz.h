@@ -81,9 +81,11 @@ typedef struct wrHertzShape {
 #define WR_HERTZ_ESTAR_MAX 1e13
 
 /* Solves the ellipse for curvatures A, B > 0 (1/m) with 1e-8 <= B/A <= 1e8 and a contact
- * modulus Estar in [WR_HERTZ_ESTAR_MIN, WR_HERTZ_ESTAR_MAX] Pa (WR_EINVAL outside).
- * WR_ENAN when a result is not finite, WR_ENOCONV when the eccentricity equation has no
- * bracketed root. */
+ * modulus Estar in [WR_HERTZ_ESTAR_MIN, WR_HERTZ_ESTAR_MAX] Pa (WR_EINVAL outside), by
+ * cubic Hermite interpolation of a table of the exact solve over ln(B/A) (hertz.c; about
+ * 50 ns, within 1e-9 of wrHertzShapeComputeExact below).  WR_ENAN when a result is not
+ * finite; WR_ENOCONV (no bracketed root) only from the exact solve, which answers if the
+ * table could not be made. */
 wrStatus wrHertzShapeCompute(double A, double B, double Estar, wrHertzShape *shape, char *err,
                              size_t errSize);
 
