@@ -3,6 +3,7 @@
  * force-approach law, Hunt-Crossley damping, the wheel-rail order of magnitude, and the
  * shape table of wrHertzShapeCompute against the exact solve over the whole range. */
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
@@ -271,6 +272,57 @@ static void test_table_against_exact_solve(void) {
              strstr(err, "wrHertzShapeCompute: B/A"));
 }
 
+/* The shape table is made at the first call, under pthread_once: four threads making that
+ * first call at once (this test runs first in the program) all get the shapes of the exact
+ * solve within the table's 1e-9, and the same bits as one another. */
+typedef struct {
+    double C[64], a1[64];
+    int bad;
+} threadOut;
+
+static void *shapesOfThread(void *arg) {
+    threadOut *o = arg;
+    char err[WR_ERR_MAX];
+    for (int i = 0; i < 64; i++) {
+        wrHertzShape s;
+        o->bad += wrHertzShapeCompute(1.0, 0.3 + 0.7 * i, 1.139e11, &s, err, sizeof err) != WR_OK;
+        o->C[i] = s.C;
+        o->a1[i] = s.a1;
+    }
+    return NULL;
+}
+
+static void test_first_use_from_threads(void) {
+    enum { NT = 4 };
+    pthread_t th[NT];
+    static threadOut out[NT];
+    int started = 0;
+    for (int t = 0; t < NT; t++)
+        started += pthread_create(&th[t], NULL, shapesOfThread, &out[t]) == 0;
+    RT_CHECK(started == NT);
+    for (int t = 0; t < started; t++)
+        pthread_join(th[t], NULL);
+    double worst = 0.0;
+    int same = 1;
+    char err[WR_ERR_MAX];
+    for (int i = 0; i < 64; i++) {
+        wrHertzShape x;
+        RT_CHECK(wrHertzShapeComputeExact(1.0, 0.3 + 0.7 * i, 1.139e11, &x, err, sizeof err) ==
+                 WR_OK);
+        for (int t = 0; t < started; t++) {
+            worst = fmax(worst, fmax(relDiff(out[t].C[i], x.C), relDiff(out[t].a1[i], x.a1)));
+            same = same && out[t].C[i] == out[0].C[i] && out[t].a1[i] == out[0].a1[i];
+        }
+    }
+    printf("  %d threads at first use: worst relative difference to the exact solve %.2e, "
+           "bitwise the same in every thread: %s\n",
+           started, worst, same ? "yes" : "no");
+    for (int t = 0; t < started; t++)
+        RT_CHECK(out[t].bad == 0);
+    RT_CHECK(worst < 1e-9);
+    RT_CHECK(same);
+}
+
 /* Bad input: clear WR_EINVAL, no crash, message names the quantity. */
 static void test_hertz_bad_input(void) {
     char err[WR_ERR_MAX];
@@ -379,6 +431,7 @@ static void test_shape_at_contact(void) {
 
 int main(int argc, char **argv) {
     noDamping = wrDefaultHertzDampingDef();
+    RT_RUN(test_first_use_from_threads); /* first: it makes the table */
     RT_RUN(test_mn_spot_values);
     RT_RUN(test_circular_contact);
     RT_RUN(test_eccentricity_equation);
