@@ -93,9 +93,12 @@
  * (fast) vs 342 k (full), 9.0 x (before 3b's lists, 3c and the loops' register-held fields:
  * 62.6 k, 5.5 x); the wheelset centred with 1 um of that motion, 70 um: 32 k vs 309 k,
  * 9.6 x.  Timed on the hunting trajectory (test_fast_contact, 2-core machine shared with
- * other jobs): 7.8 .. 8.2 x on S1002/60E1 with the full search at 25 .. 27 us (quiet
- * machine), 10 .. 12 x with it at 40 .. 48 us (loaded: the ratio grows with the load);
- * 11 .. 18 x on the MBench pair (whose spline wheel makes the full search dearer).  What
+ * other jobs, so the full search took 26 .. 56 us; the ratio grows with the load): 7.8 ..
+ * 8.2 x on S1002/60E1 with the full search at 25 .. 27 us, 10.5 .. 13 x at 47 .. 51 us,
+ * where the code before 3b's lists and 3c gave 7.3 x in the same minute; 14 .. 15 x on the
+ * MBench pair (before: 9.7 x; its spline wheel makes the full search dearer).
+ * bench_contact, fixed poses timed in one run: tread 11.1 .. 11.9 x, flange 10.2 .. 12.3 x
+ * (before: 7.2 .. 8.2 x and 8.2 .. 8.5 x).  What
  * remains is about 50 instructions per evaluated grid point (the gap: wheel point and rail
  * cubic) over the ~100 .. 250 points near a contact, and the bookkeeping of the cells and
  * scans.
