@@ -49,14 +49,20 @@
  *   c. a coarse cell whose gap lies wholly below Tlo <= T (Tlo = contactBand, or T_c when
  *     the coarse minimum overlaps; by its dip bound, as in a) is inside the zone whatever
  *     the final T: its interior values only enter the centroid's sums, the fine-grid
- *     trapezoid sums of f = T - g and of s f.  It is evaluated at every SAMPLE_STRIDE-th
- *     point (3 of its 7 interior points) and those sums are estimated: Simpson's rule I
- *     on the samples, then the Richardson step to the fine trapezoid T_h = I + (T_2h - I)/4,
+ *     trapezoid sums of f = T - g and of s f.  It is evaluated at its midpoint, and where
+ *     the gap is not quadratic at that spacing (|4th difference| of the midpoints and ends
+ *     of it and its neighbours > STRIDE_D4 = 1e-8 m) also at every SAMPLE_STRIDE-th point
+ *     (3 of its 7 interior points); those sums are estimated: Simpson's rule I on the
+ *     samples of stride q, the Richardson step to the fine trapezoid T_h = I + (T_qh - I)/q^2,
  *     and M_h = Trap_h(s f) + h^2 (f_a - f_b)/6 (an identity of the linear pieces): exact
- *     for a quadratic gap.  The grid minimum inside such a cell is found by a descent from
+ *     for a quadratic gap.  Simpson's error on a cell is about (H/90) |4th difference|
+ *     (H = 0.4 mm at the midpoint alone): below 5e-14 m^2 at STRIDE_D4, a relative 5e-7 of a
+ *     light zone's area (~1e-7 m^2), a few nm of its centroid.  The grid minimum inside such a cell
+ is found by a descent from
  *     its smallest sample (descend, which evaluates the points it steps on; a no-op where no
  *     cell is sampled).  This is the only step whose result is not the full search's to
- *     rounding: the centroids move by up to 1.5e-7 m (a stride of 4 gave 1.1e-6 m).
+ *     rounding: the centroids move by up to 1.4e-7 m (the midpoint alone everywhere, without
+ *     the 4th-difference test, gave 1.1e-6 m).
  *   Grid values are never taken from an earlier pose, so the result depends on the pose
  *   alone.  No pass touches the whole grid (1300 points on S1002).
  *  4. Each zone's minimum: geometry.c refines it by 48 golden-section steps of the exact
@@ -81,18 +87,19 @@
  * S1002/60E1 1:40 and MBench_S1002/MBench_UIC60 turned back by its detected cant, 7245
  * poses per wheel): the same zones everywhere (717 flange contacts found by both), normal
  * force within 4.6e-5 of the wheel's total (S1002) and 1.4e-5 (MBench), minimum gap within
- * 4.3e-11 m, contact positions (wheelS, railY) within 1.5e-7 m (S1002) and 3.7e-8 m (MBench),
+ * 4.3e-11 m, contact positions (wheelS, railY) within 1.4e-7 m (S1002) and 4.8e-8 m (MBench),
  * contact angle within 3.0e-6 rad, rolling radius within 2.4e-8 m, penetration within
- * 2.5e-10 m.  The force difference is the parabolic refinement's (its minimum gap against
+ * 2.2e-10 m.  The force difference is the parabolic refinement's (its minimum gap against
  * 48 golden steps); the position, angle and radius differences are the sampled cells'
  * centroid sums (3c).
  * Cost: bench_contact prints both, timed in one run; test_fast_contact prints both on a
  * time-loop trajectory.  Machine instructions per evaluation (valgrind, S1002/60E1 left
  * wheel): the wheelset hunting +-3 mm, 1 mrad roll, 2 mrad yaw at 1 Hz in 0.1 ms sub-steps
- * around the centre, pressed 100 um below touching (~100 kN; the first 2000 steps): 38 k
- * (fast) vs 342 k (full), 9.0 x (before 3b's lists, 3c and the loops' register-held fields:
- * 62.6 k, 5.5 x); the wheelset centred with 1 um of that motion, 70 um: 32 k vs 309 k,
- * 9.6 x.  Timed on the hunting trajectory (test_fast_contact, 2-core machine shared with
+ * around the centre, pressed 100 um below touching (~100 kN; the first 2000 steps): 34 k
+ * (fast) vs 342 k (full), 10.0 x (before 3b's lists, 3c and the loops' register-held
+ * fields: 71.7 k, 4.8 x); the wheelset centred with 1 um of that motion, 70 um: 29 k vs
+ * 309 k, 10.6 x (before: 61.3 k, 5.0 x).  Timed on the hunting trajectory (test_fast_contact,
+ 2-core machine shared with
  * other jobs, so the full search took 26 .. 56 us; the ratio grows with the load): 7.8 ..
  * 8.2 x on S1002/60E1 with the full search at 25 .. 27 us, 10.5 .. 13 x at 47 .. 51 us,
  * where the code before 3b's lists and 3c gave 7.3 x in the same minute; 14 .. 15 x on the
@@ -117,6 +124,7 @@
 #define WR_FAST_CONTACT_DEF_MAGIC 0x46415354 /* "FAST" */
 #define NOT_COMPUTED 1e30
 #define SAMPLE_STRIDE 2   /* grid steps between the samples of a sampled cell (fast.c 3c) */
+#define STRIDE_D4 1e-8    /* m: 4th difference below which a sampled cell keeps stride 4 */
 #define PARABOLA_ITERS 6  /* steps of the parabolic refinement of a zone minimum (fast.c 4.) */
 #define PARABOLA_TOL 1e-8 /* m: bracket width at which it stops */
 #define SLOPE_BLOCK 5e-4  /* m: block of the rail's slope bound (warm start) */
@@ -204,6 +212,8 @@ struct wrFastContact {
     double *curvMax;            /* max |rail z''| per block */
     double *cellF1, *cellF2;    /* per coarse cell: max |z'|, |z''| of its candidate wheel points */
     double *cellQuad, *cellLin; /* per coarse cell: its dip bound (cellDip) at the reference */
+    unsigned char *stride;      /* per grid point starting a sampled cell: its sample stride */
+    size_t *sampList, nSamp;    /* this evaluation's sampled cells' starts */
     unsigned *sampled; /* per grid point: gen when it starts a cell this evaluation samples (3c);
                           the points of such a cell other than its samples are not held */
     size_t nBlocks;
@@ -244,6 +254,8 @@ void wrFastContactDestroy(wrFastContact *fc) {
     free(fc->cellQuad);
     free(fc->cellLin);
     free(fc->sampled);
+    free(fc->stride);
+    free(fc->sampList);
     free(fc);
 }
 
@@ -444,6 +456,13 @@ wrStatus wrFastContactCreate(const wrFastContactDef *fastDef, const wrGeometryDe
     fc->cellQuad = calloc(fc->ng / (size_t)def->coarseFactor + 2, sizeof *fc->cellQuad);
     fc->cellLin = calloc(fc->ng / (size_t)def->coarseFactor + 2, sizeof *fc->cellLin);
     fc->sampled = calloc(fc->ng, sizeof *fc->sampled);
+    fc->stride = calloc(fc->ng, 1);
+    fc->sampList = malloc((fc->ng / (size_t)def->coarseFactor + 2) * sizeof *fc->sampList);
+    if (!fc->stride || !fc->sampList) {
+        wrFastContactDestroy(fc);
+        wr_set_error(err, errSize, "%s: out of memory", fn);
+        return WR_ENOMEM;
+    }
     if (!fc->cellF1 || !fc->cellF2 || !fc->cellQuad || !fc->cellLin || !fc->sampled) {
         wrFastContactDestroy(fc);
         wr_set_error(err, errSize, "%s: out of memory", fn);
@@ -907,6 +926,7 @@ static double coarsePass(wrFastContact *fc, const fastPose *c) {
 static long fillGrid(wrFastContact *fc, const fastPose *c) {
     size_t k = (size_t)fc->def.coarseFactor, n = fc->ng;
     fc->nRanges = 0;
+    fc->nSamp = 0;
     if (k <= 1 || n < 2 * k) {
         for (size_t i = 0; i < n; i++)
             gridAt(fc, c, i);
@@ -950,12 +970,38 @@ static long fillGrid(wrFastContact *fc, const fastPose *c) {
             size_t from = a > 0 ? a - 1 : a, to = b + 1 < n ? b + 1 : b;
             if (b - a == k && k % (2 * SAMPLE_STRIDE) == 0 && ga < HUGE_VAL && gb < HUGE_VAL &&
                 (ga > gb ? ga : gb) + quad + lin < Tlo) {
-                /* wholly inside the zone: sampled every SAMPLE_STRIDE points only (3c) */
-                gridRun(fc, c, a + SAMPLE_STRIDE, b - 1, SAMPLE_STRIDE);
+                /* wholly inside the zone: sampled every 2 SAMPLE_STRIDE points first (3c) */
+                size_t st = k == 4 * SAMPLE_STRIDE ? 2 * SAMPLE_STRIDE : SAMPLE_STRIDE;
+                gridRun(fc, c, a + st, b - 1, st);
                 fc->sampled[a] = fc->gen;
+                fc->stride[a] = (unsigned char)st;
+                fc->sampList[fc->nSamp++] = a;
             } else
                 bisectCell(fc, c, a, b, quad, lin, Tc);
             addRange(fc, from, to);
+        }
+    }
+    /* a cell sampled at its midpoint alone (k = 4 SAMPLE_STRIDE) keeps that only where the
+       gap is quadratic at that spacing: |4th difference| <= STRIDE_D4 over f(a - d), f(a),
+       f(a + d), f(a + 2d), f(a + 3d), d = k/2 (the neighbours' midpoints, read or computed
+       without being held); else its SAMPLE_STRIDE points are evaluated too (3c) */
+    for (size_t q = 0; q < fc->nSamp; q++) {
+        size_t a = fc->sampList[q], d = 2 * SAMPLE_STRIDE;
+        if (fc->stride[a] != d) continue;
+        int ok = a >= d && a + k + d < n;
+        if (ok) {
+            double fm = fc->stamp[a - d] == fc->gen && fc->gg[a - d] != NOT_COMPUTED
+                            ? fc->gg[a - d]
+                            : gridGap(fc, c, a - d);
+            double fp = fc->stamp[a + k + d] == fc->gen && fc->gg[a + k + d] != NOT_COMPUTED
+                            ? fc->gg[a + k + d]
+                            : gridGap(fc, c, a + k + d);
+            double d4 = fm - 4.0 * fc->gg[a] + 6.0 * fc->gg[a + d] - 4.0 * fc->gg[a + k] + fp;
+            ok = fm < HUGE_VAL && fp < HUGE_VAL && fabs(d4) <= STRIDE_D4;
+        }
+        if (!ok) {
+            gridRun(fc, c, a + SAMPLE_STRIDE, a + k - 1, 2 * SAMPLE_STRIDE);
+            fc->stride[a] = SAMPLE_STRIDE;
         }
     }
     /* the points of the fine cells that were not evaluated are held as NOT_COMPUTED (as in
@@ -968,7 +1014,7 @@ static long fillGrid(wrFastContact *fc, const fastPose *c) {
     for (size_t r = 0; r < fc->nRanges; r++)
         for (size_t i = fc->rangeA[r], ib = fc->rangeB[r]; i <= ib; i++) {
             if (sampled[i] == gen) { /* a sampled cell [i, i + k] inside the range: its samples */
-                for (size_t j = i; j < i + k; j += SAMPLE_STRIDE)
+                for (size_t j = i, st = fc->stride[i]; j < i + k; j += st)
                     if (gg[j] < gbest) {
                         gbest = gg[j];
                         best = (long)j;
@@ -1145,7 +1191,7 @@ wrStatus wrFastContactEvaluate(wrFastContact *fc, const wrWheelPose *pose, wrCon
             const size_t K = (size_t)fc->def.coarseFactor;
             for (;;) {
                 if (sampled[i] == gen) { /* a sampled cell, wholly below T: its samples */
-                    for (size_t j = i + SAMPLE_STRIDE; j < i + K; j += SAMPLE_STRIDE)
+                    for (size_t j = i + fc->stride[i], st = fc->stride[i]; j < i + K; j += st)
                         if (gg[j] < gg[kbest]) kbest = j;
                     i += K; /* its end, a coarse point below T */
                     if (gg[i] < gg[kbest]) kbest = i;
@@ -1166,7 +1212,7 @@ wrStatus wrFastContactEvaluate(wrFastContact *fc, const wrWheelPose *pose, wrCon
             for (size_t k = from; k < to;) { /* from .. to are held now */
                 if (sampled[k] == gen && k + K <= to) {
                     /* a sampled cell: its trapezoid sums from its samples (fast.c 3c) */
-                    const size_t q = SAMPLE_STRIDE;
+                    const size_t q = fc->stride[k];
                     double H = (double)q * h, w = 1.0 / ((double)q * (double)q);
                     double f0 = T - gg[k], f2 = T - gg[k + K];
                     double s0 = sMin + (double)k * h, s2 = sMin + (double)(k + K) * h;

@@ -16,7 +16,7 @@
  *     S1002/60E1, 1.4e-5 on MBench, from the parabolic refinement of the minimum gap);
  *   - the worst differences of contact position (wheelS, railY), contact angle, rolling
  *     radius and penetration are printed; the position is checked within 1 um (a
- *     hundredth of the 0.1 mm search step; measured 1.5e-7 m on S1002/60E1, 3.7e-8 m on
+ *     hundredth of the 0.1 mm search step; measured 1.4e-7 m on S1002/60E1, 4.8e-8 m on
  *     MBench: the centroid sums of the cells the fast path samples, fast.c 3c; its zone
  *     minimum within 5e-11 m);
  *   - no warning and no fallback.
