@@ -98,14 +98,13 @@
  * around the centre, pressed 100 um below touching (~100 kN; the first 2000 steps): 34 k
  * (fast) vs 342 k (full), 10.0 x (before 3b's lists, 3c and the loops' register-held
  * fields: 71.7 k, 4.8 x); the wheelset centred with 1 um of that motion, 70 um: 29 k vs
- * 309 k, 10.6 x (before: 61.3 k, 5.0 x).  Timed on the hunting trajectory (test_fast_contact,
- 2-core machine shared with
- * other jobs, so the full search took 26 .. 56 us; the ratio grows with the load): 7.8 ..
- * 8.2 x on S1002/60E1 with the full search at 25 .. 27 us, 10.5 .. 13 x at 47 .. 51 us,
- * where the code before 3b's lists and 3c gave 7.3 x in the same minute; 14 .. 15 x on the
- * MBench pair (before: 9.7 x; its spline wheel makes the full search dearer).
- * bench_contact, fixed poses timed in one run: tread 11.1 .. 11.9 x, flange 10.2 .. 12.3 x
- * (before: 7.2 .. 8.2 x and 8.2 .. 8.5 x).  What
+ * 309 k, 10.6 x (before: 61.3 k, 5.0 x).  Timed on the hunting trajectory
+ * (test_fast_contact, 2-core machine shared with other jobs; the ratio grows with the load,
+ * which slows the full search more): S1002/60E1 10.2 .. 10.3 x with the full search at
+ * 27 .. 31 us, where the code before 3b's lists and 3c gave 5.9 .. 6.1 x in the same minute
+ * at 26 .. 27 us; MBench 17 x at 52 .. 57 us (before: 8.4 .. 9.2 x at 41 us; its spline
+ * wheel makes the full search dearer).  bench_contact, fixed poses timed in one run: tread
+ * 11.1 .. 13.8 x, flange 10.2 .. 12.3 x (before: 7.2 .. 8.2 x and 8.2 .. 8.5 x).  What
  * remains is about 50 instructions per evaluated grid point (the gap: wheel point and rail
  * cubic) over the ~100 .. 250 points near a contact, and the bookkeeping of the cells and
  * scans.
