@@ -59,10 +59,9 @@
  *     (H = 0.4 mm at the midpoint alone): below 5e-14 m^2 at STRIDE_D4, a relative 5e-7 of a
  *     light zone's area (~1e-7 m^2), a few nm of its centroid.  The grid minimum inside
  *     such a cell is found by a descent from its smallest sample (descend, which evaluates
- *     the points it steps on; a no-op where no cell is sampled).  This is the only step whose
- result is not the full search's to
- *     rounding: the centroids move by up to 1.4e-7 m (the midpoint alone everywhere, without
- *     the 4th-difference test, gave 1.1e-6 m).
+ *     the points it steps on; a no-op where no cell is sampled).  This is the only step
+ *     whose result is not the full search's to rounding: the centroids move by up to
+ *     1.4e-7 m (the midpoint alone everywhere, without the 4th-difference test: 1.1e-6 m).
  *   Grid values are never taken from an earlier pose, so the result depends on the pose
  *   alone.  No pass touches the whole grid (1300 points on S1002).
  *  4. Each zone's minimum: geometry.c refines it by 48 golden-section steps of the exact
