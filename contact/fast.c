@@ -39,7 +39,29 @@
  *     (per 0.5 mm block, from the cubics' exact derivative extrema).  A coarse point whose
  *     bound keeps it above T_c(upper bound) + coarseMargin is not evaluated: it cannot be
  *     the coarse minimum nor make a cell needed, so T_c and the fine cells are geometry.c's.
- *     The reference is refreshed when the pose has moved by WARM_MAX_MOVE (0.5 mm).
+ *     The reference is refreshed when the pose has moved by WARM_MAX_MOVE (0.5 mm).  At
+ *     the refresh the coarse points that no warm pass of that reference can need (their
+ *     bound clears the largest threshold the reference allows) are dropped from a check
+ *     list, the points whose gap is HUGE_VAL throughout (non-candidates, candidates off
+ *     the rail by more than 2 WARM_MAX_MOVE) go to a list stored without evaluation, and
+ *     the fine pass walks only the cells that can be needed; a warm pass whose threshold
+ *     exceeds that bound runs over every point, as before (coarsePass);
+ *   c. a coarse cell whose gap lies wholly below Tlo <= T (Tlo = contactBand, or T_c when
+ *     the coarse minimum overlaps; by its dip bound, as in a) is inside the zone whatever
+ *     the final T: its interior values only enter the centroid's sums, the fine-grid
+ *     trapezoid sums of f = T - g and of s f.  It is evaluated at its midpoint, and where
+ *     the gap is not quadratic at that spacing (|4th difference| of the midpoints and ends
+ *     of it and its neighbours > STRIDE_D4 = 1e-8 m) also at every SAMPLE_STRIDE-th point
+ *     (3 of its 7 interior points); those sums are estimated: Simpson's rule I on the
+ *     samples of stride q, the Richardson step to the fine trapezoid T_h = I + (T_qh - I)/q^2,
+ *     and M_h = Trap_h(s f) + h^2 (f_a - f_b)/6 (an identity of the linear pieces): exact
+ *     for a quadratic gap.  Simpson's error on a cell is about (H/90) |4th difference|
+ *     (H = 0.4 mm at the midpoint alone): below 5e-14 m^2 at STRIDE_D4, a relative 5e-7 of a
+ *     light zone's area (~1e-7 m^2), a few nm of its centroid.  The grid minimum inside
+ *     such a cell is found by a descent from its smallest sample (descend, which evaluates
+ *     the points it steps on; a no-op where no cell is sampled).  This is the only step
+ *     whose result is not the full search's to rounding: the centroids move by up to
+ *     1.4e-7 m (the midpoint alone everywhere, without the 4th-difference test: 1.1e-6 m).
  *   Grid values are never taken from an earlier pose, so the result depends on the pose
  *   alone.  No pass touches the whole grid (1300 points on S1002).
  *  4. Each zone's minimum: geometry.c refines it by 48 golden-section steps of the exact
@@ -51,7 +73,7 @@
  *     O(g'' (h^2 g'''/g'')^2): far below 1 nm on the tread and the flange (measured below).
  *  5. The contact points are made from the exact profiles as geometry.c's makePoint does
  *     (wheel at the centroid and at the minimum, rail curvature there), with the same
- *     formulas, so the only differences to the full search are those of 2 and 4.
+ *     formulas, so the only differences to the full search are those of 2, 3c and 4.
  *
  * Fallback: the full search answers (and is counted) when step 3 finds more than
  * WR_MAX_CONTACTS zones (its dropping rule is not repeated here), when a zone's minimum
@@ -64,23 +86,27 @@
  * S1002/60E1 1:40 and MBench_S1002/MBench_UIC60 turned back by its detected cant, 7245
  * poses per wheel): the same zones everywhere (717 flange contacts found by both), normal
  * force within 4.6e-5 of the wheel's total (S1002) and 1.4e-5 (MBench), minimum gap within
- * 4.3e-11 m, contact positions (wheelS, railY) within 1e-16 m, contact angle within 1.5e-12
- * rad, rolling radius within 2e-14 m.  The force difference is the parabolic refinement's
- * (its minimum gap against 48 golden steps).
+ * 4.3e-11 m, contact positions (wheelS, railY) within 1.4e-7 m (S1002) and 4.8e-8 m (MBench),
+ * contact angle within 3.0e-6 rad, rolling radius within 2.4e-8 m, penetration within
+ * 2.2e-10 m.  The force difference is the parabolic refinement's (its minimum gap against
+ * 48 golden steps); the position, angle and radius differences are the sampled cells'
+ * centroid sums (3c).
  * Cost: bench_contact prints both, timed in one run; test_fast_contact prints both on a
- * time-loop trajectory.  Machine instructions per evaluation (valgrind, S1002/60E1, the
- * wheelset hunting +-3 mm, 1 mrad roll, 2 mrad yaw at 1 Hz in 0.1 ms sub-steps around a 3 mm
- * shift): pressed 10 um below touching 37 k (fast) vs 297 k (full), 8.0 x; 100 um (~100 kN)
- * 54 k vs 329 k, 6.1 x; on the flange (7.5 mm, 50 um) 22 k vs 142 k, 6.6 x.  Timed on that
- * trajectory (test_fast_contact, 2-core machine shared with other jobs): 5.7 .. 8.9 x on
- * S1002/60E1 (about 5 us against 28 .. 60 us), 8.3 .. 13 x on the MBench pair (whose spline
- * wheel makes the full search dearer); the ratio grows with the machine's load.  Below the
- * 10 x target on the analytic pair: what remains is spread over the ~100 .. 200 grid
- * points inside a loaded tread zone, which the centroid integrates at the full grid's
- * resolution, the coarse points near the contact, and the bookkeeping (bounds, bisection,
- * zone scan), some 50 instructions per grid point; a further factor needs the zone's
- * interior integrated on a coarser sub-grid (then the centroids are no longer the full
- * search's to rounding).
+ * time-loop trajectory.  Machine instructions per evaluation (valgrind, S1002/60E1 left
+ * wheel): the wheelset hunting +-3 mm, 1 mrad roll, 2 mrad yaw at 1 Hz in 0.1 ms sub-steps
+ * around the centre, pressed 100 um below touching (~100 kN; the first 2000 steps): 34 k
+ * (fast) vs 342 k (full), 10.0 x (before 3b's lists, 3c and the loops' register-held
+ * fields: 71.7 k, 4.8 x); the wheelset centred with 1 um of that motion, 70 um: 29 k vs
+ * 309 k, 10.6 x (before: 61.3 k, 5.0 x).  Timed on the hunting trajectory
+ * (test_fast_contact, 2-core machine shared with other jobs; the ratio grows with the load,
+ * which slows the full search more): S1002/60E1 10.2 .. 10.3 x with the full search at
+ * 27 .. 31 us, where the code before 3b's lists and 3c gave 5.9 .. 6.1 x in the same minute
+ * at 26 .. 27 us; MBench 17 x at 52 .. 57 us (before: 8.4 .. 9.2 x at 41 us; its spline
+ * wheel makes the full search dearer).  bench_contact, fixed poses timed in one run: tread
+ * 11.1 .. 13.8 x, flange 10.2 .. 12.3 x (before: 7.2 .. 8.2 x and 8.2 .. 8.5 x).  What
+ * remains is about 50 instructions per evaluated grid point (the gap: wheel point and rail
+ * cubic) over the ~100 .. 250 points near a contact, and the bookkeeping of the cells and
+ * scans.
 
  * Determinism: an evaluation reads only the pose and the tables (the stamp only selects
  * which workspace values are current), so repeated calls are bit-identical. */
@@ -89,11 +115,14 @@
 
 #include <limits.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
 #define WR_FAST_CONTACT_DEF_MAGIC 0x46415354 /* "FAST" */
 #define NOT_COMPUTED 1e30
+#define SAMPLE_STRIDE 2   /* grid steps between the samples of a sampled cell (fast.c 3c) */
+#define STRIDE_D4 1e-8    /* m: 4th difference below which a sampled cell keeps stride 4 */
 #define PARABOLA_ITERS 6  /* steps of the parabolic refinement of a zone minimum (fast.c 4.) */
 #define PARABOLA_TOL 1e-8 /* m: bracket width at which it stops */
 #define SLOPE_BLOCK 5e-4  /* m: block of the rail's slope bound (warm start) */
@@ -127,6 +156,15 @@ typedef struct {
     double s, R, Rf1, hf1f1;
 } gridPoint;
 
+/* A point of the check list with the terms of its skip bound, each rounded as coarsePass's
+ * full loop rounds it (so the same bound to the bit): its grid index, g0, S, ab, |s|,
+ * R |z'| and R z'^2/2; bounded = 0 where that loop evaluates the point unconditionally. */
+typedef struct checkPt {
+    size_t i;
+    double g0, S, ab, sAbs, rf1, rff;
+    int bounded;
+} checkPt;
+
 struct wrFastContact {
     wrGeometryDef def;
     wrWheelRail *wr; /* the full search: fallback and reference */
@@ -148,7 +186,8 @@ struct wrFastContact {
     double yLo, yHi, invh;
     size_t nt, nb;
     double *ky, *rc;
-    size_t *bucket;
+    struct railIv *iv; /* interval j's knot, 1/h, next knot and Hermite coefficients, together */
+    uint32_t *bucket;  /* 4 bytes, not 8: with 8 wheels the tables compete for the caches */
     double railErr;
     /* warm start of the coarse pass (step 3b of the header comment) */
     size_t nco;               /* coarse points: grid index min(ci coarseFactor, ng - 1) */
@@ -158,11 +197,23 @@ struct wrFastContact {
     double abMax, sMax, fMax; /* over the candidates: ab, |s|, R (|z'| + z'^2 / 2) */
     int refValid;
     size_t refMin;              /* coarse index of the smallest gap at the reference pose */
+    double thrMax;              /* the largest skip threshold while the reference holds */
+    size_t *checkList, nCheck;  /* coarse indices that may be evaluated while it holds */
+    struct checkPt *checkPts;   /* the same with their bound's terms (coarsePass) */
+    size_t *hugeList, nHuge;    /* grid indices of coarse points whose gap is HUGE_VAL while
+                                   it holds (non-candidates, far off the rail) */
+    unsigned char *coarseKind;  /* per coarse point: 0 skipped, 1 HUGE_VAL, 2 checked (above) */
+    size_t *cellList, nCell;    /* the coarse cells the fine pass can need while it holds */
+    int listed;                 /* this evaluation's coarse pass used the lists */
     double refPose[5];          /* y, z, roll, cos(yaw), yaw^2 of the reference pose */
     double *slopeMax;           /* max |rail slope| per block of SLOPE_BLOCK */
     double *curvMax;            /* max |rail z''| per block */
     double *cellF1, *cellF2;    /* per coarse cell: max |z'|, |z''| of its candidate wheel points */
     double *cellQuad, *cellLin; /* per coarse cell: its dip bound (cellDip) at the reference */
+    unsigned char *stride;      /* per grid point starting a sampled cell: its sample stride */
+    size_t *sampList, nSamp;    /* this evaluation's sampled cells' starts */
+    unsigned *sampled; /* per grid point: gen when it starts a cell this evaluation samples (3c);
+                          the points of such a cell other than its samples are not held */
     size_t nBlocks;
     long warmPasses;
     long fallbacks;
@@ -183,10 +234,16 @@ void wrFastContactDestroy(wrFastContact *fc) {
     free(fc->rangeB);
     free(fc->rc);
     free(fc->ky);
+    free(fc->iv);
     free(fc->bucket);
     free(fc->refG);
     free(fc->refY);
     free(fc->refS);
+    free(fc->checkList);
+    free(fc->checkPts);
+    free(fc->hugeList);
+    free(fc->coarseKind);
+    free(fc->cellList);
     free(fc->ab);
     free(fc->slopeMax);
     free(fc->curvMax);
@@ -194,22 +251,46 @@ void wrFastContactDestroy(wrFastContact *fc) {
     free(fc->cellF2);
     free(fc->cellQuad);
     free(fc->cellLin);
+    free(fc->sampled);
+    free(fc->stride);
+    free(fc->sampList);
     free(fc);
 }
 
 /* The rail table's height at Y (yLo <= Y <= yHi): the knot interval from the bucket of Y,
  * then at most a few steps forward (where the steep rail packs its knots closer than a
  * bucket), and its Hermite cubic. */
-static inline double railZ(const wrFastContact *fc, double Y) {
-    size_t b = (size_t)((Y - fc->yLo) * fc->invh);
-    if (b >= fc->nb) b = fc->nb - 1;
-    size_t j = fc->bucket[b];
-    while (j + 1 < fc->nt && Y >= fc->ky[j + 1])
-        j++;
-    const double *c = fc->rc + 4 * j;
-    double t = (Y - fc->ky[j]) * fc->rc[4 * fc->nt + j]; /* the interval's 1/h */
-    return c[0] + t * (c[1] + t * (c[2] + t * c[3]));
+/* One knot interval of the rail table in one cache line: its knot y0, 1/h, the next knot
+ * (+inf for the last interval: the walk's end) and the Hermite coefficients in t. */
+typedef struct railIv {
+    double y0, ih, yNext, c[4], pad;
+} railIv;
+
+typedef struct {
+    double yLo, yHi, invh;
+    size_t nb;
+    const uint32_t *bucket;
+    const railIv *iv;
+} railTab;
+
+/* The table's fields as values: a loop that stores gaps keeps them in registers (a store
+ * through a double pointer could otherwise alias them and force a reload per point). */
+static inline railTab railTabOf(const wrFastContact *fc) {
+    railTab t = {fc->yLo, fc->yHi, fc->invh, fc->nb, fc->bucket, fc->iv};
+    return t;
 }
+
+static inline double railZAt(railTab r, double Y) {
+    size_t b = (size_t)((Y - r.yLo) * r.invh);
+    if (b >= r.nb) b = r.nb - 1;
+    const railIv *v = r.iv + r.bucket[b];
+    while (Y >= v->yNext) /* the last interval's +inf ends the walk */
+        v++;
+    double t = (Y - v->y0) * v->ih;
+    return v->c[0] + t * (v->c[1] + t * (v->c[2] + t * v->c[3]));
+}
+
+static inline double railZ(const wrFastContact *fc, double Y) { return railZAt(railTabOf(fc), Y); }
 
 /* The rail table: the knots of the inner wrWheelRail's rail (the same wr_rail_section and
  * the same shift into the rail frame as geometry.c, so bit-identical knots and range), on
@@ -252,6 +333,20 @@ static wrStatus buildRailTable(wrFastContact *fc, const wrGeometryDef *def, cons
         fc->rc[4 * fc->nt + j] = 1.0 / h; /* after all the coefficients */
         a = b;
     }
+    fc->iv = malloc(fc->nt * sizeof *fc->iv);
+    if (!fc->iv) {
+        wr_set_error(err, errSize, "%s: out of memory", fn);
+        return WR_ENOMEM;
+    }
+    for (size_t j = 0; j < fc->nt; j++) {
+        railIv *v = fc->iv + j;
+        v->y0 = fc->ky[j];
+        v->ih = fc->rc[4 * fc->nt + j];
+        v->yNext = j + 1 < fc->nt ? fc->ky[j + 1] : INFINITY;
+        for (int q = 0; q < 4; q++)
+            v->c[q] = fc->rc[4 * j + q];
+        v->pad = 0.0;
+    }
     fc->nb = (size_t)ceil((fc->yHi - fc->yLo) / step) + 1;
     fc->invh = 1.0 / step;
     fc->bucket = malloc(fc->nb * sizeof *fc->bucket);
@@ -263,7 +358,7 @@ static wrStatus buildRailTable(wrFastContact *fc, const wrGeometryDef *def, cons
         double y = fc->yLo + (double)b * step;
         while (j + 1 < fc->nt && fc->ky[j + 1] <= y)
             j++;
-        fc->bucket[b] = j;
+        fc->bucket[b] = (uint32_t)j;
     }
     /* the largest |slope| of every block of SLOPE_BLOCK: on each interval the derivative of
        the cubic is a quadratic in t, extreme at the ends or its vertex */
@@ -358,7 +453,15 @@ wrStatus wrFastContactCreate(const wrFastContactDef *fastDef, const wrGeometryDe
     fc->cellF2 = calloc(fc->ng / (size_t)def->coarseFactor + 2, sizeof *fc->cellF2);
     fc->cellQuad = calloc(fc->ng / (size_t)def->coarseFactor + 2, sizeof *fc->cellQuad);
     fc->cellLin = calloc(fc->ng / (size_t)def->coarseFactor + 2, sizeof *fc->cellLin);
-    if (!fc->cellF1 || !fc->cellF2 || !fc->cellQuad || !fc->cellLin) {
+    fc->sampled = calloc(fc->ng, sizeof *fc->sampled);
+    fc->stride = calloc(fc->ng, 1);
+    fc->sampList = malloc((fc->ng / (size_t)def->coarseFactor + 2) * sizeof *fc->sampList);
+    if (!fc->stride || !fc->sampList) {
+        wrFastContactDestroy(fc);
+        wr_set_error(err, errSize, "%s: out of memory", fn);
+        return WR_ENOMEM;
+    }
+    if (!fc->cellF1 || !fc->cellF2 || !fc->cellQuad || !fc->cellLin || !fc->sampled) {
         wrFastContactDestroy(fc);
         wr_set_error(err, errSize, "%s: out of memory", fn);
         return WR_ENOMEM;
@@ -388,8 +491,14 @@ wrStatus wrFastContactCreate(const wrFastContactDef *fastDef, const wrGeometryDe
     fc->refG = malloc(fc->nco * sizeof *fc->refG);
     fc->refY = malloc(fc->nco * sizeof *fc->refY);
     fc->refS = malloc(fc->nco * sizeof *fc->refS);
+    fc->checkList = malloc(fc->nco * sizeof *fc->checkList);
+    fc->checkPts = malloc(fc->nco * sizeof *fc->checkPts);
+    fc->hugeList = malloc(fc->nco * sizeof *fc->hugeList);
+    fc->coarseKind = malloc(fc->nco);
+    fc->cellList = malloc(fc->nco * sizeof *fc->cellList);
     fc->ab = malloc(ng * sizeof *fc->ab);
-    if (!fc->refG || !fc->refY || !fc->refS || !fc->ab) {
+    if (!fc->refG || !fc->refY || !fc->refS || !fc->checkList || !fc->checkPts || !fc->hugeList ||
+        !fc->coarseKind || !fc->cellList || !fc->ab) {
         wrFastContactDestroy(fc);
         wr_set_error(err, errSize, "%s: out of memory", fn);
         return WR_ENOMEM;
@@ -446,17 +555,35 @@ static void wheelPoint(const fastPose *c, double s, double wz, double f1, double
     }
 }
 
+/* The gap of grid point g at pose c on rail r, all by value (see railTab); HUGE_VAL when no
+ * candidate.  wheelPoint with the pose-free products precomputed in the same order (so the
+ * same values); R is NaN for a non-candidate, which the range test then rejects. */
+static inline double gapOf(railTab r, fastPose c, const gridPoint *g) {
+    double lift = 1.0 - g->hf1f1 * c.psi2;
+    double a = c.sigma * (g->s * c.cpsi - g->Rf1 * c.psi2), b = -g->R * lift;
+    double Y = c.y + c.cphi * a - c.sphi * b;
+    double Z = c.z + c.sphi * a + c.cphi * b;
+    if (!(Y >= r.yLo && Y <= r.yHi)) return HUGE_VAL;
+    return Z - railZAt(r, Y);
+}
+
 /* Grid gap at i from the tables; HUGE_VAL when no candidate. */
 static inline double gridGap(const wrFastContact *fc, const fastPose *c, size_t i) {
-    /* wheelPoint with the pose-free products precomputed in the same order (so the same
-       values); R is NaN for a non-candidate, which the range test then rejects */
-    const gridPoint *g = fc->gp + i;
-    double lift = 1.0 - g->hf1f1 * c->psi2;
-    double a = c->sigma * (g->s * c->cpsi - g->Rf1 * c->psi2), b = -g->R * lift;
-    double Y = c->y + c->cphi * a - c->sphi * b;
-    double Z = c->z + c->sphi * a + c->cphi * b;
-    if (!(Y >= fc->yLo && Y <= fc->yHi)) return HUGE_VAL;
-    return Z - railZ(fc, Y);
+    return gapOf(railTabOf(fc), *c, fc->gp + i);
+}
+
+/* gridAt for i = i0, i0 + stride, .. <= i1, in one loop whose pose and table stay in registers. */
+static void gridRun(wrFastContact *fc, const fastPose *c, size_t i0, size_t i1, size_t stride) {
+    const railTab r = railTabOf(fc);
+    const fastPose cc = *c;
+    const gridPoint *gp = fc->gp;
+    double *gg = fc->gg;
+    unsigned *stamp = fc->stamp, gen = fc->gen;
+    for (size_t i = i0; i <= i1; i += stride) {
+        if (stamp[i] == gen && gg[i] != NOT_COMPUTED) continue;
+        gg[i] = gapOf(r, cc, gp + i);
+        stamp[i] = gen;
+    }
 }
 
 /* The grid gap at i of this evaluation, computed and held on demand. */
@@ -476,11 +603,11 @@ static double gridPeek(const wrFastContact *fc, const fastPose *c, size_t i) {
 
 /* Exact gap at an off-grid s (wheel profile evaluated, rail from the table). */
 static double exactGap(const wrFastContact *fc, const fastPose *c, double s) {
-    wrProfilePoint wp;
-    wrProfileEval(fc->wheel, s, &wp);
-    if (fabs(wp.dz) > fc->def.maxWheelSlope) return HUGE_VAL;
+    double wz, wdz;
+    wr_profile_eval_z(fc->wheel, s, &wz, &wdz, NULL);
+    if (fabs(wdz) > fc->def.maxWheelSlope) return HUGE_VAL;
     double Y, Z;
-    wheelPoint(c, s, wp.z, wp.dz, 0.0, &Y, &Z, NULL, NULL);
+    wheelPoint(c, s, wz, wdz, 0.0, &Y, &Z, NULL, NULL);
     if (!(Y >= fc->yLo && Y <= fc->yHi)) return HUGE_VAL;
     return Z - railZ(fc, Y);
 }
@@ -557,8 +684,7 @@ static void bisectCell(wrFastContact *fc, const fastPose *c, size_t lo, size_t h
     if (gl0 < HUGE_VAL && gh0 < HUGE_VAL && (gl0 > gh0 ? gl0 : gh0) + quad + lin < Tc) {
         /* the whole cell lies below T_c (the bound holds above the chord too): the bisection
            would evaluate every point; do so directly */
-        for (size_t i = lo + 1; i < hi; i++)
-            gridAt(fc, c, i);
+        gridRun(fc, c, lo + 1, hi - 1, 1);
         return;
     }
     size_t mid = lo + (hi - lo) / 2;
@@ -640,11 +766,12 @@ static double coarsePass(wrFastContact *fc, const fastPose *c) {
     double move = fmax(dy, dz) + fc->abMax * dphi + fc->sMax * dcpsi + fc->fMax * dpsi2;
     int warm = fc->refValid && move < WARM_MAX_MOVE; /* else refresh the reference */
     double gc = HUGE_VAL;
+    fc->listed = 0;
     if (!warm) {
         for (size_t ci = 0; ci < fc->nco; ci++) {
             size_t i = ci * k < n - 1 ? ci * k : n - 1;
             double g = gridAt(fc, c, i), Y = NAN;
-            if (g < HUGE_VAL) {
+            if (fc->cand[i]) {
                 double Z;
                 wheelPoint(c, fc->ws[i], fc->wz[i], fc->wdz[i], 0.0, &Y, &Z, NULL, NULL);
             }
@@ -664,6 +791,55 @@ static double coarsePass(wrFastContact *fc, const fastPose *c) {
         fc->refPose[3] = c->cpsi;
         fc->refPose[4] = c->psi2;
         fc->refValid = gc < HUGE_VAL;
+        /* the coarse points that no warm pass of this reference can need: a warm pass skips
+           point ci when g0 - mZ - S mY - 1e-12 >= thr, with mY, mZ <= move < WARM_MAX_MOVE
+           (each term of mY, mZ is bounded by the same term of move) and thr = max(gub, 0) +
+           contactBand + coarseMargin, gub the gap at refMin, within WARM_MAX_MOVE (1 +
+           refS[refMin]) of its reference value: so thr <= thrMax below, and a point with
+           g0 - WARM_MAX_MOVE (1 + S) - 1e-9 >= thrMax is skipped by every warm pass whose thr
+           does not exceed thrMax (the others run the full loop); the 1e-9 m covers rounding.
+           Non-candidates, and candidates off the rail by more than 2 WARM_MAX_MOVE, have the
+           gap HUGE_VAL in every such pass (gridGap's NaN R, its range test): it is stored
+           without the evaluation. */
+        fc->nCheck = fc->nHuge = 0;
+        if (fc->refValid) {
+            double S0 = fc->refS[fc->refMin];
+            fc->thrMax = S0 < HUGE_VAL
+                             ? fmax(fc->refG[fc->refMin] + WARM_MAX_MOVE * (1.0 + S0), 0.0) +
+                                   fc->def.contactBand + fc->def.coarseMargin
+                             : -HUGE_VAL;
+            for (size_t ci = 0; ci < fc->nco; ci++) {
+                size_t i = ci * k < n - 1 ? ci * k : n - 1;
+                double g0 = fc->refG[ci], S = fc->refS[ci], Y = fc->refY[ci];
+                fc->coarseKind[ci] = 0;
+                if (!fc->cand[i] || (g0 == HUGE_VAL && (Y + 2.0 * WARM_MAX_MOVE < fc->yLo ||
+                                                        Y - 2.0 * WARM_MAX_MOVE > fc->yHi))) {
+                    fc->hugeList[fc->nHuge++] = i;
+                    fc->coarseKind[ci] = 1;
+                } else if (!(g0 < HUGE_VAL && S < HUGE_VAL &&
+                             g0 - WARM_MAX_MOVE * (1.0 + S) - 1e-9 >= fc->thrMax)) {
+                    checkPt *e = fc->checkPts + fc->nCheck;
+                    double R = fc->def.wheelRadius + fc->wz[i], f1 = fabs(fc->wdz[i]);
+                    e->i = i;
+                    e->g0 = g0;
+                    e->S = S;
+                    e->ab = fc->ab[i];
+                    e->sAbs = fabs(fc->ws[i]);
+                    e->rf1 = R * f1;
+                    e->rff = 0.5 * R * f1 * f1;
+                    e->bounded = g0 < HUGE_VAL && S < HUGE_VAL; /* a candidate here */
+                    fc->checkList[fc->nCheck++] = ci;
+                    fc->coarseKind[ci] = 2;
+                }
+            }
+            /* the cells that fillGrid can need in a listed pass: not both ends skipped
+               (then it passes over the cell), not both HUGE_VAL (then it needs none) */
+            fc->nCell = 0;
+            for (size_t a = 0, q = 0; a < n - 1; a += k, q++) {
+                unsigned ka = fc->coarseKind[q], kb = fc->coarseKind[q + 1];
+                if (!(ka == 0 && kb == 0) && !(ka == 1 && kb == 1)) fc->cellList[fc->nCell++] = q;
+            }
+        }
         /* every cell's dip bound, valid while the reference holds: its rail span widened by
            the largest |dY| (< WARM_MAX_MOVE), |sin roll| by the largest |d roll| (move >=
            abMax |d roll|), yaw^2 by the largest change (move >= fMax |d yaw^2|) */
@@ -680,18 +856,65 @@ static double coarsePass(wrFastContact *fc, const fastPose *c) {
     size_t im = fc->refMin * k < n - 1 ? fc->refMin * k : n - 1;
     double gub = gridAt(fc, c, im);
     double thr = (gub > 0 ? gub : 0.0) + fc->def.contactBand + fc->def.coarseMargin;
-    for (size_t ci = 0; ci < fc->nco; ci++) {
+    int listed = thr <= fc->thrMax; /* the lists of the reference apply */
+    fc->listed = listed;
+    if (listed)
+        for (size_t q = 0; q < fc->nHuge; q++) {
+            size_t i = fc->hugeList[q];
+            fc->gg[i] = HUGE_VAL;
+            fc->stamp[i] = fc->gen;
+        }
+    /* the fields as values (gridRun's reason) */
+    const railTab r = railTabOf(fc);
+    const fastPose cc = *c;
+    const gridPoint *gp = fc->gp;
+    double *gg = fc->gg;
+    unsigned *stamp = fc->stamp, gen = fc->gen;
+    if (listed) {
+        const checkPt *e = fc->checkPts;
+        for (size_t q = 0, nq = fc->nCheck; q < nq; q++, e++) {
+            size_t i = e->i;
+            if (e->bounded) { /* the full loop's bound, term by term */
+                double dab = e->sAbs * dcpsi + e->rf1 * dpsi2 + e->rff * dpsi2;
+                double mY = dy + e->ab * dphi + dab, mZ = dz + e->ab * dphi + dab;
+                if (e->g0 - mZ - e->S * mY - 1e-12 >= thr) continue; /* skipped */
+            }
+            double g; /* gridAt */
+            if (stamp[i] == gen && gg[i] != NOT_COMPUTED)
+                g = gg[i];
+            else {
+                g = gapOf(r, cc, gp + i);
+                gg[i] = g;
+                stamp[i] = gen;
+            }
+            if (g < gc) gc = g;
+        }
+        return gc;
+    }
+    size_t nci = fc->nco;
+    const double *refG = fc->refG, *refS = fc->refS, *ws = fc->ws, *wz = fc->wz, *wdz = fc->wdz,
+                 *ab = fc->ab;
+    const unsigned char *cand = fc->cand;
+    const double r0 = fc->def.wheelRadius;
+    for (size_t ci = 0; ci < nci; ci++) {
         size_t i = ci * k < n - 1 ? ci * k : n - 1;
-        double g0 = fc->refG[ci];
-        if (g0 < HUGE_VAL && fc->cand[i]) {
+        double g0 = refG[ci];
+        if (g0 < HUGE_VAL && cand[i]) {
             /* |dY|, |dZ| <= d(y|z) + |d roll| (|a| + |b|) + |da| + |db| (wheelPoint's a, b) */
-            double R = fc->def.wheelRadius + fc->wz[i], f1 = fabs(fc->wdz[i]);
-            double dab = fabs(fc->ws[i]) * dcpsi + R * f1 * dpsi2 + 0.5 * R * f1 * f1 * dpsi2;
-            double mY = dy + fc->ab[i] * dphi + dab, mZ = dz + fc->ab[i] * dphi + dab;
-            double S = fc->refS[ci];
+            double R = r0 + wz[i], f1 = fabs(wdz[i]);
+            double dab = fabs(ws[i]) * dcpsi + R * f1 * dpsi2 + 0.5 * R * f1 * f1 * dpsi2;
+            double mY = dy + ab[i] * dphi + dab, mZ = dz + ab[i] * dphi + dab;
+            double S = refS[ci];
             if (S < HUGE_VAL && g0 - mZ - S * mY - 1e-12 >= thr) continue; /* skipped */
         }
-        double g = gridAt(fc, c, i);
+        double g; /* gridAt */
+        if (stamp[i] == gen && gg[i] != NOT_COMPUTED)
+            g = gg[i];
+        else {
+            g = gapOf(r, cc, gp + i);
+            gg[i] = g;
+            stamp[i] = gen;
+        }
         if (g < gc) gc = g;
     }
     return gc;
@@ -701,6 +924,7 @@ static double coarsePass(wrFastContact *fc, const fastPose *c) {
 static long fillGrid(wrFastContact *fc, const fastPose *c) {
     size_t k = (size_t)fc->def.coarseFactor, n = fc->ng;
     fc->nRanges = 0;
+    fc->nSamp = 0;
     if (k <= 1 || n < 2 * k) {
         for (size_t i = 0; i < n; i++)
             gridAt(fc, c, i);
@@ -709,7 +933,13 @@ static long fillGrid(wrFastContact *fc, const fastPose *c) {
         double gc = coarsePass(fc, c);
         if (!(gc < HUGE_VAL)) return -1;
         double Tc = (gc > 0 ? gc : 0.0) + fc->def.contactBand;
-        for (size_t a = 0; a < n - 1; a += k) {
+        /* the zone level T = max(g*, 0) + contactBand is at least Tlo (3c) */
+        double Tlo = gc > 0 ? fc->def.contactBand : Tc;
+        /* every cell, or in a listed pass those of the reference's list (the others are
+           passed over by the rules below) */
+        size_t nCells = fc->listed ? fc->nCell : (n - 1 + k - 1) / k;
+        for (size_t qi = 0; qi < nCells; qi++) {
+            size_t q = fc->listed ? fc->cellList[qi] : qi, a = q * k;
             size_t b = a + k < n - 1 ? a + k : n - 1;
             int sa = fc->stamp[a] == fc->gen, sb = fc->stamp[b] == fc->gen;
             if (!sa && !sb) continue; /* both skipped: >= Tc + coarseMargin (coarsePass) */
@@ -729,30 +959,72 @@ static long fillGrid(wrFastContact *fc, const fastPose *c) {
                 double gmin = ga < gb ? ga : gb;
                 need = gmin - fc->def.coarseMargin < Tc;
                 if (need) { /* geometry.c's rule needs it: does the local bound? */
-                    quad = fc->cellQuad[a / k];
-                    lin = fc->cellLin[a / k];
+                    quad = fc->cellQuad[q];
+                    lin = fc->cellLin[q];
                     need = gmin - (quad + lin) < Tc;
                 }
             }
             if (!need) continue;
             size_t from = a > 0 ? a - 1 : a, to = b + 1 < n ? b + 1 : b;
-            bisectCell(fc, c, a, b, quad, lin, Tc);
+            if (b - a == k && k % (2 * SAMPLE_STRIDE) == 0 && ga < HUGE_VAL && gb < HUGE_VAL &&
+                (ga > gb ? ga : gb) + quad + lin < Tlo) {
+                /* wholly inside the zone: sampled every 2 SAMPLE_STRIDE points first (3c) */
+                size_t st = k == 4 * SAMPLE_STRIDE ? 2 * SAMPLE_STRIDE : SAMPLE_STRIDE;
+                gridRun(fc, c, a + st, b - 1, st);
+                fc->sampled[a] = fc->gen;
+                fc->stride[a] = (unsigned char)st;
+                fc->sampList[fc->nSamp++] = a;
+            } else
+                bisectCell(fc, c, a, b, quad, lin, Tc);
             addRange(fc, from, to);
+        }
+    }
+    /* a cell sampled at its midpoint alone (k = 4 SAMPLE_STRIDE) keeps that only where the
+       gap is quadratic at that spacing: |4th difference| <= STRIDE_D4 over f(a - d), f(a),
+       f(a + d), f(a + 2d), f(a + 3d), d = k/2 (the neighbours' midpoints, read or computed
+       without being held); else its SAMPLE_STRIDE points are evaluated too (3c) */
+    for (size_t q = 0; q < fc->nSamp; q++) {
+        size_t a = fc->sampList[q], d = 2 * SAMPLE_STRIDE;
+        if (fc->stride[a] != d) continue;
+        int ok = a >= d && a + k + d < n;
+        if (ok) {
+            double fm = fc->stamp[a - d] == fc->gen && fc->gg[a - d] != NOT_COMPUTED
+                            ? fc->gg[a - d]
+                            : gridGap(fc, c, a - d);
+            double fp = fc->stamp[a + k + d] == fc->gen && fc->gg[a + k + d] != NOT_COMPUTED
+                            ? fc->gg[a + k + d]
+                            : gridGap(fc, c, a + k + d);
+            double d4 = fm - 4.0 * fc->gg[a] + 6.0 * fc->gg[a + d] - 4.0 * fc->gg[a + k] + fp;
+            ok = fm < HUGE_VAL && fp < HUGE_VAL && fabs(d4) <= STRIDE_D4;
+        }
+        if (!ok) {
+            gridRun(fc, c, a + SAMPLE_STRIDE, a + k - 1, 2 * SAMPLE_STRIDE);
+            fc->stride[a] = SAMPLE_STRIDE;
         }
     }
     /* the points of the fine cells that were not evaluated are held as NOT_COMPUTED (as in
        geometry.c's grid), so that the zone scan reads gg alone; the smallest gap lies in a
        fine cell (the coarse minimum's cell is one) */
     long best = -1;
-    double gbest = HUGE_VAL;
+    double gbest = HUGE_VAL, *gg = fc->gg;
+    unsigned *stamp = fc->stamp, gen = fc->gen;
+    const unsigned *sampled = fc->sampled;
     for (size_t r = 0; r < fc->nRanges; r++)
-        for (size_t i = fc->rangeA[r]; i <= fc->rangeB[r]; i++) {
-            if (fc->stamp[i] != fc->gen) {
-                fc->gg[i] = NOT_COMPUTED;
-                fc->stamp[i] = fc->gen;
+        for (size_t i = fc->rangeA[r], ib = fc->rangeB[r]; i <= ib; i++) {
+            if (sampled[i] == gen) { /* a sampled cell [i, i + k] inside the range: its samples */
+                for (size_t j = i, st = fc->stride[i]; j < i + k; j += st)
+                    if (gg[j] < gbest) {
+                        gbest = gg[j];
+                        best = (long)j;
+                    }
+                i += k - 1; /* on to its end, a coarse point */
+                continue;
             }
-            if (fc->gg[i] < gbest) {
-                gbest = fc->gg[i];
+            if (stamp[i] != gen) {
+                gg[i] = NOT_COMPUTED;
+                stamp[i] = gen;
+            } else if (gg[i] < gbest) {
+                gbest = gg[i];
                 best = (long)i;
             }
         }
@@ -794,7 +1066,7 @@ static void makePoint(const wrFastContact *fc, const fastPose *c, double yaw, do
     p->wheelProfileCurvature = wp.curvature;
     wrProfileEval(fc->rail, railCoordinate(fc, Y, Z), &rp);
     p->railProfileCurvature = rp.curvature;
-    wrProfileEval(fc->wheel, s, &wp);
+    wr_profile_eval_z(fc->wheel, s, &wp.z, &wp.dz, &wp.d2z); /* no curvature needed here */
     wheelPoint(c, s, wp.z, wp.dz, wp.d2z, &Y, &Z, &dY, &dZ);
     double m = dZ / dY, q = sqrt(1.0 + m * m);
     p->side = (wrSide)(int)c->sigma;
@@ -812,6 +1084,36 @@ static void makePoint(const wrFastContact *fc, const fastPose *c, double yaw, do
     p->railU = railCoordinate(fc, Y, Z);
     p->railX = -c->sigma * s * yaw - p->rollingRadius * c->sigma * wp.dz * yaw;
     p->trackX = p->railX;
+}
+
+/* A neighbour's gap for descend: a sampled cell's point not evaluated is evaluated (and
+ * held); a point not held (not below T_c, fast.c 3a) is HUGE_VAL, never a step. */
+static double descentValue(wrFastContact *fc, const fastPose *c, size_t j) {
+    if (fc->stamp[j] != fc->gen) {
+        size_t K = (size_t)fc->def.coarseFactor;
+        if (K < 2 || fc->sampled[j - j % K] != fc->gen) return HUGE_VAL;
+        fc->gg[j] = gridGap(fc, c, j); /* inside a sampled cell: below T, now held */
+        fc->stamp[j] = fc->gen;
+    }
+    return fc->gg[j] == NOT_COMPUTED ? HUGE_VAL : fc->gg[j];
+}
+
+/* From the held grid point k, steps to the lower neighbour until neither is lower: the grid
+ * minimum that the samples of a sampled cell (fast.c 3c) only bracket; both neighbours of
+ * the result are held, as refineAround needs.  Without a sampled cell nearby no neighbour is
+ * lower (k is the smallest held gap of its zone) and k is returned. */
+static size_t descend(wrFastContact *fc, const fastPose *c, size_t k) {
+    for (;;) {
+        double g0 = fc->gg[k];
+        double gm = k > 0 ? descentValue(fc, c, k - 1) : HUGE_VAL;
+        double gp = k + 1 < fc->ng ? descentValue(fc, c, k + 1) : HUGE_VAL;
+        if (gm < g0 && gm <= gp)
+            k--;
+        else if (gp < g0)
+            k++;
+        else
+            return k;
+    }
 }
 
 static wrStatus fallback(wrFastContact *fc, const wrWheelPose *pose, wrContactSet *out, char *err,
@@ -857,10 +1159,12 @@ wrStatus wrFastContactEvaluate(wrFastContact *fc, const wrWheelPose *pose, wrCon
                   pose->roll};
     if (++fc->gen == 0) { /* the stamps wrapped: clear them once */
         memset(fc->stamp, 0, fc->ng * sizeof *fc->stamp);
+        memset(fc->sampled, 0, fc->ng * sizeof *fc->sampled);
         fc->gen = 1;
     }
     long kmin = fillGrid(fc, &c);
     if (kmin < 0) return fallback(fc, pose, out, err, errSize);
+    kmin = (long)descend(fc, &c, (size_t)kmin);
     double gstar, sg;
     if (!refineAround(fc, &c, (size_t)kmin, &gstar, &sg))
         return fallback(fc, pose, out, err, errSize);
@@ -879,26 +1183,65 @@ wrStatus wrFastContactEvaluate(wrFastContact *fc, const wrWheelPose *pose, wrCon
                 i++;
                 continue;
             }
-            size_t i0 = i; /* a run ends inside its range: beyond it every gap is >= T_c */
-            while (i + 1 <= rb && gg[i + 1] < T)
+            size_t i0 = i;     /* a run ends inside its range: beyond it every gap is >= T_c */
+            size_t kbest = i0; /* its first smallest held gap (i0 is one) */
+            const unsigned *sampled = fc->sampled, gen = fc->gen;
+            const size_t K = (size_t)fc->def.coarseFactor;
+            for (;;) {
+                if (sampled[i] == gen) { /* a sampled cell, wholly below T: its samples */
+                    for (size_t j = i + fc->stride[i], st = fc->stride[i]; j < i + K; j += st)
+                        if (gg[j] < gg[kbest]) kbest = j;
+                    i += K; /* its end, a coarse point below T */
+                    if (gg[i] < gg[kbest]) kbest = i;
+                    continue;
+                }
+                if (!(i + 1 <= rb && gg[i + 1] < T)) break;
                 i++;
+                if (gg[i] < gg[kbest]) kbest = i;
+            }
             size_t i1 = i++;
             /* the neighbours that bound the zone (geometry.c has them from its fine cells) */
             if (i0 > 0) gridAt(fc, &c, i0 - 1);
             if (i1 + 1 < ng) gridAt(fc, &c, i1 + 1);
             if (nz == WR_MAX_CONTACTS) return fallback(fc, pose, out, err, errSize);
-            double A = 0, M = 0, h = fc->step;
-            size_t kbest = i0;
+            double A = 0, M = 0, h = fc->step, sMin = fc->sMin;
             size_t from = i0 > 0 && gg[i0 - 1] < HUGE_VAL ? i0 - 1 : i0;
             size_t to = i1 + 1 < ng && gg[i1 + 1] < HUGE_VAL ? i1 + 1 : i1;
-            for (size_t k = from; k < to; k++) { /* from .. to are held now */
+            for (size_t k = from; k < to;) { /* from .. to are held now */
+                if (sampled[k] == gen && k + K <= to) {
+                    /* a sampled cell: its trapezoid sums from its samples (fast.c 3c) */
+                    const size_t q = fc->stride[k];
+                    double H = (double)q * h, w = 1.0 / ((double)q * (double)q);
+                    double f0 = T - gg[k], f2 = T - gg[k + K];
+                    double s0 = sMin + (double)k * h, s2 = sMin + (double)(k + K) * h;
+                    double odd = 0, even = 0, modd = 0, meven = 0; /* interior samples' sums */
+                    for (size_t j = q; j < K; j += 2 * q) {
+                        double f = T - gg[k + j];
+                        odd += f;
+                        modd += (sMin + (double)(k + j) * h) * f;
+                    }
+                    for (size_t j = 2 * q; j < K; j += 2 * q) {
+                        double f = T - gg[k + j];
+                        even += f;
+                        meven += (sMin + (double)(k + j) * h) * f;
+                    }
+                    double ends = f0 + f2, mends = s0 * f0 + s2 * f2;
+                    double S = H / 3.0 * (ends + 4.0 * odd + 2.0 * even),
+                           Tr = H * (0.5 * ends + odd + even);
+                    double Sm = H / 3.0 * (mends + 4.0 * modd + 2.0 * meven),
+                           Tm = H * (0.5 * mends + modd + meven);
+                    A += S + w * (Tr - S);
+                    M += Sm + w * (Tm - Sm) + h * h * (f0 - f2) / 6.0;
+                    k += K;
+                    continue;
+                }
                 double a, m;
                 posPart(T - gg[k], T - gg[k + 1], h, &a, &m);
                 A += a;
-                M += m + a * (fc->sMin + (double)k * h);
+                M += m + a * (sMin + (double)k * h);
+                k++;
             }
-            for (size_t k = i0; k <= i1; k++)
-                if (gg[k] < gg[kbest]) kbest = k;
+            kbest = descend(fc, &c, kbest);
             double s = A > 0 ? M / A : fc->sMin + (double)kbest * h, sAt = sg, g = gstar;
             if (!((size_t)kmin >= i0 && (size_t)kmin <= i1) &&
                 !refineAround(fc, &c, kbest, &g, &sAt))

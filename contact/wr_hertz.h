@@ -81,11 +81,21 @@ typedef struct wrHertzShape {
 #define WR_HERTZ_ESTAR_MAX 1e13
 
 /* Solves the ellipse for curvatures A, B > 0 (1/m) with 1e-8 <= B/A <= 1e8 and a contact
- * modulus Estar in [WR_HERTZ_ESTAR_MIN, WR_HERTZ_ESTAR_MAX] Pa (WR_EINVAL outside).
- * WR_ENAN when a result is not finite, WR_ENOCONV when the eccentricity equation has no
- * bracketed root. */
+ * modulus Estar in [WR_HERTZ_ESTAR_MIN, WR_HERTZ_ESTAR_MAX] Pa (WR_EINVAL outside), by
+ * cubic Hermite interpolation of a table of the exact solve over ln(B/A) (hertz.c; about
+ * 50 ns, within 1e-9 of wrHertzShapeComputeExact below).  WR_ENAN when a result is not
+ * finite; WR_ENOCONV (no bracketed root) only from the exact solve, which answers if the
+ * table could not be made. */
 wrStatus wrHertzShapeCompute(double A, double B, double Estar, wrHertzShape *shape, char *err,
                              size_t errSize);
+
+/* The reference of wrHertzShapeCompute: the same shape by the exact eccentricity solve
+ * (elliptic integrals to 1e-13 in ln(B/A)) at every call, ~20x dearer.  wrHertzShapeCompute
+ * interpolates a table of this solve (made at its first call, thread-safe) and agrees with it
+ * within 1e-9 relative in a1, b1, penetration1, C, m, n (1e-9 absolute in e) over the whole
+ * range (test_hertz).  Same ranges and errors, the messages naming this function. */
+wrStatus wrHertzShapeComputeExact(double A, double B, double Estar, wrHertzShape *shape, char *err,
+                                  size_t errSize);
 
 /* The chain contact point -> curvatures -> ellipse: wrHertzCurvatures of the point's
  * rollingRadius, contactAngle, wheelProfileCurvature and railProfileCurvature with
