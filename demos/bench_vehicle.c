@@ -314,7 +314,9 @@ static int benchRun(const Setup *s, const char *preset, double V, double length,
         printf("  contact per wheel and sub-step (geometry, Hertz, creepages, creep forces), %d "
                "macro steps of each in alternating blocks of %d: fast %.2f us, full search "
                "%.2f us, ratio full / fast %.2f; whole run real-time factor fast %.2f, full "
-               "%.2f; largest difference of a wheel load between the two %.3g N\n",
+               "%.2f; largest difference of a wheel load between the two runs %.3g N (their "
+               "paths part: the fast contact's positions differ by up to ~1e-7 m; its per-pose "
+               "accuracy is test_fast_contact's)\n",
                compare, BLOCK, 1e6 * wf / per, 1e6 * wg / per, wg / wf,
                roStepperTime(f.st) / f.wall, roStepperTime(g.st) / g.wall, dQ);
     }
