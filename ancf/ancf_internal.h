@@ -124,6 +124,8 @@ struct ancfMesh {
     double *Mx;            /* mass matrix values (wires, point and spring masses) */
     double *MAx;           /* sum of alpha_e M_e (Rayleigh mass part) */
     double *fwork, *rwork; /* 4*nNodes and nFree scratch */
+    int bandKD;            /* half-bandwidth of A in the band numbering (pattern.c), or 0 when
+                              the free coordinates follow a fill-reducing order instead */
 };
 
 /* mesh.c */
@@ -177,6 +179,21 @@ ancfStatus ancf_factor(ancfMesh *m, cholmod_factor *L, const double *Ax, const c
  * alias b. */
 ancfStatus ancf_solve(ancfMesh *m, cholmod_factor *L, const double *b, double *x, char *err,
                       size_t errSize);
+/* band.c: a banded copy of an LDL^T factor for fast triangular solves (when m->bandKD > 0). */
+typedef struct ancfBand {
+    int n, kd, blocks; /* unknowns, half-bandwidth used (even, >= 4), blocks of 4 rows */
+    double *F, *B;     /* per block, 4 x (4 + kd): the forward and backward sweep's matrix */
+    double *w;         /* the solve's work vector */
+} ancfBand;
+/* Sizes b for mesh m (nothing when m->bandKD is 0: ancf_band_load and solve are not used);
+ * ENOMEM (nothing kept) on failure. */
+ancfStatus ancf_band_init(const ancfMesh *m, ancfBand *b);
+void ancf_band_free(ancfBand *b);
+/* Copies the numeric simplicial LDL^T factor L (natural order) into b; EINVAL when L is of
+ * another kind or has an entry outside the band. */
+ancfStatus ancf_band_load(const cholmod_factor *L, ancfBand *b);
+/* Solves L D L^T x = rhs (n entries; x may alias rhs). */
+void ancf_band_solve(const ancfBand *b, const double *rhs, double *x);
 /* Index of the largest |entry| of a free vector. */
 int ancf_argmax_abs(const double *x, int n);
 

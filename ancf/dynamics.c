@@ -122,6 +122,7 @@ struct ancfDynamics {
      * into Lspare and swaps it in; a failure swaps back (both numeric, made at create time,
      * so a step allocates nothing).  haveFactor0 and tautAtStart hold the rest. */
     cholmod_factor *Lspare;
+    ancfBand band, bandSpare; /* banded copies of L and Lspare (m->bandKD > 0; band.c) */
     int haveFactor, haveFactor0, renewedInStep;
     double tolRes;  /* max(tolResidual, roundoff floor) [N] */
     double wScale;  /* largest nodal weight (elements, point masses) [N] ... */
@@ -160,6 +161,8 @@ void ancfDynamicsDestroy(ancfDynamics *d) {
     if (!d) return;
     if (d->L) cholmod_free_factor(&d->L, &d->m->cc);
     if (d->Lspare) cholmod_free_factor(&d->Lspare, &d->m->cc);
+    ancf_band_free(&d->band);
+    ancf_band_free(&d->bandSpare);
     free(d->q0);
     free(d->v0);
     free(d->a0);
@@ -181,6 +184,37 @@ void ancfDynamicsDestroy(ancfDynamics *d) {
     free(d->tautAtStart);
     ancf_split_free(&d->split);
     free(d);
+}
+
+/* Factors Ax into d->L and, on a band numbering, copies the factor into d->band. */
+static ancfStatus factorInto(ancfDynamics *d, const double *Ax, const char *who, char *err,
+                             size_t errSize) {
+    ancfStatus st = ancf_factor(d->m, d->L, Ax, who, err, errSize);
+    if (st == ANCF_OK && d->m->bandKD > 0 && ancf_band_load(d->L, &d->band) != ANCF_OK) {
+        ancf_set_error(err, errSize, "%s: the factor does not fit the band (internal error)", who);
+        st = ANCF_EINVAL;
+    }
+    return st;
+}
+
+/* x = J^-1 b with the current factor (x may alias b). */
+static ancfStatus solveWith(ancfDynamics *d, const double *b, double *x, char *err,
+                            size_t errSize) {
+    if (d->m->bandKD > 0) {
+        ancf_band_solve(&d->band, b, x);
+        return ANCF_OK;
+    }
+    return ancf_solve(d->m, d->L, b, x, err, errSize);
+}
+
+/* Swaps the factor and its band copy with the spare ones. */
+static void swapFactors(ancfDynamics *d) {
+    cholmod_factor *sw = d->L;
+    d->L = d->Lspare;
+    d->Lspare = sw;
+    ancfBand b = d->band;
+    d->band = d->bandSpare;
+    d->bandSpare = b;
 }
 
 /* Takes the mesh's state as the start state: f0 and the accelerations M a0 = f0 + P0, P0
@@ -205,9 +239,9 @@ static ancfStatus restart(ancfDynamics *d, const double *P0, char *err, size_t e
                        where);
         return ANCF_ENAN;
     }
-    ancfStatus st = ancf_factor(m, d->L, m->Mx, "ancfDynamics (mass matrix)", err, errSize);
+    ancfStatus st = factorInto(d, m->Mx, "ancfDynamics (mass matrix)", err, errSize);
     if (st != ANCF_OK) return st;
-    st = ancf_solve(m, d->L, d->r, d->tmp, err, errSize);
+    st = solveWith(d, d->r, d->tmp, err, errSize);
     if (st != ANCF_OK) return st;
     memset(d->a0, 0, nc * sizeof(double));
     for (int i = 0; i < n; i++)
@@ -315,7 +349,8 @@ ancfStatus ancfDynamicsCreate(ancfMesh *m, const ancfDynamicsDef *def, ancfDynam
     d->tmp = calloc(n, sizeof(double));
     d->Ax = calloc(nnz, sizeof(double));
     d->L = cholmod_copy_factor(m->L, &m->cc);
-    int ok = d->r && d->tmp && d->Ax && d->L;
+    int ok = d->r && d->tmp && d->Ax && d->L && ancf_band_init(m, &d->band) == ANCF_OK &&
+             ancf_band_init(m, &d->bandSpare) == ANCF_OK;
     if (df.scheme == ANCF_SCHEME_MODIFIED_NEWTON) {
         d->ma = calloc(nc, sizeof(double));
         d->b0 = calloc(nc, sizeof(double));
@@ -445,15 +480,13 @@ static ancfStatus renewFactor(ancfDynamics *d, double t1, double cM, double cK, 
                               char *err, size_t errSize) {
     ancfMesh *m = d->m;
     if (!d->renewedInStep) {
-        cholmod_factor *sw = d->L;
-        d->L = d->Lspare;
-        d->Lspare = sw;
+        swapFactors(d);
         d->renewedInStep = 1;
     }
     ancf_assemble(m, d->q1, d->v1, cM, cK, cC, d->Ax);
     char who[64];
     snprintf(who, sizeof who, "ancfDynamicsStep: t = %.6f s", t1);
-    ancfStatus st = ancf_factor(m, d->L, d->Ax, who, err, errSize);
+    ancfStatus st = factorInto(d, d->Ax, who, err, errSize);
     d->haveFactor = st == ANCF_OK;
     return st;
 }
@@ -467,11 +500,7 @@ static void stepBegin(ancfDynamics *d) {
 }
 
 static void stepFailed(ancfDynamics *d) {
-    if (d->renewedInStep) {
-        cholmod_factor *sw = d->L;
-        d->L = d->Lspare;
-        d->Lspare = sw;
-    }
+    if (d->renewedInStep) swapFactors(d);
     d->haveFactor = d->haveFactor0;
     if (d->tautAtStart) memcpy(d->tautAtFactor, d->tautAtStart, (size_t)d->m->nSprings);
 }
@@ -554,7 +583,7 @@ static ancfStatus iterateFast(ancfDynamics *d, double t1, double tolScaled, doub
             sinceFactor = 0;
             rp->factorizations++;
         }
-        ancfStatus st = ancf_solve(m, d->L, r, d->tmp, err, errSize);
+        ancfStatus st = solveWith(d, r, d->tmp, err, errSize);
         if (st != ANCF_OK) return st;
         step = applyCorrection(n, co, d->tmp, q1, a1, v1, 1.0 / (d->beta * h * h),
                                d->gamma / (d->beta * h));
@@ -664,7 +693,7 @@ ancfStatus ancfDynamicsStep(ancfDynamics *d, const ancfPointLoad *loads, int loa
                 sinceFactor = 0;
                 rp.factorizations++;
             }
-            st = ancf_solve(m, d->L, d->r, d->tmp, err, errSize);
+            st = solveWith(d, d->r, d->tmp, err, errSize);
             if (st != ANCF_OK) break;
             /* J dq = -r; a and v follow q through the Newmark relations */
             step = applyCorrection(n, m->coordOf, d->tmp, d->q1, d->a1, d->v1,

@@ -134,6 +134,135 @@ void ancf_release_final(ancfMesh *m) {
     m->fwork = m->rwork = m->Mx = m->MAx = NULL;
 }
 
+/* Largest half-bandwidth [coordinates] for which the band numbering is kept (band.c: the
+ * blocked sweeps' products are kd long; the EN 50318 line needs 11).  [choice] */
+#define ANCF_BAND_MAX 32
+
+static const int *gDegree; /* for cmpDegree (qsort has no user pointer) */
+static int cmpDegree(const void *a, const void *b) {
+    int x = *(const int *)a, y = *(const int *)b;
+    if (gDegree[x] != gDegree[y]) return gDegree[x] - gDegree[y];
+    return x - y;
+}
+
+/* Breadth-first levels from r among the unvisited nodes (mark[] != stamp); the nodes in
+ * order into q; returns the count and the first index of the last level in *lastStart and the
+ * number of levels in *levels. */
+static int bfs(const int *xadj, const int *adj, int r, int *mark, int stamp, int *q, int *lastStart,
+               int *levels) {
+    int head = 0, tail = 0, lv = 0, levelStart = 0;
+    q[tail++] = r;
+    mark[r] = stamp;
+    while (head < tail) {
+        int levelEnd = tail;
+        levelStart = head;
+        lv++;
+        for (; head < levelEnd; head++)
+            for (int k = xadj[q[head]]; k < xadj[q[head] + 1]; k++)
+                if (mark[adj[k]] != stamp) {
+                    mark[adj[k]] = stamp;
+                    q[tail++] = adj[k];
+                }
+    }
+    *lastStart = levelStart;
+    *levels = lv;
+    return tail;
+}
+
+/* Renumbers the free coordinates node by node in the reverse Cuthill-McKee order of the node
+ * graph (nodes joined by an element or a spring), each component from a pseudo-peripheral
+ * node (George & Liu 1979), neighbours by increasing degree.  Returns 0, or -1 when out of
+ * memory (nothing changed). */
+static int bandOrder(ancfMesh *m) {
+    int nn = m->nNodes, ne = m->nElems, ns = m->nSprings;
+    size_t maxEdges = 2 * (size_t)ne + 24 * (size_t)ns;
+    long long *keys = malloc((maxEdges ? maxEdges : 1) * sizeof(long long));
+    int *xadj = calloc((size_t)nn + 1, sizeof(int)), *adj = NULL;
+    int *mark = calloc((size_t)nn, sizeof(int)), *q = malloc((size_t)nn * sizeof(int));
+    int *order = malloc((size_t)nn * sizeof(int)), *deg = calloc((size_t)nn, sizeof(int));
+    int rc = -1;
+    if (!keys || !xadj || !mark || !q || !order || !deg) goto done;
+    size_t nk = 0;
+    for (int e = 0; e < ne; e++) {
+        int a = m->elems[e].nodeA;
+        keys[nk++] = (long long)a * nn + a + 1;
+        keys[nk++] = (long long)(a + 1) * nn + a;
+    }
+    for (int s = 0; s < ns; s++) {
+        int v[4] = {m->elems[m->springs[s].a.elem].nodeA, m->elems[m->springs[s].a.elem].nodeA + 1,
+                    m->elems[m->springs[s].b.elem].nodeA, m->elems[m->springs[s].b.elem].nodeA + 1};
+        for (int i = 0; i < 4; i++)
+            for (int j = 0; j < 4; j++)
+                if (v[i] != v[j]) keys[nk++] = (long long)v[i] * nn + v[j];
+    }
+    qsort(keys, nk, sizeof(long long), cmpKey);
+    size_t nu = 0;
+    for (size_t k = 0; k < nk; k++)
+        if (nu == 0 || keys[k] != keys[nu - 1]) keys[nu++] = keys[k];
+    adj = malloc((nu ? nu : 1) * sizeof(int));
+    if (!adj) goto done;
+    for (size_t k = 0; k < nu; k++) {
+        xadj[keys[k] / nn + 1]++;
+        adj[k] = (int)(keys[k] % nn); /* sorted by node, then neighbour */
+    }
+    for (int i = 0; i < nn; i++) {
+        deg[i] = xadj[i + 1];
+        xadj[i + 1] += xadj[i];
+    }
+    int stamp = 0, count = 0;
+    for (int s0 = 0; s0 < nn; s0++) {
+        if (mark[s0] < 0) continue; /* numbered */
+        /* pseudo-peripheral node of s0's component: from the last level's node of least
+         * degree while the number of levels grows */
+        int r = s0, levels = 0, size = 0;
+        for (int tries = 0; tries < 8; tries++) {
+            int lastStart, lv;
+            size = bfs(xadj, adj, r, mark, ++stamp, q, &lastStart, &lv);
+            if (lv <= levels) break;
+            levels = lv;
+            int best = q[lastStart];
+            for (int k = lastStart; k < size; k++)
+                if (deg[q[k]] < deg[best]) best = q[k];
+            if (best == r) break;
+            r = best;
+        }
+        /* Cuthill-McKee from r; mark -1: numbered */
+        int head = count, tail = count;
+        order[tail++] = r;
+        mark[r] = -1;
+        gDegree = deg;
+        while (head < tail) {
+            int u = order[head++], first = tail;
+            for (int k = xadj[u]; k < xadj[u + 1]; k++)
+                if (mark[adj[k]] >= 0) {
+                    mark[adj[k]] = -1;
+                    order[tail++] = adj[k];
+                }
+            qsort(order + first, (size_t)(tail - first), sizeof(int), cmpDegree);
+        }
+        count = tail;
+        (void)size;
+    }
+    /* reversed; the free coordinates of each node in their order x, z, dx/ds, dz/ds */
+    int k = 0;
+    for (int i = nn - 1; i >= 0; i--)
+        for (int c = 4 * order[i]; c < 4 * order[i] + 4; c++)
+            if (m->dof[c] >= 0) {
+                m->dof[c] = k;
+                m->coordOf[k++] = c;
+            }
+    rc = 0;
+done:
+    free(keys);
+    free(xadj);
+    free(adj);
+    free(mark);
+    free(q);
+    free(order);
+    free(deg);
+    return rc;
+}
+
 ancfStatus ancfMeshFinalize(ancfMesh *m, char *err, size_t errSize) {
     if (!m) {
         ancf_set_error(err, errSize, "ancfMeshFinalize: mesh is NULL");
@@ -174,20 +303,32 @@ ancfStatus ancfMeshFinalize(ancfMesh *m, char *err, size_t errSize) {
     m->cc.supernodal = CHOLMOD_SIMPLICIAL;
     m->cc.error_handler = NULL;
 
-    /* fill-reducing ordering of the natural numbering (AMD/METIS, CHOLMOD's choice), then
-     * the free coordinates are renumbered in that order and analysed again with the natural
-     * ordering: cholmod_factorize then works on our matrix directly instead of building a
-     * permuted copy at every factorisation (no allocation in a step) */
+    /* The numbering of the free coordinates: node by node in the reverse Cuthill-McKee order
+     * of the node graph (bandOrder) when that puts every entry of A within ANCF_BAND_MAX of
+     * the diagonal (a line: the catenary's wires side by side), so that the dynamics solve
+     * with the banded copy of the factor (band.c); otherwise the fill-reducing ordering
+     * (AMD/METIS, CHOLMOD's choice).  Either way the free coordinates are renumbered in that
+     * order and analysed with the natural ordering: cholmod_factorize then works on our
+     * matrix directly instead of building a permuted copy at every factorisation (no
+     * allocation in a step) */
+    if (bandOrder(m) != 0) goto oom;
     cholmod_sparse *A0 = buildPattern(m);
     if (!A0) goto oom;
-    cholmod_factor *L0 = cholmod_analyze(A0, &m->cc);
-    cholmod_free_sparse(&A0, &m->cc);
-    if (!L0) {
-        ancf_set_error(err, errSize, "ancfMeshFinalize: CHOLMOD analysis failed (status %d)",
-                       m->cc.status);
-        return m->cc.status == CHOLMOD_OUT_OF_MEMORY ? ANCF_ENOMEM : ANCF_EINVAL;
-    }
+    int kd = 0;
     {
+        const int *Ap = A0->p, *Ai = A0->i;
+        for (int c = 0; c < n; c++)
+            if (Ap[c + 1] > Ap[c] && c - Ai[Ap[c]] > kd) kd = c - Ai[Ap[c]];
+    }
+    m->bandKD = kd <= ANCF_BAND_MAX ? kd : 0;
+    if (m->bandKD == 0) {
+        cholmod_factor *L0 = cholmod_analyze(A0, &m->cc);
+        cholmod_free_sparse(&A0, &m->cc);
+        if (!L0) {
+            ancf_set_error(err, errSize, "ancfMeshFinalize: CHOLMOD analysis failed (status %d)",
+                           m->cc.status);
+            return m->cc.status == CHOLMOD_OUT_OF_MEMORY ? ANCF_ENOMEM : ANCF_EINVAL;
+        }
         /* new free index k takes the old index Perm[k] */
         const int *perm = L0->Perm;
         int *oldCoord = malloc((size_t)n * sizeof(int));
@@ -203,7 +344,8 @@ ancfStatus ancfMeshFinalize(ancfMesh *m, char *err, size_t errSize) {
         }
         free(oldCoord);
         cholmod_free_factor(&L0, &m->cc);
-    }
+    } else
+        cholmod_free_sparse(&A0, &m->cc);
     m->cc.nmethods = 1;
     m->cc.method[0].ordering = CHOLMOD_NATURAL;
     m->cc.postorder = 0;

@@ -1,0 +1,206 @@
+/* band.c - triangular solves with a banded copy of the LDL^T factor (the dynamics' solves).
+ *
+ * A catenary is a line: in the reverse Cuthill-McKee numbering of pattern.c every entry of
+ * the effective matrix lies within kd coordinates of the diagonal (kd = 15 on the EN 50318
+ * line: messenger and contact wire side by side), and so does every entry of its factor L
+ * (no fill outside the band).  CHOLMOD's simplicial sweeps over such an L are bound by the
+ * chain from one column to the next and by the index loads (~2 cycles per entry).  Here L
+ * is copied once per factorisation into blocks B of 4 rows, with the 4 x 4 unit triangle T_B
+ * of the block inverted and folded in, so that each sweep is, per block, one dense product:
+ *     forward   y_B = T_B^-1 z_B - T_B^-1 G_B y[B-kp .. B-1]
+ *     backward  x_B = T_B^-T D_B^-1 y_B - T_B^-T H_B x[B+4 .. B+3+kp]
+ * G_B = L[B, B-kp .. B-1], H_B = L[B+4 .. B+3+kp, B]^T, zero outside the band; kp = kd
+ * rounded up to even (at least 4).  The only chain from a block to the next is the product
+ * with the 4 entries solved just before (summed last, in a tree): a few cycles per row instead
+ * of a dependent sum per column.  An explicit inverse of a unit 4 x 4 triangle and 1/D in
+ * place of a division change the result by roundoff only (the triangle's entries are the
+ * factor's multipliers, |l| < ~1 for these diagonally strong matrices).  The sums run in a
+ * fixed order, so a solve gives the same bits on every run and in both clones (no FMA).
+ *
+ * Measured (EN 50318, 9753 unknowns, this 2-core machine): 125 us per solve with CHOLMOD's
+ * sweeps (ancf_solve, AMD or band order alike), 86-97 us with the blocked form without the
+ * inverse (the triangle's chain, ~12 cycles per row), the figure of dynamics.c with it. */
+#include <stdlib.h>
+#include <string.h>
+
+#include "ancf_internal.h"
+
+#define BR 4 /* rows per block */
+
+/* The same clones as element_batch.c: a 4-wide copy (AVX2) and the baseline, the same
+ * operations (no FMA), so the same bits. */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__) &&       \
+    !defined(ANCF_NO_CLONES)
+#define ANCF_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define ANCF_CLONES
+#endif
+
+ancfStatus ancf_band_init(const ancfMesh *m, ancfBand *b) {
+    memset(b, 0, sizeof *b);
+    int kd = m->bandKD;
+    if (kd <= 0) return ANCF_OK;
+    int kp = kd < 4 ? 4 : kd + (kd & 1);
+    b->n = m->nFree;
+    b->kd = kp;
+    b->blocks = (b->n + BR - 1) / BR;
+    size_t nb = (size_t)b->blocks, np = nb * BR, per = (size_t)(BR + kp) * BR;
+    b->F = calloc(nb * per, sizeof(double));
+    b->B = calloc(nb * per, sizeof(double));
+    b->w = calloc(np + 2 * (size_t)kp + 2 * BR, sizeof(double));
+    if (!b->F || !b->B || !b->w) {
+        ancf_band_free(b);
+        return ANCF_ENOMEM;
+    }
+    return ANCF_OK;
+}
+
+void ancf_band_free(ancfBand *b) {
+    free(b->F);
+    free(b->B);
+    free(b->w);
+    memset(b, 0, sizeof *b);
+}
+
+ancfStatus ancf_band_load(const cholmod_factor *L, ancfBand *b) {
+    if (b->kd <= 0) return ANCF_OK;
+    int n = b->n, kp = b->kd, nb = b->blocks, cols = BR + kp;
+    if (L->is_super || L->is_ll || L->xtype != CHOLMOD_REAL || (int)L->n != n) return ANCF_EINVAL;
+    const int *Lp = L->p, *Li = L->i, *Lnz = L->nz, *perm = L->Perm;
+    const double *Lx = L->x;
+    if (perm)
+        for (int k = 0; k < n; k++)
+            if (perm[k] != k) return ANCF_EINVAL; /* the band needs the natural order */
+    size_t per = (size_t)cols * BR;
+    /* first the plain entries: F_B = [T_B | G_B], B_B = [D_B | H_B] (column-major 4 x cols) */
+    memset(b->F, 0, (size_t)nb * per * sizeof(double));
+    memset(b->B, 0, (size_t)nb * per * sizeof(double));
+    for (int bi = 0; bi < nb; bi++)
+        for (int r = 0; r < BR; r++) {
+            b->F[bi * per + r * BR + r] = 1.0;
+            b->B[bi * per + r * BR + r] = 1.0; /* padding rows: identity */
+        }
+    for (int j = 0; j < n; j++) {
+        int p0 = Lp[j], p1 = Lp[j] + Lnz[j], bj = j / BR, rj = j % BR;
+        b->B[bj * per + rj * BR + rj] = Lx[p0];
+        for (int p = p0 + 1; p < p1; p++) {
+            int i = Li[p], bi = i / BR, ri = i % BR;
+            double v = Lx[p];
+            if (bi == bj) {
+                b->F[bi * per + rj * BR + ri] = v; /* T_B[ri][rj] */
+                continue;
+            }
+            int cg = j - (bi * BR - kp), ch = i - (bj * BR + BR);
+            if (cg < 0 || ch >= kp) return ANCF_EINVAL; /* outside the band */
+            b->F[bi * per + (size_t)(BR + cg) * BR + ri] = v;
+            b->B[bj * per + (size_t)(BR + ch) * BR + rj] = v;
+        }
+    }
+    /* then per block: U = T^-1 (unit lower, by columns); F = [U | -U G]; B = [U^T D^-1 | -U^T H] */
+    for (int bi = 0; bi < nb; bi++) {
+        double *f = b->F + bi * per, *g = b->B + bi * per, U[BR][BR], T[BR][BR], Dinv[BR];
+        for (int r = 0; r < BR; r++) {
+            Dinv[r] = 1.0 / g[r * BR + r];
+            for (int c = 0; c < BR; c++)
+                T[r][c] = f[c * BR + r];
+        }
+        for (int c = 0; c < BR; c++) /* T U = I, column c */
+            for (int r = 0; r < BR; r++) {
+                double s = r == c ? 1.0 : 0.0;
+                for (int k = 0; k < r; k++)
+                    s -= T[r][k] * U[k][c];
+                U[r][c] = s;
+            }
+        for (int c = 0; c < kp; c++) {
+            double gc[BR], hc[BR];
+            for (int r = 0; r < BR; r++) {
+                gc[r] = f[(BR + c) * BR + r];
+                hc[r] = g[(BR + c) * BR + r];
+            }
+            for (int r = 0; r < BR; r++) {
+                double s = 0.0, t = 0.0;
+                for (int k = 0; k < BR; k++) {
+                    s += U[r][k] * gc[k];
+                    t += U[k][r] * hc[k]; /* U^T */
+                }
+                f[(BR + c) * BR + r] = -s;
+                g[(BR + c) * BR + r] = -t;
+            }
+        }
+        for (int c = 0; c < BR; c++)
+            for (int r = 0; r < BR; r++) {
+                f[c * BR + r] = U[r][c];
+                g[c * BR + r] = U[c][r] * Dinv[c];
+            }
+    }
+    return ANCF_OK;
+}
+
+/* Four doubles: GCC's vector type where there is one (the four rows of a block in one
+ * register), else an array; the same operations in the same order either way. */
+#if defined(__GNUC__)
+typedef double v4 __attribute__((vector_size(4 * sizeof(double))));
+#define V4_LOAD(p) (*(const v4 *)(p))
+#define V4_SPLAT(x) ((v4){(x), (x), (x), (x)})
+#endif
+
+/* out = P [own; win] for one block: P is 4 x (4 + kp) column-major, own the block's 4
+ * right-hand entries, win the kp solved entries it couples to.  The 4 of win at near (the
+ * block solved just before) are summed last, in a tree, so that the chain from a block to
+ * the next is short; the rest first, in two partial sums (even and odd columns).  out may be
+ * own (everything is read before out is written). */
+static inline void blockProduct(const double *restrict P, const double *own,
+                                const double *restrict win, int kp, int near, double *out) {
+    const double *Pw = P + BR * BR, *Pn = Pw + near * BR, *yn = win + near;
+    int far0 = near == 0 ? 4 : 0, far1 = far0 + kp - 4;
+#if defined(__GNUC__)
+    v4 s = V4_LOAD(P) * V4_SPLAT(own[0]) + V4_LOAD(P + BR) * V4_SPLAT(own[1]);
+    v4 t = V4_LOAD(P + 2 * BR) * V4_SPLAT(own[2]) + V4_LOAD(P + 3 * BR) * V4_SPLAT(own[3]);
+    for (int c = far0; c < far1; c += 2) {
+        s += V4_LOAD(Pw + c * BR) * V4_SPLAT(win[c]);
+        t += V4_LOAD(Pw + (c + 1) * BR) * V4_SPLAT(win[c + 1]);
+    }
+    v4 u = (s + t) + ((V4_LOAD(Pn) * V4_SPLAT(yn[0]) + V4_LOAD(Pn + BR) * V4_SPLAT(yn[1])) +
+                      (V4_LOAD(Pn + 2 * BR) * V4_SPLAT(yn[2]) +
+                       V4_LOAD(Pn + 3 * BR) * V4_SPLAT(yn[3])));
+    for (int r = 0; r < BR; r++)
+        out[r] = u[r];
+#else
+    double res[BR];
+    for (int r = 0; r < BR; r++) {
+        double s = P[r] * own[0] + P[BR + r] * own[1];
+        double t = P[2 * BR + r] * own[2] + P[3 * BR + r] * own[3];
+        for (int c = far0; c < far1; c += 2) {
+            s += Pw[c * BR + r] * win[c];
+            t += Pw[(c + 1) * BR + r] * win[c + 1];
+        }
+        res[r] = (s + t) + ((Pn[r] * yn[0] + Pn[BR + r] * yn[1]) +
+                            (Pn[2 * BR + r] * yn[2] + Pn[3 * BR + r] * yn[3]));
+    }
+    for (int r = 0; r < BR; r++)
+        out[r] = res[r];
+#endif
+}
+
+ANCF_CLONES
+static void sweeps(int blocks, int kp, const double *restrict F, const double *restrict B,
+                   double *restrict y) {
+    /* y: kp zeros, the blocks' rows, kp + BR zeros (so that no product needs a bound) */
+    double *restrict yb = y + kp;
+    size_t per = (size_t)(BR + kp) * BR;
+    for (int bi = 0; bi < blocks; bi++) /* L y = z */
+        blockProduct(F + bi * per, yb + bi * BR, yb + bi * BR - kp, kp, kp - 4, yb + bi * BR);
+    for (int bi = blocks - 1; bi >= 0; bi--) /* D L^T x = y */
+        blockProduct(B + bi * per, yb + bi * BR, yb + bi * BR + BR, kp, 0, yb + bi * BR);
+}
+
+void ancf_band_solve(const ancfBand *b, const double *rhs, double *x) {
+    int n = b->n, kp = b->kd;
+    size_t np = (size_t)b->blocks * BR;
+    double *y = b->w;
+    memset(y, 0, (size_t)kp * sizeof(double));
+    memcpy(y + kp, rhs, (size_t)n * sizeof(double));
+    memset(y + kp + n, 0, (np - (size_t)n + (size_t)kp + BR) * sizeof(double));
+    sweeps(b->blocks, kp, b->F, b->B, y);
+    memcpy(x, y + kp, (size_t)n * sizeof(double));
+}
