@@ -1,9 +1,15 @@
 # ancf: planar ANCF wire library (element, mesh, solvers, catenary builder).
 # Every .c file of this folder belongs to the library.
+# OpenMP (optional): ancfDynamicsDef.threads shares the fast scheme's force pass; without it
+# the pass runs on one thread, with the same bits
+find_package(OpenMP COMPONENTS C)
 file(GLOB ANCF_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
 add_library(ancf ${ANCF_SOURCES})
 target_include_directories(ancf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ancf PRIVATE railode_cholmod PUBLIC ${RAILODE_LIBM})
+if(OpenMP_C_FOUND)
+  target_link_libraries(ancf PUBLIC OpenMP::OpenMP_C)
+endif()
 # the batched element loop: sqrt as a vector instruction (errno is never read; no value changes)
 set_source_files_properties(element_batch.c PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 
@@ -14,4 +20,7 @@ if(RAILODE_BUILD_TESTS)
   target_include_directories(ancf_baseline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(ancf_baseline PRIVATE ANCF_NO_CLONES)
   target_link_libraries(ancf_baseline PRIVATE railode_cholmod PUBLIC ${RAILODE_LIBM})
+  if(OpenMP_C_FOUND)
+    target_link_libraries(ancf_baseline PUBLIC OpenMP::OpenMP_C)
+  endif()
 endif()

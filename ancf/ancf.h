@@ -364,6 +364,12 @@ typedef struct ancfDynamicsDef {
      * the supports stays within 1.4e-6 m of the tight reference (target 2e-6 m); tolStep and
      * ANCF_WARN_NEWTON_STAGNATED do not apply to this scheme */
     double tolCorrection;
+    /* ANCF_SCHEME_MODIFIED_NEWTON only: threads sharing the element phase of the force pass,
+     * [1, 16]; 1 [choice] (the triangular solves do not split; measured gain and cost on a
+     * shared machine in dynamics.c).  Any count gives the same bits as 1 (a fixed partition,
+     * per-element outputs summed in a fixed order); without OpenMP in the build the pass
+     * runs on one thread. */
+    int threads;
     /* Point loads acting in the start state (read at creation only): the initial
      * accelerations solve M a0 = f(q0, v0) + these loads, so that a mesh in static
      * equilibrium under loads (ancfStaticSolve with them) starts at rest when its first

@@ -197,12 +197,17 @@ void ancf_band_solve(const ancfBand *b, const double *rhs, double *x);
 /* Index of the largest |entry| of a free vector. */
 int ancf_argmax_abs(const double *x, int n);
 
-/* Work of the split force pass (ancf_force_split): per-element outputs and, per node, the
- * element ending and the one starting at it (-1: none). */
+/* Work of the split force pass (ancf_force_split): per-element outputs (batch-major), the
+ * material of each batch, per batch the first node when its elements are consecutive on one
+ * wire (else -1) and, per node, the element ending and the one starting at it (-1: none). */
+#define ANCF_MAX_THREADS 16
 typedef struct ancfSplitWork {
     double *ef, *em; /* 8 per element */
+    double *mat;     /* 6 x ANCF_BATCH per batch: l, EA, EI, rhoA, alpha, beta */
+    int *firstNode;  /* per batch */
     int *endsAt, *startsAt;
     int batches;         /* ceil(elements / ANCF_BATCH) */
+    int threads;         /* threads of the pass, 1 .. ANCF_MAX_THREADS */
     unsigned char *taut; /* per spring: carried force at the last pass (written by it) */
 } ancfSplitWork;
 /* element_batch.c: F and K_t ve of ANCF_BATCH elements, coordinate-major (entry k of element
@@ -216,8 +221,8 @@ void ancf_element_batch(const double *restrict e, const double *restrict ve,
  * masses per length rhoA. */
 void ancf_mass_batch(const double *restrict x, const double *restrict len,
                      const double *restrict rhoA, double *restrict y);
-/* Sizes w for mesh m; ENOMEM (nothing kept) on failure. */
-ancfStatus ancf_split_init(const ancfMesh *m, ancfSplitWork *w);
+/* Sizes w for mesh m and a pass on threads threads; ENOMEM (nothing kept) on failure. */
+ancfStatus ancf_split_init(const ancfMesh *m, int threads, ancfSplitWork *w);
 void ancf_split_free(ancfSplitWork *w);
 /* f = f(q, v) with damping and full loads (as ancf_force(m, q, v, 1, NULL, 0, 1, ...)) and
  * ma = M a, all coordinates, in a fixed order; returns the first element with a non-finite force,

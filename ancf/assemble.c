@@ -11,6 +11,10 @@
 
 #include "ancf_internal.h"
 
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
 void ancf_point_eval(const ancfMesh *m, const ancfMatPt *mp, const double *q, const double *v,
                      double r[2], double vel[2]) {
     int base = 4 * m->elems[mp->elem].nodeA;
@@ -279,17 +283,29 @@ void ancf_symv(const ancfMesh *m, const double *Ax, const double *x, double *y) 
 }
 
 int ancf_argmax_abs(const double *x, int n) {
-    int im = 0;
-    double best = -1.0;
-    for (int i = 0; i < n; i++) {
-        double a = fabs(x[i]);
-        if (!(a <= best)) { /* NaN wins, so it is reported */
-            best = a;
-            im = i;
-            if (isnan(a)) break;
-        }
+    /* the first NaN, else the first index of the largest |x|: the largest in four partial
+     * maxima (independent chains: max is exact, so their order does not matter), then its
+     * first index; one sequential compare chain over n entries was ~4 cycles per entry */
+    double m0 = 0.0, m1 = 0.0, m2 = 0.0, m3 = 0.0;
+    int nan = 0, i = 0;
+    for (; i + 3 < n; i += 4) {
+        double a0 = fabs(x[i]), a1 = fabs(x[i + 1]), a2 = fabs(x[i + 2]), a3 = fabs(x[i + 3]);
+        nan |= (a0 != a0) | (a1 != a1) | (a2 != a2) | (a3 != a3);
+        m0 = a0 > m0 ? a0 : m0;
+        m1 = a1 > m1 ? a1 : m1;
+        m2 = a2 > m2 ? a2 : m2;
+        m3 = a3 > m3 ? a3 : m3;
     }
-    return im;
+    for (; i < n; i++) {
+        double a = fabs(x[i]);
+        nan |= a != a;
+        m0 = a > m0 ? a : m0;
+    }
+    double best = m0 > m1 ? m0 : m1, b2 = m2 > m3 ? m2 : m3;
+    best = best > b2 ? best : b2;
+    for (i = 0; i < n; i++)
+        if (nan ? isnan(x[i]) : fabs(x[i]) == best) return i;
+    return 0;
 }
 
 /* Relative pivot threshold: a pivot below this fraction of its own diagonal entry means a
@@ -395,81 +411,131 @@ ancfStatus ancf_solve(ancfMesh *m, cholmod_factor *L, const double *b, double *x
     return ANCF_OK;
 }
 
-/* The fast scheme's force pass (dynamics.c, ANCF_SCHEME_MODIFIED_NEWTON), in two phases:
+/* The fast scheme's force pass (dynamics.c, ANCF_SCHEME_MODIFIED_NEWTON), in three phases:
  *   1. the elements, ANCF_BATCH at a time (element_batch.c), each writing its own 8 entries
- *      of f (elastic, Rayleigh, gravity) and of M a into ef[8 e], em[8 e];
+ *      of f (elastic, Rayleigh, gravity) and of M a into ef, em (batch-major: entry k of
+ *      element e at [8 ANCF_BATCH (e / ANCF_BATCH) + ANCF_BATCH k + e % ANCF_BATCH]);
  *   2. every node sums the right half of the element ending at it and then the left half of
  *      the element starting at it (a fixed order);
- * then the discrete items (point masses and forces, ground springs, springs) in their order.
- * The phases were written so that threads could share phase 1 with the same bits; two
- * threads (OpenMP) were measured and removed (dynamics.c, top). */
+ *   3. the discrete items (point masses and forces, ground springs, springs) in their order.
+ * Phases 1 and 2 are shared by w->threads threads (OpenMP, a fixed partition of the batches
+ * and of the nodes): each output is computed by the same operations whatever the thread that
+ * computes it, so 1 and 2 threads give the same bits (tests/ancf/test_fast_scheme.c). */
+
+/* Phase 1 for batches b0 .. b1-1; returns the first element with a non-finite force, or
+ * m->nElems. */
+static int splitElements(const ancfMesh *m, const ancfSplitWork *w, const double *q,
+                         const double *v, const double *a, int b0, int b1) {
+    int ne = m->nElems, bad = ne;
+    double g = m->g;
+    for (int b = b0; b < b1; b++) {
+        double E[8 * ANCF_BATCH], V[8 * ANCF_BATCH], F[8 * ANCF_BATCH], KV[8 * ANCF_BATCH];
+        double A[8 * ANCF_BATCH], MA[8 * ANCF_BATCH], MV[8 * ANCF_BATCH], LAM[ANCF_BATCH];
+        const double *mat = w->mat + (size_t)b * 6 * ANCF_BATCH; /* l, EA, EI, rhoA, alpha, beta */
+        int e0 = b * ANCF_BATCH;
+        for (int j = 0; j < ANCF_BATCH; j++)
+            LAM[j] =
+                m->elems[e0 + j < ne ? e0 + j : ne - 1].lambda0; /* ancfMeshSetElementLambda0 */
+        if (w->firstNode[b] >= 0) { /* consecutive elements of one wire: node j at 4 j */
+            size_t base = 4 * (size_t)w->firstNode[b];
+            const double *qb = q + base, *vb = v + base, *ab = a + base;
+            for (int j = 0; j < ANCF_BATCH; j++)
+                for (int k = 0; k < 8; k++) {
+                    E[k * ANCF_BATCH + j] = qb[4 * j + k];
+                    V[k * ANCF_BATCH + j] = vb[4 * j + k];
+                    A[k * ANCF_BATCH + j] = ab[4 * j + k];
+                }
+        } else
+            for (int j = 0; j < ANCF_BATCH; j++) {
+                int e = e0 + j < ne ? e0 + j : ne - 1; /* padding: a copy of the last */
+                size_t base = 4 * (size_t)m->elems[e].nodeA;
+                for (int k = 0; k < 8; k++) {
+                    E[k * ANCF_BATCH + j] = q[base + k];
+                    V[k * ANCF_BATCH + j] = v[base + k];
+                    A[k * ANCF_BATCH + j] = a[base + k];
+                }
+            }
+        const double *L = mat, *EA = mat + ANCF_BATCH, *EI = mat + 2 * ANCF_BATCH,
+                     *RA = mat + 3 * ANCF_BATCH, *AL = mat + 4 * ANCF_BATCH,
+                     *BE = mat + 5 * ANCF_BATCH;
+        ancf_element_batch(E, V, L, LAM, EA, EI, F, KV);
+        ancf_mass_batch(A, L, RA, MA);
+        ancf_mass_batch(V, L, RA, MV);
+        double *fe = w->ef + (size_t)b * 8 * ANCF_BATCH, *me = w->em + (size_t)b * 8 * ANCF_BATCH;
+        for (int k = 0; k < 8 * ANCF_BATCH; k++) {
+            int j = k % ANCF_BATCH;
+            fe[k] = -F[k] - BE[j] * KV[k] - AL[j] * MV[k];
+            me[k] = MA[k];
+        }
+        /* consistent gravity -rhoA l g [1/2, l/12, 1/2, -l/12] on z (ancf_element_gravity) */
+        for (int j = 0; j < ANCF_BATCH; j++) {
+            double wg = RA[j] * L[j] * g;
+            fe[1 * ANCF_BATCH + j] -= 0.5 * wg;
+            fe[3 * ANCF_BATCH + j] -= wg * L[j] * (1.0 / 12.0);
+            fe[5 * ANCF_BATCH + j] -= 0.5 * wg;
+            fe[7 * ANCF_BATCH + j] += wg * L[j] * (1.0 / 12.0);
+        }
+        for (int j = 0; j < ANCF_BATCH && e0 + j < ne && bad == ne; j++) {
+            double s = 0.0;
+            for (int k = 0; k < 8; k++)
+                s += F[k * ANCF_BATCH + j];
+            if (!isfinite(s)) bad = e0 + j;
+        }
+    }
+    return bad;
+}
+
+/* Entry k of element e's output in the batch-major layout of phase 1. */
+static inline size_t splitAt(int e, int k) {
+    return (size_t)(e / ANCF_BATCH) * 8 * ANCF_BATCH + (size_t)k * ANCF_BATCH + e % ANCF_BATCH;
+}
+
+/* Phase 2 for nodes n0 .. n1-1. */
+static void splitNodes(const ancfSplitWork *w, int n0, int n1, double *f, double *ma) {
+    const double *ef = w->ef, *em = w->em;
+    for (int n = n0; n < n1; n++) {
+        int er = w->endsAt[n], es = w->startsAt[n];
+        double s[4] = {0, 0, 0, 0}, t[4] = {0, 0, 0, 0};
+        if (er >= 0)
+            for (int k = 0; k < 4; k++) {
+                s[k] = ef[splitAt(er, 4 + k)];
+                t[k] = em[splitAt(er, 4 + k)];
+            }
+        if (es >= 0)
+            for (int k = 0; k < 4; k++) {
+                s[k] += ef[splitAt(es, k)];
+                t[k] += em[splitAt(es, k)];
+            }
+        for (int k = 0; k < 4; k++) {
+            f[4 * (size_t)n + k] = s[k];
+            ma[4 * (size_t)n + k] = t[k];
+        }
+    }
+}
+
 int ancf_force_split(const ancfMesh *m, const ancfSplitWork *w, const double *q, const double *v,
                      const double *a, double *f, double *ma) {
     int ne = m->nElems, nn = m->nNodes, bad = ne;
     double g = m->g;
-    double *restrict ef = w->ef, *restrict em = w->em;
-    { /* phase 1: elements */
-        for (int b = 0; b < w->batches; b++) {
-            double E[8 * ANCF_BATCH], V[8 * ANCF_BATCH], F[8 * ANCF_BATCH], KV[8 * ANCF_BATCH];
-            double L[ANCF_BATCH], LAM[ANCF_BATCH], EA[ANCF_BATCH], EI[ANCF_BATCH], RA[ANCF_BATCH];
-            double A[8 * ANCF_BATCH], MA[8 * ANCF_BATCH], MV[8 * ANCF_BATCH];
-            int e0 = b * ANCF_BATCH;
-            for (int j = 0; j < ANCF_BATCH; j++) {
-                int e = e0 + j < ne ? e0 + j : ne - 1; /* padding: a copy of the last */
-                const ancfElem *el = &m->elems[e];
-                L[j] = el->l;
-                LAM[j] = el->lambda0; /* read every pass: ancfMeshSetElementLambda0 */
-                EA[j] = el->EA;
-                EI[j] = el->EI;
-                RA[j] = el->rhoA;
-                const double *qe = q + 4 * (size_t)el->nodeA, *ve = v + 4 * (size_t)el->nodeA,
-                             *ae = a + 4 * (size_t)el->nodeA;
-                for (int k = 0; k < 8; k++) {
-                    E[k * ANCF_BATCH + j] = qe[k];
-                    V[k * ANCF_BATCH + j] = ve[k];
-                    A[k * ANCF_BATCH + j] = ae[k];
-                }
-            }
-            ancf_element_batch(E, V, L, LAM, EA, EI, F, KV);
-            ancf_mass_batch(A, L, RA, MA);
-            ancf_mass_batch(V, L, RA, MV);
-            for (int j = 0; j < ANCF_BATCH && e0 + j < ne; j++) {
-                int e = e0 + j;
-                const ancfElem *el = &m->elems[e];
-                double *fe = ef + 8 * (size_t)e, *me = em + 8 * (size_t)e;
-                double s = 0.0;
-                for (int k = 0; k < 8; k++) {
-                    int x = k * ANCF_BATCH + j;
-                    fe[k] = -F[x] - el->beta * KV[x] - el->alpha * MV[x];
-                    me[k] = MA[x];
-                    s += F[x];
-                }
-                double wg = el->rhoA * el->l * g;
-                fe[1] -= 0.5 * wg;
-                fe[3] -= wg * el->l * (1.0 / 12.0);
-                fe[5] -= 0.5 * wg;
-                fe[7] += wg * el->l * (1.0 / 12.0);
-                if (!isfinite(s) && e < bad) bad = e;
-            }
+#if defined(_OPENMP)
+    if (w->threads > 1) {
+        int nt = w->threads, badOf[ANCF_MAX_THREADS];
+#pragma omp parallel num_threads(nt)
+        {
+            int t = omp_get_thread_num();
+            /* the same partition every pass: thread t takes batches and nodes [t/nt, (t+1)/nt) */
+            int b0 = (int)((long)w->batches * t / nt), b1 = (int)((long)w->batches * (t + 1) / nt);
+            badOf[t] = splitElements(m, w, q, v, a, b0, b1);
+#pragma omp barrier
+            splitNodes(w, (int)((long)nn * t / nt), (int)((long)nn * (t + 1) / nt), f, ma);
         }
-        for (int n = 0; n < nn; n++) {
-            int er = w->endsAt[n], es = w->startsAt[n];
-            double s[4] = {0, 0, 0, 0}, t[4] = {0, 0, 0, 0};
-            if (er >= 0)
-                for (int k = 0; k < 4; k++) {
-                    s[k] = ef[8 * (size_t)er + 4 + k];
-                    t[k] = em[8 * (size_t)er + 4 + k];
-                }
-            if (es >= 0)
-                for (int k = 0; k < 4; k++) {
-                    s[k] += ef[8 * (size_t)es + k];
-                    t[k] += em[8 * (size_t)es + k];
-                }
-            for (int k = 0; k < 4; k++) {
-                f[4 * (size_t)n + k] = s[k];
-                ma[4 * (size_t)n + k] = t[k];
-            }
-        }
+        for (int t = 0; t < nt; t++)
+            if (badOf[t] < bad) bad = badOf[t];
+    } else
+#endif
+    {
+        bad = splitElements(m, w, q, v, a, 0, w->batches);
+        splitNodes(w, 0, nn, f, ma);
     }
     for (int p = 0; p < m->nPm; p++) {
         double r[2];
@@ -507,15 +573,20 @@ int ancf_force_split(const ancfMesh *m, const ancfSplitWork *w, const double *q,
     return bad < ne ? bad : -1;
 }
 
-ancfStatus ancf_split_init(const ancfMesh *m, ancfSplitWork *w) {
+ancfStatus ancf_split_init(const ancfMesh *m, int threads, ancfSplitWork *w) {
     memset(w, 0, sizeof *w);
     size_t ne = (size_t)m->nElems, nn = (size_t)m->nNodes;
-    w->ef = malloc(8 * (ne ? ne : 1) * sizeof(double));
-    w->em = malloc(8 * (ne ? ne : 1) * sizeof(double));
+    w->batches = (m->nElems + ANCF_BATCH - 1) / ANCF_BATCH;
+    size_t nb = (size_t)(w->batches ? w->batches : 1);
+    w->threads = threads;
+    w->ef = malloc(8 * ANCF_BATCH * nb * sizeof(double));
+    w->em = malloc(8 * ANCF_BATCH * nb * sizeof(double));
+    w->mat = malloc(6 * ANCF_BATCH * nb * sizeof(double));
+    w->firstNode = malloc(nb * sizeof(int));
     w->endsAt = malloc((nn ? nn : 1) * sizeof(int));
     w->startsAt = malloc((nn ? nn : 1) * sizeof(int));
     w->taut = calloc(m->nSprings > 0 ? (size_t)m->nSprings : 1, 1);
-    if (!w->ef || !w->em || !w->endsAt || !w->startsAt || !w->taut) {
+    if (!w->ef || !w->em || !w->mat || !w->firstNode || !w->endsAt || !w->startsAt || !w->taut) {
         ancf_split_free(w);
         return ANCF_ENOMEM;
     }
@@ -525,13 +596,33 @@ ancfStatus ancf_split_init(const ancfMesh *m, ancfSplitWork *w) {
         w->startsAt[m->elems[e].nodeA] = e;
         w->endsAt[m->elems[e].nodeA + 1] = e;
     }
-    w->batches = (m->nElems + ANCF_BATCH - 1) / ANCF_BATCH;
+    for (int b = 0; b < w->batches; b++) {
+        /* the material of each element (fixed after finalising; lambda0 is read every pass),
+         * padded with copies of the last element */
+        double *mat = w->mat + (size_t)b * 6 * ANCF_BATCH;
+        int e0 = b * ANCF_BATCH, run = e0 + ANCF_BATCH <= m->nElems;
+        for (int j = 0; j < ANCF_BATCH; j++) {
+            const ancfElem *el = &m->elems[e0 + j < m->nElems ? e0 + j : m->nElems - 1];
+            mat[j] = el->l;
+            mat[ANCF_BATCH + j] = el->EA;
+            mat[2 * ANCF_BATCH + j] = el->EI;
+            mat[3 * ANCF_BATCH + j] = el->rhoA;
+            mat[4 * ANCF_BATCH + j] = el->alpha;
+            mat[5 * ANCF_BATCH + j] = el->beta;
+            if (run && (el->wire != m->elems[e0].wire || el->nodeA != m->elems[e0].nodeA + j))
+                run = 0;
+        }
+        w->firstNode[b] = run ? m->elems[e0].nodeA : -1;
+    }
+    (void)ne;
     return ANCF_OK;
 }
 
 void ancf_split_free(ancfSplitWork *w) {
     free(w->ef);
     free(w->em);
+    free(w->mat);
+    free(w->firstNode);
     free(w->endsAt);
     free(w->startsAt);
     free(w->taut);

@@ -96,9 +96,12 @@ ancfStatus ancf_band_load(const cholmod_factor *L, ancfBand *b) {
             b->B[bj * per + (size_t)(BR + ch) * BR + rj] = v;
         }
     }
-    /* then per block: U = T^-1 (unit lower, by columns); F = [U | -U G]; B = [U^T D^-1 | -U^T H] */
+    /* then per block: U = T^-1 (unit lower); F = [U | -U G]; B = [U^T D^-1 | -U^T H].  U and
+     * U^T column-major (Uc[k][r] = U[r][k], Vc[k][r] = U[k][r]) so that the products run over
+     * the 4 rows in the innermost loop (vectorised) */
     for (int bi = 0; bi < nb; bi++) {
-        double *f = b->F + bi * per, *g = b->B + bi * per, U[BR][BR], T[BR][BR], Dinv[BR];
+        double *f = b->F + bi * per, *g = b->B + bi * per, T[BR][BR], U[BR][BR], Dinv[BR];
+        double Uc[BR][BR], Vc[BR][BR];
         for (int r = 0; r < BR; r++) {
             Dinv[r] = 1.0 / g[r * BR + r];
             for (int c = 0; c < BR; c++)
@@ -111,20 +114,24 @@ ancfStatus ancf_band_load(const cholmod_factor *L, ancfBand *b) {
                     s -= T[r][k] * U[k][c];
                 U[r][c] = s;
             }
-        for (int c = 0; c < kp; c++) {
-            double gc[BR], hc[BR];
+        for (int k = 0; k < BR; k++)
             for (int r = 0; r < BR; r++) {
-                gc[r] = f[(BR + c) * BR + r];
-                hc[r] = g[(BR + c) * BR + r];
+                Uc[k][r] = U[r][k];
+                Vc[k][r] = U[k][r];
+            }
+        for (int c = 0; c < kp; c++) {
+            double *fc = f + (BR + c) * BR, *gc = g + (BR + c) * BR, s[BR] = {0, 0, 0, 0},
+                   t[BR] = {0, 0, 0, 0};
+            for (int k = 0; k < BR; k++) {
+                double x = fc[k], y = gc[k];
+                for (int r = 0; r < BR; r++) {
+                    s[r] += Uc[k][r] * x;
+                    t[r] += Vc[k][r] * y;
+                }
             }
             for (int r = 0; r < BR; r++) {
-                double s = 0.0, t = 0.0;
-                for (int k = 0; k < BR; k++) {
-                    s += U[r][k] * gc[k];
-                    t += U[k][r] * hc[k]; /* U^T */
-                }
-                f[(BR + c) * BR + r] = -s;
-                g[(BR + c) * BR + r] = -t;
+                fc[r] = -s[r];
+                gc[r] = -t[r];
             }
         }
         for (int c = 0; c < BR; c++)
@@ -160,9 +167,9 @@ static inline void blockProduct(const double *restrict P, const double *own,
         s += V4_LOAD(Pw + c * BR) * V4_SPLAT(win[c]);
         t += V4_LOAD(Pw + (c + 1) * BR) * V4_SPLAT(win[c + 1]);
     }
-    v4 u = (s + t) + ((V4_LOAD(Pn) * V4_SPLAT(yn[0]) + V4_LOAD(Pn + BR) * V4_SPLAT(yn[1])) +
-                      (V4_LOAD(Pn + 2 * BR) * V4_SPLAT(yn[2]) +
-                       V4_LOAD(Pn + 3 * BR) * V4_SPLAT(yn[3])));
+    v4 u = (s + t) +
+           ((V4_LOAD(Pn) * V4_SPLAT(yn[0]) + V4_LOAD(Pn + BR) * V4_SPLAT(yn[1])) +
+            (V4_LOAD(Pn + 2 * BR) * V4_SPLAT(yn[2]) + V4_LOAD(Pn + 3 * BR) * V4_SPLAT(yn[3])));
     for (int r = 0; r < BR; r++)
         out[r] = u[r];
 #else

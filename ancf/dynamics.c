@@ -153,6 +153,7 @@ ancfDynamicsDef ancfDefaultDynamicsDef(void) {
     d.tolLoadFraction = 1e-3;
     d.scheme = ANCF_SCHEME_NEWTON;
     d.tolCorrection = 1e-5;
+    d.threads = 1;
     d.cookie = ANCF_DEF_COOKIE;
     return d;
 }
@@ -294,6 +295,8 @@ static ancfStatus checkDef(const ancfDynamicsDef *df, char *err, size_t errSize)
                              ANCF_SCHEME_MODIFIED_NEWTON, err, errSize)) != ANCF_OK ||
         (st = ancf_check_range(fn, "ancfDynamicsDef.tolCorrection", df->tolCorrection, 0, 1, inf, 1,
                                err, errSize)) != ANCF_OK ||
+        (st = ancf_check_int(fn, "ancfDynamicsDef.threads", df->threads, 1, ANCF_MAX_THREADS, err,
+                             errSize)) != ANCF_OK ||
         (st = ancf_check_int(fn, "ancfDynamicsDef.startLoadCount", df->startLoadCount, 0, INT_MAX,
                              err, errSize)) != ANCF_OK)
         return st;
@@ -358,7 +361,7 @@ ancfStatus ancfDynamicsCreate(ancfMesh *m, const ancfDynamicsDef *def, ancfDynam
         d->tautAtFactor = calloc(m->nSprings > 0 ? (size_t)m->nSprings : 1, 1);
         d->tautAtStart = calloc(m->nSprings > 0 ? (size_t)m->nSprings : 1, 1);
         ok = ok && d->tautAtFactor && d->tautAtStart && d->ma && d->b0 && d->z &&
-             ancf_split_init(m, &d->split) == ANCF_OK;
+             ancf_split_init(m, df.threads, &d->split) == ANCF_OK;
     }
     for (size_t k = 0; k < sizeof full / sizeof full[0]; k++)
         ok = ok && *full[k];
@@ -507,21 +510,36 @@ static void stepFailed(ancfDynamics *d) {
 
 /* The Newton correction dq = -dx (n free coordinates, co their places in the state) applied
  * to q1, and through the Newmark relations to a1 (ca = 1/(beta h^2)) and v1 (cv = gamma/(beta
- * h)); returns max |dq| (NaN propagates as not <= s).  Restrict pointers in locals: through d->
- * the compiler would reload them after every store. */
+ * h)); returns max |dq|, NaN when any dq is NaN (so that no test accepts it).  The maximum in
+ * four partial maxima (independent chains; max is exact, so the result does not depend on
+ * their order).  Restrict pointers in locals: through d-> the compiler would reload them after
+ * every store. */
 static double applyCorrection(int n, const int *restrict co, const double *restrict dx,
                               double *restrict q1, double *restrict a1, double *restrict v1,
                               double ca, double cv) {
-    double s = 0.0;
-    for (int i = 0; i < n; i++) {
+    double s[4] = {0.0, 0.0, 0.0, 0.0};
+    int nan = 0, i = 0;
+    for (; i + 3 < n; i += 4)
+        for (int k = 0; k < 4; k++) {
+            int c = co[i + k];
+            double dq = -dx[i + k], a = fabs(dq);
+            q1[c] += dq;
+            a1[c] += ca * dq;
+            v1[c] += cv * dq;
+            nan |= a != a;
+            s[k] = a > s[k] ? a : s[k];
+        }
+    for (; i < n; i++) {
         int c = co[i];
-        double dq = -dx[i];
+        double dq = -dx[i], a = fabs(dq);
         q1[c] += dq;
         a1[c] += ca * dq;
         v1[c] += cv * dq;
-        if (!(fabs(dq) <= s)) s = fabs(dq);
+        nan |= a != a;
+        s[0] = a > s[0] ? a : s[0];
     }
-    return s;
+    double m = s[0] > s[1] ? s[0] : s[1], m2 = s[2] > s[3] ? s[2] : s[3];
+    return nan ? NAN : (m > m2 ? m : m2);
 }
 
 /* The fast scheme's iterations (ANCF_SCHEME_MODIFIED_NEWTON, see the top of the file): on

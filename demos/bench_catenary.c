@@ -12,9 +12,9 @@
  * speed-up (reference / fast) and the largest difference of the contact wire's height under
  * the load and at every support between the two.
  *
- *   bench_catenary [--steps N] [--tol-correction M] [--tol-residual N]
+ *   bench_catenary [--steps N] [--tol-correction M] [--threads N] [--tol-residual N]
  *                  [--refactor POLICY] [--slow-iterations N] [--tol-displacement M]
- *   bench_catenary --growth [--steps N]       (see --help)
+ *   bench_catenary --growth [--steps N] [--threads N]      (see --help)
  *
  * The reference options (--tol-residual, --refactor, --slow-iterations, --tol-displacement)
  * set the reference scheme only: --tol-displacement 0 makes it the tight reference against
@@ -42,27 +42,30 @@ enum {
     O_REFACTOR,
     O_SLOW_ITERATIONS,
     O_TOL_DISPLACEMENT,
+    O_THREADS,
     O_COUNT
 };
 static const cliOption kOptions[O_COUNT] = {
-    {"steps", 1},    {"tol-correction", 1},  {"growth", 0},          {"tol-residual", 1},
-    {"refactor", 1}, {"slow-iterations", 1}, {"tol-displacement", 1}};
+    {"steps", 1},    {"tol-correction", 1},  {"growth", 0},           {"tol-residual", 1},
+    {"refactor", 1}, {"slow-iterations", 1}, {"tol-displacement", 1}, {"threads", 1}};
 static const char *const kRefactorNames[] = {"every-iteration", "every-step", "when-slow"};
 static const ancfRefactor kRefactorOf[] = {ANCF_REFACTOR_EVERY_ITERATION, ANCF_REFACTOR_EVERY_STEP,
                                            ANCF_REFACTOR_WHEN_SLOW};
 
 static void usage(FILE *f) {
-    fprintf(f, "usage: bench_catenary [--steps N] [--tol-correction M] "
+    fprintf(f, "usage: bench_catenary [--steps N] [--tol-correction M] [--threads N] "
                "[--tol-residual N]\n"
                "                      [--refactor POLICY] [--slow-iterations N] "
                "[--tol-displacement M]\n"
-               "       bench_catenary --growth [--steps N] [--tol-correction M]\n"
+               "       bench_catenary --growth [--steps N] [--tol-correction M] [--threads N]\n"
                "  --steps N            macro steps of 1 ms, 1..8640 (default 8640 = 600 m at "
                "250 km/h;\n"
                "                       --growth: default 1000)\n"
                "  --tol-correction M   fast scheme: accept a step after a correction below M "
                "[m],\n"
                "                       (0, 0.01] (default: the library's)\n"
+               "  --threads N          fast scheme: threads of the force pass, 1..16 (default "
+               "1)\n"
                "  --growth             the cost-growth table of the fast scheme (5..80 spans, "
                "0.25 m\n"
                "                       elements) instead of the comparison\n"
@@ -101,6 +104,9 @@ static int parseOptions(int argc, char **argv, Options *o) {
             break;
         case O_TOL_CORRECTION:
             ok = cliParseNumber(&p, k, v, 0.0, 1e-2, CLI_OPEN_LO, &o->fast.tolCorrection);
+            break;
+        case O_THREADS:
+            ok = cliParseInt(&p, k, v, 1, 16, &o->fast.threads);
             break;
         case O_GROWTH:
             o->growth = 1;
@@ -327,8 +333,8 @@ static int compare(const Options *o) {
     printf("  reference: generalised-alpha Newton, refactor policy %d, tolResidual %g N, "
            "tolDisplacement %g m\n",
            (int)o->ref.refactor, o->ref.tolResidual, o->ref.tolDisplacement);
-    printf("  fast:      modified Newton, implied force, tolCorrection %g m\n",
-           o->fast.tolCorrection);
+    printf("  fast:      modified Newton, implied force, tolCorrection %g m, %d thread(s)\n",
+           o->fast.tolCorrection, o->fast.threads);
     printf("  elements %d, degrees of freedom %d, form finding %.3f s, steps %d / %d (%.3f s "
            "simulated)\n",
            ancfMeshElementCount(m), ancfMeshDofCount(m), tForm, ref.done, fast.done,

@@ -9,12 +9,13 @@
  * one the whole EN 50318 run of bench_catenary is judged by).
  *
  * Determinism: a rerun from scratch gives the same bits (FNV-1a of every step report and
- * the final q, v), and 121 N instead of 120 N gives another hash.
+ * the final q, v), and 121 N instead of 120 N gives another hash; 2 and 3 threads
+ * (ancfDynamicsDef.threads) give the hash of one.
  *
  * Failures, each in the fast scheme, each leaving the mesh at the start of the step:
  * ESINGULAR (a compressed wire with a 1 s step: the effective matrix is indefinite),
  * ENOCONV (one iteration allowed under a sudden load), ENAN (a 1e300 N force overflows the
- * iterates), and EINVAL for each new field of ancfDynamicsDef. */
+ * iterates; on 1 and 2 threads), and EINVAL for each new field of ancfDynamicsDef. */
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -174,6 +175,28 @@ static void test_rerun_bit_identical(void) {
     free(t3.q);
 }
 
+/* ancfDynamicsDef.threads: the force pass shared by 2 (and 3) threads gives the same bits as
+ * one thread, over the whole run (every step report and the final state; droppers switch in
+ * it, so factor renewals are covered too).  When the build has no OpenMP the pass runs on one
+ * thread and the check holds trivially. */
+static void test_threads_bit_identical(void) {
+    static Trace t1, t2, t3;
+    ancfDynamicsDef dd = fastDef();
+    int ok = run(&dd, 120.0, &t1);
+    dd.threads = 2;
+    ok = ok && run(&dd, 120.0, &t2);
+    dd.threads = 3;
+    ok = ok && run(&dd, 120.0, &t3);
+    RT_CHECK(ok);
+    printf("  hash 1 thread %016llx, 2 threads %016llx, 3 threads %016llx\n",
+           (unsigned long long)t1.hash, (unsigned long long)t2.hash, (unsigned long long)t3.hash);
+    RT_CHECK(t1.hash == t2.hash);
+    RT_CHECK(t1.hash == t3.hash);
+    free(t1.q);
+    free(t2.q);
+    free(t3.q);
+}
+
 /* A failed step leaves no trace: a step refused (a 1e8 N blow that fails after renewing the
  * factor) and then taken with the normal load ends bit-identical to a run that never failed,
  * in both schemes: the factor the step started with, whether it was current and the dropper
@@ -268,11 +291,12 @@ static void test_failure_noconv(void) {
     ancfMeshDestroy(m);
 }
 
-static void test_failure_nan(void) {
+static void failureNan(int threads) {
     char err[ANCF_ERR_MAX] = "";
     int pf;
     ancfMesh *m = pinnedWire(0.999, &pf, err);
     ancfDynamicsDef dd = fastDef();
+    dd.threads = threads;
     ancfDynamics *d = NULL;
     RT_CHECK(ancfDynamicsCreate(m, &dd, &d, err, ANCF_ERR_MAX) == ANCF_OK);
     RT_CHECK(d && ancfDynamicsStep(d, NULL, 0, NULL, err, ANCF_ERR_MAX) == ANCF_OK);
@@ -284,6 +308,12 @@ static void test_failure_nan(void) {
     RT_CHECK(d && ancfDynamicsStep(d, NULL, 0, NULL, err, ANCF_ERR_MAX) == ANCF_OK);
     ancfDynamicsDestroy(d);
     ancfMeshDestroy(m);
+}
+
+/* the same with the force pass on 2 threads (the non-finite element found by either) */
+static void test_failure_nan(void) {
+    failureNan(1);
+    failureNan(2);
 }
 
 static void test_bad_def_fields(void) {
@@ -301,12 +331,21 @@ static void test_bad_def_fields(void) {
     RT_CHECK(ancfDynamicsCreate(m, &dd, &d, err, ANCF_ERR_MAX) == ANCF_EINVAL && !d);
     RT_CHECK(strstr(err, "ancfDynamicsDef.tolCorrection") != NULL);
     printf("  %s\n", err);
+    const int badThreads[2] = {0, 17};
+    for (int k = 0; k < 2; k++) {
+        dd = fastDef();
+        dd.threads = badThreads[k];
+        RT_CHECK(ancfDynamicsCreate(m, &dd, &d, err, ANCF_ERR_MAX) == ANCF_EINVAL && !d);
+        RT_CHECK(strstr(err, "ancfDynamicsDef.threads") != NULL);
+        printf("  %s\n", err);
+    }
     ancfMeshDestroy(m);
 }
 
 int main(int argc, char **argv) {
     RT_RUN(test_fast_vs_tight_reference);
     RT_RUN(test_rerun_bit_identical);
+    RT_RUN(test_threads_bit_identical);
     RT_RUN(test_failed_step_leaves_no_trace);
     RT_RUN(test_failure_singular);
     RT_RUN(test_failure_noconv);
