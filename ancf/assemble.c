@@ -462,11 +462,12 @@ static int splitElements(const ancfMesh *m, const ancfSplitWork *w, const double
         ancf_mass_batch(A, L, RA, MA);
         ancf_mass_batch(V, L, RA, MV);
         double *fe = w->ef + (size_t)b * 8 * ANCF_BATCH, *me = w->em + (size_t)b * 8 * ANCF_BATCH;
-        for (int k = 0; k < 8 * ANCF_BATCH; k++) {
-            int j = k % ANCF_BATCH;
-            fe[k] = -F[k] - BE[j] * KV[k] - AL[j] * MV[k];
-            me[k] = MA[k];
-        }
+        for (int k = 0; k < 8; k++)
+            for (int j = 0; j < ANCF_BATCH; j++) {
+                int x = k * ANCF_BATCH + j;
+                fe[x] = -F[x] - BE[j] * KV[x] - AL[j] * MV[x];
+                me[x] = MA[x];
+            }
         /* consistent gravity -rhoA l g [1/2, l/12, 1/2, -l/12] on z (ancf_element_gravity) */
         for (int j = 0; j < ANCF_BATCH; j++) {
             double wg = RA[j] * L[j] * g;

@@ -21,11 +21,14 @@
 
 #define NB ANCF_BATCH
 
-/* On x86-64 with GCC, a 4-wide (AVX2) copy beside the baseline 2-wide (SSE2) one, chosen at
- * load time by the CPU: the same operations (no FMA: -ffp-contract=off), so the same bits. */
+/* On x86-64 with GCC, an 8-wide (AVX-512F: a whole batch in one register, and 32 registers
+ * instead of 16, so the Gauss point's ~40 live values are not spilled) and a 4-wide (AVX2)
+ * copy beside the baseline 2-wide (SSE2) one, chosen at load time by the CPU: the same
+ * operations (no FMA: -ffp-contract=off), so the same bits.  Measured on this machine's AMD
+ * EPYC (one batch of 8 elements): AVX2 245-250 ns, AVX-512F 147-152 ns. */
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__) &&       \
     !defined(ANCF_NO_CLONES) /* ANCF_NO_CLONES: the baseline copy alone (tests/CMakeLists.txt) */
-#define ANCF_CLONES __attribute__((target_clones("avx2", "default")))
+#define ANCF_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define ANCF_CLONES
 #endif
