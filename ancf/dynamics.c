@@ -558,6 +558,7 @@ static ancfStatus iterateFast(ancfDynamics *d, double t1, double tolScaled, doub
     const int *restrict co = m->coordOf;
     double *restrict q1 = d->q1, *restrict a1 = d->a1, *restrict v1 = d->v1, *restrict r = d->r;
     double *restrict ma = d->ma, *restrict b0 = d->b0, *restrict f1 = d->f1;
+    double *restrict rf = d->cm; /* the reference scheme's work array, free here */
     const double *restrict P = d->P, *restrict z = d->z, *restrict f0 = d->f0;
     *exact = 0;
     for (int it = 0;; it++) {
@@ -568,10 +569,12 @@ static ancfStatus iterateFast(ancfDynamics *d, double t1, double tolScaled, doub
                 double f0c = d->exactF0 ? f0[c] : cf * ma[c] + z[c];
                 b0[c] = af * f0c - am * ma[c];
             }
-        for (int i = 0; i < n; i++) {
-            int c = co[i];
-            r[i] = (1.0 - am) * ma[c] - ((1.0 - af) * f1[c] + b0[c] + P[c]);
-        }
+        /* over all coordinates (contiguous, vectorised), then one gather of the free ones:
+         * four gathers per entry cost twice as much */
+        for (size_t c = 0; c < nc; c++)
+            rf[c] = (1.0 - am) * ma[c] - ((1.0 - af) * f1[c] + b0[c] + P[c]);
+        for (int i = 0; i < n; i++)
+            r[i] = rf[co[i]];
         int where = ancf_argmax_abs(r, n);
         res = fabs(r[where]);
         rp->residual = res;
