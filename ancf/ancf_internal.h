@@ -171,6 +171,15 @@ void ancf_assemble(ancfMesh *m, const double *q, const double *v, double cM, dou
 double ancf_residual_floor(const ancfMesh *m);
 /* y = A x for the symmetric upper-stored values Ax (free coordinates). */
 void ancf_symv(const ancfMesh *m, const double *Ax, const double *x, double *y);
+/* Relative pivot threshold: a pivot below this fraction of its own diagonal entry means a
+ * (numerically) singular matrix, e.g. an unsupported wire (rigid-body mode).  Legitimate
+ * pivots of a long supported wire stay above ~1e-10 of their diagonal (a cantilever of 1000
+ * elements has ~(1/1000)^3/4 in bending), rigid-body modes come out at roundoff level. */
+#define ANCF_PIVOT_TOL 1e-13
+/* The message of a failed pivot test at free coordinate freeIndex (with the pivot and the
+ * diagonal when withSize). */
+void ancf_pivot_error(const ancfMesh *m, int freeIndex, int withSize, double piv, double diag,
+                      const char *who, char *err, size_t errSize);
 /* Numeric factorisation of the values Ax into L, with a relative pivot test; on failure
  * ESINGULAR and a message naming the coordinate. */
 ancfStatus ancf_factor(ancfMesh *m, cholmod_factor *L, const double *Ax, const char *who, char *err,
@@ -181,17 +190,22 @@ ancfStatus ancf_solve(ancfMesh *m, cholmod_factor *L, const double *b, double *x
                       size_t errSize);
 /* band.c: a banded copy of an LDL^T factor for fast triangular solves (when m->bandKD > 0). */
 typedef struct ancfBand {
-    int n, kd, blocks; /* unknowns, half-bandwidth used (even, >= 4), blocks of 4 rows */
-    double *F, *B;     /* per block, 4 x (4 + kd): the forward and backward sweep's matrix */
-    double *w;         /* the solve's work vector */
+    int n, kdA, kd, blocks; /* unknowns, A's half-bandwidth, the one used (even, >= 4),
+                               blocks of 4 rows */
+    double *F, *B;          /* per block, 4 x (4 + kd): the forward and backward sweep's matrix */
+    double *w;              /* the solve's work vector */
+    double *LB;             /* the factor as a dense band: L[j + i, j] at [j (kdA + 1) + i],
+                               D_j at i = 0 */
 } ancfBand;
-/* Sizes b for mesh m (nothing when m->bandKD is 0: ancf_band_load and solve are not used);
+/* Sizes b for mesh m (nothing when m->bandKD is 0: ancf_band_factor and solve are not used);
  * ENOMEM (nothing kept) on failure. */
 ancfStatus ancf_band_init(const ancfMesh *m, ancfBand *b);
 void ancf_band_free(ancfBand *b);
-/* Copies the numeric simplicial LDL^T factor L (natural order) into b; EINVAL when L is of
- * another kind or has an entry outside the band. */
-ancfStatus ancf_band_load(const cholmod_factor *L, ancfBand *b);
+/* LDL^T factorisation of the values Ax (m->A's pattern) into b, with ancf_factor's checks
+ * and messages: ENAN for a non-finite entry, ESINGULAR naming the coordinate of a failed
+ * pivot test (who starts the message). */
+ancfStatus ancf_band_factor(const ancfMesh *m, const double *Ax, ancfBand *b, const char *who,
+                            char *err, size_t errSize);
 /* Solves L D L^T x = rhs (n entries; x may alias rhs). */
 void ancf_band_solve(const ancfBand *b, const double *rhs, double *x);
 /* Index of the largest |entry| of a free vector. */

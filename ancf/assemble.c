@@ -308,12 +308,6 @@ int ancf_argmax_abs(const double *x, int n) {
     return 0;
 }
 
-/* Relative pivot threshold: a pivot below this fraction of its own diagonal entry means a
- * (numerically) singular matrix, e.g. an unsupported wire (rigid-body mode).  Legitimate
- * pivots of a long supported wire stay above ~1e-10 of their diagonal (a cantilever of 1000
- * elements has ~(1/1000)^3/4 in bending), rigid-body modes come out at roundoff level. */
-#define ANCF_PIVOT_TOL 1e-13
-
 ancfStatus ancf_factor(ancfMesh *m, cholmod_factor *L, const double *Ax, const char *who, char *err,
                        size_t errSize) {
     size_t nnz = ((const int *)m->A->p)[m->nFree];
@@ -349,18 +343,22 @@ ancfStatus ancf_factor(ancfMesh *m, cholmod_factor *L, const double *Ax, const c
         }
     }
     if (bad >= 0) {
-        char where[128], size[64] = "";
         int c = bad < n ? (perm ? perm[bad] : bad) : 0;
-        ancf_coord_name(m, m->coordOf[c], where, sizeof where);
-        if (m->cc.status != CHOLMOD_NOT_POSDEF)
-            snprintf(size, sizeof size, " (pivot %.3g, diagonal %.3g)", piv, diag);
-        ancf_set_error(err, errSize,
-                       "%s: the matrix is singular or not positive definite at %s%s: is the "
-                       "wire supported (fixed coordinates, springs)?",
-                       who, where, size);
+        ancf_pivot_error(m, c, m->cc.status != CHOLMOD_NOT_POSDEF, piv, diag, who, err, errSize);
         return ANCF_ESINGULAR;
     }
     return ANCF_OK;
+}
+
+void ancf_pivot_error(const ancfMesh *m, int freeIndex, int withSize, double piv, double diag,
+                      const char *who, char *err, size_t errSize) {
+    char where[128], size[64] = "";
+    ancf_coord_name(m, m->coordOf[freeIndex], where, sizeof where);
+    if (withSize) snprintf(size, sizeof size, " (pivot %.3g, diagonal %.3g)", piv, diag);
+    ancf_set_error(err, errSize,
+                   "%s: the matrix is singular or not positive definite at %s%s: is the "
+                   "wire supported (fixed coordinates, springs)?",
+                   who, where, size);
 }
 
 ancfStatus ancf_solve(ancfMesh *m, cholmod_factor *L, const double *b, double *x, char *err,

@@ -1,25 +1,31 @@
-/* band.c - triangular solves with a banded copy of the LDL^T factor (the dynamics' solves).
+/* band.c - the dynamics' factorisation and triangular solves on a band numbering.
  *
  * A catenary is a line: in the reverse Cuthill-McKee numbering of pattern.c every entry of
  * the effective matrix lies within kd coordinates of the diagonal (kd = 15 on the EN 50318
  * line: messenger and contact wire side by side), and so does every entry of its factor L
- * (no fill outside the band).  CHOLMOD's simplicial sweeps over such an L are bound by the
- * chain from one column to the next and by the index loads (~2 cycles per entry).  Here L
- * is copied once per factorisation into blocks B of 4 rows, with the 4 x 4 unit triangle T_B
- * of the block inverted and folded in, so that each sweep is, per block, one dense product:
- *     forward   y_B = T_B^-1 z_B - T_B^-1 G_B y[B-kp .. B-1]
- *     backward  x_B = T_B^-T D_B^-1 y_B - T_B^-T H_B x[B+4 .. B+3+kp]
- * G_B = L[B, B-kp .. B-1], H_B = L[B+4 .. B+3+kp, B]^T, zero outside the band; kp = kd
- * rounded up to even (at least 4).  The only chain from a block to the next is the product
- * with the 4 entries solved just before (summed last, in a tree): a few cycles per row instead
- * of a dependent sum per column.  An explicit inverse of a unit 4 x 4 triangle and 1/D in
- * place of a division change the result by roundoff only (the triangle's entries are the
- * factor's multipliers, |l| < ~1 for these diagonally strong matrices).  The sums run in a
- * fixed order, so a solve gives the same bits on every run and in both clones (no FMA).
+ * (no fill outside the band).  So the dynamics factor it here, not with CHOLMOD:
+ *   - ancf_band_factor: LDL^T of the dense band, by columns (left-looking), with the pivot
+ *     test and the messages of ancf_factor.  Measured against cholmod_factorize (simplicial,
+ *     up-looking) plus the copy of its L into the blocks below: about half the time
+ *     (1.2-1.9 ms + ~1.2 ms before, on this shared 2-core machine);
+ *   - the factor arranged in blocks B of 4 rows, with the 4 x 4 unit triangle T_B inverted
+ *     and folded in, so that each sweep of a solve is, per block, one dense product:
+ *       forward   y_B = T_B^-1 z_B - T_B^-1 G_B y[B-kp .. B-1]
+ *       backward  x_B = T_B^-T D_B^-1 y_B - T_B^-T H_B x[B+4 .. B+3+kp]
+ *     G_B = L[B, B-kp .. B-1], H_B = L[B+4 .. B+3+kp, B]^T, zero outside the band; kp = kd
+ *     rounded up to even (at least 4).  The only chain from a block to the next is the
+ *     product with the 4 entries solved just before (summed last, in a tree): a few cycles
+ *     per row instead of a dependent sum per column.
+ * An explicit inverse of a unit 4 x 4 triangle and 1/D in place of a division change the
+ * result by roundoff only (the triangle's entries are the factor's multipliers, |l| < ~1 for
+ * these diagonally strong matrices).  The sums run in a fixed order, so a solve gives the
+ * same bits on every run and in both clones (no FMA).
  *
- * Measured (EN 50318, 9753 unknowns, this 2-core machine): 125 us per solve with CHOLMOD's
- * sweeps (ancf_solve, AMD or band order alike), 86-97 us with the blocked form without the
- * inverse (the triangle's chain, ~12 cycles per row), the figure of dynamics.c with it. */
+ * Measured (EN 50318, 9753 unknowns, 2000 solves, this 2-core machine shared with other
+ * jobs): 123-168 us per solve with CHOLMOD's sweeps (ancf_solve, AMD or band order alike),
+ * 86-97 us with the blocks without the inverse (the triangle's chain, ~12 cycles per row),
+ * 55-59 us with it (then bound by reading the 3.1 MB of blocks). */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -42,13 +48,15 @@ ancfStatus ancf_band_init(const ancfMesh *m, ancfBand *b) {
     if (kd <= 0) return ANCF_OK;
     int kp = kd < 4 ? 4 : kd + (kd & 1);
     b->n = m->nFree;
+    b->kdA = kd;
     b->kd = kp;
     b->blocks = (b->n + BR - 1) / BR;
     size_t nb = (size_t)b->blocks, np = nb * BR, per = (size_t)(BR + kp) * BR;
     b->F = calloc(nb * per, sizeof(double));
     b->B = calloc(nb * per, sizeof(double));
     b->w = calloc(np + 2 * (size_t)kp + 2 * BR, sizeof(double));
-    if (!b->F || !b->B || !b->w) {
+    b->LB = calloc((size_t)b->n * (size_t)(kd + 1), sizeof(double));
+    if (!b->F || !b->B || !b->w || !b->LB) {
         ancf_band_free(b);
         return ANCF_ENOMEM;
     }
@@ -59,48 +67,42 @@ void ancf_band_free(ancfBand *b) {
     free(b->F);
     free(b->B);
     free(b->w);
+    free(b->LB);
     memset(b, 0, sizeof *b);
 }
 
-ancfStatus ancf_band_load(const cholmod_factor *L, ancfBand *b) {
-    if (b->kd <= 0) return ANCF_OK;
-    int n = b->n, kp = b->kd, nb = b->blocks, cols = BR + kp;
-    if (L->is_super || L->is_ll || L->xtype != CHOLMOD_REAL || (int)L->n != n) return ANCF_EINVAL;
-    const int *Lp = L->p, *Li = L->i, *Lnz = L->nz, *perm = L->Perm;
-    const double *Lx = L->x;
-    if (perm)
-        for (int k = 0; k < n; k++)
-            if (perm[k] != k) return ANCF_EINVAL; /* the band needs the natural order */
+/* The blocks of F and B from the dense band factor LB (see ancf_band_factor). */
+static void buildBlocks(ancfBand *b) {
+    int n = b->n, kp = b->kd, kd = b->kdA, w = kd + 1, nb = b->blocks, cols = BR + kp;
     size_t per = (size_t)cols * BR;
-    /* first the plain entries: F_B = [T_B | G_B], B_B = [D_B | H_B] (column-major 4 x cols) */
-    memset(b->F, 0, (size_t)nb * per * sizeof(double));
-    memset(b->B, 0, (size_t)nb * per * sizeof(double));
-    for (int bi = 0; bi < nb; bi++)
-        for (int r = 0; r < BR; r++) {
-            b->F[bi * per + r * BR + r] = 1.0;
-            b->B[bi * per + r * BR + r] = 1.0; /* padding rows: identity */
-        }
-    for (int j = 0; j < n; j++) {
-        int p0 = Lp[j], p1 = Lp[j] + Lnz[j], bj = j / BR, rj = j % BR;
-        b->B[bj * per + rj * BR + rj] = Lx[p0];
-        for (int p = p0 + 1; p < p1; p++) {
-            int i = Li[p], bi = i / BR, ri = i % BR;
-            double v = Lx[p];
-            if (bi == bj) {
-                b->F[bi * per + rj * BR + ri] = v; /* T_B[ri][rj] */
-                continue;
-            }
-            int cg = j - (bi * BR - kp), ch = i - (bj * BR + BR);
-            if (cg < 0 || ch >= kp) return ANCF_EINVAL; /* outside the band */
-            b->F[bi * per + (size_t)(BR + cg) * BR + ri] = v;
-            b->B[bj * per + (size_t)(BR + ch) * BR + rj] = v;
-        }
-    }
-    /* then per block: U = T^-1 (unit lower); F = [U | -U G]; B = [U^T D^-1 | -U^T H].  U and
-     * U^T column-major (Uc[k][r] = U[r][k], Vc[k][r] = U[k][r]) so that the products run over
-     * the 4 rows in the innermost loop (vectorised) */
+    const double *LB = b->LB;
     for (int bi = 0; bi < nb; bi++) {
-        double *f = b->F + bi * per, *g = b->B + bi * per, T[BR][BR], U[BR][BR], Dinv[BR];
+        double *f = b->F + bi * per, *g = b->B + bi * per;
+        int r0 = bi * BR;
+        memset(f, 0, per * sizeof(double));
+        memset(g, 0, per * sizeof(double));
+        /* T (unit lower, in f's first 4 columns), D (on g's diagonal), G and H */
+        for (int r = 0; r < BR; r++) {
+            f[r * BR + r] = 1.0;
+            g[r * BR + r] = r0 + r < n ? LB[(size_t)(r0 + r) * w] : 1.0; /* padding: identity */
+        }
+        for (int rj = 0; rj < BR && r0 + rj < n; rj++)
+            for (int ri = rj + 1; ri < BR && r0 + ri < n; ri++)
+                if (ri - rj <= kd) f[rj * BR + ri] = LB[(size_t)(r0 + rj) * w + (ri - rj)];
+        for (int c = 0; c < kp; c++) {
+            int j = r0 - kp + c; /* G: L[r0 + r, j] */
+            for (int r = 0; r < BR && j >= 0; r++)
+                if (r0 + r < n && r0 + r - j <= kd)
+                    f[(BR + c) * BR + r] = LB[(size_t)j * w + (r0 + r - j)];
+            int i = r0 + BR + c; /* H: L[i, r0 + r] */
+            for (int r = 0; r < BR && i < n; r++)
+                if (i - (r0 + r) <= kd)
+                    g[(BR + c) * BR + r] = LB[(size_t)(r0 + r) * w + (i - r0 - r)];
+        }
+        /* then U = T^-1 (unit lower); F = [U | -U G]; B = [U^T D^-1 | -U^T H].  U and U^T
+         * column-major (Uc[k][r] = U[r][k], Vc[k][r] = U[k][r]) so that the products run over
+         * the 4 rows in the innermost loop (vectorised) */
+        double T[BR][BR], U[BR][BR], Dinv[BR];
         double Uc[BR][BR], Vc[BR][BR];
         for (int r = 0; r < BR; r++) {
             Dinv[r] = 1.0 / g[r * BR + r];
@@ -140,6 +142,46 @@ ancfStatus ancf_band_load(const cholmod_factor *L, ancfBand *b) {
                 g[c * BR + r] = U[c][r] * Dinv[c];
             }
     }
+}
+
+ancfStatus ancf_band_factor(const ancfMesh *m, const double *Ax, ancfBand *b, const char *who,
+                            char *err, size_t errSize) {
+    int n = b->n, kd = b->kdA, w = kd + 1;
+    double *LB = b->LB;
+    /* A's upper triangle by columns (c, rows r <= c) into the lower band by columns: entry
+     * (c, r) at LB[r w + (c - r)] */
+    const int *Ap = m->A->p, *Ai = m->A->i;
+    memset(LB, 0, (size_t)n * (size_t)w * sizeof(double));
+    for (int c = 0; c < n; c++)
+        for (int p = Ap[c]; p < Ap[c + 1]; p++) {
+            if (!isfinite(Ax[p])) {
+                ancf_set_error(err, errSize, "%s: the system matrix has a non-finite entry", who);
+                return ANCF_ENAN;
+            }
+            LB[(size_t)Ai[p] * w + (c - Ai[p])] = Ax[p];
+        }
+    /* LDL^T by columns (left-looking): column j minus the columns k = j-kd .. j-1 that reach
+     * row j, each scaled by L[j, k] D_k; the pivot test of ancf_factor */
+    for (int j = 0; j < n; j++) {
+        double *cj = LB + (size_t)j * w, ajj = cj[0];
+        int k0 = j - kd < 0 ? 0 : j - kd;
+        for (int k = k0; k < j; k++) {
+            const double *ck = LB + (size_t)k * w + (j - k); /* L[j.., k] */
+            double c = ck[0] * LB[(size_t)k * w];            /* L[j, k] D_k */
+            int len = kd - (j - k) + 1;
+            for (int i = 0; i < len; i++)
+                cj[i] -= ck[i] * c;
+        }
+        double d = cj[0];
+        if (!(d > ANCF_PIVOT_TOL * fabs(ajj)) || !(ajj > 0.0)) {
+            ancf_pivot_error(m, j, 1, d, ajj, who, err, errSize);
+            return ANCF_ESINGULAR;
+        }
+        double id = 1.0 / d;
+        for (int i = 1; i < w; i++)
+            cj[i] *= id;
+    }
+    buildBlocks(b);
     return ANCF_OK;
 }
 

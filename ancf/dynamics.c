@@ -187,15 +187,11 @@ void ancfDynamicsDestroy(ancfDynamics *d) {
     free(d);
 }
 
-/* Factors Ax into d->L and, on a band numbering, copies the factor into d->band. */
+/* Factors Ax into d->band on a band numbering (band.c), else into d->L (CHOLMOD). */
 static ancfStatus factorInto(ancfDynamics *d, const double *Ax, const char *who, char *err,
                              size_t errSize) {
-    ancfStatus st = ancf_factor(d->m, d->L, Ax, who, err, errSize);
-    if (st == ANCF_OK && d->m->bandKD > 0 && ancf_band_load(d->L, &d->band) != ANCF_OK) {
-        ancf_set_error(err, errSize, "%s: the factor does not fit the band (internal error)", who);
-        st = ANCF_EINVAL;
-    }
-    return st;
+    if (d->m->bandKD > 0) return ancf_band_factor(d->m, Ax, &d->band, who, err, errSize);
+    return ancf_factor(d->m, d->L, Ax, who, err, errSize);
 }
 
 /* x = J^-1 b with the current factor (x may alias b). */

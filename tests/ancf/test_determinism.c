@@ -88,12 +88,12 @@ static void rerun(ancfScheme scheme, uint64_t golden) {
 }
 
 static void test_rerun_bit_identical(void) {
-    rerun(ANCF_SCHEME_NEWTON, UINT64_C(0x0351b046914b582c));
+    rerun(ANCF_SCHEME_NEWTON, UINT64_C(0xe9be172ad07ba555));
 }
 
 /* the fast scheme (ANCF_SCHEME_MODIFIED_NEWTON) likewise */
 static void test_rerun_bit_identical_fast(void) {
-    rerun(ANCF_SCHEME_MODIFIED_NEWTON, UINT64_C(0xdf95e1f244a9858e));
+    rerun(ANCF_SCHEME_MODIFIED_NEWTON, UINT64_C(0xb2fbbd20d55a42b7));
 }
 
 int main(int argc, char **argv) {
