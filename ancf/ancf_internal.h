@@ -231,6 +231,11 @@ void ancf_element_batch(const double *restrict e, const double *restrict ve,
                         const double *restrict len, const double *restrict lambda0,
                         const double *restrict EA, const double *restrict EI, double *restrict F,
                         double *restrict Kv);
+/* element_batch.c: the tangent stiffness K_t (8 x 8, ancf_element_eval's) of ANCF_BATCH
+ * elements, entry (r, c) of element j at [(8 r + c) * ANCF_BATCH + j]. */
+void ancf_tangent_batch(const double *restrict e, const double *restrict len,
+                        const double *restrict lambda0, const double *restrict EA,
+                        const double *restrict EI, double *restrict K);
 /* element_batch.c: y = M_e x of ANCF_BATCH elements, the same layout, for lengths len and
  * masses per length rhoA. */
 void ancf_mass_batch(const double *restrict x, const double *restrict len,

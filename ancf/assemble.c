@@ -194,16 +194,32 @@ void ancf_assemble(ancfMesh *m, const double *q, const double *v, double cM, dou
     size_t nnz = ((const int *)m->A->p)[m->nFree];
     for (size_t k = 0; k < nnz; k++)
         Ax[k] = cM * m->Mx[k] + cC * m->MAx[k];
-    double K[64], F[8];
-    for (int e = 0; e < m->nElems; e++) {
-        const ancfElem *el = &m->elems[e];
-        double s = cK + cC * el->beta;
-        if (s == 0.0) continue;
-        ancf_element_eval(q + 4 * el->nodeA, NULL, el->l, el->lambda0, el->EA, el->EI, F, NULL, K,
-                          NULL);
-        const int *map = m->elemMap + 64 * e;
-        for (int k = 0; k < 64; k++)
-            if (map[k] >= 0) Ax[map[k]] += s * K[k];
+    /* the element tangents ANCF_BATCH at a time (element_batch.c: the formulas of
+     * ancf_element_eval in the same order, vectorised over the elements), added in element
+     * order */
+    int ne = m->nElems;
+    for (int e0 = 0; e0 < ne; e0 += ANCF_BATCH) {
+        double E[8 * ANCF_BATCH], K[64 * ANCF_BATCH];
+        double L[ANCF_BATCH], LAM[ANCF_BATCH], EA[ANCF_BATCH], EI[ANCF_BATCH];
+        for (int j = 0; j < ANCF_BATCH; j++) {
+            const ancfElem *el = &m->elems[e0 + j < ne ? e0 + j : ne - 1]; /* padding */
+            L[j] = el->l;
+            LAM[j] = el->lambda0;
+            EA[j] = el->EA;
+            EI[j] = el->EI;
+            const double *qe = q + 4 * (size_t)el->nodeA;
+            for (int k = 0; k < 8; k++)
+                E[k * ANCF_BATCH + j] = qe[k];
+        }
+        ancf_tangent_batch(E, L, LAM, EA, EI, K);
+        for (int j = 0; j < ANCF_BATCH && e0 + j < ne; j++) {
+            int e = e0 + j;
+            double s = cK + cC * m->elems[e].beta;
+            if (s == 0.0) continue;
+            const int *map = m->elemMap + 64 * e;
+            for (int k = 0; k < 64; k++)
+                if (map[k] >= 0) Ax[map[k]] += s * K[k * ANCF_BATCH + j];
+        }
     }
     for (int i = 0; i < m->nGs; i++) {
         const ancfGSpring *gs = &m->gs[i];

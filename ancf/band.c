@@ -162,15 +162,20 @@ ancfStatus ancf_band_factor(const ancfMesh *m, const double *Ax, ancfBand *b, co
         }
     /* LDL^T by columns (left-looking): column j minus the columns k = j-kd .. j-1 that reach
      * row j, each scaled by L[j, k] D_k; the pivot test of ancf_factor */
+    double *cs = b->w; /* L[j, k] D_k for k = j-kd .. j-1 at cs[k - (j - kd)] */
     for (int j = 0; j < n; j++) {
         double *cj = LB + (size_t)j * w, ajj = cj[0];
         int k0 = j - kd < 0 ? 0 : j - kd;
-        for (int k = k0; k < j; k++) {
-            const double *ck = LB + (size_t)k * w + (j - k); /* L[j.., k] */
-            double c = ck[0] * LB[(size_t)k * w];            /* L[j, k] D_k */
-            int len = kd - (j - k) + 1;
-            for (int i = 0; i < len; i++)
-                cj[i] -= ck[i] * c;
+        for (int k = k0; k < j; k++)
+            cs[k - (j - kd)] = LB[(size_t)k * w + (j - k)] * LB[(size_t)k * w];
+        /* entry i of the column minus the columns k that reach row j + i, k ascending (one
+         * chain per entry: the entries' chains overlap) */
+        for (int i = 0; i < w; i++) {
+            double x = cj[i];
+            int k1 = j - kd + i > k0 ? j - kd + i : k0;
+            for (int k = k1; k < j; k++)
+                x -= LB[(size_t)k * w + (j - k) + i] * cs[k - (j - kd)];
+            cj[i] = x;
         }
         double d = cj[0];
         if (!(d > ANCF_PIVOT_TOL * fabs(ajj)) || !(ajj > 0.0)) {

@@ -129,3 +129,86 @@ void ancf_mass_batch(const double *restrict x, const double *restrict len,
         }
     }
 }
+
+ANCF_CLONES
+void ancf_tangent_batch(const double *restrict e, const double *restrict len,
+                        const double *restrict lambda0, const double *restrict EA,
+                        const double *restrict EI, double *restrict K) {
+    /* the tangent K of ancf_element_eval (element.c), the same formulas in the same order per
+     * element, over ANCF_BATCH elements: entry (r, c) of element j at [(8 r + c) NB + j].  The
+     * bending terms are always evaluated (EI = 0 gives zero weights) */
+    for (int k = 0; k < 64 * NB; k++)
+        K[k] = 0.0;
+    for (int p = 0; p < 3; p++) {
+        double SP[4][NB], SPP[4][NB], A[4][NB], B[4][NB], C[4][NB];
+        for (int j = 0; j < NB; j++) {
+            double l = len[j], il = 1.0 / lambda0[j], ill = 1.0 / l;
+            double sp0 = ANCF_GAUSS_DN1[p][0] * ill, sp1 = ANCF_GAUSS_DN1[p][1],
+                   sp2 = ANCF_GAUSS_DN1[p][2] * ill, sp3 = ANCF_GAUSS_DN1[p][3];
+            double s0 = ANCF_GAUSS_DN2[p][0] * (ill * ill), s1 = ANCF_GAUSS_DN2[p][1] * ill,
+                   s2 = ANCF_GAUSS_DN2[p][2] * (ill * ill), s3 = ANCF_GAUSS_DN2[p][3] * ill;
+            double e0 = e[0 * NB + j], e1 = e[1 * NB + j], e2 = e[2 * NB + j], e3 = e[3 * NB + j];
+            double e4 = e[4 * NB + j], e5 = e[5 * NB + j], e6 = e[6 * NB + j], e7 = e[7 * NB + j];
+            double ax = sp0 * e0 + sp1 * e2 + sp2 * e4 + sp3 * e6;
+            double az = sp0 * e1 + sp1 * e3 + sp2 * e5 + sp3 * e7;
+            double bx = s0 * e0 + s1 * e2 + s2 * e4 + s3 * e6;
+            double bz = s0 * e1 + s1 * e3 + s2 * e5 + s3 * e7;
+            double g = ax * ax + az * az, n = sqrt(g), in = 1.0 / n, ig = in * in;
+            double Wa = ANCF_GAUSS_W[p] * l * EA[j] * lambda0[j];
+            double phi = il * il - il * in, c3 = il * in * ig;
+            double Wb = ANCF_GAUSS_W[p] * l * EI[j] * il;
+            double c = ax * bz - az * bx, kb = c * ig;
+            double pax = bz, paz = -bx, pbx = -az, pbz = ax;
+            double ux = pax * ig - 2.0 * c * ax * ig * ig, uz = paz * ig - 2.0 * c * az * ig * ig;
+            double wx = pbx * ig, wz = pbz * ig;
+            double ig2 = ig * ig, ig3 = ig2 * ig;
+            double a0 = Wa * (c3 * ax * ax + phi), a1 = Wa * c3 * ax * az,
+                   a3 = Wa * (c3 * az * az + phi);
+            a0 += Wb * (ux * ux +
+                        kb * (-4.0 * pax * ax * ig2 + 8.0 * c * ax * ax * ig3 - 2.0 * c * ig2));
+            a1 += Wb *
+                  (ux * uz + kb * (-2.0 * (pax * az + ax * paz) * ig2 + 8.0 * c * ax * az * ig3));
+            a3 += Wb * (uz * uz +
+                        kb * (-4.0 * paz * az * ig2 + 8.0 * c * az * az * ig3 - 2.0 * c * ig2));
+            A[0][j] = a0;
+            A[1][j] = a1;
+            A[2][j] = a1;
+            A[3][j] = a3;
+            B[0][j] = Wb * (ux * wx + kb * (-2.0 * ax * pbx * ig2));
+            B[1][j] = Wb * (ux * wz + kb * (ig - 2.0 * ax * pbz * ig2));
+            B[2][j] = Wb * (uz * wx + kb * (-ig - 2.0 * az * pbx * ig2));
+            B[3][j] = Wb * (uz * wz + kb * (-2.0 * az * pbz * ig2));
+            C[0][j] = Wb * wx * wx;
+            C[1][j] = C[2][j] = Wb * wx * wz;
+            C[3][j] = Wb * wz * wz;
+            SP[0][j] = sp0;
+            SP[1][j] = sp1;
+            SP[2][j] = sp2;
+            SP[3][j] = sp3;
+            SPP[0][j] = s0;
+            SPP[1][j] = s1;
+            SPP[2][j] = s2;
+            SPP[3][j] = s3;
+        }
+        /* the blocks s'_k s'_m A + s'_k s''_m B + s''_k s'_m B^T + s''_k s''_m C, m >= k
+         * (element.c, addBlocks) */
+        for (int k = 0; k < 4; k++)
+            for (int mm = k; mm < 4; mm++) {
+                double *r00 = K + ((2 * k) * 8 + 2 * mm) * NB, *r01 = r00 + NB, *r10 = r00 + 8 * NB,
+                       *r11 = r10 + NB;
+                for (int j = 0; j < NB; j++) {
+                    double aa = SP[k][j] * SP[mm][j], ab = SP[k][j] * SPP[mm][j],
+                           ba = SPP[k][j] * SP[mm][j], bb = SPP[k][j] * SPP[mm][j];
+                    r00[j] += aa * A[0][j] + ab * B[0][j] + ba * B[0][j] + bb * C[0][j];
+                    r01[j] += aa * A[1][j] + ab * B[1][j] + ba * B[2][j] + bb * C[1][j];
+                    r10[j] += aa * A[2][j] + ab * B[2][j] + ba * B[1][j] + bb * C[2][j];
+                    r11[j] += aa * A[3][j] + ab * B[3][j] + ba * B[3][j] + bb * C[3][j];
+                }
+            }
+    }
+    for (int r = 0; r < 8; r++) /* mirror the upper block triangle */
+        for (int c = 0; c < 8; c++)
+            if (c / 2 < r / 2)
+                for (int j = 0; j < NB; j++)
+                    K[(8 * r + c) * NB + j] = K[(8 * c + r) * NB + j];
+}
