@@ -504,35 +504,37 @@ static void stepFailed(ancfDynamics *d) {
     if (d->tautAtStart) memcpy(d->tautAtFactor, d->tautAtStart, (size_t)d->m->nSprings);
 }
 
-/* The Newton correction dq = -dx (n free coordinates, co their places in the state) applied
- * to q1, and through the Newmark relations to a1 (ca = 1/(beta h^2)) and v1 (cv = gamma/(beta
- * h)); returns max |dq|, NaN when any dq is NaN (so that no test accepts it).  The maximum in
- * four partial maxima (independent chains; max is exact, so the result does not depend on
- * their order).  Restrict pointers in locals: through d-> the compiler would reload them after
- * every store. */
-static double applyCorrection(int n, const int *restrict co, const double *restrict dx,
+/* The Newton correction dq = -dx (n free coordinates; dof: the free index of each of the nc
+ * coordinates, or -1) applied to q1, and through the Newmark relations to a1 (ca = 1/(beta
+ * h^2)) and v1 (cv = gamma/(beta h)); returns max |dq|, NaN when any dq is NaN (so that no
+ * test accepts it).  The maximum in four partial maxima (independent chains; max is exact, so
+ * the result does not depend on their order); the update over all coordinates in order, with
+ * dq = -0.0 on the fixed ones (x + -0.0 is x for every x, so they keep their bits): three
+ * contiguous streams instead of three scatters through coordOf, which cost ~10 cycles per
+ * entry.  Restrict pointers in locals: through d-> the compiler would reload them after every
+ * store. */
+static double applyCorrection(int n, size_t nc, const int *restrict dof, const double *restrict dx,
                               double *restrict q1, double *restrict a1, double *restrict v1,
                               double ca, double cv) {
     double s[4] = {0.0, 0.0, 0.0, 0.0};
     int nan = 0, i = 0;
     for (; i + 3 < n; i += 4)
         for (int k = 0; k < 4; k++) {
-            int c = co[i + k];
-            double dq = -dx[i + k], a = fabs(dq);
-            q1[c] += dq;
-            a1[c] += ca * dq;
-            v1[c] += cv * dq;
+            double a = fabs(dx[i + k]);
             nan |= a != a;
             s[k] = a > s[k] ? a : s[k];
         }
     for (; i < n; i++) {
-        int c = co[i];
-        double dq = -dx[i], a = fabs(dq);
+        double a = fabs(dx[i]);
+        nan |= a != a;
+        s[0] = a > s[0] ? a : s[0];
+    }
+    for (size_t c = 0; c < nc; c++) {
+        int f = dof[c];
+        double dq = f >= 0 ? -dx[f] : -0.0;
         q1[c] += dq;
         a1[c] += ca * dq;
         v1[c] += cv * dq;
-        nan |= a != a;
-        s[0] = a > s[0] ? a : s[0];
     }
     double m = s[0] > s[1] ? s[0] : s[1], m2 = s[2] > s[3] ? s[2] : s[3];
     return nan ? NAN : (m > m2 ? m : m2);
@@ -602,7 +604,7 @@ static ancfStatus iterateFast(ancfDynamics *d, double t1, double tolScaled, doub
         }
         ancfStatus st = solveWith(d, r, d->tmp, err, errSize);
         if (st != ANCF_OK) return st;
-        step = applyCorrection(n, co, d->tmp, q1, a1, v1, 1.0 / (d->beta * h * h),
+        step = applyCorrection(n, nc, m->dof, d->tmp, q1, a1, v1, 1.0 / (d->beta * h * h),
                                d->gamma / (d->beta * h));
         sinceFactor++;
         rp->iterations++;
@@ -713,7 +715,7 @@ ancfStatus ancfDynamicsStep(ancfDynamics *d, const ancfPointLoad *loads, int loa
             st = solveWith(d, d->r, d->tmp, err, errSize);
             if (st != ANCF_OK) break;
             /* J dq = -r; a and v follow q through the Newmark relations */
-            step = applyCorrection(n, m->coordOf, d->tmp, d->q1, d->a1, d->v1,
+            step = applyCorrection(n, nc, m->dof, d->tmp, d->q1, d->a1, d->v1,
                                    1.0 / (d->beta * h * h), d->gamma / (d->beta * h));
             sinceFactor++;
             rp.iterations++;
