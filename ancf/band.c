@@ -201,9 +201,9 @@ typedef double v4 __attribute__((vector_size(4 * sizeof(double))));
 /* out = P [own; win] for one block: P is 4 x (4 + kp) column-major, own the block's 4
  * right-hand entries, win the kp solved entries it couples to; the 4 of them at near are the
  * block solved just before, given in *prevp as well (GCC: kept in a register, not passed
- * through a store and a load), which receives this block's result.  Those 4 are summed last, in a tree, so that the chain from a block to the
- * next is short; the rest first, in two partial sums (even and odd columns).  out may be own
- * (everything is read before out is written). */
+ * through a store and a load), which receives this block's result.  Those 4 are summed last, in a
+ * tree, so that the chain from a block to the next is short; the rest first, in two partial sums
+ * (even and odd columns).  out may be own (everything is read before out is written). */
 #if defined(__GNUC__)
 static inline void blockProduct(const double *restrict P, const double *own,
                                 const double *restrict win, int kp, int near, v4 *prevp,
@@ -217,9 +217,9 @@ static inline void blockProduct(const double *restrict P, const double *own,
         s += V4_LOAD(Pw + c * BR) * V4_SPLAT(win[c]);
         t += V4_LOAD(Pw + (c + 1) * BR) * V4_SPLAT(win[c + 1]);
     }
-    v4 u = (s + t) + ((V4_LOAD(Pn) * V4_SPLAT(prev[0]) + V4_LOAD(Pn + BR) * V4_SPLAT(prev[1])) +
-                      (V4_LOAD(Pn + 2 * BR) * V4_SPLAT(prev[2]) +
-                       V4_LOAD(Pn + 3 * BR) * V4_SPLAT(prev[3])));
+    v4 u = (s + t) +
+           ((V4_LOAD(Pn) * V4_SPLAT(prev[0]) + V4_LOAD(Pn + BR) * V4_SPLAT(prev[1])) +
+            (V4_LOAD(Pn + 2 * BR) * V4_SPLAT(prev[2]) + V4_LOAD(Pn + 3 * BR) * V4_SPLAT(prev[3])));
     for (int r = 0; r < BR; r++)
         out[r] = u[r];
     *prevp = u;
@@ -252,14 +252,13 @@ static void sweeps(int blocks, int kp, const double *restrict F, const double *r
     double *restrict yb = y + kp;
     size_t per = (size_t)(BR + kp) * BR;
 #if defined(__GNUC__)
-    v4 prev = V4_SPLAT(0.0); /* the zeros before the first block */
+    v4 prev = V4_SPLAT(0.0);            /* the zeros before the first block */
     for (int bi = 0; bi < blocks; bi++) /* L y = z */
         blockProduct(F + bi * per, yb + bi * BR, yb + bi * BR - kp, kp, kp - 4, &prev,
                      yb + bi * BR);
-    prev = V4_SPLAT(0.0); /* ... after the last */
+    prev = V4_SPLAT(0.0);                    /* ... after the last */
     for (int bi = blocks - 1; bi >= 0; bi--) /* D L^T x = y */
-        blockProduct(B + bi * per, yb + bi * BR, yb + bi * BR + BR, kp, 0, &prev,
-                     yb + bi * BR);
+        blockProduct(B + bi * per, yb + bi * BR, yb + bi * BR + BR, kp, 0, &prev, yb + bi * BR);
 #else
     for (int bi = 0; bi < blocks; bi++)
         blockProduct(F + bi * per, yb + bi * BR, yb + bi * BR - kp, kp, kp - 4, yb + bi * BR);
