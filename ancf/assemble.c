@@ -437,9 +437,15 @@ ancfStatus ancf_solve(ancfMesh *m, cholmod_factor *L, const double *b, double *x
  * computes it, so 1 and 2 threads give the same bits (tests/ancf/test_fast_scheme.c). */
 
 /* Phase 1 for batches b0 .. b1-1; returns the first element with a non-finite force, or
- * m->nElems. */
-static int splitElements(const ancfMesh *m, const ancfSplitWork *w, const double *q,
-                         const double *v, const double *a, int b0, int b1) {
+ * m->nElems.  Cloned like element_batch.c (the gathers and the output combination are
+ * vector loops; the same operations in every copy, so the same bits). */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__) &&       \
+    !defined(ANCF_NO_CLONES)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+static int
+splitElements(const ancfMesh *m, const ancfSplitWork *w, const double *q, const double *v,
+              const double *a, int b0, int b1) {
     int ne = m->nElems, bad = ne;
     double g = m->g;
     for (int b = b0; b < b1; b++) {

@@ -68,24 +68,36 @@
  *   between slack and taut since it was made: near the load the droppers go slack, and a
  *   factor that still holds a slack dropper's 1e5 N/m made the second and third corrections
  *   of a step nearly equal (2.5e-6 then 2.2e-6 m, a contraction of ~0.7 instead of ~1e-2).
- * - Force pass: elements eight at a time in vectorised loops (element_batch.c), per-element
- *   outputs summed per node in a fixed order (ancf_force_split); M a1 in the same pass.
- * Tried and removed: two threads (OpenMP) for the element phase of the force pass, with
- * per-element outputs so that 1 and 2 threads gave the same bits (tested).  On this 2-core
- * machine shared with other jobs, 2000 steps: median 0.63-0.66 ms vs 0.68-0.69 ms with one
- * thread (the force pass is a quarter of the step, the triangular solves do not split),
- * 99.9th percentile 32-40 ms vs 5 ms (the second thread is descheduled).  A linearly
- * implicit step (one correction per step, tolCorrection 1e-2): 4.6e-3 m from the tight
- * reference.  A low-rank (Woodbury) correction of the kept factor for the switched droppers
- * instead of a refactorisation (2 solves per switched dropper, the factor from t = 0 kept
- * all run: 0.007 factorisations per step): the same speed within 3 % (mean speed-up 2.31 vs
- * 2.26, median 2.15 vs 2.25 in alternating runs), and 2.30e-6 m under the load at the end of
- * the line unless a contraction test (ratio of corrections below 0.01) was added, then
- * 1.58e-6 m: no gain, more code; removed.  A forward sweep by rows (a gather with four
- * partial sums, L copied by rows at each factorisation): 125 us per solve instead of 130 us
- * (9753 unknowns, 103 000 entries in L: ~2 cycles per entry, bound by the loads, not by the
- * dependency chain); removed.  Sweeps over the contiguous runs of L's columns (1.9 runs of 5
- * entries per column) without index loads: 190 us, slower; not kept.
+ * - Force pass: elements eight at a time in vectorised loops (element_batch.c: AVX-512F,
+ *   AVX2 and baseline copies, the same bits), per-element outputs summed per node in a
+ *   fixed order (ancf_force_split); M a1 in the same pass.  ancfDynamicsDef.threads shares
+ *   its element and node phases (OpenMP, a fixed partition: the same bits on any count).
+ * - Factor and solves (both schemes): the catenary's free coordinates are numbered in
+ *   reverse Cuthill-McKee order (pattern.c: half-bandwidth 15 on EN 50318), the effective
+ *   matrix is factored as a dense band and solved in blocks of 4 rows with the block's
+ *   triangle inverted (band.c): 53 us per solve instead of 124 us with CHOLMOD's sweeps, a
+ *   factorisation with its assembly ~1.7 ms instead of ~4 ms (CHOLMOD plus the copy).
+ * Two threads, measured (bench_catenary --threads 2, 2000 steps, this 2-core machine shared
+ * with other jobs): see the table below; with OpenMP's default wait policy a worker that
+ * sleeps between passes waits for a core each time on a loaded machine (median 24 ms per
+ * step in one run); OMP_WAIT_POLICY=active keeps it spinning.
+ * Tried and removed: a linear extrapolation of the acceleration as the fast scheme's
+ * predictor (a1 = 2 a0 - a_prev): 2.08 corrections per step instead of 2.00 and 1.36e-6 m
+ * instead of 0.96e-6 m (2000 steps): the first correction is ruled by the moving load, not
+ * by the smoothness of a.  The factor's blocks stored in float (half the bytes): 75-84 us
+ * per solve instead of 53-58 us (the conversions cost more than the loads saved: the sweeps
+ * are bound by their chain, not by memory).  Reciprocals 1/l, 1/lambda0 once per element
+ * instead of once per Gauss point in the batch: no change (245 ns per batch either way).
+ * Earlier (with CHOLMOD's factor): a linearly implicit step (one correction per step,
+ * tolCorrection 1e-2): 4.6e-3 m from the tight reference.  A low-rank (Woodbury) correction
+ * of the kept factor for the switched droppers instead of a refactorisation (2 solves per
+ * switched dropper, the factor from t = 0 kept all run: 0.007 factorisations per step): the
+ * same speed within 3 % (mean speed-up 2.31 vs 2.26, median 2.15 vs 2.25 in alternating
+ * runs), and 2.30e-6 m under the load at the end of the line unless a contraction test
+ * (ratio of corrections below 0.01) was added, then 1.58e-6 m: no gain, more code; removed.
+ * A forward sweep by rows (a gather with four partial sums, L copied by rows at each
+ * factorisation): 125 us per solve instead of 130 us; sweeps over the contiguous runs of L's
+ * columns without index loads: 190 us, slower; neither kept (the band solve replaced both).
  * Measured, EN 50318, 8640 steps, against the tight reference (bench_catenary
  * --tol-displacement 0), largest |dz| of the contact wire under the load / at any support:
  *     tolCorrection                          corr./step  fact./step  |dz| (um)
