@@ -99,18 +99,27 @@
  * factorisation): 125 us per solve instead of 130 us; sweeps over the contiguous runs of L's
  * columns without index loads: 190 us, slower; neither kept (the band solve replaced both).
  * Measured, EN 50318, 8640 steps, against the tight reference (bench_catenary
- * --tol-displacement 0), largest |dz| of the contact wire under the load / at any support:
+ * --tol-displacement 0), largest |dz| of the contact wire under the load / at any support
+ * (with CHOLMOD's factor; the band code of issue 9 moves every coordinate by < 3e-11 m):
  *     tolCorrection                          corr./step  fact./step  |dz| (um)
  *     1e-5, no renewal on switches           2.00        0.000       2.47 / 1.44
  *     1e-5 (default)                         2.00        0.064       1.35 / 0.95
  *     3e-6                                   2.25        0.114       0.71 / 0.62
  *     1e-2 (one correction), no renewal      1.02        0.000       4571 / 4375
- * Time per step (default run, this 2-core machine shared with other jobs, both schemes in one
- * run): reference median 1.50 ms (real-time factor 0.54), fast 0.63 ms (1.24), speed-up 2.40
- * (median) and 2.32 (mean).  Where the fast step goes (perf): triangular solves ~30 %, the
- * batched element pass ~15 % (the Rayleigh product about half of it: a cheaper product could
- * save at most ~7 %, and the cheaper forms change the model), the per-step vector loops ~12 %,
- * the gather of the pass ~8 %; a refactorisation step costs 2.4 ms (median) instead of 0.62. */
+ * Time per step, bench_catenary --tol-displacement 0 (8640 steps, both schemes in one run,
+ * this 2-core machine shared with other jobs and loaded: the reference's median was 3.0 ms
+ * here against 1.5 ms when the table above was made), before and after the band code,
+ * AVX-512 batches and the vector loops of issue 9:
+ *                           median   99.9 %   worst    mean     real-time  speed-up (med/mean)
+ *     fast, before          0.785    5.85     9.35     0.930    1.08       3.85 / 3.99
+ *     fast, 1 thread        0.433    4.40     20.8     0.572    1.75       5.70 / 5.41
+ *     fast, 2 threads (*)   0.447    28.0     46.1     0.939    1.07       4.79 / 3.28
+ * (ms; * OMP_WAIT_POLICY=active; the default policy: median 0.473 ms, mean 2.3 ms over 3000
+ * steps).  Largest |dz| fast - tight reference: 1.353e-6 m under the load, 0.951e-6 m at the
+ * supports, before and after alike.  A step with a factorisation: 2.46 ms (median) instead of
+ * 3.24 ms.  Where the fast step goes now (perf, 2000 steps): the band sweeps ~20 %, the
+ * element batch ~16 %, the rest of the force pass (gathers, node sums) ~15 %, the band
+ * factorisation ~12 % (0.064 per step, ~1.2 ms each), the step's vector loops ~12 %. */
 #include <limits.h>
 #include <math.h>
 #include <stdio.h>

@@ -135,7 +135,7 @@ void ancf_release_final(ancfMesh *m) {
 }
 
 /* Largest half-bandwidth [coordinates] for which the band numbering is kept (band.c: the
- * blocked sweeps' products are kd long; the EN 50318 line needs 11).  [choice] */
+ * blocked sweeps' products are kd long; the EN 50318 line needs 15).  [choice] */
 #define ANCF_BAND_MAX 32
 
 static const int *gDegree; /* for cmpDegree (qsort has no user pointer) */
