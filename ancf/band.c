@@ -194,7 +194,9 @@ ancfStatus ancf_band_factor(const ancfMesh *m, const double *Ax, ancfBand *b, co
  * register), else an array; the same operations in the same order either way. */
 #if defined(__GNUC__)
 typedef double v4 __attribute__((vector_size(4 * sizeof(double))));
-#define V4_LOAD(p) (*(const v4 *)(p))
+/* the same type aligned to 8 for the loads (malloc aligns the blocks to 16, a v4 wants 32) */
+typedef double v4u __attribute__((vector_size(4 * sizeof(double)), aligned(sizeof(double))));
+#define V4_LOAD(p) (*(const v4u *)(p))
 #define V4_SPLAT(x) ((v4){(x), (x), (x), (x)})
 #endif
 
