@@ -55,7 +55,8 @@ ancfStatus ancf_band_init(const ancfMesh *m, ancfBand *b) {
     b->F = calloc(nb * per, sizeof(double));
     b->B = calloc(nb * per, sizeof(double));
     b->w = calloc(np + 2 * (size_t)kp + 2 * BR, sizeof(double));
-    b->LB = calloc((size_t)b->n * (size_t)(kd + 1), sizeof(double));
+    b->LB = calloc((size_t)b->n * (size_t)(kd + 1) + 16,
+                   sizeof(double)); /* + the vector reads' overrun */
     if (!b->F || !b->B || !b->w || !b->LB) {
         ancf_band_free(b);
         return ANCF_ENOMEM;
@@ -71,7 +72,18 @@ void ancf_band_free(ancfBand *b) {
     memset(b, 0, sizeof *b);
 }
 
+/* Four doubles: GCC's vector type where there is one (the four rows of a block in one
+ * register), else an array; the same operations in the same order either way. */
+#if defined(__GNUC__)
+typedef double v4 __attribute__((vector_size(4 * sizeof(double))));
+/* the same type aligned to 8 for the loads (malloc aligns the blocks to 16, a v4 wants 32) */
+typedef double v4u __attribute__((vector_size(4 * sizeof(double)), aligned(sizeof(double))));
+#define V4_LOAD(p) (*(const v4u *)(p))
+#define V4_SPLAT(x) ((v4){(x), (x), (x), (x)})
+#endif
+
 /* The blocks of F and B from the dense band factor LB (see ancf_band_factor). */
+ANCF_CLONES
 static void buildBlocks(ancfBand *b) {
     int n = b->n, kp = b->kd, kd = b->kdA, w = kd + 1, nb = b->blocks, cols = BR + kp;
     size_t per = (size_t)cols * BR;
@@ -144,6 +156,63 @@ static void buildBlocks(ancfBand *b) {
     }
 }
 
+/* LDL^T of the dense band LB (n columns of kd + 1: A's lower band in, L and D out) by
+ * columns (left-looking): column j minus the columns k = j-kd .. j-1 that reach row j, each
+ * scaled by L[j, k] D_k, k ascending for every entry; then the pivot test of ancf_factor.
+ * Returns -1, or the failed column j (its pivot left in LB[j (kd+1)], its diagonal entry of A
+ * in cs[0]).  cs: kd + 1 scratch.  With GCC and kd <= 15 the column is kept in four vector
+ * registers and each column k is subtracted from all its entries at once, the entries it
+ * does not reach masked to +0 (x - +0 is x: the same bits as the entry-by-entry loop). */
+ANCF_CLONES
+static int factorColumns(int n, int kd, double *restrict LB, double *restrict cs) {
+    int w = kd + 1;
+    for (int j = 0; j < n; j++) {
+        double *cj = LB + (size_t)j * w, ajj = cj[0];
+        int k0 = j - kd < 0 ? 0 : j - kd;
+#if defined(__GNUC__)
+        if (w <= 16) {
+            typedef long long v4i __attribute__((vector_size(4 * sizeof(long long))));
+            v4 acc[4];
+            for (int q = 0; q < 4; q++)
+                acc[q] = V4_LOAD(cj + 4 * q); /* lanes >= w: not written back */
+            for (int k = k0; k < j; k++) {
+                const double *ck = LB + (size_t)k * w + (j - k); /* L[j.., k] */
+                double c = ck[0] * LB[(size_t)k * w];            /* L[j, k] D_k */
+                long long len = w - (j - k);                     /* entries column k reaches */
+                for (int q = 0; q < 4; q++) {
+                    v4i lane = {4 * q, 4 * q + 1, 4 * q + 2, 4 * q + 3};
+                    v4i in = lane < (v4i){len, len, len, len};
+                    v4 pr = V4_LOAD(ck + 4 * q) * V4_SPLAT(c);
+                    acc[q] -= (v4)((v4i)pr & in);
+                }
+            }
+            for (int i = 0; i < w; i++)
+                cj[i] = acc[i / 4][i % 4];
+        } else
+#endif
+        {
+            for (int k = k0; k < j; k++)
+                cs[k - (j - kd)] = LB[(size_t)k * w + (j - k)] * LB[(size_t)k * w];
+            for (int i = 0; i < w; i++) { /* one chain per entry: the chains overlap */
+                double x = cj[i];
+                int k1 = j - kd + i > k0 ? j - kd + i : k0;
+                for (int k = k1; k < j; k++)
+                    x -= LB[(size_t)k * w + (j - k) + i] * cs[k - (j - kd)];
+                cj[i] = x;
+            }
+        }
+        double d = cj[0];
+        if (!(d > ANCF_PIVOT_TOL * fabs(ajj)) || !(ajj > 0.0)) {
+            cs[0] = ajj;
+            return j;
+        }
+        double id = 1.0 / d;
+        for (int i = 1; i < w; i++)
+            cj[i] *= id;
+    }
+    return -1;
+}
+
 ancfStatus ancf_band_factor(const ancfMesh *m, const double *Ax, ancfBand *b, const char *who,
                             char *err, size_t errSize) {
     int n = b->n, kd = b->kdA, w = kd + 1;
@@ -160,45 +229,14 @@ ancfStatus ancf_band_factor(const ancfMesh *m, const double *Ax, ancfBand *b, co
             }
             LB[(size_t)Ai[p] * w + (c - Ai[p])] = Ax[p];
         }
-    /* LDL^T by columns (left-looking): column j minus the columns k = j-kd .. j-1 that reach
-     * row j, each scaled by L[j, k] D_k; the pivot test of ancf_factor */
-    double *cs = b->w; /* L[j, k] D_k for k = j-kd .. j-1 at cs[k - (j - kd)] */
-    for (int j = 0; j < n; j++) {
-        double *cj = LB + (size_t)j * w, ajj = cj[0];
-        int k0 = j - kd < 0 ? 0 : j - kd;
-        for (int k = k0; k < j; k++)
-            cs[k - (j - kd)] = LB[(size_t)k * w + (j - k)] * LB[(size_t)k * w];
-        /* entry i of the column minus the columns k that reach row j + i, k ascending (one
-         * chain per entry: the entries' chains overlap) */
-        for (int i = 0; i < w; i++) {
-            double x = cj[i];
-            int k1 = j - kd + i > k0 ? j - kd + i : k0;
-            for (int k = k1; k < j; k++)
-                x -= LB[(size_t)k * w + (j - k) + i] * cs[k - (j - kd)];
-            cj[i] = x;
-        }
-        double d = cj[0];
-        if (!(d > ANCF_PIVOT_TOL * fabs(ajj)) || !(ajj > 0.0)) {
-            ancf_pivot_error(m, j, 1, d, ajj, who, err, errSize);
-            return ANCF_ESINGULAR;
-        }
-        double id = 1.0 / d;
-        for (int i = 1; i < w; i++)
-            cj[i] *= id;
+    int bad = factorColumns(n, kd, LB, b->w);
+    if (bad >= 0) {
+        ancf_pivot_error(m, bad, 1, LB[(size_t)bad * w], b->w[0], who, err, errSize);
+        return ANCF_ESINGULAR;
     }
     buildBlocks(b);
     return ANCF_OK;
 }
-
-/* Four doubles: GCC's vector type where there is one (the four rows of a block in one
- * register), else an array; the same operations in the same order either way. */
-#if defined(__GNUC__)
-typedef double v4 __attribute__((vector_size(4 * sizeof(double))));
-/* the same type aligned to 8 for the loads (malloc aligns the blocks to 16, a v4 wants 32) */
-typedef double v4u __attribute__((vector_size(4 * sizeof(double)), aligned(sizeof(double))));
-#define V4_LOAD(p) (*(const v4u *)(p))
-#define V4_SPLAT(x) ((v4){(x), (x), (x), (x)})
-#endif
 
 /* out = P [own; win] for one block: P is 4 x (4 + kp) column-major, own the block's 4
  * right-hand entries, win the kp solved entries it couples to; the 4 of them at near are the
