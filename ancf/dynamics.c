@@ -75,8 +75,9 @@
  * - Factor and solves (both schemes): the catenary's free coordinates are numbered in
  *   reverse Cuthill-McKee order (pattern.c: half-bandwidth 15 on EN 50318), the effective
  *   matrix is factored as a dense band and solved in blocks of 4 rows with the block's
- *   triangle inverted (band.c): 53 us per solve instead of 124 us with CHOLMOD's sweeps, a
- *   factorisation with its assembly ~1.7 ms instead of ~4 ms (CHOLMOD plus the copy).
+ *   triangle inverted (band.c): 53 us per solve instead of 124 us with CHOLMOD's sweeps; a
+ *   factorisation with its blocks 0.85 ms instead of 1.07 ms for cholmod_factorize alone, and
+ *   the assembly's element tangents in vectorised batches (0.44 ms instead of 0.72-1.25 ms).
  * Two threads, measured (bench_catenary --threads 2, 2000 steps, this 2-core machine shared
  * with other jobs): see the table below; with OpenMP's default wait policy a worker that
  * sleeps between passes waits for a core each time on a loaded machine (median 24 ms per
@@ -85,9 +86,11 @@
  * predictor (a1 = 2 a0 - a_prev): 2.08 corrections per step instead of 2.00 and 1.36e-6 m
  * instead of 0.96e-6 m (2000 steps): the first correction is ruled by the moving load, not
  * by the smoothness of a.  The factor's blocks stored in float (half the bytes): 75-84 us
- * per solve instead of 53-58 us (the conversions cost more than the loads saved: the sweeps
- * are bound by their chain, not by memory).  Reciprocals 1/l, 1/lambda0 once per element
- * instead of once per Gauss point in the batch: no change (245 ns per batch either way).
+ * per solve while CHOLMOD's sweeps took 185-208 us in the same runs (double: 53-59 us against
+ * 123-168 us), no gain to measure (the sweeps are bound by their chain, not by memory), and a
+ * less exact Newton matrix; removed.  Blocks of 8 rows (one AVX-512 register, half
+ * the chain steps): 86-90 us per solve instead of 53 us.  Reciprocals 1/l, 1/lambda0 once per
+ * element instead of once per Gauss point in the batch: no change (245 ns per batch either way).
  * Earlier (with CHOLMOD's factor): a linearly implicit step (one correction per step,
  * tolCorrection 1e-2): 4.6e-3 m from the tight reference.  A low-rank (Woodbury) correction
  * of the kept factor for the switched droppers instead of a refactorisation (2 solves per
@@ -107,19 +110,21 @@
  *     3e-6                                   2.25        0.114       0.71 / 0.62
  *     1e-2 (one correction), no renewal      1.02        0.000       4571 / 4375
  * Time per step, bench_catenary --tol-displacement 0 (8640 steps, both schemes in one run,
- * this 2-core machine shared with other jobs and loaded: the reference's median was 3.0 ms
- * here against 1.5 ms when the table above was made), before and after the band code,
- * AVX-512 batches and the vector loops of issue 9:
+ * this 2-core machine shared with other jobs and loaded: the reference's median was 2.9-3.1 ms
+ * here against 1.5 ms when the table above was made), the code before issue 9's band code,
+ * AVX-512 batches and vector loops, and after, in consecutive runs:
  *                           median   99.9 %   worst    mean     real-time  speed-up (med/mean)
- *     fast, before          0.785    5.85     9.35     0.930    1.08       3.85 / 3.99
- *     fast, 1 thread        0.433    4.40     20.8     0.572    1.75       5.70 / 5.41
- *     fast, 2 threads (*)   0.447    28.0     46.1     0.939    1.07       4.79 / 3.28
- * (ms; * OMP_WAIT_POLICY=active; the default policy: median 0.473 ms, mean 2.3 ms over 3000
- * steps).  Largest |dz| fast - tight reference: 1.353e-6 m under the load, 0.951e-6 m at the
- * supports, before and after alike.  A step with a factorisation: 2.46 ms (median) instead of
- * 3.24 ms.  Where the fast step goes now (perf, 2000 steps): the band sweeps ~20 %, the
- * element batch ~16 %, the rest of the force pass (gathers, node sums) ~15 %, the band
- * factorisation ~12 % (0.064 per step, ~1.2 ms each), the step's vector loops ~12 %. */
+ *     fast, before          0.817    5.79     10.8     0.983    1.02       3.75 / 4.03
+ *     fast, 1 thread        0.493    6.85     15.9     0.691    1.45       5.80 / 5.30
+ *     fast, 2 threads (*)   0.387    28.3     36.1     1.888    0.53       6.87 / 2.00
+ * (ms; * OMP_WAIT_POLICY=active: the second thread shortens the median step, but on this
+ * loaded machine it is descheduled often enough to double the mean).  The fast scheme alone,
+ * 2000 steps, alternating runs: 0.78-0.97 ms before, 0.557-0.570 ms after (mean; real-time
+ * 1.76-1.80).  Largest |dz| fast - tight reference: 1.353e-6 m under the load, 0.951e-6 m at
+ * the supports, before and after alike.  A step with a factorisation: 2.16 ms (median)
+ * instead of 3.36 ms.  Where the fast step goes now (perf, 2000 steps): the band sweeps
+ * ~20 %, the element batch ~16 %, the rest of the force pass (gathers, node sums) ~15 %, the
+ * step's vector loops ~12 %, the factorisations ~8 % (0.064 per step, ~0.9 ms each). */
 #include <limits.h>
 #include <math.h>
 #include <stdio.h>
