@@ -540,17 +540,20 @@ int ancf_force_split(const ancfMesh *m, const ancfSplitWork *w, const double *q,
     double g = m->g;
 #if defined(_OPENMP)
     if (w->threads > 1) {
-        int nt = w->threads, badOf[ANCF_MAX_THREADS];
-#pragma omp parallel num_threads(nt)
+        int badOf[ANCF_MAX_THREADS];
+        for (int t = 0; t < ANCF_MAX_THREADS; t++)
+            badOf[t] = ne;
+#pragma omp parallel num_threads(w->threads)
         {
-            int t = omp_get_thread_num();
-            /* the same partition every pass: thread t takes batches and nodes [t/nt, (t+1)/nt) */
+            /* thread t of the nt the runtime gave (it may give fewer than asked) takes batches
+             * and nodes [t/nt, (t+1)/nt); any partition gives the same outputs */
+            int t = omp_get_thread_num(), nt = omp_get_num_threads();
             int b0 = (int)((long)w->batches * t / nt), b1 = (int)((long)w->batches * (t + 1) / nt);
             badOf[t] = splitElements(m, w, q, v, a, b0, b1);
 #pragma omp barrier
             splitNodes(w, (int)((long)nn * t / nt), (int)((long)nn * (t + 1) / nt), f, ma);
         }
-        for (int t = 0; t < nt; t++)
+        for (int t = 0; t < ANCF_MAX_THREADS; t++)
             if (badOf[t] < bad) bad = badOf[t];
     } else
 #endif

@@ -392,6 +392,12 @@ ancfStatus ancfDynamicsCreate(ancfMesh *m, const ancfDynamicsDef *def, ancfDynam
         ancfDynamicsDestroy(d);
         return ANCF_ENOMEM;
     }
+#if defined(_OPENMP)
+    if (df.threads > 1) { /* the runtime makes its team now, not in the first step */
+#pragma omp parallel num_threads(df.threads)
+        {}
+    }
+#endif
     double floor = ancf_residual_floor(m);
     d->tolRes = df.tolResidual > floor ? df.tolResidual : floor;
     updateWeightScale(d);
