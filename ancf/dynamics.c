@@ -373,8 +373,10 @@ ancfStatus ancfDynamicsCreate(ancfMesh *m, const ancfDynamicsDef *def, ancfDynam
     d->r = calloc(n, sizeof(double));
     d->tmp = calloc(n, sizeof(double));
     d->Ax = calloc(nnz, sizeof(double));
-    d->L = cholmod_copy_factor(m->L, &m->cc);
-    int ok = d->r && d->tmp && d->Ax && d->L && ancf_band_init(m, &d->band) == ANCF_OK &&
+    /* CHOLMOD's factors only without a band numbering (the band code has its own) */
+    int band = m->bandKD > 0;
+    if (!band) d->L = cholmod_copy_factor(m->L, &m->cc);
+    int ok = d->r && d->tmp && d->Ax && (band || d->L) && ancf_band_init(m, &d->band) == ANCF_OK &&
              ancf_band_init(m, &d->bandSpare) == ANCF_OK;
     if (df.scheme == ANCF_SCHEME_MODIFIED_NEWTON) {
         d->ma = calloc(nc, sizeof(double));
@@ -424,8 +426,8 @@ ancfStatus ancfDynamicsCreate(ancfMesh *m, const ancfDynamicsDef *def, ancfDynam
         ancfDynamicsDestroy(d);
         return st;
     }
-    d->Lspare = cholmod_copy_factor(d->L, &m->cc); /* numeric like L: no allocation later */
-    if (!d->Lspare) {
+    if (!band) d->Lspare = cholmod_copy_factor(d->L, &m->cc); /* numeric: no allocation later */
+    if (!band && !d->Lspare) {
         ancf_set_error(err, errSize, "ancfDynamicsCreate: out of memory");
         ancfDynamicsDestroy(d);
         return ANCF_ENOMEM;
