@@ -124,6 +124,8 @@ struct ancfMesh {
     double *Mx;            /* mass matrix values (wires, point and spring masses) */
     double *MAx;           /* sum of alpha_e M_e (Rayleigh mass part) */
     double *fwork, *rwork; /* 4*nNodes and nFree scratch */
+    int bandKD;            /* half-bandwidth of A in the band numbering (pattern.c), or 0 when
+                              the free coordinates follow a fill-reducing order instead */
 };
 
 /* mesh.c */
@@ -169,6 +171,15 @@ void ancf_assemble(ancfMesh *m, const double *q, const double *v, double cM, dou
 double ancf_residual_floor(const ancfMesh *m);
 /* y = A x for the symmetric upper-stored values Ax (free coordinates). */
 void ancf_symv(const ancfMesh *m, const double *Ax, const double *x, double *y);
+/* Relative pivot threshold: a pivot below this fraction of its own diagonal entry means a
+ * (numerically) singular matrix, e.g. an unsupported wire (rigid-body mode).  Legitimate
+ * pivots of a long supported wire stay above ~1e-10 of their diagonal (a cantilever of 1000
+ * elements has ~(1/1000)^3/4 in bending), rigid-body modes come out at roundoff level. */
+#define ANCF_PIVOT_TOL 1e-13
+/* The message of a failed pivot test at free coordinate freeIndex (with the pivot and the
+ * diagonal when withSize). */
+void ancf_pivot_error(const ancfMesh *m, int freeIndex, int withSize, double piv, double diag,
+                      const char *who, char *err, size_t errSize);
 /* Numeric factorisation of the values Ax into L, with a relative pivot test; on failure
  * ESINGULAR and a message naming the coordinate. */
 ancfStatus ancf_factor(ancfMesh *m, cholmod_factor *L, const double *Ax, const char *who, char *err,
@@ -177,15 +188,40 @@ ancfStatus ancf_factor(ancfMesh *m, cholmod_factor *L, const double *Ax, const c
  * alias b. */
 ancfStatus ancf_solve(ancfMesh *m, cholmod_factor *L, const double *b, double *x, char *err,
                       size_t errSize);
+/* band.c: a banded copy of an LDL^T factor for fast triangular solves (when m->bandKD > 0). */
+typedef struct ancfBand {
+    int n, kdA, kd, blocks; /* unknowns, A's half-bandwidth, the one used (even, >= 4),
+                               blocks of 4 rows */
+    double *F, *B;          /* per block, 4 x (4 + kd): the forward and backward sweep's matrix */
+    double *w;              /* the solve's work vector */
+    double *LB;             /* the factor as a dense band: L[j + i, j] at [j (kdA + 1) + i],
+                               D_j at i = 0 */
+} ancfBand;
+/* Sizes b for mesh m (nothing when m->bandKD is 0: ancf_band_factor and solve are not used);
+ * ENOMEM (nothing kept) on failure. */
+ancfStatus ancf_band_init(const ancfMesh *m, ancfBand *b);
+void ancf_band_free(ancfBand *b);
+/* LDL^T factorisation of the values Ax (m->A's pattern) into b, with ancf_factor's checks
+ * and messages: ENAN for a non-finite entry, ESINGULAR naming the coordinate of a failed
+ * pivot test (who starts the message). */
+ancfStatus ancf_band_factor(const ancfMesh *m, const double *Ax, ancfBand *b, const char *who,
+                            char *err, size_t errSize);
+/* Solves L D L^T x = rhs (n entries; x may alias rhs). */
+void ancf_band_solve(const ancfBand *b, const double *rhs, double *x);
 /* Index of the largest |entry| of a free vector. */
 int ancf_argmax_abs(const double *x, int n);
 
-/* Work of the split force pass (ancf_force_split): per-element outputs and, per node, the
- * element ending and the one starting at it (-1: none). */
+/* Work of the split force pass (ancf_force_split): per-element outputs (batch-major), the
+ * material of each batch, per batch the first node when its elements are consecutive on one
+ * wire (else -1) and, per node, the element ending and the one starting at it (-1: none). */
+#define ANCF_MAX_THREADS 16
 typedef struct ancfSplitWork {
     double *ef, *em; /* 8 per element */
+    double *mat;     /* 6 x ANCF_BATCH per batch: l, EA, EI, rhoA, alpha, beta */
+    int *firstNode;  /* per batch */
     int *endsAt, *startsAt;
     int batches;         /* ceil(elements / ANCF_BATCH) */
+    int threads;         /* threads of the pass, 1 .. ANCF_MAX_THREADS */
     unsigned char *taut; /* per spring: carried force at the last pass (written by it) */
 } ancfSplitWork;
 /* element_batch.c: F and K_t ve of ANCF_BATCH elements, coordinate-major (entry k of element
@@ -195,12 +231,17 @@ void ancf_element_batch(const double *restrict e, const double *restrict ve,
                         const double *restrict len, const double *restrict lambda0,
                         const double *restrict EA, const double *restrict EI, double *restrict F,
                         double *restrict Kv);
+/* element_batch.c: the tangent stiffness K_t (8 x 8, ancf_element_eval's) of ANCF_BATCH
+ * elements, entry (r, c) of element j at [(8 r + c) * ANCF_BATCH + j]. */
+void ancf_tangent_batch(const double *restrict e, const double *restrict len,
+                        const double *restrict lambda0, const double *restrict EA,
+                        const double *restrict EI, double *restrict K);
 /* element_batch.c: y = M_e x of ANCF_BATCH elements, the same layout, for lengths len and
  * masses per length rhoA. */
 void ancf_mass_batch(const double *restrict x, const double *restrict len,
                      const double *restrict rhoA, double *restrict y);
-/* Sizes w for mesh m; ENOMEM (nothing kept) on failure. */
-ancfStatus ancf_split_init(const ancfMesh *m, ancfSplitWork *w);
+/* Sizes w for mesh m and a pass on threads threads; ENOMEM (nothing kept) on failure. */
+ancfStatus ancf_split_init(const ancfMesh *m, int threads, ancfSplitWork *w);
 void ancf_split_free(ancfSplitWork *w);
 /* f = f(q, v) with damping and full loads (as ancf_force(m, q, v, 1, NULL, 0, 1, ...)) and
  * ma = M a, all coordinates, in a fixed order; returns the first element with a non-finite force,

@@ -68,37 +68,63 @@
  *   between slack and taut since it was made: near the load the droppers go slack, and a
  *   factor that still holds a slack dropper's 1e5 N/m made the second and third corrections
  *   of a step nearly equal (2.5e-6 then 2.2e-6 m, a contraction of ~0.7 instead of ~1e-2).
- * - Force pass: elements eight at a time in vectorised loops (element_batch.c), per-element
- *   outputs summed per node in a fixed order (ancf_force_split); M a1 in the same pass.
- * Tried and removed: two threads (OpenMP) for the element phase of the force pass, with
- * per-element outputs so that 1 and 2 threads gave the same bits (tested).  On this 2-core
- * machine shared with other jobs, 2000 steps: median 0.63-0.66 ms vs 0.68-0.69 ms with one
- * thread (the force pass is a quarter of the step, the triangular solves do not split),
- * 99.9th percentile 32-40 ms vs 5 ms (the second thread is descheduled).  A linearly
- * implicit step (one correction per step, tolCorrection 1e-2): 4.6e-3 m from the tight
- * reference.  A low-rank (Woodbury) correction of the kept factor for the switched droppers
- * instead of a refactorisation (2 solves per switched dropper, the factor from t = 0 kept
- * all run: 0.007 factorisations per step): the same speed within 3 % (mean speed-up 2.31 vs
- * 2.26, median 2.15 vs 2.25 in alternating runs), and 2.30e-6 m under the load at the end of
- * the line unless a contraction test (ratio of corrections below 0.01) was added, then
- * 1.58e-6 m: no gain, more code; removed.  A forward sweep by rows (a gather with four
- * partial sums, L copied by rows at each factorisation): 125 us per solve instead of 130 us
- * (9753 unknowns, 103 000 entries in L: ~2 cycles per entry, bound by the loads, not by the
- * dependency chain); removed.  Sweeps over the contiguous runs of L's columns (1.9 runs of 5
- * entries per column) without index loads: 190 us, slower; not kept.
+ * - Force pass: elements eight at a time in vectorised loops (element_batch.c: AVX-512F,
+ *   AVX2 and baseline copies, the same bits), per-element outputs summed per node in a
+ *   fixed order (ancf_force_split); M a1 in the same pass.  ancfDynamicsDef.threads shares
+ *   its element and node phases (OpenMP, a fixed partition: the same bits on any count).
+ * - Factor and solves (both schemes): the catenary's free coordinates are numbered in
+ *   reverse Cuthill-McKee order (pattern.c: half-bandwidth 15 on EN 50318), the effective
+ *   matrix is factored as a dense band and solved in blocks of 4 rows with the block's
+ *   triangle inverted (band.c): 53 us per solve instead of 124 us with CHOLMOD's sweeps; a
+ *   factorisation with its blocks 0.85 ms instead of 1.07 ms for cholmod_factorize alone, and
+ *   the assembly's element tangents in vectorised batches (0.44 ms instead of 0.72-1.25 ms).
+ * Two threads, measured (bench_catenary --threads 2, 2000 steps, this 2-core machine shared
+ * with other jobs): see the table below; with OpenMP's default wait policy a worker that
+ * sleeps between passes waits for a core each time on a loaded machine (median 24 ms per
+ * step in one run); OMP_WAIT_POLICY=active keeps it spinning.
+ * Tried and removed: a linear extrapolation of the acceleration as the fast scheme's
+ * predictor (a1 = 2 a0 - a_prev): 2.08 corrections per step instead of 2.00 and 1.36e-6 m
+ * instead of 0.96e-6 m (2000 steps): the first correction is ruled by the moving load, not
+ * by the smoothness of a.  The factor's blocks stored in float (half the bytes): 75-84 us
+ * per solve while CHOLMOD's sweeps took 185-208 us in the same runs (double: 53-59 us against
+ * 123-168 us), no gain to measure (the sweeps are bound by their chain, not by memory), and a
+ * less exact Newton matrix; removed.  Blocks of 8 rows (one AVX-512 register, half
+ * the chain steps): 86-90 us per solve instead of 53 us.  Reciprocals 1/l, 1/lambda0 once per
+ * element instead of once per Gauss point in the batch: no change (245 ns per batch either way).
+ * Earlier (with CHOLMOD's factor): a linearly implicit step (one correction per step,
+ * tolCorrection 1e-2): 4.6e-3 m from the tight reference.  A low-rank (Woodbury) correction
+ * of the kept factor for the switched droppers instead of a refactorisation (2 solves per
+ * switched dropper, the factor from t = 0 kept all run: 0.007 factorisations per step): the
+ * same speed within 3 % (mean speed-up 2.31 vs 2.26, median 2.15 vs 2.25 in alternating
+ * runs), and 2.30e-6 m under the load at the end of the line unless a contraction test
+ * (ratio of corrections below 0.01) was added, then 1.58e-6 m: no gain, more code; removed.
+ * A forward sweep by rows (a gather with four partial sums, L copied by rows at each
+ * factorisation): 125 us per solve instead of 130 us; sweeps over the contiguous runs of L's
+ * columns without index loads: 190 us, slower; neither kept (the band solve replaced both).
  * Measured, EN 50318, 8640 steps, against the tight reference (bench_catenary
- * --tol-displacement 0), largest |dz| of the contact wire under the load / at any support:
+ * --tol-displacement 0), largest |dz| of the contact wire under the load / at any support
+ * (with CHOLMOD's factor; the band code of issue 9 moves every coordinate by < 3e-11 m):
  *     tolCorrection                          corr./step  fact./step  |dz| (um)
  *     1e-5, no renewal on switches           2.00        0.000       2.47 / 1.44
  *     1e-5 (default)                         2.00        0.064       1.35 / 0.95
  *     3e-6                                   2.25        0.114       0.71 / 0.62
  *     1e-2 (one correction), no renewal      1.02        0.000       4571 / 4375
- * Time per step (default run, this 2-core machine shared with other jobs, both schemes in one
- * run): reference median 1.50 ms (real-time factor 0.54), fast 0.63 ms (1.24), speed-up 2.40
- * (median) and 2.32 (mean).  Where the fast step goes (perf): triangular solves ~30 %, the
- * batched element pass ~15 % (the Rayleigh product about half of it: a cheaper product could
- * save at most ~7 %, and the cheaper forms change the model), the per-step vector loops ~12 %,
- * the gather of the pass ~8 %; a refactorisation step costs 2.4 ms (median) instead of 0.62. */
+ * Time per step, bench_catenary --tol-displacement 0 (8640 steps, both schemes in one run,
+ * this 2-core machine shared with other jobs and loaded: the reference's median was 2.9-3.1 ms
+ * here against 1.5 ms when the table above was made), the code before issue 9's band code,
+ * AVX-512 batches and vector loops, and after, in consecutive runs:
+ *                           median   99.9 %   worst    mean     real-time  speed-up (med/mean)
+ *     fast, before          0.817    5.79     10.8     0.983    1.02       3.75 / 4.03
+ *     fast, 1 thread        0.493    6.85     15.9     0.691    1.45       5.80 / 5.30
+ *     fast, 2 threads (*)   0.387    28.3     36.1     1.888    0.53       6.87 / 2.00
+ * (ms; * OMP_WAIT_POLICY=active: the second thread shortens the median step, but on this
+ * loaded machine it is descheduled often enough to double the mean).  The fast scheme alone,
+ * 2000 steps, alternating runs: 0.78-0.97 ms before, 0.557-0.570 ms after (mean; real-time
+ * 1.76-1.80).  Largest |dz| fast - tight reference: 1.353e-6 m under the load, 0.951e-6 m at
+ * the supports, before and after alike.  A step with a factorisation: 2.16 ms (median)
+ * instead of 3.36 ms.  Where the fast step goes now (perf, 2000 steps): the band sweeps
+ * ~20 %, the element batch ~16 %, the rest of the force pass (gathers, node sums) ~15 %, the
+ * step's vector loops ~12 %, the factorisations ~8 % (0.064 per step, ~0.9 ms each). */
 #include <limits.h>
 #include <math.h>
 #include <stdio.h>
@@ -122,6 +148,7 @@ struct ancfDynamics {
      * into Lspare and swaps it in; a failure swaps back (both numeric, made at create time,
      * so a step allocates nothing).  haveFactor0 and tautAtStart hold the rest. */
     cholmod_factor *Lspare;
+    ancfBand band, bandSpare; /* banded copies of L and Lspare (m->bandKD > 0; band.c) */
     int haveFactor, haveFactor0, renewedInStep;
     double tolRes;  /* max(tolResidual, roundoff floor) [N] */
     double wScale;  /* largest nodal weight (elements, point masses) [N] ... */
@@ -152,6 +179,7 @@ ancfDynamicsDef ancfDefaultDynamicsDef(void) {
     d.tolLoadFraction = 1e-3;
     d.scheme = ANCF_SCHEME_NEWTON;
     d.tolCorrection = 1e-5;
+    d.threads = 1;
     d.cookie = ANCF_DEF_COOKIE;
     return d;
 }
@@ -160,6 +188,8 @@ void ancfDynamicsDestroy(ancfDynamics *d) {
     if (!d) return;
     if (d->L) cholmod_free_factor(&d->L, &d->m->cc);
     if (d->Lspare) cholmod_free_factor(&d->Lspare, &d->m->cc);
+    ancf_band_free(&d->band);
+    ancf_band_free(&d->bandSpare);
     free(d->q0);
     free(d->v0);
     free(d->a0);
@@ -181,6 +211,33 @@ void ancfDynamicsDestroy(ancfDynamics *d) {
     free(d->tautAtStart);
     ancf_split_free(&d->split);
     free(d);
+}
+
+/* Factors Ax into d->band on a band numbering (band.c), else into d->L (CHOLMOD). */
+static ancfStatus factorInto(ancfDynamics *d, const double *Ax, const char *who, char *err,
+                             size_t errSize) {
+    if (d->m->bandKD > 0) return ancf_band_factor(d->m, Ax, &d->band, who, err, errSize);
+    return ancf_factor(d->m, d->L, Ax, who, err, errSize);
+}
+
+/* x = J^-1 b with the current factor (x may alias b). */
+static ancfStatus solveWith(ancfDynamics *d, const double *b, double *x, char *err,
+                            size_t errSize) {
+    if (d->m->bandKD > 0) {
+        ancf_band_solve(&d->band, b, x);
+        return ANCF_OK;
+    }
+    return ancf_solve(d->m, d->L, b, x, err, errSize);
+}
+
+/* Swaps the factor and its band copy with the spare ones. */
+static void swapFactors(ancfDynamics *d) {
+    cholmod_factor *sw = d->L;
+    d->L = d->Lspare;
+    d->Lspare = sw;
+    ancfBand b = d->band;
+    d->band = d->bandSpare;
+    d->bandSpare = b;
 }
 
 /* Takes the mesh's state as the start state: f0 and the accelerations M a0 = f0 + P0, P0
@@ -205,9 +262,9 @@ static ancfStatus restart(ancfDynamics *d, const double *P0, char *err, size_t e
                        where);
         return ANCF_ENAN;
     }
-    ancfStatus st = ancf_factor(m, d->L, m->Mx, "ancfDynamics (mass matrix)", err, errSize);
+    ancfStatus st = factorInto(d, m->Mx, "ancfDynamics (mass matrix)", err, errSize);
     if (st != ANCF_OK) return st;
-    st = ancf_solve(m, d->L, d->r, d->tmp, err, errSize);
+    st = solveWith(d, d->r, d->tmp, err, errSize);
     if (st != ANCF_OK) return st;
     memset(d->a0, 0, nc * sizeof(double));
     for (int i = 0; i < n; i++)
@@ -260,6 +317,8 @@ static ancfStatus checkDef(const ancfDynamicsDef *df, char *err, size_t errSize)
                              ANCF_SCHEME_MODIFIED_NEWTON, err, errSize)) != ANCF_OK ||
         (st = ancf_check_range(fn, "ancfDynamicsDef.tolCorrection", df->tolCorrection, 0, 1, inf, 1,
                                err, errSize)) != ANCF_OK ||
+        (st = ancf_check_int(fn, "ancfDynamicsDef.threads", df->threads, 1, ANCF_MAX_THREADS, err,
+                             errSize)) != ANCF_OK ||
         (st = ancf_check_int(fn, "ancfDynamicsDef.startLoadCount", df->startLoadCount, 0, INT_MAX,
                              err, errSize)) != ANCF_OK)
         return st;
@@ -314,8 +373,11 @@ ancfStatus ancfDynamicsCreate(ancfMesh *m, const ancfDynamicsDef *def, ancfDynam
     d->r = calloc(n, sizeof(double));
     d->tmp = calloc(n, sizeof(double));
     d->Ax = calloc(nnz, sizeof(double));
-    d->L = cholmod_copy_factor(m->L, &m->cc);
-    int ok = d->r && d->tmp && d->Ax && d->L;
+    /* CHOLMOD's factors only without a band numbering (the band code has its own) */
+    int band = m->bandKD > 0;
+    if (!band) d->L = cholmod_copy_factor(m->L, &m->cc);
+    int ok = d->r && d->tmp && d->Ax && (band || d->L) && ancf_band_init(m, &d->band) == ANCF_OK &&
+             ancf_band_init(m, &d->bandSpare) == ANCF_OK;
     if (df.scheme == ANCF_SCHEME_MODIFIED_NEWTON) {
         d->ma = calloc(nc, sizeof(double));
         d->b0 = calloc(nc, sizeof(double));
@@ -323,7 +385,7 @@ ancfStatus ancfDynamicsCreate(ancfMesh *m, const ancfDynamicsDef *def, ancfDynam
         d->tautAtFactor = calloc(m->nSprings > 0 ? (size_t)m->nSprings : 1, 1);
         d->tautAtStart = calloc(m->nSprings > 0 ? (size_t)m->nSprings : 1, 1);
         ok = ok && d->tautAtFactor && d->tautAtStart && d->ma && d->b0 && d->z &&
-             ancf_split_init(m, &d->split) == ANCF_OK;
+             ancf_split_init(m, df.threads, &d->split) == ANCF_OK;
     }
     for (size_t k = 0; k < sizeof full / sizeof full[0]; k++)
         ok = ok && *full[k];
@@ -332,6 +394,12 @@ ancfStatus ancfDynamicsCreate(ancfMesh *m, const ancfDynamicsDef *def, ancfDynam
         ancfDynamicsDestroy(d);
         return ANCF_ENOMEM;
     }
+#if defined(_OPENMP)
+    if (df.threads > 1) { /* the runtime makes its team now, not in the first step */
+#pragma omp parallel num_threads(df.threads)
+        {}
+    }
+#endif
     double floor = ancf_residual_floor(m);
     d->tolRes = df.tolResidual > floor ? df.tolResidual : floor;
     updateWeightScale(d);
@@ -358,8 +426,8 @@ ancfStatus ancfDynamicsCreate(ancfMesh *m, const ancfDynamicsDef *def, ancfDynam
         ancfDynamicsDestroy(d);
         return st;
     }
-    d->Lspare = cholmod_copy_factor(d->L, &m->cc); /* numeric like L: no allocation later */
-    if (!d->Lspare) {
+    if (!band) d->Lspare = cholmod_copy_factor(d->L, &m->cc); /* numeric: no allocation later */
+    if (!band && !d->Lspare) {
         ancf_set_error(err, errSize, "ancfDynamicsCreate: out of memory");
         ancfDynamicsDestroy(d);
         return ANCF_ENOMEM;
@@ -445,15 +513,13 @@ static ancfStatus renewFactor(ancfDynamics *d, double t1, double cM, double cK, 
                               char *err, size_t errSize) {
     ancfMesh *m = d->m;
     if (!d->renewedInStep) {
-        cholmod_factor *sw = d->L;
-        d->L = d->Lspare;
-        d->Lspare = sw;
+        swapFactors(d);
         d->renewedInStep = 1;
     }
     ancf_assemble(m, d->q1, d->v1, cM, cK, cC, d->Ax);
     char who[64];
     snprintf(who, sizeof who, "ancfDynamicsStep: t = %.6f s", t1);
-    ancfStatus st = ancf_factor(m, d->L, d->Ax, who, err, errSize);
+    ancfStatus st = factorInto(d, d->Ax, who, err, errSize);
     d->haveFactor = st == ANCF_OK;
     return st;
 }
@@ -467,32 +533,45 @@ static void stepBegin(ancfDynamics *d) {
 }
 
 static void stepFailed(ancfDynamics *d) {
-    if (d->renewedInStep) {
-        cholmod_factor *sw = d->L;
-        d->L = d->Lspare;
-        d->Lspare = sw;
-    }
+    if (d->renewedInStep) swapFactors(d);
     d->haveFactor = d->haveFactor0;
     if (d->tautAtStart) memcpy(d->tautAtFactor, d->tautAtStart, (size_t)d->m->nSprings);
 }
 
-/* The Newton correction dq = -dx (n free coordinates, co their places in the state) applied
- * to q1, and through the Newmark relations to a1 (ca = 1/(beta h^2)) and v1 (cv = gamma/(beta
- * h)); returns max |dq| (NaN propagates as not <= s).  Restrict pointers in locals: through d->
- * the compiler would reload them after every store. */
-static double applyCorrection(int n, const int *restrict co, const double *restrict dx,
+/* The Newton correction dq = -dx (n free coordinates; dof: the free index of each of the nc
+ * coordinates, or -1) applied to q1, and through the Newmark relations to a1 (ca = 1/(beta
+ * h^2)) and v1 (cv = gamma/(beta h)); returns max |dq|, NaN when any dq is NaN (so that no
+ * test accepts it).  The maximum in four partial maxima (independent chains; max is exact, so
+ * the result does not depend on their order); the update over all coordinates in order, with
+ * dq = -0.0 on the fixed ones (x + -0.0 is x for every x, so they keep their bits): three
+ * contiguous streams instead of three scatters through coordOf, which cost ~10 cycles per
+ * entry.  Restrict pointers in locals: through d-> the compiler would reload them after every
+ * store. */
+static double applyCorrection(int n, size_t nc, const int *restrict dof, const double *restrict dx,
                               double *restrict q1, double *restrict a1, double *restrict v1,
                               double ca, double cv) {
-    double s = 0.0;
-    for (int i = 0; i < n; i++) {
-        int c = co[i];
-        double dq = -dx[i];
+    double s[4] = {0.0, 0.0, 0.0, 0.0};
+    int nan = 0, i = 0;
+    for (; i + 3 < n; i += 4)
+        for (int k = 0; k < 4; k++) {
+            double a = fabs(dx[i + k]);
+            nan |= a != a;
+            s[k] = a > s[k] ? a : s[k];
+        }
+    for (; i < n; i++) {
+        double a = fabs(dx[i]);
+        nan |= a != a;
+        s[0] = a > s[0] ? a : s[0];
+    }
+    for (size_t c = 0; c < nc; c++) {
+        int f = dof[c];
+        double dq = f >= 0 ? -dx[f] : -0.0;
         q1[c] += dq;
         a1[c] += ca * dq;
         v1[c] += cv * dq;
-        if (!(fabs(dq) <= s)) s = fabs(dq);
     }
-    return s;
+    double m = s[0] > s[1] ? s[0] : s[1], m2 = s[2] > s[3] ? s[2] : s[3];
+    return nan ? NAN : (m > m2 ? m : m2);
 }
 
 /* The fast scheme's iterations (ANCF_SCHEME_MODIFIED_NEWTON, see the top of the file): on
@@ -511,6 +590,7 @@ static ancfStatus iterateFast(ancfDynamics *d, double t1, double tolScaled, doub
     const int *restrict co = m->coordOf;
     double *restrict q1 = d->q1, *restrict a1 = d->a1, *restrict v1 = d->v1, *restrict r = d->r;
     double *restrict ma = d->ma, *restrict b0 = d->b0, *restrict f1 = d->f1;
+    double *restrict rf = d->cm; /* the reference scheme's work array, free here */
     const double *restrict P = d->P, *restrict z = d->z, *restrict f0 = d->f0;
     *exact = 0;
     for (int it = 0;; it++) {
@@ -521,10 +601,12 @@ static ancfStatus iterateFast(ancfDynamics *d, double t1, double tolScaled, doub
                 double f0c = d->exactF0 ? f0[c] : cf * ma[c] + z[c];
                 b0[c] = af * f0c - am * ma[c];
             }
-        for (int i = 0; i < n; i++) {
-            int c = co[i];
-            r[i] = (1.0 - am) * ma[c] - ((1.0 - af) * f1[c] + b0[c] + P[c]);
-        }
+        /* over all coordinates (contiguous, vectorised), then one gather of the free ones:
+         * four gathers per entry cost twice as much */
+        for (size_t c = 0; c < nc; c++)
+            rf[c] = (1.0 - am) * ma[c] - ((1.0 - af) * f1[c] + b0[c] + P[c]);
+        for (int i = 0; i < n; i++)
+            r[i] = rf[co[i]];
         int where = ancf_argmax_abs(r, n);
         res = fabs(r[where]);
         rp->residual = res;
@@ -554,9 +636,9 @@ static ancfStatus iterateFast(ancfDynamics *d, double t1, double tolScaled, doub
             sinceFactor = 0;
             rp->factorizations++;
         }
-        ancfStatus st = ancf_solve(m, d->L, r, d->tmp, err, errSize);
+        ancfStatus st = solveWith(d, r, d->tmp, err, errSize);
         if (st != ANCF_OK) return st;
-        step = applyCorrection(n, co, d->tmp, q1, a1, v1, 1.0 / (d->beta * h * h),
+        step = applyCorrection(n, nc, m->dof, d->tmp, q1, a1, v1, 1.0 / (d->beta * h * h),
                                d->gamma / (d->beta * h));
         sinceFactor++;
         rp->iterations++;
@@ -664,10 +746,10 @@ ancfStatus ancfDynamicsStep(ancfDynamics *d, const ancfPointLoad *loads, int loa
                 sinceFactor = 0;
                 rp.factorizations++;
             }
-            st = ancf_solve(m, d->L, d->r, d->tmp, err, errSize);
+            st = solveWith(d, d->r, d->tmp, err, errSize);
             if (st != ANCF_OK) break;
             /* J dq = -r; a and v follow q through the Newmark relations */
-            step = applyCorrection(n, m->coordOf, d->tmp, d->q1, d->a1, d->v1,
+            step = applyCorrection(n, nc, m->dof, d->tmp, d->q1, d->a1, d->v1,
                                    1.0 / (d->beta * h * h), d->gamma / (d->beta * h));
             sinceFactor++;
             rp.iterations++;

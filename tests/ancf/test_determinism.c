@@ -88,12 +88,12 @@ static void rerun(ancfScheme scheme, uint64_t golden) {
 }
 
 static void test_rerun_bit_identical(void) {
-    rerun(ANCF_SCHEME_NEWTON, UINT64_C(0x1782f2020aacf15e));
+    rerun(ANCF_SCHEME_NEWTON, UINT64_C(0xe9be172ad07ba555));
 }
 
 /* the fast scheme (ANCF_SCHEME_MODIFIED_NEWTON) likewise */
 static void test_rerun_bit_identical_fast(void) {
-    rerun(ANCF_SCHEME_MODIFIED_NEWTON, UINT64_C(0x4b749b5a983291db));
+    rerun(ANCF_SCHEME_MODIFIED_NEWTON, UINT64_C(0xb2fbbd20d55a42b7));
 }
 
 int main(int argc, char **argv) {
