@@ -172,6 +172,16 @@ static roStatus makeGeometry(const roVehicleDef *def, wrWheelset **geo, char *er
  * RO_VEHICLE_START_DEVIATION [m]: 1 um [choice: under the Hertz approach of ~0.1 mm of a
  * static wheel load it changes the load by ~1.5 %, F ~ delta^1.5]. */
 #define RO_VEHICLE_START_DEVIATION 1e-6
+
+/* The track position x of bogie i (0 leading) and of wheelset k = 2 i + j (j = 0 leading in
+ * its bogie) at the start [m]. */
+static double bogieX(const roVehicleDef *def, int i) {
+    return def->startX + (1 - 2 * i) * 0.5 * def->bogieSpacing;
+}
+static double wheelsetX(const roVehicleDef *def, int k) {
+    return bogieX(def, k / 2) + (1 - 2 * (k % 2)) * 0.5 * def->wheelbase;
+}
+
 static roStatus startOnDesignTrack(const roVehicleDef *def, char *err, size_t errSize) {
     const wrTrack *track = def->wheelset.track;
     wrRailFrame f;
@@ -182,8 +192,7 @@ static roStatus startOnDesignTrack(const roVehicleDef *def, char *err, size_t er
     }
     double originX = f.p[0];
     for (int k = 0; k < 4; k++) {
-        double x = def->startX + (k < 2 ? 0.5 : -0.5) * def->bogieSpacing +
-                   (k % 2 == 0 ? 0.5 : -0.5) * def->wheelbase;
+        double x = wheelsetX(def, k);
         wrRailIrregularity ir;
         if (wrTrackIrregularityAt(track, x - originX, &ir, sub, sizeof sub) != WR_OK) {
             ro_set_error(err, errSize,
@@ -451,12 +460,12 @@ roStatus roStepperAddVehicle(roStepper *st, const roVehicleDef *def, roVehicle *
         makeBody(st->world, def->carBodyMass, def->carBodyInertia, x0, def->carBodyHeight, V);
     double xb[2], xw[4];
     for (int i = 0; i < 2; i++) {
-        xb[i] = x0 + (1 - 2 * i) * 0.5 * def->bogieSpacing;
+        xb[i] = bogieX(def, i);
         v->body[1 + i] =
             makeBody(st->world, def->bogieMass, def->bogieInertia, xb[i], def->bogieHeight, V);
         for (int j = 0; j < 2; j++) {
             int k = 2 * i + j;
-            xw[k] = xb[i] + (1 - 2 * j) * 0.5 * def->wheelbase;
+            xw[k] = wheelsetX(def, k);
             v->body[3 + k] =
                 makeBody(st->world, def->wheelsetMass, def->wheelsetInertia, xw[k], zw, V);
             dBodySetAngularVel(v->body[3 + k], 0.0, V / rRoll, 0.0);
