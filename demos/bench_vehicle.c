@@ -253,9 +253,9 @@ static int benchRun(const Setup *s, const char *preset, double V, double length,
         printf("  the run stopped after %ld of %ld macro steps (%.3f s, x = %.1f m): %s\n", done,
                steps, roStepperTime(m.st), V * roStepperTime(m.st), m.err);
     }
-    double tCat, tOde, tCoup, tPan, tWr, tSus, tOther;
+    double tCat, tOde, tCoup, tPan, tWr, tSus;
     roStepperTimings(m.st, &tCat, &tOde, &tCoup);
-    roStepperProducerTimings(m.st, &tPan, &tWr, &tSus, &tOther);
+    roStepperProducerTimings(m.st, &tPan, &tWr, &tSus, NULL);
     double sim = roStepperTime(m.st), wall = m.wall;
     printf("  simulated %.3f s in %.3f s of wall time: real-time factor %.2f; %.2f us per "
            "sub-step\n",
