@@ -1,7 +1,8 @@
 /* bench_vehicle.c - cost of the vehicle alone on its track, and its critical speed.
  *
- * The run (default): the vehicle of a preset (the seed paper's by default, railode.h
- * roSeedVehicleDef) on straight track with a synthesised irregularity (the German
+ * The run (default): the vehicle of a preset (Manchester benchmark vehicle 1 by default,
+ * railode.h roDefaultVehicleDef; the seed paper's, roSeedVehicleDef, rolls over in 3-D and
+ * stops at 499 m of this run, exit 1) on straight track with a synthesised irregularity (the German
  * high-speed spectrum, low level, seed 1: wr_track.h) over 600 m at 250 km/h (the seed's
  * integrated run, vehicle.md), with the stepper's defaults (1 ms macro steps of 10 ODE
  * sub-steps) and the fast contact evaluation.  Prints the wall time, the real-time factor
@@ -25,7 +26,7 @@
  * with S1002 on 60E1 the hunting bifurcation is subcritical, so a cycle lives below the speed
  * at which a small disturbance first grows.
  *
- *   bench_vehicle [--preset seed|manchester] [--speed-kmh V] [--length M]
+ *   bench_vehicle [--preset manchester|seed] [--speed-kmh V] [--length M]
  *                 [--irregularity none|low|high] [--seed N] [--sub-steps N]
  *                 [--compare-steps N] [--anti-roll-stiffness NM/RAD]
  *   bench_vehicle --critical-speed [--preset ...] [--from-kmh V] [--step-kmh V]
@@ -91,7 +92,7 @@ static const cliOption kOptions[O_COUNT] = {{"preset", 1},
                                             {"method", 1},
                                             {"rate-kmh-s", 1}};
 static const char *const kMethods[] = {"sweep", "falling"};
-static const char *const kPresets[] = {"seed", "manchester"};
+static const char *const kPresets[] = {"manchester", "seed"};
 static const char *const kIrregularities[] = {"none", "low", "high"};
 
 static void usage(FILE *f) {
@@ -104,9 +105,10 @@ static void usage(FILE *f) {
         "                     [--resolution-kmh V] [--duration S] [--sub-steps N]\n"
         "The vehicle alone on straight track: wall time, real-time factor and the shares of\n"
         "contact, suspension and ODE; the fast contact against the full search per wheel.\n"
-        "  --preset P              seed (default: the seed paper's Table 1, completed from\n"
-        "                          the Manchester vehicle) or manchester (Manchester\n"
-        "                          benchmark vehicle 1)\n"
+        "  --preset P              manchester (default: Manchester benchmark vehicle 1) or\n"
+        "                          seed (the seed paper's Table 1, completed from the\n"
+        "                          Manchester vehicle; it rolls over in 3-D, the run stops\n"
+        "                          at 499 m, exit 1)\n"
         "  --speed-kmh V           speed [km/h], (0, 500] (default 250)\n"
         "  --length M              track run [m], (0, 100000] (default 600: the seed's run)\n"
         "  --irregularity I        none, low (default) or high: the German high-speed\n"
@@ -252,6 +254,8 @@ static int benchRun(const Setup *s, const char *preset, double V, double length,
     if (!ok) {
         printf("  the run stopped after %ld of %ld macro steps (%.3f s, x = %.1f m): %s\n", done,
                steps, roStepperTime(m.st), V * roStepperTime(m.st), m.err);
+        fprintf(stderr, "bench_vehicle: the run stopped at x = %.1f m: %s\n",
+                V * roStepperTime(m.st), m.err);
     }
     double tCat, tOde, tCoup, tPan, tWr, tSus;
     roStepperTimings(m.st, &tCat, &tOde, &tCoup);
@@ -578,7 +582,7 @@ int main(int argc, char **argv) {
     Setup s;
     memset(&s, 0, sizeof s);
     s.subSteps = subSteps;
-    s.vd = preset == 0 ? roSeedVehicleDef() : roDefaultVehicleDef();
+    s.vd = preset == 0 ? roDefaultVehicleDef() : roSeedVehicleDef();
     if (isfinite(antiRoll)) s.vd.antiRollStiffness = antiRoll;
     if (isfinite(primaryB)) s.vd.primaryHalfSpacing = primaryB;
     if (isfinite(secondaryB)) s.vd.secondaryHalfSpacing = secondaryB;

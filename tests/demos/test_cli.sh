@@ -1055,6 +1055,8 @@ vehicle_non_numeric() {
 vehicle_write_fail() {
     expect_full 1 "bench_vehicle: writing the results to stdout failed" bench_vehicle \
         --length 1 --compare-steps 0
+    # a model that fails is exit 1 with the cause: the seed preset rolls over (railode.h)
+    expect 1 "the car body has rolled" bench_vehicle --preset seed --compare-steps 0
 }
 if declare -F "vehicle_$class" >/dev/null; then "vehicle_$class"; fi
 
