@@ -49,10 +49,6 @@
 #define MAX_KMH 500.0    /* bound of the speeds */
 #define FADE_GAP 1.0     /* the irregularity's fade-in starts this far ahead of wheelset 0 [m] */
 #define FADE_LENGTH 50.0 /* and is complete after [m] (wr_track.h: beyond the 1..30 m band) */
-#define FLANGE 0.35      /* contact angle [rad] from which a contact is a flange contact: */
-/* S1002 on 60E1 1:40 has tread contact angles below 0.1 rad and jumps to the flange
- * root above 0.4 rad (conicity: the contact angle function), so 0.35 (20 deg) separates
- * them on any of the usual profile pairs */
 
 enum {
     O_PRESET,
@@ -226,8 +222,7 @@ static int benchRun(const Setup *s, const char *preset, double V, double length,
         roVehicleGetState(m.veh, &vs);
         for (int i = 0; i < 3; i++)
             signalAdd(&dz[i], vs.body[idx[i]].position[2] - z0[i]);
-        const double *R = vs.body[RO_VEHICLE_CAR_BODY].rotation; /* row-major, column j axis j */
-        signalAdd(&roll, atan2(R[7], R[8])); /* the body y axis's z component / its z axis's */
+        signalAdd(&roll, vs.carBodyRoll);
         for (int w = 0; w < 4; w++) {
             const double *pw = vs.body[RO_VEHICLE_WHEELSET(w)].position;
             wrRailIrregularity ir;
@@ -241,8 +236,7 @@ static int benchRun(const Setup *s, const char *preset, double V, double length,
                 qMax = fmax(qMax, ws->Q);
                 yMax = fmax(yMax, fabs(ws->Y));
                 if (isfinite(ws->yq)) yqMax = fmax(yqMax, fabs(ws->yq));
-                for (int c = 0; c < ws->n; c++)
-                    if (ws->pt[c].penetration > 0 && ws->pt[c].contactAngle > FLANGE) flange++;
+                flange += ws->flange;
             }
         }
     }
@@ -280,7 +274,7 @@ static int benchRun(const Setup *s, const char *preset, double V, double length,
         "lateral force |Y| %.1f kN, |Y/Q| %.3f; flange contacts (contact angle > %.2f rad) in "
         "%ld of %ld wheel samples\n",
         1e3 * roll.min, 1e3 * roll.max, 1e3 * yw.min, 1e3 * yw.max, 1e3 * signalRms(&yw),
-        1e-3 * qMax, 1e-3 * q0, 1e-3 * yMax, yqMax, FLANGE, flange, 2 * yw.n);
+        1e-3 * qMax, 1e-3 * q0, 1e-3 * yMax, yqMax, RO_FLANGE_CONTACT_ANGLE, flange, 2 * yw.n);
     modelDestroy(&m);
     if (!ok || compare == 0) return ok ? CLI_EXIT_OK : CLI_EXIT_FAILED;
 
@@ -356,8 +350,7 @@ static int decays(const Setup *s, double V, double duration, double *ratio, long
         all = fmax(all, y);
         for (int side = 0; side < 2 && ok; side++) {
             roWheelsetGetWheel(roVehicleWheelset(m.veh, 0), (wrSide)side, &ws);
-            for (int c = 0; c < ws.n; c++)
-                if (ws.pt[c].penetration > 0 && ws.pt[c].contactAngle > FLANGE) (*flange)++;
+            *flange += ws.flange;
         }
     }
     if (!ok) fprintf(stderr, "bench_vehicle: %g km/h: %s\n", V * 3.6, m.err);

@@ -606,6 +606,12 @@ typedef struct roWheelContact {
     double t1[3], t2[3], n[3]; /* the contact frame, world components */
 } roWheelContact;
 
+/* The contact angle [rad] above which a contact point is on the flange (roWheelState.flange):
+ * 0.35 (20 deg) [choice: S1002 on 60E1 1:40 has tread contact angles below 0.1 rad and
+ * jumps to the flange root above 0.4 rad (the conicity tool's contact-angle function), so
+ * any value between separates them on the usual profile pairs] */
+#define RO_FLANGE_CONTACT_ANGLE 0.35
+
 /* One wheel at the last sub-step (roWheelsetGetWheel). */
 typedef struct roWheelState {
     double time; /* start of the last sub-step [s] */
@@ -617,6 +623,8 @@ typedef struct roWheelState {
      * (the wheel load) [N]; yq = Y / Q (NaN when Q <= 0) */
     double Y, Q, yq;
     double minGap;     /* the wheel's smallest gap [m] (negative: overlap) */
+    int flange;        /* 1 when a point in contact (penetration > 0) has a contact angle
+                          above RO_FLANGE_CONTACT_ANGLE: the wheel runs on its flange */
     unsigned warnings; /* bit mask (1u << roWarning) of the last sub-step */
 } roWheelState;
 
@@ -846,6 +854,9 @@ typedef struct roVehicleState {
     /* the speed motor's force on the car body along x at the last sub-step [N] (0 when
      * speedControl is RO_SPEED_FREE or before the first step) */
     double motorForce;
+    /* the car body's roll about the track's x axis [rad], as roVehicleDef.rollLimit measures
+     * it (atan2 of its y axis's and its z axis's world z components) */
+    double carBodyRoll;
 } roVehicleState;
 
 /* Fills *out (zeros and NaN time for NULL v; nothing for NULL out). */

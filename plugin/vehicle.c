@@ -307,16 +307,20 @@ static roStatus vehicleBefore(void *self, roStepper *st, double t, double h, cha
     (void)errSize;
     return RO_OK;
 }
+/* The car body's roll about x (roVehicleState.carBodyRoll): the world z components of its y
+ * and z axes (row 2 of ODE's rows of 4), sin and cos of the roll for a pure roll. */
+static double carBodyRoll(const roVehicle *v) {
+    const dReal *R = dBodyGetRotation(v->body[0]);
+    return atan2(R[9], R[10]);
+}
+
 static roStatus vehicleAfter(void *self, roStepper *st, double t, double h, char *err,
                              size_t errSize) {
     (void)st;
     roVehicle *v = self;
     /* the joint's force on body1 (the car body), world frame */
     if (v->motor) v->motorForce = v->motorFeedback.f1[0];
-    /* the car body's roll about x: its z axis (column 2 of ODE's rows of 4) against the
-     * world's, in the y-z plane */
-    const dReal *R = dBodyGetRotation(v->body[0]);
-    double roll = atan2(R[9], R[10]);
+    double roll = carBodyRoll(v);
     if (fabs(roll) > v->def.rollLimit) {
         ro_set_error(err, errSize,
                      "t = %.6f s: %s: the car body has rolled %.3f rad, beyond rollLimit %.3g "
@@ -645,6 +649,7 @@ void roVehicleGetState(const roVehicle *v, roVehicleState *out) {
     for (int i = 0; i < v->elCount; i++)
         roSuspensionGetState(v->el[i], &out->element[i]);
     out->motorForce = v->motor ? v->motorForce : 0.0;
+    out->carBodyRoll = carBodyRoll(v);
 }
 
 roStatus roVehicleSetSpeed(roVehicle *v, double speed, char *err, size_t errSize) {

@@ -473,6 +473,7 @@ static roStatus wheelForces(roWheelset *ws, int k, double t, char *err, size_t e
             o->n[i] = nc[i];
         }
         if (!(p.penetration > 0.0)) continue;
+        if (p.contactAngle > RO_FLANGE_CONTACT_ANGLE) S->flange = 1;
         if (p.penetration > d->maxPenetration) {
             ro_set_error(err, errSize,
                          "t = %.6f s: %s %s wheel: penetration %.4g m beyond maxPenetration "

@@ -16,18 +16,10 @@
 
 #define V_CRIT (302.0 / 3.6) /* m/s, bench_vehicle --critical-speed --preset manchester */
 #define SHIFT 2e-3           /* the disturbance of the leading wheelset [m] */
-#define FLANGE                                                                                     \
-    0.35 /* contact angle [rad] beyond which a contact is on the flange                            \
-            (S1002/60E1: tread below 0.1 rad, flange root above 0.4) */
 
-/* A flange contact on wheelset w (either wheel, a point in contact) in the last sub-step. */
+/* A flange contact on wheelset w (either wheel: roWheelState.flange) in the last sub-step. */
 static int onFlange(const roVehicleState *s, int w) {
-    for (int side = 0; side < 2; side++)
-        for (int c = 0; c < s->wheel[w][side].n; c++)
-            if (s->wheel[w][side].pt[c].penetration > 0 &&
-                s->wheel[w][side].pt[c].contactAngle > FLANGE)
-                return 1;
-    return 0;
+    return s->wheel[w][0].flange || s->wheel[w][1].flange;
 }
 
 static int allFinite(const roVehicleState *s) {
@@ -80,8 +72,8 @@ static int shiftedRun(double V, int T, double *peak, long *flange, int *finite) 
 }
 
 /* (1) At half the critical speed the 2 mm disturbance decays: the wheelset's kinematic
- * oscillation is damped by the creep forces (the envelope falls by orders of magnitude in
- * 6 s; the sweep's criterion, half, is far from it). */
+ * oscillation is damped by the creep forces (measured: the envelope falls to 2.5e-5 of
+ * itself in 6 s; 1e-2 required, far below the sweep's criterion of one half). */
 static void test_decays_at_half_critical(void) {
     double peak[6];
     long fl;
@@ -93,12 +85,13 @@ static void test_decays_at_half_critical(void) {
         printf(" %.4f", 1e3 * peak[i]);
     printf(" mm; flange samples %ld\n", fl);
     RT_CHECK(fin);
-    RT_CHECK(peak[5] < 0.1 * peak[0]);
+    RT_CHECK(peak[5] < 0.01 * peak[0]);
     RT_CHECK(fl == 0);
 }
 
 /* (2) Well above it (1.3 times) the disturbance grows into a bounded limit cycle with
- * flange contact: the peaks of the last two seconds agree within 10 % (a settled cycle), the
+ * flange contact: the peaks of the last two seconds agree within 1 % (a settled cycle: 0.02 %
+ * measured), the
  * amplitude is the flangeway clearance, not more (the flanges bound it: S1002 on 60E1 1:40 at
  * 1435 mm touches its flange near 6-7 mm; 12 mm would be a wheel climbing), the run stays
  * finite. */
@@ -114,7 +107,7 @@ static void test_limit_cycle_above(void) {
     printf(" mm; flange samples %ld of %d\n", fl, 8000);
     RT_CHECK(fin);
     RT_CHECK(peak[7] > 2.0 * SHIFT);
-    RT_REL(peak[7], peak[6], 0.10);
+    RT_REL(peak[7], peak[6], 0.01);
     RT_CHECK(peak[7] < 12e-3);
     RT_CHECK(fl > 100);
 }
@@ -214,8 +207,7 @@ static IrregularRun irregularRun(roVehicleDef d, const char *name) {
         roVehicleGetState(r.veh, &s);
         for (int i = 0; i < 3; i++)
             z[i][n] = s.body[idx[i]].position[2] - z0[i];
-        const double *R = s.body[RO_VEHICLE_CAR_BODY].rotation;
-        out.rollMax = fmax(out.rollMax, fabs(atan2(R[7], R[8])));
+        out.rollMax = fmax(out.rollMax, fabs(s.carBodyRoll));
         const double *pw = s.body[RO_VEHICLE_WHEELSET(0)].position;
         if (fabs(pw[1] - railCentre(r.track, pw[0])) < 2e-3) {
             out.followWorst = fmax(out.followWorst, fabs(z[0][n] - railLevel(r.track, pw[0])));

@@ -253,7 +253,8 @@ static void test_set_speed(void) {
     RT_REL(tReach, tWant, 0.01);
     RT_CHECK(forceDev < 0.01 * d.tractionForceMax);
     RT_NEAR(s.body[0].velocity[0], 28.0, 1e-6);
-    /* a ramp of -0.2 m/s^2 set every macro step */
+    /* a ramp of -0.2 m/s^2 set every macro step: the target moves 2e-4 m/s per step; the
+     * motor holds it within a twentieth of that (1e-5 m/s; 1e-6 measured) */
     double worst = 0.0;
     for (int n = 0; n < 2000 && st == RO_OK; n++) {
         double target = 28.0 - 0.2 * (n + 1) * 1e-3;
