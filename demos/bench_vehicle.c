@@ -323,13 +323,14 @@ static int benchRun(const Setup *s, const char *preset, double V, double length,
     return ok ? CLI_EXIT_OK : CLI_EXIT_FAILED;
 }
 
-/* One speed of the sweep: 1 stable, 0 unstable, -1 failed (printed).  *ratio = last
- * second's peak / first second's; *flange = flange contacts seen. */
-static int decays(const Setup *s, double V, double duration, double *ratio, long *flange,
-                  double *peak) {
+/* One speed of the sweep, kmh [km/h], its line printed: 1 stable, 0 unstable, -1 failed
+ * (printed).  Stable: the last second's peak of |y| of wheelset 0 below DECAY x the first
+ * second's. */
+static int decays(const Setup *s, double kmh, double duration) {
+    double V = kmh / 3.6;
     Model m;
     if (!modelInit(&m, s, V, 1)) {
-        fprintf(stderr, "bench_vehicle: %g km/h: %s\n", V * 3.6, m.err);
+        fprintf(stderr, "bench_vehicle: %g km/h: %s\n", kmh, m.err);
         modelDestroy(&m);
         return -1;
     }
@@ -339,7 +340,7 @@ static int decays(const Setup *s, double V, double duration, double *ratio, long
     double H = roStepperMacroStep(m.st);
     long steps = lround(duration / H), perSecond = lround(1.0 / H);
     double first = 0.0, last = 0.0, all = 0.0;
-    *flange = 0;
+    long flange = 0;
     int ok = 1;
     roWheelState ws;
     for (long k = 0; k < steps && ok; k++) {
@@ -350,14 +351,17 @@ static int decays(const Setup *s, double V, double duration, double *ratio, long
         all = fmax(all, y);
         for (int side = 0; side < 2 && ok; side++) {
             roWheelsetGetWheel(roVehicleWheelset(m.veh, 0), (wrSide)side, &ws);
-            *flange += ws.flange;
+            flange += ws.flange;
         }
     }
-    if (!ok) fprintf(stderr, "bench_vehicle: %g km/h: %s\n", V * 3.6, m.err);
+    if (!ok) fprintf(stderr, "bench_vehicle: %g km/h: %s\n", kmh, m.err);
     modelDestroy(&m);
-    *ratio = last / first;
-    *peak = all;
-    return ok ? *ratio < DECAY : -1;
+    if (!ok) return -1;
+    int stable = last < DECAY * first;
+    printf("  %6.1f km/h: last / first second %.3f, largest |y| %.2f mm, flange contacts of "
+           "wheelset 0 in %ld wheel samples: %s\n",
+           kmh, last / first, 1e3 * all, flange, stable ? "stable" : "unstable");
+    return stable;
 }
 
 static int criticalSpeed(const Setup *s, const char *preset, double from, double step,
@@ -369,13 +373,8 @@ static int criticalSpeed(const Setup *s, const char *preset, double from, double
            preset, s->subSteps, 1e3 * SHIFT, duration, DECAY);
     double lo = NAN, hi = NAN, wall0 = cliNow();
     for (double v = from; v <= MAX_KMH + 1e-9; v += step) {
-        double ratio, peak;
-        long fl;
-        int r = decays(s, v / 3.6, duration, &ratio, &fl, &peak);
+        int r = decays(s, v, duration);
         if (r < 0) return CLI_EXIT_FAILED;
-        printf("  %6.1f km/h: last / first second %.3f, largest |y| %.2f mm, flange contacts "
-               "of wheelset 0 in %ld samples: %s\n",
-               v, ratio, 1e3 * peak, fl, r ? "stable" : "unstable");
         if (r) {
             lo = v;
         } else {
@@ -392,13 +391,9 @@ static int criticalSpeed(const Setup *s, const char *preset, double from, double
         return CLI_EXIT_OK;
     }
     while (hi - lo > resolution) {
-        double v = 0.5 * (lo + hi), ratio, peak;
-        long fl;
-        int r = decays(s, v / 3.6, duration, &ratio, &fl, &peak);
+        double v = 0.5 * (lo + hi);
+        int r = decays(s, v, duration);
         if (r < 0) return CLI_EXIT_FAILED;
-        printf("  %6.1f km/h: last / first second %.3f, largest |y| %.2f mm, flange contacts "
-               "of wheelset 0 in %ld samples: %s\n",
-               v, ratio, 1e3 * peak, fl, r ? "stable" : "unstable");
         if (r)
             lo = v;
         else
