@@ -47,18 +47,25 @@ static void cells(const roContactStats *s, double v[8]) {
 static roContactStats gPenalty250;
 static int gHave250 = 0;
 
-static void referenceCase(double kmh, const Range *range) {
-    EnCase c = enDefaultCase(kmh);
-    EnRun r;
+/* Runs the case and the statistics of its first pantograph; 0 (a failed check, the message
+ * printed, nothing left to free) when the run fails.  The caller frees r (enRunFree). */
+static int runStats(const EnCase *c, EnRun *r, roContactStats *s) {
     char err[RO_ERR_MAX] = "";
-    int ok = enRun(&c, &r, err);
+    int ok = enRun(c, r, err);
     RT_CHECK(ok);
     if (!ok) {
         printf("  %s\n", err);
-        return;
+        return 0;
     }
+    RT_CHECK(enStats(r, 0, s, NULL, err));
+    return 1;
+}
+
+static void referenceCase(double kmh, const Range *range) {
+    EnCase c = enDefaultCase(kmh);
+    EnRun r;
     roContactStats s;
-    RT_CHECK(enStats(&r, 0, &s, NULL, err));
+    if (!runStats(&c, &r, &s)) return;
     double v[8];
     cells(&s, v);
     printf("  %g km/h, %d samples in spans 5-6, impulse imbalance %.2e N s, warnings: %ld "
@@ -95,15 +102,8 @@ static void test_joint_against_penalty(void) {
     EnCase c = enDefaultCase(250);
     c.mode = RO_CONTACT_ODE_JOINT;
     EnRun r;
-    char err[RO_ERR_MAX] = "";
-    int ok = enRun(&c, &r, err);
-    RT_CHECK(ok);
-    if (!ok) {
-        printf("  %s\n", err);
-        return;
-    }
     roContactStats s;
-    RT_CHECK(enStats(&r, 0, &s, NULL, err));
+    if (!runStats(&c, &r, &s)) return;
     printf("  ODE joint: Fm %.3f N (penalty %.3f, %+.3f %%), sigma %.3f N (penalty %.3f, %+.3f "
            "%%), actual max %.2f (%.2f), min %.2f (%.2f)\n",
            s.mean, gPenalty250.mean, 100 * (s.mean / gPenalty250.mean - 1), s.sigma,

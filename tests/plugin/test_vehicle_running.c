@@ -33,6 +33,18 @@ static int rigCreateVehicle(Rig *r, roVehicleDef d, double V, char *err) {
     return roStepperAddVehicle(r->st, &d, &r->veh, err, RO_ERR_MAX) == RO_OK;
 }
 
+/* rigCreateVehicle with the test's failure handling: on failure a failed check, the message
+ * printed and the rig freed; 1 when it is ready. */
+static int rigOpenVehicle(Rig *r, roVehicleDef d, double V, char *err) {
+    int ok = rigCreateVehicle(r, d, V, err);
+    RT_CHECK(ok);
+    if (!ok) {
+        printf("  %s\n", err);
+        rigDestroy(r);
+    }
+    return ok;
+}
+
 static double spinOf(const roVehicleBodyState *b) {
     /* the angular velocity along the axle (body y = column 1 of the rotation) */
     return b->angularVelocity[0] * b->rotation[1] + b->angularVelocity[1] * b->rotation[4] +
@@ -183,13 +195,7 @@ static void test_lateral_offset(void) {
     const double V = 20.0, T = 3.0, y0 = 2e-3;
     Rig r;
     char err[RO_ERR_MAX] = "";
-    int ok = rigCreateVehicle(&r, roDefaultVehicleDef(), V, err);
-    RT_CHECK(ok);
-    if (!ok) {
-        printf("  %s\n", err);
-        rigDestroy(&r);
-        return;
-    }
+    if (!rigOpenVehicle(&r, roDefaultVehicleDef(), V, err)) return;
     dBodyID w0 = roVehicleBody(r.veh, RO_VEHICLE_WHEELSET(0));
     const dReal *p = dBodyGetPosition(w0);
     dBodySetPosition(w0, p[0], y0, p[2]);
@@ -334,13 +340,7 @@ static void test_free_and_fields(void) {
 static void instability(double vy, double vz, roStatus want, const char *cause) {
     Rig r;
     char err[RO_ERR_MAX] = "";
-    int ok = rigCreateVehicle(&r, roDefaultVehicleDef(), 20.0, err);
-    RT_CHECK(ok);
-    if (!ok) {
-        printf("  %s\n", err);
-        rigDestroy(&r);
-        return;
-    }
+    if (!rigOpenVehicle(&r, roDefaultVehicleDef(), 20.0, err)) return;
     dBodyID w0 = roVehicleBody(r.veh, RO_VEHICLE_WHEELSET(0));
     const dReal *v = dBodyGetLinearVel(w0);
     dBodySetLinearVel(w0, v[0], vy, vz);

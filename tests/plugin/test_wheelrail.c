@@ -143,6 +143,18 @@ static int rigCreate(Rig *r, const RigOptions *o, char *err) {
     return roStepperAddWheelset(r->st, r->body, &wd, &r->ws, err, RO_ERR_MAX) == RO_OK;
 }
 
+/* rigCreate with the test's failure handling: on failure a failed check, the message printed
+ * and the rig freed; 1 when it is ready. */
+static int rigOpen(Rig *r, const RigOptions *o, char *err) {
+    int ok = rigCreate(r, o, err);
+    RT_CHECK(ok);
+    if (!ok) {
+        printf("  %s\n", err);
+        rigDestroy(r);
+    }
+    return ok;
+}
+
 static double vertical(const Rig *r, wrSide side) {
     roWheelState s;
     roWheelsetGetWheel(r->ws, side, &s);
@@ -163,13 +175,7 @@ static void test_rest_under_gravity(void) {
     o.alpha = 10.0; /* the bounce settles in ~20 ms */
     Rig r;
     char err[RO_ERR_MAX] = "";
-    int ok = rigCreate(&r, &o, err);
-    RT_CHECK(ok);
-    if (!ok) {
-        printf("  %s\n", err);
-        rigDestroy(&r);
-        return;
-    }
+    if (!rigOpen(&r, &o, err)) return;
     roStatus s = RO_OK;
     double zmin = INFINITY, z0 = dBodyGetPosition(r.body)[2];
     for (int k = 0; k < 500 && s == RO_OK; k++) {
@@ -212,13 +218,7 @@ static void yawCase(wrCreepMethod method, int cylinder, double psi, double tol) 
     o.method = method;
     Rig r;
     char err[RO_ERR_MAX] = "";
-    int ok = rigCreate(&r, &o, err);
-    RT_CHECK(ok);
-    if (!ok) {
-        printf("  %s\n", err);
-        rigDestroy(&r);
-        return;
-    }
+    if (!rigOpen(&r, &o, err)) return;
     /* the carrier: motors to the static environment whose target velocities are the
      * carrier's (V, 0) and yaw rate 0 (an ODE kinematic body as the motors' second body
      * lets them drift: measured 2e-6 m/s per step) */
@@ -329,13 +329,7 @@ static void test_klingel_cone(void) {
     o.y0 = 1e-3;
     Rig r;
     char err[RO_ERR_MAX] = "";
-    int ok = rigCreate(&r, &o, err);
-    RT_CHECK(ok);
-    if (!ok) {
-        printf("  %s\n", err);
-        rigDestroy(&r);
-        return;
-    }
+    if (!rigOpen(&r, &o, err)) return;
     double L = 2 * M_PI * sqrt(r.rRoll * r.eHalf / lambda);
     double xPrev = dBodyGetPosition(r.body)[0], yPrev = dBodyGetPosition(r.body)[1];
     double cross[8];
@@ -376,13 +370,7 @@ static void test_derailment_stops_the_run(void) {
     o.V = 10.0;
     Rig r;
     char err[RO_ERR_MAX] = "";
-    int ok = rigCreate(&r, &o, err);
-    RT_CHECK(ok);
-    if (!ok) {
-        printf("  %s\n", err);
-        rigDestroy(&r);
-        return;
-    }
+    if (!rigOpen(&r, &o, err)) return;
     dJointID push = dJointCreateLMotor(r.world, 0);
     dJointAttach(push, r.body, 0);
     dJointSetLMotorNumAxes(push, 1);
@@ -408,7 +396,7 @@ static void test_derailment_stops_the_run(void) {
     rigDestroy(&r);
 
     /* a NaN set from outside */
-    ok = rigCreate(&r, &o, err);
+    int ok = rigCreate(&r, &o, err);
     RT_CHECK(ok);
     if (ok) {
         RT_CHECK(roStepperStep(r.st, err, sizeof err) == RO_OK);
@@ -636,13 +624,7 @@ static void test_klingel_s1002(void) {
     o.y0 = 3e-3;
     Rig r;
     char err[RO_ERR_MAX] = "";
-    int ok = rigCreate(&r, &o, err);
-    RT_CHECK(ok);
-    if (!ok) {
-        printf("  %s\n", err);
-        rigDestroy(&r);
-        return;
-    }
+    if (!rigOpen(&r, &o, err)) return;
     /* the rolling radius difference of the rigid wheelset, every 0.1 mm over +-10 mm */
     enum { NY = 201 };
     double yt[NY], dr[NY];
