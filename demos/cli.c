@@ -615,3 +615,22 @@ int cliRunFolderCommit(const cliRunFolder *f, int force) {
     cliSignalsHold(0);
     return ok;
 }
+
+int cliControlCharacter(const char *s) {
+    for (; s && *s; s++)
+        if ((unsigned char)*s < 0x20 || (unsigned char)*s == 0x7f) return (unsigned char)*s;
+    return -1;
+}
+
+int cliOnPath(const char *prog) {
+    const char *path = getenv("PATH");
+    char buf[4096];
+    while (path && *path) {
+        const char *c = strchr(path, ':');
+        size_t n = c ? (size_t)(c - path) : strlen(path);
+        snprintf(buf, sizeof buf, "%.*s/%s", (int)n, path, prog);
+        if (access(buf, X_OK) == 0) return 1;
+        path = c ? c + 1 : NULL;
+    }
+    return 0;
+}

@@ -196,6 +196,13 @@ int cliRunFolderClose(const cliRunFolder *f, FILE *fp, int i);
  * stay in the partial folder, which signals no longer remove). */
 int cliRunFolderCommit(const cliRunFolder *f, int force);
 
+/* The first control character (below 0x20, or 0x7f) of s, or -1 when none (or s NULL):
+ * what a program refuses in a name it passes on (a folder, a profile name in a plot). */
+int cliControlCharacter(const char *s);
+
+/* 1 when an executable named prog is in a folder of $PATH (gnuplot, before a plot). */
+int cliOnPath(const char *prog);
+
 /* Seconds on CLOCK_MONOTONIC (for differences only). */
 double cliNow(void);
 

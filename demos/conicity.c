@@ -133,26 +133,6 @@ static void usage(FILE *f) {
         "where a flange wedges the wheelset on one wheel, the other above its rail.\n");
 }
 
-static int onPath(const char *prog) {
-    const char *path = getenv("PATH");
-    char buf[4096];
-    while (path && *path) {
-        const char *c = strchr(path, ':');
-        size_t n = c ? (size_t)(c - path) : strlen(path);
-        snprintf(buf, sizeof buf, "%.*s/%s", (int)n, path, prog);
-        if (access(buf, X_OK) == 0) return 1;
-        path = c ? c + 1 : NULL;
-    }
-    return 0;
-}
-
-/* The first control character (below 0x20, or 0x7f) of s, or -1 when none (or s NULL). */
-static int controlCharacter(const char *s) {
-    for (; s && *s; s++)
-        if ((unsigned char)*s < 0x20 || (unsigned char)*s == 0x7f) return (unsigned char)*s;
-    return -1;
-}
-
 /* Parses the options into o; returns -1 to go on, else the exit code. */
 static int parse(int argc, char **argv, options *o) {
     *o = (options){"s1002", "60e1", NULL, 1435, 1360, 40, 460, 3, 10, 0.05,
@@ -251,7 +231,7 @@ static int parse(int argc, char **argv, options *o) {
     const char *names[3] = {o->wheel, o->rail, o->plot};
     const int nameOption[3] = {O_WHEEL, O_RAIL, O_PLOT};
     for (int i = 0; i < 3; i++) {
-        int bad = controlCharacter(names[i]);
+        int bad = cliControlCharacter(names[i]);
         if (bad >= 0)
             return cliUsageError(&p,
                                  "--%s: the name holds the control character 0x%02x, which "
@@ -263,7 +243,7 @@ static int parse(int argc, char **argv, options *o) {
         return cliUsageError(&p, "--plot %s exists: %s", o->plot,
                              S_ISREG(st.st_mode) ? "give a new name, or --force to replace it"
                                                  : "it is not a file");
-    if (o->plot && !onPath("gnuplot"))
+    if (o->plot && !cliOnPath("gnuplot"))
         return cliUsageError(&p, "--plot %s: gnuplot is not on PATH", o->plot);
     /* the flange backs must sit inside the gauge with the treads on the rails: the check of
      * wrGeometryDef (geometry.c) in the options' terms, with its default taping offset */
@@ -310,7 +290,7 @@ static wrProfile *profile(const options *o, wrProfileKind kind) {
 
 /* s as a gnuplot single-quoted string: in one, a quote is written '' and nothing else is
  * special (no backslash escapes; no backquote or macro substitution inside single quotes).
- * Control characters are refused with the options (controlCharacter). */
+ * Control characters are refused with the options (cliControlCharacter). */
 static void gnuplotString(FILE *g, const char *s) {
     fputc('\'', g);
     for (; *s; s++) {
@@ -367,7 +347,7 @@ static int plotTable(const options *o, const wrGeometryRow *rows, size_t n, cons
                      const char *rail, double lambda) {
     char tmp[CLI_CLEANUP_PATH], dat[CLI_CLEANUP_PATH], msg[CLI_CLEANUP_PATH + 80];
     const char *dir = getenv("TMPDIR");
-    if (!dir || !*dir || controlCharacter(dir) >= 0) dir = "/tmp";
+    if (!dir || !*dir || cliControlCharacter(dir) >= 0) dir = "/tmp";
     if (snprintf(tmp, sizeof tmp, "%s.%ld.partial", o->plot, (long)getpid()) >= (int)sizeof tmp ||
         snprintf(dat, sizeof dat, "%s/conicity_XXXXXX", dir) >= (int)sizeof dat) {
         fprintf(stderr, "conicity: --plot %s: the file name is too long\n", o->plot);

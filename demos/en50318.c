@@ -283,13 +283,6 @@ static int parseSpeeds(const cliParser *p, const char *text, Options *o) {
     return 1;
 }
 
-/* The first control character (below 0x20, or 0x7f) of s, or -1 when none. */
-static int controlCharacter(const char *s) {
-    for (; s && *s; s++)
-        if ((unsigned char)*s < 0x20 || (unsigned char)*s == 0x7f) return (unsigned char)*s;
-    return -1;
-}
-
 /* Returns -1 to run, else the exit code (after --help or a bad option). */
 static int parseOptions(int argc, char **argv, Options *o) {
     ancfCatenaryDef cd = ancfDefaultCatenaryDef();
@@ -408,9 +401,9 @@ static int parseOptions(int argc, char **argv, Options *o) {
             break;
         case O_OUT:
             o->out = v;
-            if (controlCharacter(v) >= 0)
+            if (cliControlCharacter(v) >= 0)
                 ok = !cliUsageError(&p, "--out: the name holds the control character 0x%02x",
-                                    controlCharacter(v));
+                                    cliControlCharacter(v));
             break;
         case O_FORCE:
             o->force = 1;
@@ -751,19 +744,6 @@ static int writeForceCsv(const Run *r, int file) {
 
 /* --- plots (optional: gnuplot) --------------------------------------------------------- */
 
-static int onPath(const char *prog) {
-    const char *path = getenv("PATH");
-    char buf[4096];
-    while (path && *path) {
-        const char *c = strchr(path, ':');
-        size_t n = c ? (size_t)(c - path) : strlen(path);
-        snprintf(buf, sizeof buf, "%.*s/%s", (int)n, path, prog);
-        if (access(buf, X_OK) == 0) return 1;
-        path = c ? c + 1 : NULL;
-    }
-    return 0;
-}
-
 /* s as a gnuplot single-quoted string (a quote is written ''; --out holds no control
  * characters: refused with the options). */
 static void gnuplotString(FILE *g, const char *s) {
@@ -1048,7 +1028,7 @@ int main(int argc, char **argv) {
         fprintf(stderr, "en50318: %s (see en50318 --help)\n", err);
         return CLI_EXIT_USAGE;
     }
-    int plots = onPath("gnuplot");
+    int plots = cliOnPath("gnuplot");
     rc = prepareOutput(&opt);
     const char *dir = gRun.dir;
     if (rc >= 0) return rc;

@@ -166,13 +166,6 @@ static void usage(FILE *f) {
            "beyond Kalker's table (a/b outside [0.1, 10]: flange contacts of S1002/60E1).\n");
 }
 
-/* The first control character (below 0x20, or 0x7f) of s, or -1 when none (or s NULL). */
-static int controlCharacter(const char *s) {
-    for (; s && *s; s++)
-        if ((unsigned char)*s < 0x20 || (unsigned char)*s == 0x7f) return (unsigned char)*s;
-    return -1;
-}
-
 /* Parses an inclination-like 1:N value (0 or [10, 1e6]); 1 on success. */
 static int parseRatio(const cliParser *p, int k, const char *v, double *out) {
     if (!cliParseNumber(p, k, v, 0, 1e6, CLI_CLOSED, out)) return 0;
@@ -284,7 +277,7 @@ static int parse(int argc, char **argv, options *o) {
     }
     const char *names[2] = {o->wheel, o->rail};
     for (int i = 0; i < 2; i++) {
-        int bad = controlCharacter(names[i]);
+        int bad = cliControlCharacter(names[i]);
         if (bad >= 0)
             return cliUsageError(&p,
                                  "--%s: the name holds the control character 0x%02x, which "
