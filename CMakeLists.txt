@@ -94,6 +94,18 @@ if(NOT GSL_FOUND)
   message(FATAL_ERROR "GSL not found by pkg-config: install it with  apt-get install libgsl-dev")
 endif()
 
+# inih and cJSON: the scenario files and the run metadata of the programs in demos/ only.
+if(RAILODE_BUILD_DEMOS)
+  pkg_check_modules(INIH IMPORTED_TARGET inih)
+  if(NOT INIH_FOUND)
+    message(FATAL_ERROR "inih not found by pkg-config: install it with  apt-get install libinih-dev")
+  endif()
+  pkg_check_modules(CJSON IMPORTED_TARGET libcjson)
+  if(NOT CJSON_FOUND)
+    message(FATAL_ERROR "cJSON not found by pkg-config: install it with  apt-get install libcjson-dev")
+  endif()
+endif()
+
 add_subdirectory(ancf)
 add_subdirectory(contact)
 if(RAILODE_BUILD_PLUGIN)
