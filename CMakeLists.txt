@@ -106,11 +106,32 @@ if(RAILODE_BUILD_DEMOS)
   endif()
 endif()
 
+# Installation (cmake --install build [--prefix DIR]): the three libraries, their public
+# headers in include/railode/, a CMake package (find_package(railode CONFIG): railode::railode,
+# railode::ancf, railode::wrcontact) and railode.pc, in the GNUInstallDirs places.
+# The libraries are static [choice]: their definition structs change from version to version
+# (0.x promises no ABI), so a program holds the code its headers were compiled for; no
+# internal function (ancf_*, wr_*, ro_* helpers) becomes an exported symbol; and a program
+# linked against a prefix of its own runs without an RPATH or LD_LIBRARY_PATH.  The price:
+# a program links their dependencies itself, which the CMake package does by itself and
+# pkg-config does with --static.  -DCMAKE_POSITION_INDEPENDENT_CODE=ON builds them to be
+# linked into a shared object (a simulator's plugin).
+include(GNUInstallDirs)
+set(RAILODE_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/railode)
+set(RAILODE_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/railode)
+# libm: the found file in the build tree, by name once installed
+set(RAILODE_INSTALL_LIBM "")
+if(RAILODE_LIBM)
+  set(RAILODE_INSTALL_LIBM $<INSTALL_INTERFACE:m>)
+endif()
+
 add_subdirectory(ancf)
 add_subdirectory(contact)
 if(RAILODE_BUILD_PLUGIN)
   add_subdirectory(plugin)
 endif()
+# the package files (cmake/railode_package.cmake)
+include(cmake/railode_package.cmake)
 if(RAILODE_BUILD_DEMOS)
   add_subdirectory(demos)
 endif()

@@ -4,11 +4,20 @@
 # the pass runs on one thread, with the same bits
 find_package(OpenMP COMPONENTS C)
 file(GLOB ANCF_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
-add_library(ancf ${ANCF_SOURCES})
-target_include_directories(ancf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ancf PRIVATE railode_cholmod PUBLIC ${RAILODE_LIBM})
+# STATIC: why, see "Installation" in the top CMakeLists.txt.
+add_library(ancf STATIC ${ANCF_SOURCES})
+add_library(railode::ancf ALIAS ancf)
+target_include_directories(ancf PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                       $<INSTALL_INTERFACE:${RAILODE_INSTALL_INCLUDEDIR}>)
+# In the build tree the found libraries; installed, the targets railodeConfig.cmake makes
+# (cmake/railodeConfig.cmake.in) and libm by name.
+target_link_libraries(ancf PRIVATE $<BUILD_INTERFACE:railode_cholmod>
+                           INTERFACE $<INSTALL_INTERFACE:railode::deps_cholmod>
+                           PUBLIC $<BUILD_INTERFACE:${RAILODE_LIBM}> ${RAILODE_INSTALL_LIBM})
+set(RAILODE_OPENMP_C_FLAGS "" PARENT_SCOPE) # for the package files (cmake/railode_package.cmake)
 if(OpenMP_C_FOUND)
   target_link_libraries(ancf PUBLIC OpenMP::OpenMP_C)
+  set(RAILODE_OPENMP_C_FLAGS "${OpenMP_C_FLAGS}" PARENT_SCOPE)
 endif()
 # the batched element loop: sqrt as a vector instruction (errno is never read; no value changes)
 set_source_files_properties(element_batch.c PROPERTIES COMPILE_OPTIONS -fno-math-errno)
@@ -24,3 +33,8 @@ if(RAILODE_BUILD_TESTS)
     target_link_libraries(ancf_baseline PUBLIC OpenMP::OpenMP_C)
   endif()
 endif()
+
+# Installed: the library and its public headers (ancf_element.h, ancf_gauss.h and the
+# *_internal.h are the library's own: CONTRIBUTING.md, "Headers").
+install(TARGETS ancf EXPORT railodeTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES ancf.h ancf_catenary.h DESTINATION ${RAILODE_INSTALL_INCLUDEDIR})

@@ -83,3 +83,10 @@ add_library(railode_header_check OBJECT ${header_sources})
 foreach(lib ${header_libs})
   target_include_directories(railode_header_check PRIVATE $<TARGET_PROPERTY:${lib},INTERFACE_INCLUDE_DIRECTORIES>)
 endforeach()
+
+# railode installed into a temporary prefix and used by a program of its own, as another ODE
+# program would (tests/install: the CMake package, pkg-config, demos/embed).  Only with the
+# plugin: the example is an ODE program.
+if(TARGET railode)
+  add_subdirectory(install)
+endif()
