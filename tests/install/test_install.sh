@@ -3,7 +3,8 @@
 #   test_install.sh BUILD SOURCE LIBDIR INCLUDEDIR CMAKE CC PKG_CONFIG SANITIZE
 # installs the build tree BUILD into a temporary prefix (cmake --install BUILD --prefix),
 # checks what lies where (GNUInstallDirs: LIBDIR, INCLUDEDIR/railode), that every installed
-# header compiles on its own from the installed tree and no internal header is installed,
+# header compiles on its own from the installed tree, no internal header is installed and
+# every other header of ancf/, contact/ and plugin/ is,
 # then builds SOURCE/demos/embed three ways against the prefix:
 #   cmake: find_package(railode CONFIG) (CMAKE_PREFIX_PATH = the prefix)
 #   pc-cmake: the same CMakeLists.txt with -DEMBED_WITH_PKG_CONFIG=ON (railode.pc)
@@ -73,6 +74,15 @@ for h in "${headers[@]}"; do
     # shellcheck disable=SC2086
     echo "#include \"$name\"" | "$cc" -std=c11 -Wall -Wextra -Werror -fsyntax-only $pcflags -x c - ||
         fail "$name does not compile on its own from the installed tree"
+done
+# and every public header of the sources is installed (the internal ones, CONTRIBUTING.md
+# "Headers": *_internal.h, ancf_element.h, ancf_gauss.h), so a new one is not forgotten
+for h in "$source"/ancf/*.h "$source"/contact/*.h "$source"/plugin/*.h; do
+    name=$(basename "$h")
+    case "$name" in
+    *internal* | ancf_element.h | ancf_gauss.h) ;;
+    *) [ -f "$prefix/$includedir/railode/$name" ] || fail "public header $name is not installed" ;;
+    esac
 done
 
 # 2. the three builds of demos/embed, outside the source tree
