@@ -23,3 +23,4 @@ if(TARGET railode)
   railode_demo(bench_pantograph railode) # benchmark: the EN 50318 run, fast and reference schemes
   railode_demo(bench_vehicle railode)    # benchmark: the vehicle alone on its track; critical speed
 endif()
+add_subdirectory(teach)
