@@ -83,3 +83,16 @@ add_library(railode_header_check OBJECT ${header_sources})
 foreach(lib ${header_libs})
   target_include_directories(railode_header_check PRIVATE $<TARGET_PROPERTY:${lib},INTERFACE_INCLUDE_DIRECTORIES>)
 endforeach()
+
+# The teaching demos (demos/teach/): each runs into a temporary folder and its printed figure
+# is checked against a reference computed by tests/demos/test_teach.sh; only when built.
+if(RAILODE_BUILD_DEMOS)
+  foreach(demo cantilever wave creep_curves klingel rigid_wire)
+    if(TARGET teach_${demo})
+      add_test(NAME demos.teach_${demo}
+               COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demos/test_teach.sh
+                       $<TARGET_FILE_DIR:teach_${demo}> ${demo})
+      set_tests_properties(demos.teach_${demo} PROPERTIES LABELS unit TIMEOUT 300)
+    endif()
+  endforeach()
+endif()
