@@ -24,3 +24,5 @@ if(TARGET railode)
   railode_demo(bench_vehicle railode)    # benchmark: the vehicle alone on its track; critical speed
 endif()
 add_subdirectory(embed)  # a user's own ODE program linking railode (demos/embed/CMakeLists.txt)
+
+add_subdirectory(teach)
