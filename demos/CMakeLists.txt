@@ -23,3 +23,15 @@ if(TARGET railode)
   railode_demo(bench_pantograph railode) # benchmark: the EN 50318 run, fast and reference schemes
   railode_demo(bench_vehicle railode)    # benchmark: the vehicle alone on its track; critical speed
 endif()
+
+# railsim, the integrated simulation (scenario files: railode_scenario, scenario.c)
+if(TARGET railode_scenario)
+  execute_process(COMMAND git -C ${CMAKE_SOURCE_DIR} describe --always --dirty --abbrev=12
+                  OUTPUT_VARIABLE RAILSIM_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
+                  ERROR_QUIET RESULT_VARIABLE _railsim_git)
+  if(NOT _railsim_git EQUAL 0 OR NOT RAILSIM_REVISION)
+    set(RAILSIM_REVISION "unknown")
+  endif()
+  railode_demo(railsim railode_scenario railode PkgConfig::INIH PkgConfig::CJSON)
+  target_compile_definitions(railsim PRIVATE RAILSIM_REVISION="${RAILSIM_REVISION}")
+endif()

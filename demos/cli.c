@@ -127,7 +127,8 @@ int cliParserNext(cliParser *p, const char **value) {
         if (optarg[0] == '-' && !startsAsNumber(optarg))
             return parserError(p, "option --%s needs a value (got the option '%s')", full, optarg);
     }
-    if (p->given[i]) return parserError(p, "option --%s is given twice", full);
+    if (p->given[i] && p->options[i].hasValue != CLI_VALUE_REPEATED)
+        return parserError(p, "option --%s is given twice", full);
     p->given[i] = 1;
     *value = optarg;
     return i;

@@ -16,7 +16,8 @@
  * cliParserNext refuses, with a message on stderr that names the option: an unknown option
  * (abbreviations of long names included), an option without its value (the next argument
  * is never taken as the value when it is an option: `--out --static-only`), an empty value,
- * a value given to a switch, an option given twice, and a positional argument.  A value
+ * a value given to a switch, an option given twice (unless CLI_VALUE_REPEATED), and a
+ * positional argument.  A value
  * that starts with '-' is a value only when it starts as a number (`--xi -1e-3`).
  * -h and --help are added to every program's list: they print the program's usage text
  * followed by the exit codes (cliPrintExitCodes) on stdout.  Messages have the form
@@ -39,8 +40,10 @@ typedef enum cliExit {
 /* One option of a program. */
 typedef struct cliOption {
     const char *name; /* long name without the leading "--" */
-    int hasValue;     /* 1: takes a value (--name VALUE or --name=VALUE); 0: a switch */
+    int hasValue;     /* 1: takes a value (--name VALUE or --name=VALUE); 0: a switch;
+                         CLI_VALUE_REPEATED: takes a value and may be given more than once */
 } cliOption;
+#define CLI_VALUE_REPEATED 2
 
 /* What cliParserNext returns besides an option's index. */
 enum { CLI_END = -1, CLI_HELP = -2, CLI_ERROR = -3 };
