@@ -323,7 +323,23 @@ static int sharedBuild(const rsScenario *sc, Shared *sh) {
     int a0 = (spans - 2) / 2;
     for (int k = 0; k < SECTION_SUPPORTS; k++)
         sh->supportX[k] = ancfCatenarySupportX(sh->cat, ex + a0 + k) - sh->x0;
+    /* the run's cross-checks that need the line's geometry */
+    double wireEnd = ancfCatenarySupportX(sh->cat, ancfCatenarySpanCount(sh->cat));
+    if (sh->x0 + sc->run.length >= wireEnd)
+        return fail("[run] length = %g m: the head, starting at the first support of the "
+                    "defined spans (x = %g m), would leave the contact wire at its end (x = %g "
+                    "m); shorten it or add spans ([catenary] span_count, extra_spans)",
+                    sc->run.length, sh->x0, wireEnd);
+    if (sc->stats.sectionEnd > sc->run.length)
+        return fail("[statistics] section_end = %g m lies beyond the run ([run] length = %g m, "
+                    "both from the first support)",
+                    sc->stats.sectionEnd, sc->run.length);
     if (!sc->run.vehicle) return 1;
+    double lastWheel = leadingWheelsetX(&sc->vehicle, carStartX(sc, sh)) + sc->run.length;
+    if (sc->irregularity.enabled && lastWheel + 1.0 > sc->irregularity.def.length)
+        return fail("[irregularity] length = %g m is shorter than the vehicle's run: its "
+                    "leading wheelset reaches x = %g m",
+                    sc->irregularity.def.length, lastWheel);
     if (!makeProfile(&sc->wheel, 0, &sh->wheel) || !makeProfile(&sc->rail, 1, &sh->rail)) return 0;
     wrTrackDef td = sc->track;
     if (sc->irregularity.enabled) {
@@ -1094,17 +1110,28 @@ int main(int argc, char **argv) {
     const char *names[F_COUNT];
     for (int i = 0; i < F_COUNT; i++) names[i] = kFileName[i];
     const char *folder = out ? out : (sc.output.folder[0] ? sc.output.folder : NULL);
+    /* what every run shares, with the cross-checks that need the catenary's geometry: a
+     * bad scenario stops here, before a folder is made */
+    dInitODE2(0);
+    Shared sh;
+    if (!sharedBuild(&sc, &sh)) {
+        sharedFree(&sh);
+        dCloseODE();
+        return CLI_EXIT_USAGE;
+    }
     int rc = cliRunFolderPrepare(&gRun, "railsim", folder, force, names, F_COUNT, isRunFile);
-    if (rc >= 0) return rc;
+    if (rc >= 0) {
+        sharedFree(&sh);
+        dCloseODE();
+        return rc;
+    }
     /* a signal now stops the run and keeps what was computed (marked partial) */
     cliCleanupForget();
     catchSignals();
-    dInitODE2(0);
     int progress = !quiet && sc.output.progress && isatty(STDERR_FILENO);
-    Shared sh;
     Run runs[3];
     memset(runs, 0, sizeof runs);
-    int count = 0, ok = sharedBuild(&sc, &sh);
+    int count = 0, ok = 1;
     if (ok && sc.run.settleTime > 0 && sc.run.catenaryModel == RS_CATENARY_FLEXIBLE)
         ok = runSettle(&sc, &sh, &runs[0], progress) || gStop;
     rsCatenaryModel order[3] = {sc.run.catenaryModel, RS_CATENARY_RIGID, RS_CATENARY_LUMPED};
@@ -1133,6 +1160,10 @@ int main(int argc, char **argv) {
         if (!cliRunFolderCommit(&gRun, force)) return cliFinishOutput("railsim", CLI_EXIT_FAILED);
         printf("railsim: results in %s\n", gRun.dir);
         return cliFinishOutput("railsim", CLI_EXIT_OK);
+    }
+    if (count == 0 && !runs[0].settle.rows) { /* nothing computed: no folder */
+        rmdir(gRun.tmp);
+        return cliFinishOutput("railsim", gStop ? 128 + (int)gStop : CLI_EXIT_FAILED);
     }
     /* partial: DIR-partial (never over an earlier run) */
     char dest[CLI_PATH_SIZE + 16];
