@@ -23,3 +23,12 @@ if(TARGET railode)
   railode_demo(bench_pantograph railode) # benchmark: the EN 50318 run, fast and reference schemes
   railode_demo(bench_vehicle railode)    # benchmark: the vehicle alone on its track; critical speed
 endif()
+
+# The scenario files of railsim (scenario.h): the table of keys, the INI reader (inih), the
+# dump, the presets and the checks.  A library of its own so that railsim, the tests and the
+# fuzz harnesses link the same code.
+if(TARGET railode)
+  add_library(railode_scenario STATIC scenario.c)
+  target_include_directories(railode_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(railode_scenario PUBLIC railode ancf wrcontact PkgConfig::INIH ${RAILODE_LIBM})
+endif()

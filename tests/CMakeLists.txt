@@ -83,3 +83,65 @@ add_library(railode_header_check OBJECT ${header_sources})
 foreach(lib ${header_libs})
   target_include_directories(railode_header_check PRIVATE $<TARGET_PROPERTY:${lib},INTERFACE_INCLUDE_DIRECTORIES>)
 endforeach()
+
+# The scenario files (demos/scenario.c): their tests run in every build with the plugin, the
+# sanitizer build (RAILODE_BUILD_DEMOS=OFF) included, which then builds the scenario library
+# here; tests/demos/test_scenario*.c, with the files of tests/data/scenario/.  The inputs that
+# once failed a fuzz harness (tests/data/fuzz/<harness>/) are replayed through the same readers
+# by tests/fuzz/replay.c (test demos.fuzz_replay_*), not only under the fuzzer.
+if(TARGET railode)
+  if(NOT TARGET railode_scenario)
+    if(NOT INIH_FOUND)
+      pkg_check_modules(INIH IMPORTED_TARGET inih)
+      if(NOT INIH_FOUND)
+        message(FATAL_ERROR "inih not found by pkg-config: install it with  apt-get install libinih-dev")
+      endif()
+    endif()
+    add_library(railode_scenario STATIC ${PROJECT_SOURCE_DIR}/demos/scenario.c)
+    target_include_directories(railode_scenario PUBLIC ${PROJECT_SOURCE_DIR}/demos)
+    target_link_libraries(railode_scenario PUBLIC railode ancf wrcontact PkgConfig::INIH ${RAILODE_LIBM})
+  endif()
+  file(GLOB scenario_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/demos/test_scenario*.c)
+  foreach(f ${scenario_tests})
+    get_filename_component(name ${f} NAME_WE)
+    add_executable(demos_${name} ${f})
+    target_include_directories(demos_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(demos_${name} PRIVATE RAILODE_TEST_DATA="${RAILODE_TEST_DATA_DIR}")
+    target_link_libraries(demos_${name} PRIVATE railode_scenario)
+    add_test(NAME demos.${name} COMMAND demos_${name})
+    set_tests_properties(demos.${name} PROPERTIES LABELS unit TIMEOUT 600)
+  endforeach()
+  add_executable(fuzz_replay ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/replay.c
+                             ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_scenario.c
+                             ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_profile.c)
+  target_compile_definitions(fuzz_replay PRIVATE RAILODE_FUZZ_REPLAY=1)
+  target_link_libraries(fuzz_replay PRIVATE railode_scenario)
+  foreach(harness scenario profile)
+    add_test(NAME demos.fuzz_replay_${harness}
+             COMMAND fuzz_replay ${harness} ${RAILODE_TEST_DATA_DIR}/fuzz/${harness})
+    set_tests_properties(demos.fuzz_replay_${harness} PROPERTIES LABELS unit TIMEOUT 300)
+  endforeach()
+endif()
+
+# The fuzz harnesses (libFuzzer, clang only): README "Fuzzing".  RAILODE_FUZZ instruments the
+# readers' libraries for coverage (fuzzer-no-link) with AddressSanitizer and UBSan and builds
+# tests/fuzz_scenario and tests/fuzz_profile.
+option(RAILODE_FUZZ "Build the libFuzzer harnesses of tests/fuzz (needs CC=clang)" OFF)
+if(RAILODE_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "RAILODE_FUZZ needs clang (libFuzzer): configure with CC=clang")
+  endif()
+  if(NOT TARGET railode_scenario)
+    message(FATAL_ERROR "RAILODE_FUZZ needs the plugin (RAILODE_BUILD_PLUGIN=ON)")
+  endif()
+  set(fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  foreach(lib ancf wrcontact railode railode_scenario)
+    target_compile_options(${lib} PRIVATE ${fuzz_flags})
+  endforeach()
+  foreach(harness scenario profile)
+    add_executable(fuzz_${harness} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_${harness}.c)
+    target_compile_options(fuzz_${harness} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_options(fuzz_${harness} PRIVATE -fsanitize=fuzzer,address,undefined)
+    target_link_libraries(fuzz_${harness} PRIVATE railode_scenario)
+  endforeach()
+endif()
