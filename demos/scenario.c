@@ -720,6 +720,11 @@ static void resolve(rsScenario *sc);
 
 int rsSectionCount(void) { return NSECTIONS; }
 const char *rsSectionName(int i) { return i >= 0 && i < NSECTIONS ? kSections[i].name : NULL; }
+int rsSectionKeyCount(int i) { return i >= 0 && i < NSECTIONS ? kSections[i].count : -1; }
+const char *rsSectionKeyName(int i, int k) {
+    return i >= 0 && i < NSECTIONS && k >= 0 && k < kSections[i].count ? kSections[i].keys[k].key
+                                                                       : NULL;
+}
 
 /* ------------------------------------------------------------------------------------- */
 /* Messages and values                                                                   */
@@ -1534,12 +1539,14 @@ int rsScenarioDump(const rsScenario *sc, FILE *f) {
     if (!def) return 0;
     rsScenarioDefault(def);
     int ok = 1;
-    fprintf(f,
-            "# railsim scenario \"%s\" (rsScenarioDump).  Every key with its unit, range and "
-            "the\n# default of the seed's model (rsScenarioDefault) with its source: [2] two "
-            "sources,\n# [1] one, [choice] a documented modelling choice (en50318.md).  "
-            "Comments start a\n# line with '#' or ';'; lists may continue on indented lines.\n",
-            sc->name);
+    fprintf(
+        f,
+        "# railsim scenario \"%s\" (rsScenarioDump).  Every key with its unit, range and "
+        "the\n# default of the seed's model (rsScenarioDefault) with its source: [2] two "
+        "sources,\n# [1] one, [choice] a documented modelling choice (en50318.md).  "
+        "Comments start a\n# line with '#' or ';' (after a value: \" ;\"); lists may continue on "
+        "indented lines.\n",
+        sc->name);
     for (int si = 0; si < NSECTIONS && ok; si++) {
         const Section *s = &kSections[si];
         fprintf(f, "\n[%s]\n", s->name);
@@ -1569,9 +1576,10 @@ int rsScenarioDump(const rsScenario *sc, FILE *f) {
             } else {
                 snprintf(range, sizeof range, "text");
             }
-            snprintf(line, sizeof line, "%s%s%s%s, %s. %s; seed default: %s%s", k->key,
-                     k->unit[0] ? " [" : "", k->unit, k->unit[0] ? "]" : "", range, k->doc,
-                     dflt[0] ? dflt : "\"\"",
+            snprintf(line, sizeof line, "%s%s%s%s, %s. %s", k->key, k->unit[0] ? " [" : "", k->unit,
+                     k->unit[0] ? "]" : "", range, k->doc);
+            char dline[1100];
+            snprintf(dline, sizeof dline, "seed default: %s%s", dflt[0] ? dflt : "\"\"",
                      k->alias < 0 && k->div != 1.0 ? " (or speed [m/s])" : "");
             /* every line must fit the reader's buffer */
             for (const char *l = value, *nl; l; l = nl ? nl + 1 : NULL) {
@@ -1582,6 +1590,7 @@ int rsScenarioDump(const rsScenario *sc, FILE *f) {
             }
             if (!ok) break;
             writeComment(f, line);
+            writeComment(f, dline);
             fprintf(f, "%s = %s\n", name, value);
         }
     }

@@ -113,11 +113,18 @@ int rsScenarioPreset(rsScenario *sc, const char *name, char *err, size_t errSize
  * scenario.c).  rsScenarioDump writes them all; a program's --help may list them. */
 int rsSectionCount(void);
 const char *rsSectionName(int i); /* "run", "vehicle", ... (NULL out of range) */
+int rsSectionKeyCount(int i);     /* keys of section i, aliases included (-1 out of range) */
+const char *rsSectionKeyName(int i, int k); /* key k of section i (NULL out of range) */
 
 /* Reads a scenario file over *sc (keys not in the file keep their values).  Returns 1, or 0
  * with a message "FILE:LINE: [section] key: what was expected" for: a missing or unreadable
- * file, an unknown section or key, a key given twice, a malformed number, a value out of
- * range; *sc is then unchanged. */
+ * file, an unknown section or key, a key given twice (or with its alias: speed, speed_kmh),
+ * a malformed, NaN, infinite or underflowing number, a value out of range, an unknown name
+ * of an enum, a line that is no key, section or comment, an indented line that continues a
+ * key other than a list, a NUL byte, a line longer than libinih's buffer (198 characters);
+ * *sc is then unchanged.  Comments start a line with '#' or ';', or follow a value after
+ * " ;".  A relative path (profiles, irregularity file) is taken from the file's folder and
+ * stored absolute. */
 int rsScenarioLoad(rsScenario *sc, const char *path, char *err, size_t errSize);
 /* The same from text in memory (size bytes, not necessarily NUL-terminated), messages naming
  * `name` as the file: the parser of rsScenarioLoad, which reads the file and calls this. */
@@ -129,10 +136,16 @@ int rsScenarioSet(rsScenario *sc, const char *assignment, char *err, size_t errS
  * 1, or 0 with a message naming section and key. */
 int rsScenarioValidate(const rsScenario *sc, char *err, size_t errSize);
 /* Writes *sc as a commented scenario file (every key, its unit, range and where its
- * default comes from) that rsScenarioLoad reads back to the same values. */
+ * default comes from, then the fields that are no keys) that rsScenarioLoad reads back to the
+ * same values (rsScenarioEqual); numbers as the shortest of %.15g, %.16g, %.17g that reads
+ * back exactly.  0 on a write error or a value a file cannot hold (a text with ';', control
+ * characters or outer blanks, a line beyond libinih's buffer: a path of more than ~180
+ * characters). */
 int rsScenarioDump(const rsScenario *sc, FILE *f);
-/* 1 when a and b hold the same value, bit for bit, in every key and in every field the run
- * fills; else 0 and the first key that differs ("[vehicle] car_body_mass") in diff. */
+/* 1 when a and b hold the same value, bit for bit, in every key and in every field that is
+ * no key (cookies, the fields the run derives; not the pointers, not padding); else 0 and
+ * the first key that differs ("[vehicle] car_body_mass") in diff.  Load and set keep the
+ * derived fields consistent with the keys. */
 int rsScenarioEqual(const rsScenario *a, const rsScenario *b, char *diff, size_t diffSize);
 
 /* What a run builds from a scenario (rsScenarioValidate builds them too, to check them; the

@@ -139,6 +139,69 @@ static void test_dump_round_trip(void) {
     RT_CHECK(dumpText(&gA, NULL) == NULL);
 }
 
+/* The dump holds every key of the table once, in its section, after a comment that starts
+ * with the key's name and gives the seed's default; each dumped value, given back through
+ * --set, leaves the scenario as it was (the set path reads what the dump writes). */
+static void test_dump_lists_every_key(void) {
+    char err[RS_ERR_MAX], diff[128];
+    RT_CHECK(rsScenarioPreset(&gA, "benchmark2015-two", err, sizeof err));
+    char *text = dumpText(&gA, NULL);
+    RT_CHECK(text != NULL);
+    if (!text) return;
+    int keys = 0, aliases = 0;
+    for (int i = 0; i < rsSectionCount(); i++) {
+        char head[64];
+        snprintf(head, sizeof head, "\n[%s]\n", rsSectionName(i));
+        const char *sec = strstr(text, head);
+        RT_CHECK(sec != NULL);
+        if (!sec) continue;
+        const char *next = strstr(sec + 1, "\n[");
+        for (int k = 0; k < rsSectionKeyCount(i); k++) {
+            const char *key = rsSectionKeyName(i, k);
+            char pat[96], com[96];
+            snprintf(pat, sizeof pat, "\n%s = ", key);
+            snprintf(com, sizeof com, "\n# %s", key);
+            const char *at = strstr(sec, pat);
+            if (!at || (next && at > next)) {
+                aliases++; /* speed is written as speed_kmh */
+                RT_CHECK(strcmp(key, "speed") == 0);
+                continue;
+            }
+            keys++;
+            /* the comment right above: "# key ..." then "# seed default: ..." */
+            const char *c = NULL;
+            for (const char *h = sec; (h = strstr(h, com)) != NULL && h < at; h++)
+                c = h;
+            const char *d = c ? strstr(c, "\n# seed default: ") : NULL;
+            RT_CHECK(c != NULL && d != NULL && d < at && !memchr(d + 1, '=', (size_t)(at - d - 1)));
+            /* the value back through --set */
+            const char *v = at + strlen(pat), *e = strchr(v, '\n');
+            char value[1024], set[1200];
+            size_t n = (size_t)(e - v);
+            snprintf(value, sizeof value, "%.*s", (int)n, v);
+            while (e[1] == ' ') { /* a list's continuation lines */
+                const char *e2 = strchr(e + 1, '\n');
+                size_t used = strlen(value);
+                snprintf(value + used, sizeof value - used, " %.*s", (int)(e2 - e - 1), e + 1);
+                e = e2;
+            }
+            snprintf(set, sizeof set, "%s.%s=%s", rsSectionName(i), key, value);
+            memcpy(&gB, &gA, sizeof gA);
+            int ok = rsScenarioSet(&gB, set, err, sizeof err);
+            if (!ok) printf("  %s\n", err);
+            RT_CHECK(ok && rsScenarioEqual(&gA, &gB, diff, sizeof diff));
+        }
+    }
+    printf("  %d sections, %d keys in the dump (+%d alias), each set back to the same value\n",
+           rsSectionCount(), keys, aliases);
+    int rows = 0;
+    for (int i = 0; i < rsSectionCount(); i++)
+        rows += rsSectionKeyCount(i);
+    RT_CHECK(keys + aliases == rows && aliases == 1);
+    RT_CHECK(strstr(text, "Not settable") != NULL);
+    free(text);
+}
+
 static void test_set(void) {
     char err[RS_ERR_MAX] = "";
     rsScenarioDefault(&gA);
@@ -308,6 +371,7 @@ int main(int argc, char **argv) {
     RT_RUN(test_default_validates);
     RT_RUN(test_presets_validate);
     RT_RUN(test_dump_round_trip);
+    RT_RUN(test_dump_lists_every_key);
     RT_RUN(test_set);
     RT_RUN(test_good_file);
     RT_RUN(test_unknown_section);
