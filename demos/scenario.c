@@ -1103,6 +1103,7 @@ typedef struct Parse {
     int section;  /* the section of the reader's last section line: index, -1 unknown,
                      -2 none yet */
     int lastSection, lastKey, lastLine; /* the handler's previous key */
+    int sectionLine;                    /* the line of the last section line seen */
     int given[NSECTIONS][MAX_KEYS];     /* the line a key was given on, 0: not given */
     int errLine;                        /* the first error's line, 0: none */
     char err[2 * RS_ERR_MAX + 32];      /* name, line and message; cut to errSize on return */
@@ -1160,7 +1161,8 @@ static char *readLine(char *str, int num, void *stream) {
             memcpy(name, c + 1, n);
             name[n] = '\0';
             p->section = findSection(name);
-            p->lastSection = p->lastKey = -1;
+            p->sectionLine = p->line;
+            p->lastSection = p->lastKey = -1; /* inih forgets the previous key here too */
             if (p->section < 0) {
                 char list[512];
                 sectionList(list, sizeof list);
@@ -1176,6 +1178,13 @@ static int handler(void *user, const char *section, const char *name, const char
     int line = p->line;
     if (!section[0]) {
         parseError(p, line, "%s: a key before any [section], expected a section line first", name);
+        return 1;
+    }
+    if (line == p->sectionLine) {
+        parseError(p, line,
+                   "[%s] %s: an indented section line is read as the continuation of the key "
+                   "above (libinih): do not indent section lines",
+                   section, name);
         return 1;
     }
     int si = findSection(section);
@@ -1491,9 +1500,7 @@ static int formatValue(const rsScenario *sc, const Section *s, const Key *k, cha
         int count;
         if (k->countOff != NO_COUNT) {
             count = *(const int *)((const char *)sc + k->countOff);
-            if (count < 0 || (size_t)count > k->n) return 0;
-            for (size_t i = (size_t)count; i < k->n; i++)
-                if (v[i] != 0.0 || signbit(v[i])) return 0; /* the reader zeroes the rest */
+            if (count < 0 || (size_t)count > k->n) return 0; /* the values beyond are unused */
         } else {
             for (count = (int)k->n; count > 0 && v[count - 1] == 0.0 && !signbit(v[count - 1]);)
                 count--;
@@ -1634,11 +1641,14 @@ int rsScenarioEqual(const rsScenario *a, const rsScenario *b, char *diff, size_t
             int same;
             if (k->type == K_STRING || k->type == K_PATH)
                 same = strncmp(fieldAtC(a, s, k), fieldAtC(b, s, k), n) == 0;
-            else
+            else if (k->countOff != NO_COUNT) { /* the values in use */
+                int ca = *(const int *)((const char *)a + k->countOff);
+                int cb = *(const int *)((const char *)b + k->countOff);
+                same =
+                    ca == cb && ca >= 0 && (size_t)ca <= k->n &&
+                    memcmp(fieldAtC(a, s, k), fieldAtC(b, s, k), (size_t)ca * sizeof(double)) == 0;
+            } else
                 same = memcmp(fieldAtC(a, s, k), fieldAtC(b, s, k), n) == 0;
-            if (same && k->countOff != NO_COUNT)
-                same = memcmp((const char *)a + k->countOff, (const char *)b + k->countOff,
-                              sizeof(int)) == 0;
             if (!same) {
                 setError(diff, diffSize, "[%s] %s", s->name, k->key);
                 return 0;

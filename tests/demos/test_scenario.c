@@ -326,6 +326,17 @@ static void test_reader_errors(void) {
     RT_CHECK(
         rsScenarioLoadBuffer(&gA, "[run]\r\nlength = 450\r\n", 21, "crlf.ini", err, sizeof err));
     RT_CHECK(gA.run.length == 450.0);
+    /* an indented section line after a key is a continuation for inih: refused, named */
+    const char *t = "[run]\nlength = 400\n  [vehicle]\ncar_body_mass = 1\n";
+    RT_CHECK(!rsScenarioLoadBuffer(&gA, t, strlen(t), "ind.ini", err, sizeof err));
+    printf("  %s\n", err);
+    RT_CHECK(strncmp(err, "ind.ini:3: [run] length: an indented section line", 49) == 0);
+    /* an indented key right after a section line is a key (inih), given twice here */
+    t = "[run]\nlength = 400\n[run]\n  length = 300\n";
+    RT_CHECK(!rsScenarioLoadBuffer(&gA, t, strlen(t), "ind.ini", err, sizeof err));
+    printf("  %s\n", err);
+    RT_CHECK(strncmp(err, "ind.ini:4: [run] length: given twice, first on line 2", 53) == 0);
+    RT_CHECK(gA.run.length == 450.0);
 }
 
 /* rsScenarioValidate: a library's message comes back with the section and key it concerns;
