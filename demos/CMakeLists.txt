@@ -24,6 +24,15 @@ if(TARGET railode)
   railode_demo(bench_vehicle railode)    # benchmark: the vehicle alone on its track; critical speed
 endif()
 
+# The scenario files of railsim (scenario.h): the table of keys, the INI reader (inih), the
+# dump, the presets and the checks.  A library of its own so that railsim, the tests and the
+# fuzz harnesses link the same code.
+if(TARGET railode)
+  add_library(railode_scenario STATIC scenario.c)
+  target_include_directories(railode_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(railode_scenario PUBLIC railode ancf wrcontact PkgConfig::INIH ${RAILODE_LIBM})
+endif()
+
 # railsim, the integrated simulation (scenario files: railode_scenario, scenario.c)
 if(TARGET railode_scenario)
   execute_process(COMMAND git -C ${CMAKE_SOURCE_DIR} describe --always --dirty --abbrev=12
