@@ -64,47 +64,48 @@
 #define RAILSIM_REVISION "unknown"
 #endif
 
-#define LUMPED_DX 0.5 /* sampling of the lumped model's elasticity along a span [m] [choice:
-                         droppers 4.5..6 m apart; 0.5 m resolves the dips at each] */
-#define SECTION_SUPPORTS 3
+#define LUMPED_DX                                                                                  \
+    0.5 /* sampling of the lumped model's elasticity along a span [m] [choice:                     \
+           droppers 4.5..6 m apart; 0.5 m resolves the dips at each] */
+#define SECTION_SUPPORTS_MAX 8 /* supports of the statistics' section whose uplift is recorded */
 
 /* --- options ---------------------------------------------------------------------------- */
 
 static void usage(FILE *f) {
-    fprintf(f,
-            "railsim - the integrated railway simulation: vehicle on its rails, pantograph on\n"
-            "          the roof, flexible catenary (the seed paper's section 5).\n"
-            "\n"
-            "usage: railsim [SCENARIO.ini] [options]\n"
-            "  SCENARIO.ini          a scenario file (first argument only): its keys over the\n"
-            "                        preset's (default: the embedded default, preset seed)\n"
-            "  --preset NAME         start from a built-in scenario (--list-presets)\n"
-            "  --set SECTION.KEY=V   one value over the file's (repeatable; after the file)\n"
-            "  --dump-default        write the resolved scenario (preset, file, --set) as a\n"
-            "                        commented scenario file on stdout and stop\n"
-            "  --list-presets        the built-in scenarios, a line each\n"
-            "  --compare             run under the flexible, a rigid and a lumped catenary and\n"
-            "                        compare (as run.compare = 1)\n"
-            "  --out DIR             the run folder (default: a new out/railsim-DATE-TIME)\n"
-            "  --force               replace an earlier run's folder DIR after this run\n"
-            "                        completed (only a folder of railsim's own files)\n"
-            "  --quiet               no progress line (it is shown only on a terminal anyway)\n"
-            "Without arguments: the seed's integrated case (vehicle of its Table 1 completed\n"
-            "for roll, S1002 on UIC60 1:40, 600 m of irregular straight track, 10 spans of the\n"
-            "EN 50318 catenary, one pantograph on the roof, 250 km/h).  It prints the seed's\n"
-            "Table 2 (Fm, sigma, actual max and min) with the other EN 50318 outputs and a\n"
-            "wheel-rail summary, and writes the run folder: scenario.json, scenario.ini,\n"
-            "timeseries.csv, settle.csv, statistics.csv and plots (gnuplot, when installed).\n"
-            "Ctrl-C stops the run: what was computed is written, marked partial in\n"
-            "scenario.json, into DIR-partial.\n"
-            "\n");
+    fprintf(f, "railsim - the integrated railway simulation: vehicle on its rails, pantograph on\n"
+               "          the roof, flexible catenary (the seed paper's section 5).\n"
+               "\n"
+               "usage: railsim [SCENARIO.ini] [options]\n"
+               "  SCENARIO.ini          a scenario file (first argument only): its keys over the\n"
+               "                        preset's (default: the embedded default, preset seed)\n"
+               "  --preset NAME         start from a built-in scenario (--list-presets)\n"
+               "  --set SECTION.KEY=V   one value over the file's (repeatable; after the file)\n"
+               "  --dump-default        write the resolved scenario (preset, file, --set) as a\n"
+               "                        commented scenario file on stdout and stop\n"
+               "  --list-presets        the built-in scenarios, a line each\n"
+               "  --compare             run under the flexible, a rigid and a lumped catenary and\n"
+               "                        compare (as run.compare = 1)\n"
+               "  --out DIR             the run folder (default: a new out/railsim-DATE-TIME)\n"
+               "  --force               replace an earlier run's folder DIR after this run\n"
+               "                        completed (only a folder of railsim's own files)\n"
+               "  --quiet               no progress line (it is shown only on a terminal anyway)\n"
+               "Without arguments: the seed's integrated case (vehicle of its Table 1 completed\n"
+               "for roll, S1002 on UIC60 1:40, 600 m of irregular straight track, 10 spans of the\n"
+               "EN 50318 catenary, one pantograph on the roof, 250 km/h).  It prints the seed's\n"
+               "Table 2 (Fm, sigma, actual max and min) with the other EN 50318 outputs and a\n"
+               "wheel-rail summary, and writes the run folder: scenario.json, scenario.ini,\n"
+               "timeseries.csv, settle.csv, statistics.csv and plots (gnuplot, when installed).\n"
+               "Ctrl-C stops the run: what was computed is written, marked partial in\n"
+               "scenario.json, into DIR-partial.\n"
+               "\n");
     cliPrintExitCodes(f);
 }
 
 enum { O_PRESET, O_SET, O_DUMP, O_LIST, O_COMPARE, O_OUT, O_FORCE, O_QUIET, O_COUNT };
-static const cliOption kOptions[O_COUNT] = {
-    {"preset", 1},       {"set", CLI_VALUE_REPEATED}, {"dump-default", 0}, {"list-presets", 0},
-    {"compare", 0},      {"out", 1},                  {"force", 0},        {"quiet", 0}};
+static const cliOption kOptions[O_COUNT] = {{"preset", 1},       {"set", CLI_VALUE_REPEATED},
+                                            {"dump-default", 0}, {"list-presets", 0},
+                                            {"compare", 0},      {"out", 1},
+                                            {"force", 0},        {"quiet", 0}};
 
 /* --- Ctrl-C ----------------------------------------------------------------------------- */
 
@@ -132,11 +133,12 @@ typedef struct Shared {
     wrIrregularity *irr;
     wrTrack *track;
     ancfCatenary *cat;
-    double x0, x1;          /* first and last support of the defined spans [m] */
-    double supportX[SECTION_SUPPORTS]; /* the section's supports, from x0 [m] */
-    int lumpedN;            /* samples of the lumped stiffness over one span */
-    double lumpedX0, lumpedSpan; /* the span they cover: start [m], length [m] */
-    double *lumpedK;        /* [N/m] */
+    int supports;                          /* supports inside the statistics' section */
+    double supportX[SECTION_SUPPORTS_MAX]; /* their track positions [m] */
+    int lumpedN;                           /* samples of the lumped stiffness over one span */
+    double lumpedX0, lumpedSpan;           /* the span they cover: start [m], length [m] */
+    int lumpedSpanIndex;                   /* its index among the defined spans */
+    double *lumpedK;                       /* [N/m] */
 } Shared;
 
 /* The wire the head sees in the rigid and lumped models (roRigidWireFn's user). */
@@ -144,7 +146,7 @@ typedef struct WireModel {
     const Shared *sh;
     int lumped;
     int count;
-    roPantograph *p[RS_PANTOGRAPHS_MAX]; /* NULL before the stepper's start */
+    roPantograph *p[RS_PANTOGRAPHS_MAX];      /* NULL before the stepper's start */
     double surfaceOffset[RS_PANTOGRAPHS_MAX]; /* working surface - head body's z [m] */
     double kc[RS_PANTOGRAPHS_MAX], r[RS_PANTOGRAPHS_MAX], f0[RS_PANTOGRAPHS_MAX];
 } WireModel;
@@ -210,13 +212,15 @@ static int seriesInit(Series *s, int cols, int cap) {
 }
 static void seriesFree(Series *s) {
     if (s->owned)
-        for (int i = 0; i < s->cols; i++) free(s->owned[i]);
+        for (int i = 0; i < s->cols; i++)
+            free(s->owned[i]);
     free(s->owned);
     free(s->name);
     free(s->v);
     memset(s, 0, sizeof *s);
 }
-static void seriesName(Series *s, int c, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+static void seriesName(Series *s, int c, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
 static void seriesName(Series *s, int c, const char *fmt, ...) {
     char buf[96];
     va_list ap;
@@ -225,9 +229,16 @@ static void seriesName(Series *s, int c, const char *fmt, ...) {
     va_end(ap);
     free(s->owned[c]);
     s->owned[c] = strdup(buf);
-    s->name[c] = s->owned[c] ? s->owned[c] : "?";
+    s->name[c] = s->owned[c] ? s->owned[c] : "unnamed_1";
 }
 static double *seriesRow(Series *s, int r) { return s->v + (size_t)r * (size_t)s->cols; }
+/* The 1-based column of column c in the written CSV (gnuplot's numbering). */
+static int seriesCsvColumn(const Series *s, int c) {
+    int w = 0;
+    for (int i = 0; i <= c && i < s->cols; i++)
+        w += s->name[i] != NULL;
+    return w;
+}
 static double seriesAt(const Series *s, int r, int c) {
     return s->v[(size_t)r * (size_t)s->cols + (size_t)c];
 }
@@ -238,9 +249,9 @@ enum {
     C_CAR_X,
     C_PANTO0, /* per pantograph: x, force raw, force filtered, head dz, frame dz, wire z */
     C_PANTO_COLS = 6,
-    C_UPLIFT0 = C_PANTO0 + RS_PANTOGRAPHS_MAX * C_PANTO_COLS, /* SECTION_SUPPORTS */
-    C_BODY0 = C_UPLIFT0 + SECTION_SUPPORTS, /* dz car body, bogie 0, 1, wheelset 0..3 */
-    C_LAT0 = C_BODY0 + 7,                   /* wheelset 0..3 lateral [m] */
+    C_UPLIFT0 = C_PANTO0 + RS_PANTOGRAPHS_MAX * C_PANTO_COLS, /* SECTION_SUPPORTS_MAX */
+    C_BODY0 = C_UPLIFT0 + SECTION_SUPPORTS_MAX, /* dz car body, bogie 0, 1, wheelset 0..3 */
+    C_LAT0 = C_BODY0 + 7,                       /* wheelset 0..3 lateral [m] */
     C_ROLL = C_LAT0 + 4,
     C_WHEEL0 = C_ROLL + 1, /* per wheel (8): Q, Y, xi, eta, phi, contact y on the rail */
     C_WHEEL_COLS = 6,
@@ -250,8 +261,8 @@ enum {
 typedef struct Run {
     rsCatenaryModel model;
     Series ts;
-    int steps, done; /* rows planned, rows recorded */
-    int partial;     /* 1 when stopped by a signal or a failure midway */
+    int steps, done;               /* rows planned, rows recorded */
+    int partial;                   /* 1 when stopped by a signal or a failure midway */
     char stopped[RO_ERR_MAX + 64]; /* why it stopped early ("" when complete) */
     roContactStats stats[RS_PANTOGRAPHS_MAX];
     int haveStats;
@@ -279,18 +290,6 @@ static int fail(const char *fmt, ...) {
     return 0;
 }
 
-static int makeProfile(const rsProfileSource *src, int rail, wrProfile **out) {
-    char err[WR_ERR_MAX];
-    wrStatus s;
-    if (!src->file[0])
-        s = rail ? wrProfileCreate60E1(out, err, sizeof err) : wrProfileCreateS1002(out, err, sizeof err);
-    else
-        s = wrProfileLoad(src->file, &src->read, out, err, sizeof err);
-    if (s != WR_OK)
-        return fail("[profiles] %s: %s: %s", rail ? "rail" : "wheel", wrStatusName(s), err);
-    return 1;
-}
-
 static void sharedFree(Shared *sh) {
     ancfCatenaryDestroy(sh->cat);
     wrTrackDestroy(sh->track);
@@ -301,56 +300,24 @@ static void sharedFree(Shared *sh) {
     memset(sh, 0, sizeof *sh);
 }
 
-/* The leading wheelset's track position when the car body's centre is at x [m]. */
-static double leadingWheelsetX(const roVehicleDef *v, double x) {
-    return x + 0.5 * v->bogieSpacing + 0.5 * v->wheelbase;
-}
-
-/* The car body's start x: the first pantograph's head at the first support. */
-static double carStartX(const rsScenario *sc, const Shared *sh) {
-    return sh->x0 - sc->vehicle.roofPoint[0];
-}
-
+/* Profiles, irregularity, track (scenario.c makes them as rsScenarioValidate checked them)
+ * and the catenary by form finding; the supports of the statistics' section. */
 static int sharedBuild(const rsScenario *sc, Shared *sh) {
-    char err[RO_ERR_MAX];
+    char err[RS_ERR_MAX];
     memset(sh, 0, sizeof *sh);
     sh->sc = sc;
     ancfStatus as = ancfCatenaryCreate(&sc->catenary, &sh->cat, err, sizeof err);
     if (as != ANCF_OK) return fail("[catenary] %s: %s", ancfStatusName(as), err);
-    int ex = ancfCatenaryExtraSpans(sh->cat), spans = sc->catenary.spanCount;
-    sh->x0 = ancfCatenarySupportX(sh->cat, ex);
-    sh->x1 = ancfCatenarySupportX(sh->cat, ex + spans);
-    int a0 = (spans - 2) / 2;
-    for (int k = 0; k < SECTION_SUPPORTS; k++)
-        sh->supportX[k] = ancfCatenarySupportX(sh->cat, ex + a0 + k) - sh->x0;
-    /* the run's cross-checks that need the line's geometry */
-    double wireEnd = ancfCatenarySupportX(sh->cat, ancfCatenarySpanCount(sh->cat));
-    if (sh->x0 + sc->run.length >= wireEnd)
-        return fail("[run] length = %g m: the head, starting at the first support of the "
-                    "defined spans (x = %g m), would leave the contact wire at its end (x = %g "
-                    "m); shorten it or add spans ([catenary] span_count, extra_spans)",
-                    sc->run.length, sh->x0, wireEnd);
-    if (sc->stats.sectionEnd > sc->run.length)
-        return fail("[statistics] section_end = %g m lies beyond the run ([run] length = %g m, "
-                    "both from the first support)",
-                    sc->stats.sectionEnd, sc->run.length);
-    if (!sc->run.vehicle) return 1;
-    double lastWheel = leadingWheelsetX(&sc->vehicle, carStartX(sc, sh)) + sc->run.length;
-    if (sc->irregularity.enabled && lastWheel + 1.0 > sc->irregularity.def.length)
-        return fail("[irregularity] length = %g m is shorter than the vehicle's run: its "
-                    "leading wheelset reaches x = %g m",
-                    sc->irregularity.def.length, lastWheel);
-    if (!makeProfile(&sc->wheel, 0, &sh->wheel) || !makeProfile(&sc->rail, 1, &sh->rail)) return 0;
-    wrTrackDef td = sc->track;
-    if (sc->irregularity.enabled) {
-        wrStatus ws = wrIrregularityGenerate(&sc->irregularity.def, &sh->irr, err, sizeof err);
-        if (ws != WR_OK) return fail("[irregularity] %s: %s", wrStatusName(ws), err);
-        td.irregularity = sh->irr;
-        td.fadeStart = leadingWheelsetX(&sc->vehicle, carStartX(sc, sh)) + sc->irregularity.fadeGap;
-        td.fadeLength = sc->irregularity.fadeLength;
+    int total = ancfCatenarySpanCount(sh->cat);
+    for (int i = 0; i <= total && sh->supports < SECTION_SUPPORTS_MAX; i++) {
+        double xs = ancfCatenarySupportX(sh->cat, i);
+        if (xs >= sc->stats.sectionStart - 1e-9 && xs <= sc->stats.sectionEnd + 1e-9)
+            sh->supportX[sh->supports++] = xs;
     }
-    wrStatus ws = wrTrackCreate(&td, &sh->track, err, sizeof err);
-    if (ws != WR_OK) return fail("[track] %s: %s", wrStatusName(ws), err);
+    if (!sc->run.vehicle) return 1;
+    if (!rsScenarioMakeProfiles(sc, &sh->wheel, &sh->rail, err, sizeof err) ||
+        !rsScenarioMakeTrack(sc, &sh->irr, &sh->track, err, sizeof err))
+        return fail("%s", err);
     return 1;
 }
 
@@ -359,7 +326,8 @@ static int sharedBuild(const rsScenario *sc, Shared *sh) {
 static double staticForceOf(const roPantographDef *p, double v) {
     double f = p->upliftForce + p->aeroA + p->aeroB * v * v;
     if (p->weight)
-        for (int i = 0; i < p->levelCount; i++) f -= p->mass[i] * 9.81;
+        for (int i = 0; i < p->levelCount; i++)
+            f -= p->mass[i] * 9.81;
     return f;
 }
 
@@ -369,6 +337,7 @@ static int lumpedBuild(Shared *sh) {
     char err[ANCF_ERR_MAX];
     int ex = ancfCatenaryExtraSpans(sh->cat), spans = sh->sc->catenary.spanCount;
     int a = ex + (spans - 1) / 2;
+    sh->lumpedSpanIndex = (spans - 1) / 2;
     sh->lumpedX0 = ancfCatenarySupportX(sh->cat, a);
     sh->lumpedSpan = ancfCatenarySupportX(sh->cat, a + 1) - sh->lumpedX0;
     sh->lumpedN = (int)floor(sh->lumpedSpan / LUMPED_DX + 1e-9) + 1;
@@ -427,32 +396,16 @@ static int modelBuild(const rsScenario *sc, Shared *sh, rsCatenaryModel kind, do
         if (s != RO_OK) return fail("%s: %s", roStatusName(s), err);
     }
     dBodyID roof = NULL;
-    double roofPoint[3] = {0, 0, 0};
     if (sc->run.vehicle) {
-        roVehicleDef vd = sc->vehicle;
-        vd.wheelset.wheel = sh->wheel;
-        vd.wheelset.rail = sh->rail;
-        vd.wheelset.track = sh->track;
-        vd.startX = carStartX(sc, sh);
-        vd.speed = v;
+        roVehicleDef vd = rsScenarioVehicleDef(sc, sh->wheel, sh->rail, sh->track);
+        vd.speed = v; /* 0 in the settling phase */
         s = roStepperAddVehicle(m->st, &vd, &m->veh, err, sizeof err);
         if (s != RO_OK) return fail("[vehicle] %s: %s", roStatusName(s), err);
         roof = roVehicleBody(m->veh, RO_VEHICLE_CAR_BODY);
-        memcpy(roofPoint, vd.roofPoint, sizeof roofPoint);
     }
     for (int i = 0; i < sc->pantographs; i++) {
-        roPantographDef pd = sc->pantograph[i];
-        double behind = i * sc->pantographSpacing;
-        if (roof) {
-            pd.base = RO_BASE_BODY;
-            pd.mountBody = roof;
-            memcpy(pd.mountPoint, roofPoint, sizeof roofPoint);
-            pd.mountPoint[0] -= behind;
-        } else {
-            pd.base = RO_BASE_CARRIER;
-            pd.speed = v;
-            pd.startX = sh->x0 - behind;
-        }
+        roPantographDef pd = rsScenarioPantographDef(sc, i, roof);
+        pd.speed = v; /* a carrier's: 0 in the settling phase */
         s = roStepperAddPantograph(m->st, &pd, &m->p[i], err, sizeof err);
         if (s != RO_OK) return fail("[pantograph%s] %s: %s", i ? "2" : "", roStatusName(s), err);
     }
@@ -463,27 +416,30 @@ static int modelBuild(const rsScenario *sc, Shared *sh, rsCatenaryModel kind, do
         roPantographGetState(m->p[i], &ps);
         m->headZ0[i] = ps.headHeight;
         m->frameZ0[i] = ps.levelHeight[sc->pantograph[i].levelCount > 1 ? 1 : 0];
-        m->wire.surfaceOffset[i] = ps.headHeight - dBodyGetPosition(roPantographBody(m->p[i], 0))[2];
+        m->wire.surfaceOffset[i] =
+            ps.headHeight - dBodyGetPosition(roPantographBody(m->p[i], 0))[2];
         m->wire.p[i] = m->p[i];
     }
     if (m->veh) {
         roVehicleState vs;
         roVehicleGetState(m->veh, &vs);
-        for (int b = 0; b < RO_VEHICLE_BODY_COUNT; b++) m->bodyZ0[b] = vs.body[b].position[2];
+        for (int b = 0; b < RO_VEHICLE_BODY_COUNT; b++)
+            m->bodyZ0[b] = vs.body[b].position[2];
     }
     return 1;
 }
 
 /* One row of the record from the model's state. */
 static void recordRow(const rsScenario *sc, const Shared *sh, Model *m, Run *r, double *row) {
-    for (int c = 0; c < C_COUNT; c++) row[c] = NAN;
+    for (int c = 0; c < C_COUNT; c++)
+        row[c] = NAN;
     row[C_T] = roStepperTime(m->st);
     const ancfMesh *mesh = ancfCatenaryMesh(sh->cat);
     for (int i = 0; i < sc->pantographs; i++) {
         roPantographState ps;
         roPantographGetState(m->p[i], &ps);
         double *p = row + C_PANTO0 + i * C_PANTO_COLS;
-        p[0] = ps.x - sh->x0;
+        p[0] = ps.x;
         p[1] = ps.contactForce;
         p[3] = ps.headHeight - m->headZ0[i];
         p[4] = ps.levelHeight[sc->pantograph[i].levelCount > 1 ? 1 : 0] - m->frameZ0[i];
@@ -491,10 +447,10 @@ static void recordRow(const rsScenario *sc, const Shared *sh, Model *m, Run *r, 
     }
     if (r->model == RS_CATENARY_FLEXIBLE) {
         int cw = ancfCatenaryContactWire(sh->cat);
-        for (int k = 0; k < SECTION_SUPPORTS; k++) {
+        for (int k = 0; k < sh->supports; k++) {
             ancfPoint pt = {cw, 0.0};
             double rr[2], z0;
-            double xs = sh->x0 + sh->supportX[k];
+            double xs = sh->supportX[k];
             if (ancfWireLocateX(mesh, cw, xs, &pt.s, NULL, 0) == ANCF_OK &&
                 ancfWireEval(mesh, pt, rr, NULL, NULL, NULL, 0) == ANCF_OK &&
                 ancfCatenaryStaticHeight(sh->cat, xs, &z0, NULL, 0) == ANCF_OK)
@@ -539,26 +495,31 @@ static void recordRow(const rsScenario *sc, const Shared *sh, Model *m, Run *r, 
 
 static const char *kWheelName[8] = {"ws0L", "ws0R", "ws1L", "ws1R", "ws2L", "ws2R", "ws3L", "ws3R"};
 
-static int runSeriesInit(const rsScenario *sc, Series *ts, int rows) {
+static int runSeriesInit(const rsScenario *sc, const Shared *sh, int flexible, Series *ts,
+                         int rows) {
     if (!seriesInit(ts, C_COUNT, rows)) return fail("out of memory for %d rows", rows);
     seriesName(ts, C_T, "t_s");
-    seriesName(ts, C_CAR_X, "car_body_x_m");
-    static const char *pc[C_PANTO_COLS] = {"head_x_m", "force_raw_N", "force_filtered_N",
-                                           "head_dz_m", "frame_dz_m", "wire_z_m"};
-    for (int i = 0; i < RS_PANTOGRAPHS_MAX; i++)
+    static const char *pc[C_PANTO_COLS] = {"head_x_m",  "force_raw_N", "force_filtered_N",
+                                           "head_dz_m", "frame_dz_m",  "wire_z_m"};
+    for (int i = 0; i < sc->pantographs; i++)
         for (int c = 0; c < C_PANTO_COLS; c++)
             seriesName(ts, C_PANTO0 + i * C_PANTO_COLS + c, "p%d_%s", i, pc[c]);
-    for (int k = 0; k < SECTION_SUPPORTS; k++) seriesName(ts, C_UPLIFT0 + k, "uplift_support%d_m", k);
-    static const char *bn[7] = {"car_body", "bogie0", "bogie1", "wheelset0",
+    /* the supports' uplifts of the flexible catenary (a column without a name is not written) */
+    for (int k = 0; k < sh->supports && flexible; k++)
+        seriesName(ts, C_UPLIFT0 + k, "uplift_support_x%.0f_m", sh->supportX[k]);
+    if (!sc->run.vehicle) return 1;
+    seriesName(ts, C_CAR_X, "car_body_x_m");
+    static const char *bn[7] = {"car_body",  "bogie0",    "bogie1",   "wheelset0",
                                 "wheelset1", "wheelset2", "wheelset3"};
-    for (int b = 0; b < 7; b++) seriesName(ts, C_BODY0 + b, "%s_dz_m", bn[b]);
-    for (int w = 0; w < 4; w++) seriesName(ts, C_LAT0 + w, "wheelset%d_y_m", w);
+    for (int b = 0; b < 7; b++)
+        seriesName(ts, C_BODY0 + b, "%s_dz_m", bn[b]);
+    for (int w = 0; w < 4; w++)
+        seriesName(ts, C_LAT0 + w, "wheelset%d_y_m", w);
     seriesName(ts, C_ROLL, "car_body_roll_rad");
     static const char *wc[C_WHEEL_COLS] = {"Q_N", "Y_N", "xi_1", "eta_1", "phi_1pm", "rail_y_m"};
     for (int w = 0; w < 8; w++)
         for (int c = 0; c < C_WHEEL_COLS; c++)
             seriesName(ts, C_WHEEL0 + w * C_WHEEL_COLS + c, "%s_%s", kWheelName[w], wc[c]);
-    (void)sc;
     return 1;
 }
 
@@ -617,12 +578,14 @@ static int runSettle(const rsScenario *sc, Shared *sh, Run *r, int progress) {
             roPantographGetState(m.p[i], &ps);
             row[1 + 3 * i] = k == 0 ? roPantographStaticForce(m.p[i]) : ps.contactForce;
             row[2 + 3 * i] = ps.headHeight - m.headZ0[i];
-            row[3 + 3 * i] = ps.levelHeight[sc->pantograph[i].levelCount > 1 ? 1 : 0] - m.frameZ0[i];
+            row[3 + 3 * i] =
+                ps.levelHeight[sc->pantograph[i].levelCount > 1 ? 1 : 0] - m.frameZ0[i];
         }
         if (ok) r->settle.rows = k + 1;
         progressShow(&pr, row[0], steps * H, 0);
     }
-    progressShow(&pr, r->settle.rows ? seriesAt(&r->settle, r->settle.rows - 1, 0) : 0, steps * H, 1);
+    progressShow(&pr, r->settle.rows ? seriesAt(&r->settle, r->settle.rows - 1, 0) : 0, steps * H,
+                 1);
     double drift = 0.0;
     for (int k = 0; k < r->settle.rows; k++)
         drift = fmax(drift, fabs(seriesAt(&r->settle, k, 1) - seriesAt(&r->settle, 0, 1)));
@@ -647,11 +610,12 @@ static int runModel(const rsScenario *sc, Shared *sh, rsCatenaryModel kind, Run 
     int steps = (int)ceil(sc->run.length / (v * H) - 1e-9);
     if (steps < 1) steps = 1;
     r->steps = steps + 1;
-    if (!runSeriesInit(sc, &r->ts, r->steps)) {
+    if (!runSeriesInit(sc, sh, kind == RS_CATENARY_FLEXIBLE, &r->ts, r->steps)) {
         modelFree(&m);
         return 0;
     }
-    for (int i = 0; i < sc->pantographs; i++) r->staticForce[i] = roPantographStaticForce(m.p[i]);
+    for (int i = 0; i < sc->pantographs; i++)
+        r->staticForce[i] = roPantographStaticForce(m.p[i]);
     char what[48];
     snprintf(what, sizeof what, "%s run", kModelName[kind]);
     Progress pr = {progress, cliNow(), 0.0, what};
@@ -688,7 +652,7 @@ static int runModel(const rsScenario *sc, Shared *sh, rsCatenaryModel kind, Run 
     double *x = malloc(sizeof(double) * (size_t)(n > 0 ? n : 1));
     double *f = malloc(sizeof(double) * (size_t)(n > 0 ? n : 1));
     double *ff = malloc(sizeof(double) * (size_t)(n > 0 ? n : 1));
-    double *up = malloc(sizeof(double) * (size_t)(n > 0 ? n : 1) * SECTION_SUPPORTS);
+    double *up = malloc(sizeof(double) * (size_t)(n > 0 ? n : 1) * SECTION_SUPPORTS_MAX);
     if (!x || !f || !ff || !up) {
         free(x), free(f), free(ff), free(up);
         return fail("out of memory");
@@ -699,20 +663,21 @@ static int runModel(const rsScenario *sc, Shared *sh, rsCatenaryModel kind, Run 
         for (int k = 0; k < n; k++) {
             x[k] = seriesAt(&r->ts, k, c0);
             f[k] = seriesAt(&r->ts, k, c0 + 1);
-            for (int s = 0; s < SECTION_SUPPORTS; s++)
+            for (int s = 0; s < sh->supports; s++)
                 up[s * n + k] = seriesAt(&r->ts, k, C_UPLIFT0 + s);
         }
-        roStatsDef sd = sc->stats;
-        sd.sampleRate = 1.0 / H;
+        roStatsDef sd = rsScenarioStatsDef(sc);
         int flex = kind == RS_CATENARY_FLEXIBLE;
-        roStatus s = roContactStatistics(&sd, x, f, n, flex ? sh->supportX : NULL, flex ? up : NULL,
-                                         flex ? SECTION_SUPPORTS : 0, &r->stats[i], ff, err,
-                                         sizeof err);
+        roStatus s =
+            roContactStatistics(&sd, x, f, n, flex ? sh->supportX : NULL, flex ? up : NULL,
+                                flex ? sh->supports : 0, &r->stats[i], ff, err, sizeof err);
         if (s != RO_OK) {
-            if (!r->partial) fail("%s run: statistics: %s: %s", kModelName[kind], roStatusName(s), err);
+            if (!r->partial)
+                fail("%s run: statistics: %s: %s", kModelName[kind], roStatusName(s), err);
             break;
         }
-        for (int k = 0; k < n; k++) seriesRow(&r->ts, k)[c0 + 2] = ff[k];
+        for (int k = 0; k < n; k++)
+            seriesRow(&r->ts, k)[c0 + 2] = ff[k];
         r->haveStats = i + 1;
     }
     free(x), free(f), free(ff), free(up);
@@ -737,11 +702,19 @@ enum {
     F_COMPARE,
     F_COUNT
 };
-static const char *const kFileName[F_COUNT] = {
-    "scenario.json",  "scenario.ini",        "timeseries.csv",       "timeseries_rigid.csv",
-    "timeseries_lumped.csv", "settle.csv",   "statistics.csv",       "plots.gp",
-    "fig9_settle.png", "fig10_vertical.png", "fig11_contact_force.png", "wheel_rail_forces.png",
-    "compare_contact_force.png"};
+static const char *const kFileName[F_COUNT] = {"scenario.json",
+                                               "scenario.ini",
+                                               "timeseries.csv",
+                                               "timeseries_rigid.csv",
+                                               "timeseries_lumped.csv",
+                                               "settle.csv",
+                                               "statistics.csv",
+                                               "plots.gp",
+                                               "fig9_settle.png",
+                                               "fig10_vertical.png",
+                                               "fig11_contact_force.png",
+                                               "wheel_rail_forces.png",
+                                               "compare_contact_force.png"};
 static int isRunFile(const char *name) {
     for (int i = 0; i < F_COUNT; i++)
         if (!strcmp(name, kFileName[i])) return 1;
@@ -752,14 +725,18 @@ static cliRunFolder gRun;
 static int writeSeries(const Series *s, int file) {
     FILE *f = cliRunFolderOpen(&gRun, file);
     if (!f) return 0;
-    for (int c = 0; c < s->cols; c++) fprintf(f, "%s%s", c ? "," : "", s->name[c]);
+    for (int c = 0, w = 0; c < s->cols; c++)
+        if (s->name[c]) fprintf(f, "%s%s", w++ ? "," : "", s->name[c]);
     fprintf(f, "\n");
     for (int r = 0; r < s->rows; r++) {
-        for (int c = 0; c < s->cols; c++) {
+        for (int c = 0, w = 0; c < s->cols; c++) {
+            if (!s->name[c]) continue;
             double v = seriesAt(s, r, c);
-            if (c) fputc(',', f);
-            if (isfinite(v)) fprintf(f, "%.9g", v);
-            else fputs("nan", f);
+            if (w++) fputc(',', f);
+            if (isfinite(v))
+                fprintf(f, "%.9g", v);
+            else
+                fputs("nan", f);
         }
         fputc('\n', f);
     }
@@ -838,7 +815,8 @@ static int writeJson(const rsScenario *sc, const Run *runs, int count, int argc,
     strftime(when, sizeof when, "%Y-%m-%dT%H:%M:%SZ", gmtime(&now));
     cJSON_AddStringToObject(root, "date", when);
     cJSON *cmd = cJSON_AddArrayToObject(root, "command");
-    for (int i = 0; i < argc; i++) cJSON_AddItemToArray(cmd, cJSON_CreateString(argv[i]));
+    for (int i = 0; i < argc; i++)
+        cJSON_AddItemToArray(cmd, cJSON_CreateString(argv[i]));
     cJSON_AddStringToObject(root, "scenario", sc->name);
     cJSON_AddNumberToObject(root, "irregularity_seed", (double)sc->irregularity.def.seed);
     /* the resolved parameters: the dump read back */
@@ -915,51 +893,67 @@ static int writeIni(const rsScenario *sc) {
 static int writePlots(const rsScenario *sc, const Run *runs, int count) {
     FILE *g = cliRunFolderOpen(&gRun, F_PLOT_SCRIPT);
     if (!g) return 0;
-    int hx = C_PANTO0 + 1; /* gnuplot columns are 1-based */
-    fprintf(g, "# railsim's plots: gnuplot plots.gp in the run folder redraws them\n"
-               "set datafile separator ','\nset datafile missing 'nan'\nset grid\n"
-               "set terminal pngcairo size 1100,650 noenhanced\nset key outside top center horizontal\n");
+    /* gnuplot's 1-based columns of the written CSV (the record's unnamed columns are not
+     * written); the pantographs' columns come first, alike in every run's file */
+    const Series *ts = &runs[0].ts;
+    const char *file = kFileName[F_TS_FLEX + runs[0].model];
+#define COL(c) seriesCsvColumn(ts, (c))
+    int hx = COL(C_PANTO0);
+    fprintf(
+        g,
+        "# railsim's plots: gnuplot plots.gp in the run folder redraws them\n"
+        "set datafile separator ','\nset datafile missing 'nan'\nset grid\n"
+        "set terminal pngcairo size 1100,650 noenhanced\nset key outside top center horizontal\n");
     if (runs[0].settle.rows) {
-        fprintf(g, "set output '%s'\nset title \"Settling at rest (the seed's Fig. 9): contact "
-                   "force under the static uplift force\"\nset xlabel 't [s]'\nset ylabel 'contact force [N]'\n"
-                   "plot 'settle.csv' using 1:2 with lines lw 2 title 'pantograph 0'\n",
+        fprintf(g,
+                "set output '%s'\nset title \"Settling at rest (the seed's Fig. 9): contact "
+                "force under the static uplift force\"\nset xlabel 't [s]'\nset ylabel 'contact "
+                "force [N]'\n"
+                "plot 'settle.csv' using 1:2 with lines lw 2 title 'pantograph 0'\n",
                 kFileName[F_FIG9]);
     }
-    fprintf(g, "set output '%s'\nset title \"Vertical displacements (the seed's Fig. 10)\"\n"
-               "set xlabel 'head position from the first support [m]'\nset ylabel 'displacement [mm]'\n",
+    fprintf(g,
+            "set output '%s'\nset title \"Vertical displacements (the seed's Fig. 10)\"\n"
+            "set xlabel 'head position along the track [m]'\nset ylabel 'displacement [mm]'\n",
             kFileName[F_FIG10]);
     if (sc->run.vehicle)
-        fprintf(g, "plot 'timeseries.csv' using %d:($%d*1000) with lines title 'wheelset 0', "
-                   "'' using %d:($%d*1000) with lines title 'bogie 0', "
-                   "'' using %d:($%d*1000) with lines title 'collector head'\n",
-                hx, C_BODY0 + 3 + 1, hx, C_BODY0 + 1 + 1, hx, C_PANTO0 + 3 + 1);
+        fprintf(g,
+                "plot '%s' using %d:($%d*1000) with lines title 'wheelset 0', "
+                "'' using %d:($%d*1000) with lines title 'bogie 0', "
+                "'' using %d:($%d*1000) with lines title 'collector head'\n",
+                file, hx, COL(C_BODY0 + 3), hx, COL(C_BODY0 + 1), hx, COL(C_PANTO0 + 3));
     else
-        fprintf(g, "plot 'timeseries.csv' using %d:($%d*1000) with lines title 'collector head'\n",
-                hx, C_PANTO0 + 3 + 1);
-    fprintf(g, "set output '%s'\nset title \"Contact force (the seed's Fig. 11)\"\n"
-               "set ylabel 'contact force [N]'\n"
-               "plot 'timeseries.csv' using %d:%d with lines lc rgb '#b0b0b0' title 'raw', "
-               "'' using %d:%d with lines lw 2 lc rgb '#1060c0' title 'filtered'\n",
-            kFileName[F_FIG11], hx, C_PANTO0 + 1 + 1, hx, C_PANTO0 + 2 + 1);
+        fprintf(g, "plot '%s' using %d:($%d*1000) with lines title 'collector head'\n", file, hx,
+                COL(C_PANTO0 + 3));
+    fprintf(g,
+            "set output '%s'\nset title \"Contact force (the seed's Fig. 11)\"\n"
+            "set ylabel 'contact force [N]'\n"
+            "plot '%s' using %d:%d with lines lc rgb '#b0b0b0' title 'raw', "
+            "'' using %d:%d with lines lw 2 lc rgb '#1060c0' title 'filtered'\n",
+            kFileName[F_FIG11], file, hx, COL(C_PANTO0 + 1), hx, COL(C_PANTO0 + 2));
     if (sc->run.vehicle)
-        fprintf(g, "set output '%s'\nset title 'Wheel-rail forces of wheelset 0'\n"
-                   "set ylabel 'force [kN]'\n"
-                   "plot 'timeseries.csv' using %d:($%d/1000) with lines title 'Q left', "
-                   "'' using %d:($%d/1000) with lines title 'Q right', "
-                   "'' using %d:($%d/1000) with lines title 'Y left', "
-                   "'' using %d:($%d/1000) with lines title 'Y right'\n",
-                kFileName[F_WHEELRAIL], hx, C_WHEEL0 + 1, hx, C_WHEEL0 + C_WHEEL_COLS + 1, hx,
-                C_WHEEL0 + 2, hx, C_WHEEL0 + C_WHEEL_COLS + 2);
+        fprintf(g,
+                "set output '%s'\nset title 'Wheel-rail forces of wheelset 0'\n"
+                "set ylabel 'force [kN]'\n"
+                "plot '%s' using %d:($%d/1000) with lines title 'Q left', "
+                "'' using %d:($%d/1000) with lines title 'Q right', "
+                "'' using %d:($%d/1000) with lines title 'Y left', "
+                "'' using %d:($%d/1000) with lines title 'Y right'\n",
+                kFileName[F_WHEELRAIL], file, hx, COL(C_WHEEL0), hx, COL(C_WHEEL0 + C_WHEEL_COLS),
+                hx, COL(C_WHEEL0 + 1), hx, COL(C_WHEEL0 + C_WHEEL_COLS + 1));
     if (count > 1) {
-        fprintf(g, "set output '%s'\nset title 'Filtered contact force: flexible, rigid and "
-                   "lumped catenary'\nset ylabel 'contact force [N]'\nplot ",
+        fprintf(g,
+                "set output '%s'\nset title 'Filtered contact force: flexible, rigid and "
+                "lumped catenary'\nset ylabel 'contact force [N]'\nplot ",
                 kFileName[F_COMPARE]);
         for (int k = 0; k < count; k++)
             fprintf(g, "%s'%s' using %d:%d with lines lw %d title '%s'", k ? ", " : "",
-                    kFileName[F_TS_FLEX + runs[k].model], hx, C_PANTO0 + 2 + 1, k ? 1 : 2,
+                    kFileName[F_TS_FLEX + runs[k].model], seriesCsvColumn(&runs[k].ts, C_PANTO0),
+                    seriesCsvColumn(&runs[k].ts, C_PANTO0 + 2), k ? 1 : 2,
                     kModelName[runs[k].model]);
         fprintf(g, "\n");
     }
+#undef COL
     if (!cliRunFolderClose(&gRun, g, F_PLOT_SCRIPT)) return 0;
     if (!sc->output.plots) return 1;
     if (!cliOnPath("gnuplot")) {
@@ -989,11 +983,11 @@ static int writePlots(const rsScenario *sc, const Run *runs, int count) {
 /* --- the tables ------------------------------------------------------------------------- */
 
 /* The seed's Table 2 at 250 km/h (vehicle.md, en50318.md) and EN 50318's ranges. */
-static void printTables(const rsScenario *sc, const Run *runs, int count) {
+static void printTables(const rsScenario *sc, const Shared *sh, const Run *runs, int count) {
     printf("railsim: %s, %.1f km/h, %d pantograph%s, %s\n", sc->name, sc->run.speed * 3.6,
            sc->pantographs, sc->pantographs > 1 ? "s" : "",
            sc->run.vehicle ? "on the vehicle's roof" : "on carriers (no vehicle)");
-    printf("\ncontact force in the analysis section (x = %.0f .. %.0f m from the first support)\n",
+    printf("\ncontact force in the analysis section (track x = %.0f .. %.0f m)\n",
            sc->stats.sectionStart, sc->stats.sectionEnd);
     printf("%-9s %-3s %9s %9s %10s %10s %10s %10s %10s %8s\n", "catenary", "p", "Fm [N]",
            "sigma [N]", "Fm+3s [N]", "Fm-3s [N]", "max [N]", "min [N]", "uplift[mm]", "loss [%]");
@@ -1022,23 +1016,33 @@ static void printTables(const rsScenario *sc, const Run *runs, int count) {
         const Run *r = &runs[k];
         double tSim = r->ts.rows ? seriesAt(&r->ts, r->ts.rows - 1, C_T) : 0.0;
         double tot = r->wall > 0 ? r->wall : 1;
-        printf("%s run: %.3f s simulated in %.2f s wall, %.2fx real time; shares: catenary %.1f %%, "
-               "wheel-rail %.1f %%, suspension %.1f %%, pantograph %.1f %%, dWorldStep %.1f %%%s%s\n",
-               kModelName[r->model], tSim, r->wall, r->wall > 0 ? tSim / r->wall : 0.0,
-               100 * r->tCat / tot, 100 * r->tWheelRail / tot, 100 * r->tSusp / tot,
-               100 * r->tPanto / tot, 100 * r->tOde / tot, r->stopped[0] ? "; " : "", r->stopped);
+        printf(
+            "%s run: %.3f s simulated in %.2f s wall, %.2fx real time; shares: catenary %.1f %%, "
+            "wheel-rail %.1f %%, suspension %.1f %%, pantograph %.1f %%, dWorldStep %.1f %%%s%s\n",
+            kModelName[r->model], tSim, r->wall, r->wall > 0 ? tSim / r->wall : 0.0,
+            100 * r->tCat / tot, 100 * r->tWheelRail / tot, 100 * r->tSusp / tot,
+            100 * r->tPanto / tot, 100 * r->tOde / tot, r->stopped[0] ? "; " : "", r->stopped);
+    }
+    if (sh->lumpedK) {
+        double lo = INFINITY, hi = 0.0;
+        for (int i = 0; i < sh->lumpedN; i++)
+            lo = fmin(lo, sh->lumpedK[i]), hi = fmax(hi, sh->lumpedK[i]);
+        printf("lumped catenary: stiffness %.0f .. %.0f N/m along the span (static elasticity "
+               "%.3f .. %.3f mm/N, every %.1f m of span %d)\n",
+               lo, hi, 1e3 / hi, 1e3 / lo, LUMPED_DX, sh->lumpedSpanIndex);
     }
     if (runs[0].settle.rows)
-        printf("settling at rest %.2f s: the contact force stays within %.3g N of the static %.2f N\n",
-               seriesAt(&runs[0].settle, runs[0].settle.rows - 1, 0), runs[0].settleDrift,
-               seriesAt(&runs[0].settle, 0, 1));
+        printf(
+            "settling at rest %.2f s: the contact force stays within %.3g N of the static %.2f N\n",
+            seriesAt(&runs[0].settle, runs[0].settle.rows - 1, 0), runs[0].settleDrift,
+            seriesAt(&runs[0].settle, 0, 1));
     printf("peak memory %.1f MB\n", peakMemoryKb() / 1024.0);
 }
 
 /* --- main ------------------------------------------------------------------------------- */
 
 int main(int argc, char **argv) {
-    char err[1024];
+    char err[RS_ERR_MAX];
     const char *file = NULL;
     /* the scenario file: the first argument when it is not an option */
     char **args = argv;
@@ -1048,7 +1052,8 @@ int main(int argc, char **argv) {
         args = malloc(sizeof(char *) * (size_t)argc);
         if (!args) return fail("out of memory"), CLI_EXIT_FAILED;
         args[0] = argv[0];
-        for (int i = 2; i < argc; i++) args[i - 1] = argv[i];
+        for (int i = 2; i < argc; i++)
+            args[i - 1] = argv[i];
         args[argc - 1] = NULL;
         nargs = argc - 1;
     }
@@ -1061,21 +1066,33 @@ int main(int argc, char **argv) {
     for (int o; (o = cliParserNext(&p, &val)) != CLI_END;) {
         if (o < 0) return cliExitCode(o);
         switch (o) {
-        case O_PRESET: preset = val; break;
+        case O_PRESET:
+            preset = val;
+            break;
         case O_SET:
             if (nsets == 64) return cliUsageError(&p, "--set is given more than 64 times");
             sets[nsets++] = val;
             break;
-        case O_DUMP: dump = 1; break;
-        case O_LIST: list = 1; break;
-        case O_COMPARE: compare = 1; break;
+        case O_DUMP:
+            dump = 1;
+            break;
+        case O_LIST:
+            list = 1;
+            break;
+        case O_COMPARE:
+            compare = 1;
+            break;
         case O_OUT:
             if (cliControlCharacter(val) >= 0)
                 return cliUsageError(&p, "--out holds a control character");
             out = val;
             break;
-        case O_FORCE: force = 1; break;
-        case O_QUIET: quiet = 1; break;
+        case O_FORCE:
+            force = 1;
+            break;
+        case O_QUIET:
+            quiet = 1;
+            break;
         }
     }
     if (list) {
@@ -1108,7 +1125,8 @@ int main(int argc, char **argv) {
                                  "run.catenary_model flexible");
     /* the run folder (a new one; an existing --out only with --force, after the run) */
     const char *names[F_COUNT];
-    for (int i = 0; i < F_COUNT; i++) names[i] = kFileName[i];
+    for (int i = 0; i < F_COUNT; i++)
+        names[i] = kFileName[i];
     const char *folder = out ? out : (sc.output.folder[0] ? sc.output.folder : NULL);
     /* what every run shares, with the cross-checks that need the catenary's geometry: a
      * bad scenario stops here, before a folder is made */
@@ -1141,18 +1159,21 @@ int main(int argc, char **argv) {
         count = k + 1;
     }
     int partial = gStop != 0 || !ok;
-    for (int k = 0; k < count; k++) partial |= runs[k].partial;
-    if (count > 0) printTables(&sc, runs, count);
+    for (int k = 0; k < count; k++)
+        partial |= runs[k].partial;
+    if (count > 0) printTables(&sc, &sh, runs, count);
     int wrote = 1;
     if (count > 0 || runs[0].settle.rows) {
         wrote &= writeIni(&sc);
-        for (int k = 0; k < count; k++) wrote &= writeSeries(&runs[k].ts, F_TS_FLEX + runs[k].model);
+        for (int k = 0; k < count; k++)
+            wrote &= writeSeries(&runs[k].ts, F_TS_FLEX + runs[k].model);
         if (runs[0].settle.rows) wrote &= writeSeries(&runs[0].settle, F_SETTLE);
         wrote &= writeStatistics(&sc, runs, count);
         wrote &= writePlots(&sc, runs, count);
         wrote &= writeJson(&sc, runs, count, argc, argv, partial ? "partial" : "complete");
     }
-    for (int k = 0; k < 3; k++) seriesFree(&runs[k].ts), seriesFree(&runs[k].settle);
+    for (int k = 0; k < 3; k++)
+        seriesFree(&runs[k].ts), seriesFree(&runs[k].settle);
     sharedFree(&sh);
     dCloseODE();
     if (args != argv) free(args);
@@ -1170,9 +1191,12 @@ int main(int argc, char **argv) {
     snprintf(dest, sizeof dest, "%s-partial", gRun.dir);
     struct stat stt;
     if (stat(dest, &stt) != 0 && rename(gRun.tmp, dest) == 0)
-        fprintf(stderr, "railsim: the run did not complete; what was computed is in %s "
-                        "(marked partial in scenario.json)\n", dest);
+        fprintf(stderr,
+                "railsim: the run did not complete; what was computed is in %s "
+                "(marked partial in scenario.json)\n",
+                dest);
     else
-        fprintf(stderr, "railsim: the run did not complete; what was computed is in %s\n", gRun.tmp);
+        fprintf(stderr, "railsim: the run did not complete; what was computed is in %s\n",
+                gRun.tmp);
     return cliFinishOutput("railsim", gStop ? 128 + (int)gStop : CLI_EXIT_FAILED);
 }

@@ -54,6 +54,21 @@ if(RAILODE_BUILD_DEMOS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demos/test_wheelset.sh
                    $<TARGET_FILE_DIR:wheelset>)
   set_tests_properties(demos.wheelset PROPERTIES LABELS unit TIMEOUT 120)
+  # railsim, the integrated program: a shortened copy of the default, its folder read back
+  # (railsim_folder_check: cJSON and the CSV rows), determinism, the three catenary models,
+  # bad input, an interrupted run; the whole default under the label long
+  if(TARGET railsim)
+    add_executable(railsim_folder_check demos/railsim_folder_check.c)
+    target_link_libraries(railsim_folder_check PRIVATE PkgConfig::CJSON ${RAILODE_LIBM})
+    foreach(case short determinism compare badinput interrupt default)
+      add_test(NAME demos.railsim_${case}
+               COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demos/test_railsim.sh
+                       $<TARGET_FILE:railsim> $<TARGET_FILE:railsim_folder_check> ${case})
+      set_tests_properties(demos.railsim_${case} PROPERTIES LABELS validation TIMEOUT 600)
+    endforeach()
+    set_tests_properties(demos.railsim_default PROPERTIES LABELS long)
+    set_tests_properties(demos.railsim_badinput PROPERTIES LABELS unit)
+  endif()
 endif()
 
 # Every public header compiles on its own, included first in a file of its own (a header that
