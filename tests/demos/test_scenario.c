@@ -16,7 +16,7 @@
 
 #define DATA RAILODE_TEST_DATA "/scenario/"
 
-static rsScenario gA, gB, gC; /* large: static */
+static rsScenario gA, gB; /* large: static */
 
 /* sc dumped to text (malloc'd, NUL-terminated), NULL when the dump fails. */
 static char *dumpText(const rsScenario *sc, size_t *len) {
@@ -112,16 +112,9 @@ static void test_dump_round_trip(void) {
                same ? "reads back identical" : diff);
         RT_CHECK(same);
         RT_CHECK(text2 && len2 == len && memcmp(text, text2, len) == 0);
-        /* the plain bytes of the struct too, where both were made the same way */
-        if (i == 0) {
-            rsScenarioDefault(&gC);
-            RT_CHECK(rsScenarioLoadBuffer(&gC, text, len, "dump.ini", err, sizeof err));
-            size_t at = 0;
-            while (at < sizeof gA && ((unsigned char *)&gC)[at] == ((unsigned char *)&gA)[at])
-                at++;
-            if (at < sizeof gA) printf("  the struct's bytes differ first at offset %zu\n", at);
-            RT_CHECK(at == sizeof gA);
-        }
+        /* (not memcmp of the whole struct: the library Default functions return structs
+         * whose padding is indeterminate, and the sanitizer build's differs; rsScenarioEqual
+         * compares every value field's bytes) */
         free(text);
         free(text2);
     }
