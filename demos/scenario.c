@@ -901,7 +901,7 @@ static int setPath(char *dst, size_t n, const char *value, const char *dir, Why 
 
 /* Applies value to key k of section s in sc; append: a continuation line of a list. */
 static int applyValue(rsScenario *sc, const Section *s, const Key *k, const char *value,
-                      const char *dir, int append, Why *why) {
+                      const char *dir, int append, int *listHave, Why *why) {
     void *f = fieldAt(sc, s, k);
     double v;
     switch (k->type) {
@@ -993,14 +993,7 @@ static int applyValue(rsScenario *sc, const Section *s, const Key *k, const char
     case K_LIST: {
         double *arr = (double *)f;
         int *count = k->countOff != NO_COUNT ? (int *)((char *)sc + k->countOff) : NULL;
-        int have = 0;
-        if (append) {
-            if (count)
-                have = *count;
-            else
-                for (have = (int)k->n; have > 0 && arr[have - 1] == 0.0 && !signbit(arr[have - 1]);)
-                    have--;
-        }
+        int have = append ? *listHave : 0;
         double x[ANCF_CAT_MAX_DROPPERS];
         int n = 0;
         if (append && !value[0]) return 1;
@@ -1015,6 +1008,7 @@ static int applyValue(rsScenario *sc, const Section *s, const Key *k, const char
         for (size_t i = (size_t)(have + n); i < k->n; i++)
             arr[i] = 0.0;
         if (count) *count = have + n;
+        *listHave = have + n;
         return 1;
     }
     case K_U64: {
@@ -1104,6 +1098,7 @@ typedef struct Parse {
                      -2 none yet */
     int lastSection, lastKey, lastLine; /* the handler's previous key */
     int sectionLine;                    /* the line of the last section line seen */
+    int listHave;                       /* values of the list being read (continuations) */
     int given[NSECTIONS][MAX_KEYS];     /* the line a key was given on, 0: not given */
     int errLine;                        /* the first error's line, 0: none */
     char err[2 * RS_ERR_MAX + 32];      /* name, line and message; cut to errSize on return */
@@ -1204,7 +1199,7 @@ static int handler(void *user, const char *section, const char *name, const char
             return 1;
         }
         Why why;
-        if (!applyValue(p->sc, s, k, value, p->dir, 1, &why))
+        if (!applyValue(p->sc, s, k, value, p->dir, 1, &p->listHave, &why))
             parseError(p, line, "[%s] %s (continued): %s", section, name, why.text);
         p->lastLine = line;
         return 1;
@@ -1233,7 +1228,7 @@ static int handler(void *user, const char *section, const char *name, const char
     p->lastKey = ki;
     p->lastLine = line;
     Why why;
-    if (!applyValue(p->sc, s, &s->keys[ki], value, p->dir, 0, &why))
+    if (!applyValue(p->sc, s, &s->keys[ki], value, p->dir, 0, &p->listHave, &why))
         parseError(p, line, "[%s] %s: %s", section, name, why.text);
     return 1;
 }
@@ -1409,7 +1404,8 @@ int rsScenarioSet(rsScenario *sc, const char *assignment, char *err, size_t errS
     Why why;
     char dir[RS_PATH_MAX];
     folderOf(NULL, dir, sizeof dir);
-    int ok = applyValue(copy, s, &s->keys[ki], value, dir, 0, &why);
+    int have = 0;
+    int ok = applyValue(copy, s, &s->keys[ki], value, dir, 0, &have, &why);
     if (ok) {
         resolve(copy);
         memcpy(sc, copy, sizeof *sc);

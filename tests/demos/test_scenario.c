@@ -329,6 +329,11 @@ static void test_reader_errors(void) {
     RT_CHECK(!rsScenarioLoadBuffer(&gA, t, strlen(t), "ind.ini", err, sizeof err));
     printf("  %s\n", err);
     RT_CHECK(strncmp(err, "ind.ini:4: [run] length: given twice, first on line 2", 53) == 0);
+    /* a list without a count continued after a zero: the values keep their places */
+    t = "[pantograph]\nlevel_count = 3\nstiffness = 7000, 0,\n    80\n";
+    RT_CHECK(rsScenarioLoadBuffer(&gA, t, strlen(t), "list.ini", err, sizeof err));
+    RT_CHECK(gA.pantograph[0].stiffness[0] == 7000.0 && gA.pantograph[0].stiffness[1] == 0.0 &&
+             gA.pantograph[0].stiffness[2] == 80.0 && gA.pantograph[0].stiffness[3] == 0.0);
     RT_CHECK(gA.run.length == 450.0);
 }
 
