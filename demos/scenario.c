@@ -272,12 +272,15 @@ static const Key kSuspension[] = {
         "roVehicleDef.yawDamperHalfSpacing", "(0, car_body_width / 2]; 1.3 [choice]"),
     DBL("anti_roll_stiffness", vehicle.antiRollStiffness, "N m/rad", 0, 0, 1e10, 0,
         "roVehicleDef.antiRollStiffness",
-        "anti-roll bar per bogie; the seed: 1e6 [choice: the seed's model is planar and has no "
+        "anti-roll bar per bogie; the seed: 2e6 [choice: the seed's model is planar and has no "
         "roll stiffness; with its soft vertical springs the 3-D vehicle rolls over "
         "(roSeedVehicleDef); an anti-roll bar and axle boxes at the wheelset's end (1.25 m) "
-        "complete it: measured with bench_vehicle --preset seed --anti-roll-stiffness 1e6 "
-        "--primary-half-spacing 1.25 it runs the 600 m, car body roll within 30 mrad; 5e5 and "
-        "1.0 m spacing roll over]"),
+        "complete it.  Sensitivity (bench_vehicle --preset seed --primary-half-spacing 1.25, "
+        "600 m at 250 km/h on the German low irregularity): 1e6, 2e6, 4e6 give a car body roll "
+        "within 30, 16, 11 mrad, the largest wheel load 766, 665, 623 kN, and the vertical rms "
+        "of wheelset 0, bogie 0 and car body 2.50, 1.23, 0.73-0.74 mm alike (the seed's Fig. 10 "
+        "does not depend on it); 5e5 and any rate with the 1.0 m spacing roll over (the primary "
+        "stage's 4 k_z b^2 is below the sprung masses' overturning moment)]"),
 };
 
 static const Key kWheelset[] = {
@@ -428,7 +431,8 @@ static const Key kCatenary[] = {
     INT("span_count", catenary.spanCount, 1, 1000, "ancfCatenaryDef.spanCount",
         "spans of the modelled line; 10 [2] (EN 50318)"),
     INT("extra_spans", catenary.extraSpans, 0, 100, "ancfCatenaryDef.extraSpans",
-        "copies of the end spans added at each end; 0 [choice] (EN 50318 run: 3)"),
+        "copies of the end spans added at each end; 3 [choice] (RO_EN50318_EXTRA_SPANS: end "
+        "reflections stay out of the analysis section; the library's default is 0)"),
     DBL("span_length", catenary.spanLength, "m", 0, 1, 500, 0, "ancfCatenaryDef.spanLength",
         "60 [2] (2015 benchmark: 55)"),
     DBL("encumbrance", catenary.encumbrance, "m", 0, 1, 10, 0, "ancfCatenaryDef.encumbrance",
@@ -612,9 +616,9 @@ static const Key kStatistics[] = {
         "Butterworth order of one pass (run forward and back); 4 [choice]"),
     DBL("section_start", stats.sectionStart, "m", -1e6, 0, 1e6, 0, "roStatsDef.sectionStart",
         "analysis section, the catenary's x (0 at its first support, extra spans included); "
-        "240 [1]: spans 5 and 6 of 10 x 60 m"),
+        "420 [1]: spans 5 and 6 of the 10 x 60 m after the 3 extra spans (180 m + 240 m)"),
     DBL("section_end", stats.sectionEnd, "m", -1e6, 0, 1e6, 0, "roStatsDef.sectionEnd",
-        "> section_start; 360 [1]"),
+        "> section_start; 540 [1] (180 m + 360 m)"),
 };
 
 static const Key kOutput[] = {
@@ -1685,7 +1689,7 @@ void rsScenarioDefault(rsScenario *sc) {
     /* the seed's vehicle, completed for roll stability in 3-D (the comment of
      * anti_roll_stiffness in the table: measured with bench_vehicle) */
     sc->vehicle = roSeedVehicleDef();
-    sc->vehicle.antiRollStiffness = 1.0e6;
+    sc->vehicle.antiRollStiffness = 2.0e6;
     sc->vehicle.primaryHalfSpacing = 1.25;
     sc->wheel.read = wrDefaultProfileFileDef();
     sc->rail.read = wrDefaultProfileFileDef();
@@ -1696,6 +1700,10 @@ void rsScenarioDefault(rsScenario *sc) {
     sc->irregularity.fadeGap = 1.0;
     sc->irregularity.fadeLength = 50.0;
     sc->catenary = ancfDefaultCatenaryDef(); /* EN 50318, 10 spans */
+    /* with the EN 50318 run's extra spans at both ends [choice, railode.h]: the anchored
+     * line ends' reflections do not reach the analysis section (the seed gives no line
+     * ends; the same choice as the EN 50318 validation, whose figures it then reproduces) */
+    sc->catenary.extraSpans = RO_EN50318_EXTRA_SPANS;
     sc->stepper = roDefaultStepperDef();
     sc->pantographs = 1;
     for (int i = 0; i < RS_PANTOGRAPHS_MAX; i++) {
@@ -1708,8 +1716,8 @@ void rsScenarioDefault(rsScenario *sc) {
     roStatsDef st = roDefaultStatsDef();
     sc->stats.cutoff = st.cutoff;
     sc->stats.order = st.order;
-    sc->stats.sectionStart = st.sectionStart;
-    sc->stats.sectionEnd = st.sectionEnd;
+    sc->stats.sectionStart = firstSpanX(sc) + st.sectionStart; /* spans 5 and 6 of the ten */
+    sc->stats.sectionEnd = firstSpanX(sc) + st.sectionEnd;
     sc->stats.cookie = st.cookie;
     sc->stats.sampleRate = 1.0 / sc->stepper.catenary.h;
     sc->output.plots = 1;

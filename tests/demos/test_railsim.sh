@@ -24,8 +24,9 @@ fail() {
     echo "FAIL: $*" >&2
     failures=$((failures + 1))
 }
-short=(--set catenary.span_count=4 --set statistics.section_start=60
-       --set statistics.section_end=180 --set run.length=230 --quiet)
+# 4 spans after the 3 extra ones (x = 180 m): the section spans 2 and 3 of the four
+short=(--set catenary.span_count=4 --set statistics.section_start=240
+       --set statistics.section_end=360 --set run.length=230 --quiet)
 sigma() { # sigma of catenary model $2 in statistics.csv $1
     awk -F, -v m="$2" 'NR > 1 && $1 == m && $2 == 0 { print $6 }' "$1"
 }

@@ -43,13 +43,16 @@ static void test_default_validates(void) {
     /* the seed's choices of the brief, independent of the table */
     RT_NEAR(gA.run.speed * 3.6, 250.0, 1e-12);
     RT_CHECK(gA.run.length == 600.0 && gA.run.settleTime == 1.0 && gA.run.vehicle == 1);
-    RT_CHECK(gA.vehicle.antiRollStiffness == 1.0e6 && gA.vehicle.primaryHalfSpacing == 1.25);
+    RT_CHECK(gA.vehicle.antiRollStiffness == 2.0e6 && gA.vehicle.primaryHalfSpacing == 1.25);
     RT_CHECK(gA.vehicle.carBodyMass == 37500.0); /* the seed's Table 1 */
     RT_CHECK(gA.catenary.spanCount == 10 && gA.pantographs == 1);
     RT_CHECK(gA.pantograph[0].base == RO_BASE_BODY);
-    /* the head starts at the catenary's first support (x = 0, no extra spans) */
-    RT_NEAR(rsScenarioPantographStartX(&gA, 0), 0.0, 1e-12);
-    RT_NEAR(gA.run.startX, -17.25 / 2, 1e-12);
+    /* the head starts at the first support of the ten spans, after the 3 extra spans of
+     * 60 m (x = 180 m), and the statistics take spans 5 and 6 of the ten */
+    RT_CHECK(gA.catenary.extraSpans == RO_EN50318_EXTRA_SPANS);
+    RT_NEAR(rsScenarioPantographStartX(&gA, 0), 180.0, 1e-12);
+    RT_NEAR(gA.run.startX, 180.0 - 17.25 / 2, 1e-12);
+    RT_CHECK(gA.stats.sectionStart == 420.0 && gA.stats.sectionEnd == 540.0);
     RT_CHECK(gA.irregularity.enabled == 1 && gA.irregularity.def.seed == 1);
     RT_CHECK(gA.wheel.file[0] == '\0' && gA.rail.file[0] == '\0');
 }
@@ -359,14 +362,15 @@ static void test_validate_names_keys(void) {
     expectInvalid("vehicle.wheelbase=9", "[vehicle] bogie_spacing: ", "carBodyLength = 26");
     expectInvalid("wheelset.flange_back_spacing=1.5",
                   "[wheelset] flange_back_spacing: ", "wrGeometryDef");
-    expectInvalid("run.length=650", "[run] length", "outside the catenary");
+    expectInvalid("run.length=900", "[run] length", "outside the catenary");
     expectInvalid("irregularity.length=300", "[run] length", "irregularity's record");
     expectInvalid("run.speed_kmh=600", "[run] speed_kmh: ", "roVehicleDef.speed");
     expectInvalid("statistics.cutoff=600", "[statistics] cutoff", "out of range");
     expectInvalid("droppers.positions=30, 20", "[droppers] positions: ", "dropperX[1]");
     expectInvalid("run.pantographs=2|run.pantograph_spacing=30", "[run] pantograph_spacing",
                   "outside its length");
-    expectInvalid("run.pantographs=2", "[run] length", "pantograph 2 would run from x = -17.25 m");
+    expectInvalid("run.pantographs=2|run.start_x=0", "[run] length",
+                  "pantograph 2 would run from x = -8.625 m");
     /* a struct filled in code is checked key by key too */
     rsScenarioDefault(&gA);
     gA.pantographs = 3;
