@@ -26,3 +26,24 @@ endif()
 add_subdirectory(embed)  # a user's own ODE program linking railode (demos/embed/CMakeLists.txt)
 
 add_subdirectory(teach)
+
+# The scenario files of railsim (scenario.h): the table of keys, the INI reader (inih), the
+# dump, the presets and the checks.  A library of its own so that railsim, the tests and the
+# fuzz harnesses link the same code.
+if(TARGET railode)
+  add_library(railode_scenario STATIC scenario.c)
+  target_include_directories(railode_scenario PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(railode_scenario PUBLIC railode ancf wrcontact PkgConfig::INIH ${RAILODE_LIBM})
+endif()
+
+# railsim, the integrated simulation (scenario files: railode_scenario, scenario.c)
+if(TARGET railode_scenario)
+  execute_process(COMMAND git -C ${CMAKE_SOURCE_DIR} describe --always --dirty --abbrev=12
+                  OUTPUT_VARIABLE RAILSIM_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
+                  ERROR_QUIET RESULT_VARIABLE _railsim_git)
+  if(NOT _railsim_git EQUAL 0 OR NOT RAILSIM_REVISION)
+    set(RAILSIM_REVISION "unknown")
+  endif()
+  railode_demo(railsim railode_scenario railode PkgConfig::INIH PkgConfig::CJSON)
+  target_compile_definitions(railsim PRIVATE RAILSIM_REVISION="${RAILSIM_REVISION}")
+endif()
