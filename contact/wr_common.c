@@ -57,7 +57,8 @@ void wr_set_error(char *err, size_t errSize, const char *fmt, ...) {
     va_end(ap);
 }
 
-int wr_check_range(const char *name, double v, double lo, int loEnd, double hi, int hiEnd,
+/* wr_check_range's out-of-line part: the same tests, and the message of the failed one. */
+int wr_range_error(const char *name, double v, double lo, int loEnd, double hi, int hiEnd,
                    char *err, size_t errSize) {
     if (!isfinite(v)) {
         wr_set_error(err, errSize, "%s = %g is not a finite number", name, v);

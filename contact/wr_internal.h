@@ -53,8 +53,19 @@ int wr_units_comment(const char *comment, const char *path, int line, double *pe
  *   "NAME = V is out of range, expected [LO, HI]"   (brackets: closed/open ends)
  *   "NAME = nan is not a finite number".
  * name is `TypeName.field` or `function: argument`. */
-int wr_check_range(const char *name, double v, double lo, int loEnd, double hi, int hiEnd,
+int wr_range_error(const char *name, double v, double lo, int loEnd, double hi, int hiEnd,
                    char *err, size_t errSize);
+/* Inline: the time loop checks every pose and contact this way, and the test of a value
+ * inside its range is two comparisons (a NaN fails both; an infinity fails one end unless
+ * that end is infinite and open, where the out-of-line part says it is not finite); the
+ * message is written out of line. */
+static inline int wr_check_range(const char *name, double v, double lo, int loEnd, double hi,
+                                 int hiEnd, char *err, size_t errSize) {
+    int okLo = loEnd == WR_OPEN ? v > lo : v >= lo;
+    int okHi = hiEnd == WR_OPEN ? v < hi : v <= hi;
+    if (okLo && okHi && v - v == 0.0) return 1;
+    return wr_range_error(name, v, lo, loEnd, hi, hiEnd, err, errSize);
+}
 /* The same for an int, closed ends. */
 int wr_check_int(const char *name, int v, int lo, int hi, char *err, size_t errSize);
 
