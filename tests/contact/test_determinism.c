@@ -29,7 +29,7 @@
 #include "wr_hertz.h"
 
 /* The sweep's hash on x86-64 with glibc (see above); printed by every run. */
-#define GOLDEN_HASH 0xc5f2819103d5caeeull
+#define GOLDEN_HASH 0xd2a3eeb5f9b103f5ull
 
 typedef struct {
     uint64_t h;

@@ -294,6 +294,85 @@ static void test_grid_convergence(void) {
     RT_REL(fy[2], fyInf, 0.005);
 }
 
+/* The library's kernel (strips in mirror pairs, two pairs at a time in vector lanes where
+ * the processor has them, the bound factored into a strip and a column factor) against
+ * Kalker's algorithm written out here strip by strip, element by element, with the bound
+ * evaluated at each element centre from its definition, 1 - x^2/a^2 - y^2/b^2 (or its root),
+ * and normalised by its own discrete integral: a second implementation of the same
+ * discretisation, so the two agree to rounding (relative 1e-12 of mu N, which a wrong sign,
+ * a swapped lane, a wrong step or a wrong bound anywhere exceeds by orders of magnitude).
+ * Grids: 20 x 20 (the default), 21 x 21 and 7 x 5 (odd: the centre strip alone) and 20 x 2
+ * (one pair, no quad), both bounds; creepages from the linear range to full sliding, with
+ * spin. */
+static void referenceFastsim(const wrCreepDef *d, const wrCreepage *c, double out[4]) {
+    wrKalkerCoeffs k = coeffs(d);
+    double L[3];
+    char err[WR_ERR_MAX];
+    RT_CHECK(wrFastsimFlexibilities(d->a, d->b, d->G, &k, L, err, sizeof err) == WR_OK);
+    int nx = d->nx, ny = d->ny, ell = d->bound == WR_BOUND_ELLIPTIC;
+    double a = d->a, b = d->b, dy = 2.0 * b / ny, shape = 0.0, area = 0.0;
+    for (int pass = 0; pass < 2; pass++) {
+        double scale = pass ? d->mu * d->N / shape : 0.0;
+        for (int q = 0; q < 4; q++)
+            out[q] = 0.0;
+        for (int j = 0; j < ny; j++) {
+            double y = (j + 0.5 - 0.5 * ny) * dy, ay = a * sqrt(1.0 - (y / b) * (y / b));
+            double dx = 2.0 * ay / nx, px = 0.0, py = 0.0;
+            if (!pass) area += 2.0 * ay * dy;
+            for (int i = 0; i < nx; i++) {
+                double x = ay - (i + 0.5) * dx, h = i ? dx : 0.5 * dx, xm = x + 0.5 * h;
+                double sh = 1.0 - (x / a) * (x / a) - (y / b) * (y / b);
+                if (sh < 0.0) sh = 0.0;
+                double g = ell ? sqrt(sh) : sh;
+                if (!pass) {
+                    shape += g * dx * dy;
+                    continue;
+                }
+                g *= scale;
+                px -= h * (c->xi / L[0] - c->phi * y / L[2]);
+                py -= h * (c->eta / L[1] + c->phi * xm / L[2]);
+                double p = sqrt(px * px + py * py);
+                if (p > g) {
+                    px *= g / p;
+                    py *= g / p;
+                    out[3] += dx * dy;
+                }
+                out[0] += px * dx * dy;
+                out[1] += py * dx * dy;
+                out[2] += (x * py - y * px) * dx * dy;
+            }
+        }
+    }
+    out[3] /= area;
+}
+
+static void test_against_reference(void) {
+    const int grids[4][2] = {{20, 20}, {21, 21}, {7, 5}, {20, 2}};
+    const double cr[5][3] = {
+        {1e-5, 0, 0}, {0, -2e-4, 0.05}, {1e-3, 5e-4, -0.3}, {-3e-3, 2e-3, 0.8}, {0.02, -0.01, 2}};
+    double worst = 0.0, worstS = 0.0;
+    for (int gi = 0; gi < 4; gi++)
+        for (int bnd = 0; bnd < 2; bnd++)
+            for (int ci = 0; ci < 5; ci++) {
+                wrCreepDef d = caseDef(grids[gi][0], bnd ? WR_BOUND_ELLIPTIC : WR_BOUND_PARABOLIC);
+                d.ny = grids[gi][1];
+                wrCreepage c = creep(cr[ci][0], cr[ci][1], cr[ci][2]);
+                wrCreepResult r = run(&d, c);
+                double ref[4];
+                referenceFastsim(&d, &c, ref);
+                double muN = d.mu * d.N;
+                double e = fmax(fabs(r.Fx - ref[0]), fabs(r.Fy - ref[1])) / muN;
+                e = fmax(e, fabs(r.Mz - ref[2]) / (muN * d.a));
+                worst = fmax(worst, e);
+                worstS = fmax(worstS, fabs(r.slipFraction - ref[3]));
+                RT_CHECK(e < 1e-12);
+                RT_CHECK(fabs(r.slipFraction - ref[3]) < 1e-12);
+            }
+    printf("  library vs reference FASTSIM, 40 cases: max force/moment difference %.2e of mu N "
+           "(mu N a), slip fraction %.2e\n",
+           worst, worstS);
+}
+
 int main(int argc, char **argv) {
     RT_RUN(test_linear_limit);
     RT_RUN(test_saturation);
@@ -302,5 +381,6 @@ int main(int argc, char **argv) {
     RT_RUN(test_slip_map);
     RT_RUN(test_simplified_theory_pure_creep);
     RT_RUN(test_grid_convergence);
+    RT_RUN(test_against_reference);
     return rtFinish();
 }
