@@ -115,6 +115,7 @@
 
 #include <limits.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -215,27 +216,95 @@ struct wrFastContact {
     unsigned *sampled; /* per grid point: gen when it starts a cell this evaluation samples (3c);
                           the points of such a cell other than its samples are not held */
     size_t nBlocks;
+    int interned; /* the read-only tables are interned (internArray): released, not freed */
     long warmPasses;
     long fallbacks;
     long warnings[WR_WARN_COUNT];
 };
 
+/* The tables that an object only reads after its creation (the wheel grid's, the rail's)
+ * are the same, bit for bit, for every wheel of one profile on one rail: a vehicle's eight
+ * wheels on two rails hold one copy of the wheel tables and two of the rail tables instead
+ * of eight of each (some 150 kB per wheel on S1002/60E1; with eight copies the time loop's
+ * evaluations evict each other's tables from the first-level cache, ~500 misses per
+ * evaluation measured by cachegrind).  Each such array is interned when the object is
+ * made: an identical live array (the same length and bytes) is used instead, with a count
+ * of its users, and the new copy is freed.  Sharing by content, not by the arguments that
+ * made it, so a shared table is exactly what the object would have made itself: the
+ * results are bit-identical.  The registry is guarded by a mutex (objects may be created
+ * and destroyed from several threads); evaluations only read the shared arrays. */
+typedef struct internBlock {
+    void *p;
+    size_t bytes;
+    long users;
+    struct internBlock *next;
+} internBlock;
+
+static internBlock *internList;
+static pthread_mutex_t internLock = PTHREAD_MUTEX_INITIALIZER;
+
+/* p (bytes long, malloc'ed, no longer written) or an identical live array; p is then freed.
+ * NULL (and p freed) when out of memory. */
+static void *internArray(void *p, size_t bytes) {
+    if (!p) return NULL;
+    pthread_mutex_lock(&internLock);
+    for (internBlock *b = internList; b; b = b->next)
+        if (b->bytes == bytes && memcmp(b->p, p, bytes) == 0) {
+            b->users++;
+            pthread_mutex_unlock(&internLock);
+            free(p);
+            return b->p;
+        }
+    internBlock *b = malloc(sizeof *b);
+    if (b) {
+        b->p = p;
+        b->bytes = bytes;
+        b->users = 1;
+        b->next = internList;
+        internList = b;
+    } else {
+        free(p);
+        p = NULL;
+    }
+    pthread_mutex_unlock(&internLock);
+    return p;
+}
+
+/* One user of an interned array less; the array is freed with its last user.  NULL: no-op. */
+static void releaseArray(const void *p) {
+    if (!p) return;
+    pthread_mutex_lock(&internLock);
+    for (internBlock **q = &internList; *q; q = &(*q)->next)
+        if ((*q)->p == p) {
+            internBlock *b = *q;
+            if (--b->users == 0) {
+                *q = b->next;
+                free(b->p);
+                free(b);
+            }
+            break;
+        }
+    pthread_mutex_unlock(&internLock);
+}
+
 void wrFastContactDestroy(wrFastContact *fc) {
     if (!fc) return;
     wrWheelRailDestroy(fc->wr);
-    free(fc->ws);
-    free(fc->wz);
-    free(fc->wdz);
-    free(fc->gp);
-    free(fc->cand);
+    /* the read-only tables: interned (shared) once the object was made */
+    void *ro[] = {fc->ws,     fc->wz,     fc->wdz, fc->gp,     fc->cand,     fc->ab,
+                  fc->cellF1, fc->cellF2, fc->iv,  fc->bucket, fc->slopeMax, fc->curvMax};
+    for (size_t q = 0; q < sizeof ro / sizeof ro[0]; q++) {
+        if (fc->interned)
+            releaseArray(ro[q]);
+        else
+            free(ro[q]);
+    }
     free(fc->gg);
     free(fc->stamp);
     free(fc->rangeA);
     free(fc->rangeB);
     free(fc->rc);
     free(fc->ky);
-    free(fc->iv);
-    free(fc->bucket);
     free(fc->refG);
     free(fc->refY);
     free(fc->refS);
@@ -244,11 +313,6 @@ void wrFastContactDestroy(wrFastContact *fc) {
     free(fc->hugeList);
     free(fc->coarseKind);
     free(fc->cellList);
-    free(fc->ab);
-    free(fc->slopeMax);
-    free(fc->curvMax);
-    free(fc->cellF1);
-    free(fc->cellF2);
     free(fc->cellQuad);
     free(fc->cellLin);
     free(fc->sampled);
@@ -517,6 +581,31 @@ wrStatus wrFastContactCreate(const wrFastContactDef *fastDef, const wrGeometryDe
     if (st != WR_OK) {
         wrFastContactDestroy(fc);
         return st;
+    }
+    /* the tables are made: the knots and coefficients are in iv now, and the read-only
+       arrays are shared with every object that made the same (internArray) */
+    free(fc->rc);
+    free(fc->ky);
+    fc->rc = fc->ky = NULL;
+    size_t nq = ng / (size_t)def->coarseFactor + 2;
+    fc->ws = internArray(fc->ws, ng * sizeof *fc->ws);
+    fc->wz = internArray(fc->wz, ng * sizeof *fc->wz);
+    fc->wdz = internArray(fc->wdz, ng * sizeof *fc->wdz);
+    fc->gp = internArray(fc->gp, ng * sizeof *fc->gp);
+    fc->cand = internArray(fc->cand, ng);
+    fc->ab = internArray(fc->ab, ng * sizeof *fc->ab);
+    fc->cellF1 = internArray(fc->cellF1, nq * sizeof *fc->cellF1);
+    fc->cellF2 = internArray(fc->cellF2, nq * sizeof *fc->cellF2);
+    fc->iv = internArray(fc->iv, fc->nt * sizeof *fc->iv);
+    fc->bucket = internArray(fc->bucket, fc->nb * sizeof *fc->bucket);
+    fc->slopeMax = internArray(fc->slopeMax, fc->nBlocks * sizeof *fc->slopeMax);
+    fc->curvMax = internArray(fc->curvMax, fc->nBlocks * sizeof *fc->curvMax);
+    fc->interned = 1;
+    if (!fc->ws || !fc->wz || !fc->wdz || !fc->gp || !fc->cand || !fc->ab || !fc->cellF1 ||
+        !fc->cellF2 || !fc->iv || !fc->bucket || !fc->slopeMax || !fc->curvMax) {
+        wrFastContactDestroy(fc);
+        wr_set_error(err, errSize, "%s: out of memory", fn);
+        return WR_ENOMEM;
     }
     *out = fc;
     return WR_OK;

@@ -26,7 +26,9 @@
  * Units SI, frames and the pose: those of wr_geometry.h (wrWheelPose, wrContactSet).
  * Typical use: wrFastContactCreate once per wheel with the arguments of wrWheelRailCreate,
  * then wrFastContactEvaluate every sub-step.  An object holds its workspace: one object
- * must not be evaluated from two threads at once. */
+ * must not be evaluated from two threads at once.  Its read-only tables are shared with
+ * every live object that made the same ones (the wheels of one profile on one rail; fast.c),
+ * which only saves memory and cache: different objects may be evaluated concurrently. */
 #ifndef WR_FAST_H
 #define WR_FAST_H
 

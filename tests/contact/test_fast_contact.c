@@ -301,6 +301,67 @@ static void test_repeat_bit_identical(void) {
     wrProfileDestroy(r);
 }
 
+/* The read-only tables are shared between objects that made the same (fast.c): objects of
+ * the same wheel on the same rail, one of a second profile object of the same shape (the
+ * sharing is by content), and a right wheel (its own rail tables) give the same bits as an
+ * object made alone, in any order of creation and destruction (a table freed while shared
+ * would be read after its free: the sanitizer build catches that, and the bits change). */
+static void test_shared_tables(void) {
+    char err[WR_ERR_MAX] = "";
+    wrProfile *w = NULL, *w2 = NULL, *r = NULL;
+    wrTrackDef td = wrDefaultTrackDef();
+    wrTrack *track = NULL;
+    RT_CHECK(wrProfileCreateS1002(&w, err, sizeof err) == WR_OK);
+    RT_CHECK(wrProfileCreateS1002(&w2, err, sizeof err) == WR_OK);
+    RT_CHECK(wrProfileCreate60E1(&r, err, sizeof err) == WR_OK);
+    RT_CHECK(wrTrackCreate(&td, &track, err, sizeof err) == WR_OK);
+    wrGeometryDef g = wrDefaultGeometryDef();
+    wrFastContactDef fd = wrDefaultFastContactDef();
+    const wrWheelPose pl = {0.0325 + 0.003, 0.4599, 0.001, 0.002};
+    const wrWheelPose pr = {0.0325 - 0.003, 0.4599, -0.001, 0.002};
+    /* the references: each made alone, evaluated, destroyed */
+    wrContactSet ref[2];
+    for (int side = 0; side < 2; side++) {
+        wrFastContact *fc = NULL;
+        memset(&ref[side], 0, sizeof ref[side]);
+        RT_CHECK(wrFastContactCreate(&fd, &g, track, w, r, side ? WR_SIDE_RIGHT : WR_SIDE_LEFT, &fc,
+                                     err, sizeof err) == WR_OK);
+        if (!fc) return;
+        RT_CHECK(wrFastContactEvaluate(fc, side ? &pr : &pl, &ref[side], err, sizeof err) == WR_OK);
+        wrFastContactDestroy(fc);
+    }
+    wrFastContact *fc[4] = {NULL, NULL, NULL, NULL};
+    const wrProfile *wheel[4] = {w, w, w2, w};
+    const wrSide side[4] = {WR_SIDE_LEFT, WR_SIDE_LEFT, WR_SIDE_LEFT, WR_SIDE_RIGHT};
+    for (int q = 0; q < 4; q++)
+        RT_CHECK(wrFastContactCreate(&fd, &g, track, wheel[q], r, side[q], &fc[q], err,
+                                     sizeof err) == WR_OK);
+    int same = 0;
+    const int order[4] = {1, 0, 3, 2}; /* destroyed in this order, the others evaluated */
+    for (int k = 0; k < 4; k++) {
+        for (int q = 0; q < 4; q++) {
+            if (!fc[q]) continue;
+            wrContactSet s;
+            memset(&s, 0, sizeof s);
+            int right = side[q] == WR_SIDE_RIGHT;
+            RT_CHECK(wrFastContactEvaluate(fc[q], right ? &pr : &pl, &s, err, sizeof err) == WR_OK);
+            int eq = memcmp(&s, &ref[right], sizeof s) == 0;
+            RT_CHECK(eq);
+            same += eq;
+        }
+        wrFastContactDestroy(fc[order[k]]);
+        fc[order[k]] = NULL;
+    }
+    printf("  shared tables: %d of 10 evaluations bit-identical to the objects made alone "
+           "(%d and %d points)\n",
+           same, ref[0].n, ref[1].n);
+    RT_CHECK(same == 10);
+    wrTrackDestroy(track);
+    wrProfileDestroy(w);
+    wrProfileDestroy(w2);
+    wrProfileDestroy(r);
+}
+
 static void test_def_errors(void) {
     char err[WR_ERR_MAX] = "";
     wrFastContactDef d = wrDefaultFastContactDef();
@@ -324,6 +385,7 @@ static void test_def_errors(void) {
 int main(int argc, char **argv) {
     RT_RUN(test_def_errors);
     RT_RUN(test_repeat_bit_identical);
+    RT_RUN(test_shared_tables);
     RT_RUN(test_sweep_s1002_60e1);
     RT_RUN(test_sweep_mbench);
     return rtFinish();
