@@ -6,8 +6,9 @@
  * high-speed spectrum, low level, seed 1: wr_track.h) over 600 m at 250 km/h (the seed's
  * integrated run, vehicle.md), with the stepper's defaults (1 ms macro steps of 10 ODE
  * sub-steps) and the fast contact evaluation.  Prints the wall time, the real-time factor
- * (simulated / wall time; > 1 is faster than real time) and the shares of the wheel-rail
- * contacts, the suspension, dWorldStep and the rest; the vertical displacements of
+ * (simulated / wall time; > 1 is faster than real time), the same on the process's CPU time
+ * (the cost on one core, without the waits for a core of a shared machine) and the shares of the
+ * wheel-rail contacts, the suspension, dWorldStep and the rest; the vertical displacements of
  * wheelset 0, bogie 0 and the car body from their static heights (the seed's Fig. 10), the
  * largest wheel forces and the wheelsets' lateral excursion; then the cost per wheel and
  * sub-step of the fast contact evaluation and of the full search side by side: two copies
@@ -39,6 +40,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "cli.h"
 #include "railode.h"
@@ -152,6 +154,7 @@ typedef struct Model {
     roStepper *st;
     roVehicle *veh;
     double wall; /* wall time of the macro steps [s] */
+    double cpu;  /* the process's CPU time in them [s] (NaN: no such clock) */
     char err[RO_ERR_MAX];
 } Model;
 
@@ -176,10 +179,20 @@ static int modelInit(Model *m, const Setup *s, double V, int fastContact) {
            roStepperStart(m->st, m->err, sizeof m->err) == RO_OK;
 }
 
+/* The process's CPU time [s]; NaN without the POSIX clock.  On a machine shared with other
+ * work the wall time also counts the time the process waited for a core: the CPU time is the
+ * cost on one core that the benchmark's target is about. */
+static double cpuNow(void) {
+    struct timespec ts;
+    if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts) != 0) return NAN;
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
 static int modelStep(Model *m) {
-    double t0 = cliNow();
+    double t0 = cliNow(), c0 = cpuNow();
     roStatus s = roStepperStep(m->st, m->err, sizeof m->err);
     m->wall += cliNow() - t0;
+    m->cpu += cpuNow() - c0;
     return s == RO_OK;
 }
 
@@ -258,6 +271,10 @@ static int benchRun(const Setup *s, const char *preset, double V, double length,
     printf("  simulated %.3f s in %.3f s of wall time: real-time factor %.2f; %.2f us per "
            "sub-step\n",
            sim, wall, sim / wall, 1e6 * wall / ((double)done * s->subSteps));
+    if (isfinite(m.cpu) && m.cpu > 0)
+        printf("  on the process's CPU time (%.3f s; the wall time also holds the waits for a core "
+               "of a shared machine): real-time factor %.2f; %.2f us per sub-step\n",
+               m.cpu, sim / m.cpu, 1e6 * m.cpu / ((double)done * s->subSteps));
     if (wall > 0)
         printf("  shares of the wall time: wheel-rail contacts %.1f %%, suspension %.1f %%, "
                "dWorldStep %.1f %%, speed motor and the rest of the coupling %.1f %%, the "
