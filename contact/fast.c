@@ -46,6 +46,16 @@
  *     the rail by more than 2 WARM_MAX_MOVE) go to a list stored without evaluation, and
  *     the fine pass walks only the cells that can be needed; a warm pass whose threshold
  *     exceeds that bound runs over every point, as before (coarsePass);
+ *   b'. in a pass that uses the lists, a point's threshold is T_c(upper bound) plus the
+ *     larger dip bound of its two cells (a, both at the reference, <= coarseMargin and
+ *     ~1e-6 m on the tread) rather than plus coarseMargin: a point it skips lies at least
+ *     that dip above T_c, so neither of its cells is needed through it (a's rule: a cell is
+ *     needed when its lower end dips below T_c by the cell's bound), and a cell with one such
+ *     end is needed exactly when its other end dips below T_c or is a non-candidate (then the
+ *     skipped end is evaluated, as before).  The same cells, zones and values: the results
+ *     are bit-identical; the coarse points evaluated per evaluation fell from 45.8 to 34.0
+ *     (bench_vehicle, 250 km/h on irregular track), the rest being within the reference's
+ *     move bound of the threshold;
  *   c. a coarse cell whose gap lies wholly below Tlo <= T (Tlo = contactBand, or T_c when
  *     the coarse minimum overlaps; by its dip bound, as in a) is inside the zone whatever
  *     the final T: its interior values only enter the centroid's sums, the fine-grid
@@ -163,6 +173,7 @@ typedef struct {
 typedef struct checkPt {
     size_t i;
     double g0, S, ab, sAbs, rf1, rff;
+    double dip; /* the larger dip bound of its two cells (cellDip) and 1e-12 m for rounding */
     int bounded;
 } checkPt;
 
@@ -890,6 +901,16 @@ static double coarsePass(wrFastContact *fc, const fastPose *c) {
            Non-candidates, and candidates off the rail by more than 2 WARM_MAX_MOVE, have the
            gap HUGE_VAL in every such pass (gridGap's NaN R, its range test): it is stored
            without the evaluation. */
+        /* every cell's dip bound, valid while the reference holds: its rail span widened by
+           the largest |dY| (< WARM_MAX_MOVE), |sin roll| by the largest |d roll| (move >=
+           abMax |d roll|), yaw^2 by the largest change (move >= fMax |d yaw^2|) */
+        double spB = fabs(c->sphi) + WARM_MAX_MOVE / fc->abMax;
+        double psi2B = fc->fMax > 0 ? c->psi2 + WARM_MAX_MOVE / fc->fMax : 0.01;
+        if (psi2B > 0.01) psi2B = 0.01; /* |yaw| <= 0.1 */
+        for (size_t a = 0, q = 0; a < n - 1; a += k, q++) {
+            size_t b = a + k < n - 1 ? a + k : n - 1;
+            cellDip(fc, c, q, a, b, WARM_MAX_MOVE, spB, psi2B, &fc->cellQuad[q], &fc->cellLin[q]);
+        }
         fc->nCheck = fc->nHuge = 0;
         if (fc->refValid) {
             double S0 = fc->refS[fc->refMin];
@@ -917,6 +938,10 @@ static double coarsePass(wrFastContact *fc, const fastPose *c) {
                     e->rf1 = R * f1;
                     e->rff = 0.5 * R * f1 * f1;
                     e->bounded = g0 < HUGE_VAL && S < HUGE_VAL; /* a candidate here */
+                    double dip = 0.0; /* of the cells ci - 1 = [i - k, i] and ci = [i, i + k] */
+                    if (ci > 0) dip = fc->cellQuad[ci - 1] + fc->cellLin[ci - 1];
+                    if (ci + 1 < fc->nco) dip = fmax(dip, fc->cellQuad[ci] + fc->cellLin[ci]);
+                    e->dip = dip + 1e-12;
                     fc->checkList[fc->nCheck++] = ci;
                     fc->coarseKind[ci] = 2;
                 }
@@ -928,16 +953,6 @@ static double coarsePass(wrFastContact *fc, const fastPose *c) {
                 unsigned ka = fc->coarseKind[q], kb = fc->coarseKind[q + 1];
                 if (!(ka == 0 && kb == 0) && !(ka == 1 && kb == 1)) fc->cellList[fc->nCell++] = q;
             }
-        }
-        /* every cell's dip bound, valid while the reference holds: its rail span widened by
-           the largest |dY| (< WARM_MAX_MOVE), |sin roll| by the largest |d roll| (move >=
-           abMax |d roll|), yaw^2 by the largest change (move >= fMax |d yaw^2|) */
-        double spB = fabs(c->sphi) + WARM_MAX_MOVE / fc->abMax;
-        double psi2B = fc->fMax > 0 ? c->psi2 + WARM_MAX_MOVE / fc->fMax : 0.01;
-        if (psi2B > 0.01) psi2B = 0.01; /* |yaw| <= 0.1 */
-        for (size_t a = 0, q = 0; a < n - 1; a += k, q++) {
-            size_t b = a + k < n - 1 ? a + k : n - 1;
-            cellDip(fc, c, q, a, b, WARM_MAX_MOVE, spB, psi2B, &fc->cellQuad[q], &fc->cellLin[q]);
         }
         return gc;
     }
@@ -960,13 +975,16 @@ static double coarsePass(wrFastContact *fc, const fastPose *c) {
     double *gg = fc->gg;
     unsigned *stamp = fc->stamp, gen = fc->gen;
     if (listed) {
+        /* a point's own threshold: T_c(upper bound) plus the dip bound of its cells rather
+           than coarseMargin (3b') */
+        const double thrBase = (gub > 0 ? gub : 0.0) + fc->def.contactBand;
         const checkPt *e = fc->checkPts;
         for (size_t q = 0, nq = fc->nCheck; q < nq; q++, e++) {
             size_t i = e->i;
             if (e->bounded) { /* the full loop's bound, term by term */
                 double dab = e->sAbs * dcpsi + e->rf1 * dpsi2 + e->rff * dpsi2;
                 double mY = dy + e->ab * dphi + dab, mZ = dz + e->ab * dphi + dab;
-                if (e->g0 - mZ - e->S * mY - 1e-12 >= thr) continue; /* skipped */
+                if (e->g0 - mZ - e->S * mY - 1e-12 >= thrBase + e->dip) continue; /* skipped */
             }
             double g; /* gridAt */
             if (stamp[i] == gen && gg[i] != NOT_COMPUTED)
@@ -1033,10 +1051,11 @@ static long fillGrid(wrFastContact *fc, const fastPose *c) {
             int sa = fc->stamp[a] == fc->gen, sb = fc->stamp[b] == fc->gen;
             if (!sa && !sb) continue; /* both skipped: >= Tc + coarseMargin (coarsePass) */
             if (!sa || !sb) {
-                /* one skipped end, g >= Tc + coarseMargin: geometry.c's rule needs the cell
-                   exactly when the other end is a non-candidate or dips below it */
+                /* one skipped end, g >= Tc + the cell's dip bound quad + lin (<= coarseMargin;
+                   3b'): the cell is needed exactly when the other end is a non-candidate or
+                   dips below Tc by that bound (were the skipped end the lower, it could not) */
                 double go = fc->gg[sa ? a : b];
-                if (!(go == HUGE_VAL || go - fc->def.coarseMargin < Tc)) continue;
+                if (!(go == HUGE_VAL || go - (fc->cellQuad[q] + fc->cellLin[q]) < Tc)) continue;
                 gridAt(fc, c, sa ? b : a);
             }
             double ga = fc->gg[a], gb = fc->gg[b];
