@@ -187,8 +187,8 @@ static void fsStripQuad(const fsCtx *k, double y0, double y1, unsigned char *map
     const int nx = k->nx;
     const double yv[2] = {y0, y1};
     double ay[2], dx[2], h[2], x[2], xm[2], gs[2];
-    __m128d wx[2], ys[2], px[2], py[2], fx[2], fy[2], mz[2];
-    int ns[4] = {0, 0, 0, 0};
+    __m128d wx[2], hwx[2], ys[2], px[2], py[2], fx[2], fy[2], mz[2];
+    int ns[4] = {0, 0, 0, 0}, anyMap = map[0] || map[1] || map[2] || map[3];
     for (int q = 0; q < 2; q++) {
         double y = yv[q];
         ay[q] = a * sqrt(fmax(0.0, 1.0 - (y / b) * (y / b)));
@@ -202,14 +202,15 @@ static void fsStripQuad(const fsCtx *k, double y0, double y1, unsigned char *map
             _mm_set_pd(k->xi * k->iL1 - k->phi * -y * k->iL3, k->xi * k->iL1 - k->phi * y * k->iL3);
         ys[q] = _mm_set_pd(-y, y);
         px[q] = py[q] = fx[q] = fy[q] = mz[q] = _mm_setzero_pd();
+        hwx[q] = _mm_mul_pd(_mm_set1_pd(h[q]), wx[q]); /* the first half step's h wx */
     }
     double we = k->eta * k->iL2, wp = k->phi * k->iL3;
     for (int i = 0; i < nx; i++) {
         for (int q = 0; q < 2; q++) {
             double g = gs[q] * cs[i];
-            __m128d hv = _mm_set1_pd(h[q]), gv = _mm_set1_pd(g);
+            __m128d gv = _mm_set1_pd(g);
             __m128d wy = _mm_set1_pd(h[q] * (we + wp * xm[q]));
-            px[q] = _mm_sub_pd(px[q], _mm_mul_pd(hv, wx[q]));
+            px[q] = _mm_sub_pd(px[q], hwx[q]);
             py[q] = _mm_sub_pd(py[q], wy);
             __m128d p2 = _mm_add_pd(_mm_mul_pd(px[q], px[q]), _mm_mul_pd(py[q], py[q]));
             __m128d slip = _mm_cmpgt_pd(p2, _mm_set1_pd(g * g));
@@ -223,12 +224,15 @@ static void fsStripQuad(const fsCtx *k, double y0, double y1, unsigned char *map
                 ns[2 * q] += m & 1;
                 ns[2 * q + 1] += m >> 1;
             }
-            if (map[2 * q]) map[2 * q][i] = (unsigned char)(m & 1);
-            if (map[2 * q + 1]) map[2 * q + 1][i] = (unsigned char)(m >> 1);
+            if (anyMap) {
+                if (map[2 * q]) map[2 * q][i] = (unsigned char)(m & 1);
+                if (map[2 * q + 1]) map[2 * q + 1][i] = (unsigned char)(m >> 1);
+            }
             fx[q] = _mm_add_pd(fx[q], px[q]);
             fy[q] = _mm_add_pd(fy[q], py[q]);
             mz[q] = _mm_add_pd(
                 mz[q], _mm_sub_pd(_mm_mul_pd(_mm_set1_pd(x[q]), py[q]), _mm_mul_pd(ys[q], px[q])));
+            if (i == 0) hwx[q] = _mm_mul_pd(_mm_set1_pd(dx[q]), wx[q]); /* then h = dx */
             h[q] = dx[q];
             xm[q] = x[q] - 0.5 * dx[q];
             x[q] = ay[q] - (i + 1.5) * dx[q];
