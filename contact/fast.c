@@ -46,6 +46,16 @@
  *     the rail by more than 2 WARM_MAX_MOVE) go to a list stored without evaluation, and
  *     the fine pass walks only the cells that can be needed; a warm pass whose threshold
  *     exceeds that bound runs over every point, as before (coarsePass);
+ *   b'. in a pass that uses the lists, a point's threshold is T_c(upper bound) plus the
+ *     larger dip bound of its two cells (a, both at the reference, <= coarseMargin and
+ *     ~1e-6 m on the tread) rather than plus coarseMargin: a point it skips lies at least
+ *     that dip above T_c, so neither of its cells is needed through it (a's rule: a cell is
+ *     needed when its lower end dips below T_c by the cell's bound), and a cell with one such
+ *     end is needed exactly when its other end dips below T_c or is a non-candidate (then the
+ *     skipped end is evaluated, as before).  The same cells, zones and values: the results
+ *     are bit-identical; the coarse points evaluated per evaluation fell from 45.8 to 34.0
+ *     (bench_vehicle, 250 km/h on irregular track), the rest being within the reference's
+ *     move bound of the threshold;
  *   c. a coarse cell whose gap lies wholly below Tlo <= T (Tlo = contactBand, or T_c when
  *     the coarse minimum overlaps; by its dip bound, as in a) is inside the zone whatever
  *     the final T: its interior values only enter the centroid's sums, the fine-grid
@@ -115,6 +125,7 @@
 
 #include <limits.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -162,6 +173,7 @@ typedef struct {
 typedef struct checkPt {
     size_t i;
     double g0, S, ab, sAbs, rf1, rff;
+    double dip; /* the larger dip bound of its two cells (cellDip) and 1e-12 m for rounding */
     int bounded;
 } checkPt;
 
@@ -215,27 +227,95 @@ struct wrFastContact {
     unsigned *sampled; /* per grid point: gen when it starts a cell this evaluation samples (3c);
                           the points of such a cell other than its samples are not held */
     size_t nBlocks;
+    int interned; /* the read-only tables are interned (internArray): released, not freed */
     long warmPasses;
     long fallbacks;
     long warnings[WR_WARN_COUNT];
 };
 
+/* The tables that an object only reads after its creation (the wheel grid's, the rail's)
+ * are the same, bit for bit, for every wheel of one profile on one rail: a vehicle's eight
+ * wheels on two rails hold one copy of the wheel tables and two of the rail tables instead
+ * of eight of each (some 150 kB per wheel on S1002/60E1; with eight copies the time loop's
+ * evaluations evict each other's tables from the first-level cache, ~500 misses per
+ * evaluation measured by cachegrind).  Each such array is interned when the object is
+ * made: an identical live array (the same length and bytes) is used instead, with a count
+ * of its users, and the new copy is freed.  Sharing by content, not by the arguments that
+ * made it, so a shared table is exactly what the object would have made itself: the
+ * results are bit-identical.  The registry is guarded by a mutex (objects may be created
+ * and destroyed from several threads); evaluations only read the shared arrays. */
+typedef struct internBlock {
+    void *p;
+    size_t bytes;
+    long users;
+    struct internBlock *next;
+} internBlock;
+
+static internBlock *internList;
+static pthread_mutex_t internLock = PTHREAD_MUTEX_INITIALIZER;
+
+/* p (bytes long, malloc'ed, no longer written) or an identical live array; p is then freed.
+ * NULL (and p freed) when out of memory. */
+static void *internArray(void *p, size_t bytes) {
+    if (!p) return NULL;
+    pthread_mutex_lock(&internLock);
+    for (internBlock *b = internList; b; b = b->next)
+        if (b->bytes == bytes && memcmp(b->p, p, bytes) == 0) {
+            b->users++;
+            pthread_mutex_unlock(&internLock);
+            free(p);
+            return b->p;
+        }
+    internBlock *b = malloc(sizeof *b);
+    if (b) {
+        b->p = p;
+        b->bytes = bytes;
+        b->users = 1;
+        b->next = internList;
+        internList = b;
+    } else {
+        free(p);
+        p = NULL;
+    }
+    pthread_mutex_unlock(&internLock);
+    return p;
+}
+
+/* One user of an interned array less; the array is freed with its last user.  NULL: no-op. */
+static void releaseArray(const void *p) {
+    if (!p) return;
+    pthread_mutex_lock(&internLock);
+    for (internBlock **q = &internList; *q; q = &(*q)->next)
+        if ((*q)->p == p) {
+            internBlock *b = *q;
+            if (--b->users == 0) {
+                *q = b->next;
+                free(b->p);
+                free(b);
+            }
+            break;
+        }
+    pthread_mutex_unlock(&internLock);
+}
+
 void wrFastContactDestroy(wrFastContact *fc) {
     if (!fc) return;
     wrWheelRailDestroy(fc->wr);
-    free(fc->ws);
-    free(fc->wz);
-    free(fc->wdz);
-    free(fc->gp);
-    free(fc->cand);
+    /* the read-only tables: interned (shared) once the object was made */
+    void *ro[] = {fc->ws,     fc->wz,     fc->wdz, fc->gp,     fc->cand,     fc->ab,
+                  fc->cellF1, fc->cellF2, fc->iv,  fc->bucket, fc->slopeMax, fc->curvMax};
+    for (size_t q = 0; q < sizeof ro / sizeof ro[0]; q++) {
+        if (fc->interned)
+            releaseArray(ro[q]);
+        else
+            free(ro[q]);
+    }
     free(fc->gg);
     free(fc->stamp);
     free(fc->rangeA);
     free(fc->rangeB);
     free(fc->rc);
     free(fc->ky);
-    free(fc->iv);
-    free(fc->bucket);
     free(fc->refG);
     free(fc->refY);
     free(fc->refS);
@@ -244,11 +324,6 @@ void wrFastContactDestroy(wrFastContact *fc) {
     free(fc->hugeList);
     free(fc->coarseKind);
     free(fc->cellList);
-    free(fc->ab);
-    free(fc->slopeMax);
-    free(fc->curvMax);
-    free(fc->cellF1);
-    free(fc->cellF2);
     free(fc->cellQuad);
     free(fc->cellLin);
     free(fc->sampled);
@@ -517,6 +592,31 @@ wrStatus wrFastContactCreate(const wrFastContactDef *fastDef, const wrGeometryDe
     if (st != WR_OK) {
         wrFastContactDestroy(fc);
         return st;
+    }
+    /* the tables are made: the knots and coefficients are in iv now, and the read-only
+       arrays are shared with every object that made the same (internArray) */
+    free(fc->rc);
+    free(fc->ky);
+    fc->rc = fc->ky = NULL;
+    size_t nq = ng / (size_t)def->coarseFactor + 2;
+    fc->ws = internArray(fc->ws, ng * sizeof *fc->ws);
+    fc->wz = internArray(fc->wz, ng * sizeof *fc->wz);
+    fc->wdz = internArray(fc->wdz, ng * sizeof *fc->wdz);
+    fc->gp = internArray(fc->gp, ng * sizeof *fc->gp);
+    fc->cand = internArray(fc->cand, ng);
+    fc->ab = internArray(fc->ab, ng * sizeof *fc->ab);
+    fc->cellF1 = internArray(fc->cellF1, nq * sizeof *fc->cellF1);
+    fc->cellF2 = internArray(fc->cellF2, nq * sizeof *fc->cellF2);
+    fc->iv = internArray(fc->iv, fc->nt * sizeof *fc->iv);
+    fc->bucket = internArray(fc->bucket, fc->nb * sizeof *fc->bucket);
+    fc->slopeMax = internArray(fc->slopeMax, fc->nBlocks * sizeof *fc->slopeMax);
+    fc->curvMax = internArray(fc->curvMax, fc->nBlocks * sizeof *fc->curvMax);
+    fc->interned = 1;
+    if (!fc->ws || !fc->wz || !fc->wdz || !fc->gp || !fc->cand || !fc->ab || !fc->cellF1 ||
+        !fc->cellF2 || !fc->iv || !fc->bucket || !fc->slopeMax || !fc->curvMax) {
+        wrFastContactDestroy(fc);
+        wr_set_error(err, errSize, "%s: out of memory", fn);
+        return WR_ENOMEM;
     }
     *out = fc;
     return WR_OK;
@@ -801,6 +901,16 @@ static double coarsePass(wrFastContact *fc, const fastPose *c) {
            Non-candidates, and candidates off the rail by more than 2 WARM_MAX_MOVE, have the
            gap HUGE_VAL in every such pass (gridGap's NaN R, its range test): it is stored
            without the evaluation. */
+        /* every cell's dip bound, valid while the reference holds: its rail span widened by
+           the largest |dY| (< WARM_MAX_MOVE), |sin roll| by the largest |d roll| (move >=
+           abMax |d roll|), yaw^2 by the largest change (move >= fMax |d yaw^2|) */
+        double spB = fabs(c->sphi) + WARM_MAX_MOVE / fc->abMax;
+        double psi2B = fc->fMax > 0 ? c->psi2 + WARM_MAX_MOVE / fc->fMax : 0.01;
+        if (psi2B > 0.01) psi2B = 0.01; /* |yaw| <= 0.1 */
+        for (size_t a = 0, q = 0; a < n - 1; a += k, q++) {
+            size_t b = a + k < n - 1 ? a + k : n - 1;
+            cellDip(fc, c, q, a, b, WARM_MAX_MOVE, spB, psi2B, &fc->cellQuad[q], &fc->cellLin[q]);
+        }
         fc->nCheck = fc->nHuge = 0;
         if (fc->refValid) {
             double S0 = fc->refS[fc->refMin];
@@ -828,6 +938,10 @@ static double coarsePass(wrFastContact *fc, const fastPose *c) {
                     e->rf1 = R * f1;
                     e->rff = 0.5 * R * f1 * f1;
                     e->bounded = g0 < HUGE_VAL && S < HUGE_VAL; /* a candidate here */
+                    double dip = 0.0; /* of the cells ci - 1 = [i - k, i] and ci = [i, i + k] */
+                    if (ci > 0) dip = fc->cellQuad[ci - 1] + fc->cellLin[ci - 1];
+                    if (ci + 1 < fc->nco) dip = fmax(dip, fc->cellQuad[ci] + fc->cellLin[ci]);
+                    e->dip = dip + 1e-12;
                     fc->checkList[fc->nCheck++] = ci;
                     fc->coarseKind[ci] = 2;
                 }
@@ -839,16 +953,6 @@ static double coarsePass(wrFastContact *fc, const fastPose *c) {
                 unsigned ka = fc->coarseKind[q], kb = fc->coarseKind[q + 1];
                 if (!(ka == 0 && kb == 0) && !(ka == 1 && kb == 1)) fc->cellList[fc->nCell++] = q;
             }
-        }
-        /* every cell's dip bound, valid while the reference holds: its rail span widened by
-           the largest |dY| (< WARM_MAX_MOVE), |sin roll| by the largest |d roll| (move >=
-           abMax |d roll|), yaw^2 by the largest change (move >= fMax |d yaw^2|) */
-        double spB = fabs(c->sphi) + WARM_MAX_MOVE / fc->abMax;
-        double psi2B = fc->fMax > 0 ? c->psi2 + WARM_MAX_MOVE / fc->fMax : 0.01;
-        if (psi2B > 0.01) psi2B = 0.01; /* |yaw| <= 0.1 */
-        for (size_t a = 0, q = 0; a < n - 1; a += k, q++) {
-            size_t b = a + k < n - 1 ? a + k : n - 1;
-            cellDip(fc, c, q, a, b, WARM_MAX_MOVE, spB, psi2B, &fc->cellQuad[q], &fc->cellLin[q]);
         }
         return gc;
     }
@@ -871,13 +975,16 @@ static double coarsePass(wrFastContact *fc, const fastPose *c) {
     double *gg = fc->gg;
     unsigned *stamp = fc->stamp, gen = fc->gen;
     if (listed) {
+        /* a point's own threshold: T_c(upper bound) plus the dip bound of its cells rather
+           than coarseMargin (3b') */
+        const double thrBase = (gub > 0 ? gub : 0.0) + fc->def.contactBand;
         const checkPt *e = fc->checkPts;
         for (size_t q = 0, nq = fc->nCheck; q < nq; q++, e++) {
             size_t i = e->i;
             if (e->bounded) { /* the full loop's bound, term by term */
                 double dab = e->sAbs * dcpsi + e->rf1 * dpsi2 + e->rff * dpsi2;
                 double mY = dy + e->ab * dphi + dab, mZ = dz + e->ab * dphi + dab;
-                if (e->g0 - mZ - e->S * mY - 1e-12 >= thr) continue; /* skipped */
+                if (e->g0 - mZ - e->S * mY - 1e-12 >= thrBase + e->dip) continue; /* skipped */
             }
             double g; /* gridAt */
             if (stamp[i] == gen && gg[i] != NOT_COMPUTED)
@@ -944,10 +1051,11 @@ static long fillGrid(wrFastContact *fc, const fastPose *c) {
             int sa = fc->stamp[a] == fc->gen, sb = fc->stamp[b] == fc->gen;
             if (!sa && !sb) continue; /* both skipped: >= Tc + coarseMargin (coarsePass) */
             if (!sa || !sb) {
-                /* one skipped end, g >= Tc + coarseMargin: geometry.c's rule needs the cell
-                   exactly when the other end is a non-candidate or dips below it */
+                /* one skipped end, g >= Tc + the cell's dip bound quad + lin (<= coarseMargin;
+                   3b'): the cell is needed exactly when the other end is a non-candidate or
+                   dips below Tc by that bound (were the skipped end the lower, it could not) */
                 double go = fc->gg[sa ? a : b];
-                if (!(go == HUGE_VAL || go - fc->def.coarseMargin < Tc)) continue;
+                if (!(go == HUGE_VAL || go - (fc->cellQuad[q] + fc->cellLin[q]) < Tc)) continue;
                 gridAt(fc, c, sa ? b : a);
             }
             double ga = fc->gg[a], gb = fc->gg[b];
