@@ -60,14 +60,14 @@ if(RAILODE_BUILD_DEMOS)
   if(TARGET railsim)
     add_executable(railsim_folder_check demos/railsim_folder_check.c)
     target_link_libraries(railsim_folder_check PRIVATE PkgConfig::CJSON ${RAILODE_LIBM})
-    foreach(case short determinism compare badinput interrupt default)
+    foreach(case short determinism compare badinput scenarios interrupt default)
       add_test(NAME demos.railsim_${case}
                COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demos/test_railsim.sh
                        $<TARGET_FILE:railsim> $<TARGET_FILE:railsim_folder_check> ${case})
       set_tests_properties(demos.railsim_${case} PROPERTIES LABELS validation TIMEOUT 600)
     endforeach()
     set_tests_properties(demos.railsim_default PROPERTIES LABELS long)
-    set_tests_properties(demos.railsim_badinput PROPERTIES LABELS unit)
+    set_tests_properties(demos.railsim_badinput demos.railsim_scenarios PROPERTIES LABELS unit)
   endif()
 endif()
 

@@ -11,6 +11,8 @@
 #   default    the embedded default, whole (label long): Fm inside 110..120 N
 #   badinput   bad options, a missing scenario file, a bad --set, an existing --out: exit 2
 #              with the culprit named, no folder made
+#   scenarios  every ready scenario file of demos/scenarios/ reads to its preset: the
+#              resolved dump of the file equals that of --preset NAME, byte for byte
 #   interrupt  SIGTERM mid-run (the default run): exit 143, what was computed kept in DIR-partial, marked
 #              partial in its scenario.json
 set -u
@@ -104,6 +106,19 @@ interrupt)
     grep -q '"status":[[:space:]]*"partial"' "$work/i-partial/scenario.json" 2>/dev/null ||
         fail "no $work/i-partial/scenario.json marked partial"
     [ -s "$work/i-partial/timeseries.csv" ] || fail "no time series kept"
+    ;;
+scenarios)
+    dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/../../demos/scenarios" && pwd)
+    n=0
+    for f in "$dir"/*.ini; do
+        name=$(basename "$f" .ini)
+        "$railsim" "$f" --dump-default >"$work/file.ini" 2>"$work/err" || fail "$name.ini: $(cat "$work/err")"
+        "$railsim" --preset "$name" --dump-default >"$work/preset.ini" || fail "--preset $name"
+        if cmp -s "$work/file.ini" "$work/preset.ini"; then echo "  $name.ini = --preset $name"
+        else fail "$name.ini does not read to --preset $name: $(diff "$work/file.ini" "$work/preset.ini" | head -5)"; fi
+        n=$((n + 1))
+    done
+    [ $n -ge 6 ] || fail "only $n scenario files"
     ;;
 *) fail "unknown case $case" ;;
 esac
