@@ -8,6 +8,7 @@
 #include <ctype.h>
 #include <dirent.h>
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <signal.h>
 #include <stdarg.h>
@@ -634,4 +635,38 @@ int cliOnPath(const char *prog) {
         path = c ? c + 1 : NULL;
     }
     return 0;
+}
+
+int cliReapChild(pid_t pid, int *status) {
+    siginfo_t si;
+    int waited, st = 0;
+    while ((waited = waitid(P_PID, (id_t)pid, &si, WEXITED | WNOWAIT)) < 0 && errno == EINTR)
+        ;
+    cliSignalsHold(1);
+    cliCleanupChild(0);
+    pid_t w = -1;
+    if (waited == 0)
+        while ((w = waitpid(pid, &st, 0)) < 0 && errno == EINTR)
+            ;
+    cliSignalsHold(0);
+    if (status) *status = st;
+    return w == pid;
+}
+
+int cliRunGnuplot(const char *dir, const char *script) {
+    cliSignalsHold(1);
+    pid_t pid = fork();
+    if (pid == 0) { /* the child: our signal handling is not gnuplot's */
+        cliCleanupForget();
+        cliSignalsHold(0);
+        int devnull = open("/dev/null", O_WRONLY);
+        if (devnull >= 0) dup2(devnull, STDOUT_FILENO);
+        if (chdir(dir) != 0) _exit(127);
+        execlp("gnuplot", "gnuplot", script, (char *)NULL);
+        _exit(127);
+    }
+    if (pid > 0) cliCleanupChild(pid);
+    cliSignalsHold(0);
+    int status = 0;
+    return pid > 0 && cliReapChild(pid, &status) && WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }

@@ -154,6 +154,19 @@ void cliCleanupMessage(const char *message);
  * the dispositions the handler replaced. */
 void cliCleanupNow(void);
 
+/* Waits for the end of child `pid` (registered with cliCleanupChild) and reaps it, *status
+ * its wait status (status may be NULL); 1 when reaped.  It stays registered until it has
+ * ended and is cleared before it is reaped, with the signals held: a signal in between must
+ * not make the handler kill a pid that was reaped and may be reused.  Waiting without
+ * reaping (waitid WNOWAIT) keeps the ended child's pid its own until then. */
+int cliReapChild(pid_t pid, int *status);
+
+/* Runs gnuplot on `script` (a file name inside folder dir) with dir as its working folder
+ * and its stdout on /dev/null (stdout is the program's report), registered as the child to
+ * end on a signal (cliCleanupChild) and reaped with cliReapChild; 1 when it exited with
+ * status 0. */
+int cliRunGnuplot(const char *dir, const char *script);
+
 /* Forgets the registered paths and the child (the output is complete, or renamed into
  * place) and restores the dispositions the handler replaced (a forked child calls it to
  * get back, for the program it executes, the dispositions this program inherited). */

@@ -318,26 +318,6 @@ static pid_t startGnuplot(int fd) {
     return pid;
 }
 
-/* Waits for gnuplot's end and reaps it, *status its wait status; 1 when reaped.  It stays
- * registered (cliCleanupChild) until it has ended, and is cleared before it is reaped, with
- * the signals held: a signal in between must not make the handler kill a pid that was
- * reaped and may be reused.  Waiting without reaping (WNOWAIT) keeps the ended child's pid
- * its own until then. */
-static int reapGnuplot(pid_t pid, int *status) {
-    siginfo_t si;
-    int waited;
-    while ((waited = waitid(P_PID, (id_t)pid, &si, WEXITED | WNOWAIT)) < 0 && errno == EINTR)
-        ;
-    cliSignalsHold(1);
-    cliCleanupChild(0);
-    pid_t w = -1;
-    if (waited == 0)
-        while ((w = waitpid(pid, status, 0)) < 0 && errno == EINTR)
-            ;
-    cliSignalsHold(0);
-    return w == pid;
-}
-
 /* Plots dr(y) and the contact positions of the table into o->plot: the data into
  * $TMPDIR/conicity_XXXXXX, gnuplot writing PLOT.PID.partial, renamed to PLOT when gnuplot
  * succeeded.  SIGINT, SIGTERM and SIGHUP meanwhile end gnuplot, remove both files and end
@@ -405,13 +385,13 @@ static int plotTable(const options *o, const wrGeometryRow *rows, size_t n, cons
         int wrote = !ferror(g);
         wrote = fclose(g) == 0 && wrote;
         int status = 0;
-        int reaped = reapGnuplot(pid, &status);
+        int reaped = cliReapChild(pid, &status);
         sigaction(SIGPIPE, &before, NULL);
         plotted = wrote && reaped && WIFEXITED(status) && WEXITSTATUS(status) == 0;
     } else if (pid > 0) {
         int status;
         kill(pid, SIGTERM); /* not yet reaped: the pid is still gnuplot's */
-        reapGnuplot(pid, &status);
+        cliReapChild(pid, &status);
     }
     if (ok) unlink(dat);
     cliSignalsHold(1);

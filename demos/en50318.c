@@ -755,21 +755,10 @@ static void gnuplotString(FILE *g, const char *s) {
     fputc('\'', g);
 }
 
-/* Waits for gnuplot's end and reaps it (cleared from the cleanup with the signals held before
- * it is reaped, as in conicity.c); 1 when it exited with status 0. */
+/* gnuplot's end, reaped (cliReapChild); 1 when it exited with status 0. */
 static int reapGnuplot(pid_t pid) {
-    siginfo_t si;
-    int waited, status = 0;
-    while ((waited = waitid(P_PID, (id_t)pid, &si, WEXITED | WNOWAIT)) < 0 && errno == EINTR)
-        ;
-    cliSignalsHold(1);
-    cliCleanupChild(0);
-    pid_t w = -1;
-    if (waited == 0)
-        while ((w = waitpid(pid, &status, 0)) < 0 && errno == EINTR)
-            ;
-    cliSignalsHold(0);
-    return w == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    int status = 0;
+    return cliReapChild(pid, &status) && WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
 /* Plots a run's CSV into its PNG in the temporary folder.  1 when gnuplot wrote it; else 0

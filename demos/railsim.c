@@ -36,7 +36,6 @@
  * times the penetration); other modes are refused for the lumped model. */
 #include <cJSON.h>
 #include <errno.h>
-#include <fcntl.h>
 #include <math.h>
 #include <signal.h>
 #include <stdarg.h>
@@ -45,7 +44,6 @@
 #include <string.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -961,22 +959,9 @@ static int writePlots(const rsScenario *sc, const Run *runs, int count) {
                         "plots.gp are written; apt-get install gnuplot-nox)\n");
         return 1;
     }
-    pid_t pid = fork();
-    if (pid < 0) return fail("fork for gnuplot: %s", strerror(errno));
-    if (pid == 0) {
-        if (chdir(gRun.tmp) != 0) _exit(127);
-        int devnull = open("/dev/null", O_WRONLY);
-        if (devnull >= 0) dup2(devnull, STDOUT_FILENO);
-        execlp("gnuplot", "gnuplot", kFileName[F_PLOT_SCRIPT], (char *)NULL);
-        _exit(127);
-    }
-    int status = 0;
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        fprintf(stderr, "railsim: gnuplot failed (status %d): the plots may be missing\n", status);
-        return 1;
-    }
+    if (!cliRunGnuplot(gRun.tmp, kFileName[F_PLOT_SCRIPT]))
+        fprintf(stderr, "railsim: gnuplot failed: the plots may be missing (plots.gp is in the "
+                        "folder)\n");
     return 1;
 }
 

@@ -2,11 +2,9 @@
 #include "teach.h"
 
 #include <errno.h>
-#include <fcntl.h>
 #include <signal.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 /* The names of the run being prepared (one run per program), for cliRunFolder's isRunFile:
@@ -35,39 +33,9 @@ FILE *teachOpen(const teachOutput *o, int i) { return cliRunFolderOpen(&o->run, 
 
 int teachClose(const teachOutput *o, FILE *f, int i) { return cliRunFolderClose(&o->run, f, i); }
 
-/* Waits for gnuplot's end and reaps it, cleared from the cleanup with the signals held before
- * it is reaped (cli.h: the handler must never signal a reused pid); 1 when it exited 0. */
-static int reap(pid_t pid) {
-    siginfo_t si;
-    int waited, status = 0;
-    while ((waited = waitid(P_PID, (id_t)pid, &si, WEXITED | WNOWAIT)) < 0 && errno == EINTR)
-        ;
-    cliSignalsHold(1);
-    cliCleanupChild(0);
-    pid_t w = -1;
-    if (waited == 0)
-        while ((w = waitpid(pid, &status, 0)) < 0 && errno == EINTR)
-            ;
-    cliSignalsHold(0);
-    return w == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0;
-}
-
 int teachPlot(const teachOutput *o, int script, int first, int count) {
     if (!o->plots) return 0;
-    cliSignalsHold(1);
-    pid_t pid = fork();
-    if (pid == 0) { /* the child: our signal handling is not gnuplot's */
-        cliCleanupForget();
-        cliSignalsHold(0);
-        int devnull = open("/dev/null", O_WRONLY);
-        if (devnull >= 0) dup2(devnull, STDOUT_FILENO); /* stdout is the report's */
-        if (chdir(o->run.tmp) != 0) _exit(127);
-        execlp("gnuplot", "gnuplot", o->run.name[script], (char *)NULL);
-        _exit(127);
-    }
-    if (pid > 0) cliCleanupChild(pid);
-    cliSignalsHold(0);
-    int ok = pid > 0 && reap(pid);
+    int ok = cliRunGnuplot(o->run.tmp, o->run.name[script]);
     for (int i = first; i < first + count; i++) {
         struct stat st;
         if (!(ok && stat(o->run.path[i], &st) == 0 && st.st_size > 0)) ok = 0;
