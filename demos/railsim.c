@@ -94,7 +94,9 @@ static void usage(FILE *f) {
                "wheel-rail summary, and writes the run folder: scenario.json, scenario.ini,\n"
                "timeseries.csv, settle.csv, statistics.csv and plots (gnuplot, when installed).\n"
                "Ctrl-C stops the run: what was computed is written, marked partial in\n"
-               "scenario.json, into DIR-partial.\n"
+               "scenario.json, into DIR-partial.  Every key of a scenario file, with its unit,\n"
+               "range and the source of its default: railsim --dump-default; ready files in\n"
+               "demos/scenarios/.\n"
                "\n");
     cliPrintExitCodes(f);
 }
@@ -794,8 +796,8 @@ static long peakMemoryKb(void) {
     return getrusage(RUSAGE_SELF, &u) == 0 ? u.ru_maxrss : -1;
 }
 
-static int writeJson(const rsScenario *sc, const Run *runs, int count, int argc, char **argv,
-                     const char *status) {
+static int writeJson(const rsScenario *sc, const Shared *shared, const Run *runs, int count,
+                     int argc, char **argv, const char *status) {
     cJSON *root = cJSON_CreateObject();
     if (!root) return fail("out of memory");
     cJSON_AddStringToObject(root, "program", "railsim");
@@ -866,6 +868,15 @@ static int writeJson(const rsScenario *sc, const Run *runs, int count, int argc,
             cJSON_AddNumberToObject(w, "flange_contact_samples", (double)r->flangeSamples);
         }
         if (r->settle.rows) cJSON_AddNumberToObject(o, "settle_force_drift_N", r->settleDrift);
+    }
+    if (shared->lumpedK) {
+        double lo = INFINITY, hi = 0.0;
+        for (int i = 0; i < shared->lumpedN; i++)
+            lo = fmin(lo, shared->lumpedK[i]), hi = fmax(hi, shared->lumpedK[i]);
+        cJSON *l = cJSON_AddObjectToObject(root, "lumped_catenary");
+        cJSON_AddNumberToObject(l, "stiffness_min_N_per_m", lo);
+        cJSON_AddNumberToObject(l, "stiffness_max_N_per_m", hi);
+        cJSON_AddNumberToObject(l, "sampling_m", LUMPED_DX);
     }
     cJSON_AddNumberToObject(root, "peak_memory_kB", (double)peakMemoryKb());
     char *out = cJSON_Print(root);
@@ -1155,7 +1166,7 @@ int main(int argc, char **argv) {
         if (runs[0].settle.rows) wrote &= writeSeries(&runs[0].settle, F_SETTLE);
         wrote &= writeStatistics(&sc, runs, count);
         wrote &= writePlots(&sc, runs, count);
-        wrote &= writeJson(&sc, runs, count, argc, argv, partial ? "partial" : "complete");
+        wrote &= writeJson(&sc, &sh, runs, count, argc, argv, partial ? "partial" : "complete");
     }
     for (int k = 0; k < 3; k++)
         seriesFree(&runs[k].ts), seriesFree(&runs[k].settle);
