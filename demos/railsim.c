@@ -161,6 +161,13 @@ static double lumpedStiffness(const Shared *sh, double x) {
     return sh->lumpedK[i] * (1.0 - w) + sh->lumpedK[i + 1] * w;
 }
 
+/* The smallest and largest of the lumped model's stiffness [N/m]. */
+static void lumpedRange(const Shared *sh, double *lo, double *hi) {
+    *lo = INFINITY, *hi = 0.0;
+    for (int i = 0; i < sh->lumpedN; i++)
+        *lo = fmin(*lo, sh->lumpedK[i]), *hi = fmax(*hi, sh->lumpedK[i]);
+}
+
 static void wireFn(void *user, double x, double t, double *z, double *vz) {
     (void)t;
     const WireModel *wm = user;
@@ -870,9 +877,8 @@ static int writeJson(const rsScenario *sc, const Shared *shared, const Run *runs
         if (r->settle.rows) cJSON_AddNumberToObject(o, "settle_force_drift_N", r->settleDrift);
     }
     if (shared->lumpedK) {
-        double lo = INFINITY, hi = 0.0;
-        for (int i = 0; i < shared->lumpedN; i++)
-            lo = fmin(lo, shared->lumpedK[i]), hi = fmax(hi, shared->lumpedK[i]);
+        double lo, hi;
+        lumpedRange(shared, &lo, &hi);
         cJSON *l = cJSON_AddObjectToObject(root, "lumped_catenary");
         cJSON_AddNumberToObject(l, "stiffness_min_N_per_m", lo);
         cJSON_AddNumberToObject(l, "stiffness_max_N_per_m", hi);
@@ -1020,9 +1026,8 @@ static void printTables(const rsScenario *sc, const Shared *sh, const Run *runs,
             100 * r->tPanto / tot, 100 * r->tOde / tot, r->stopped[0] ? "; " : "", r->stopped);
     }
     if (sh->lumpedK) {
-        double lo = INFINITY, hi = 0.0;
-        for (int i = 0; i < sh->lumpedN; i++)
-            lo = fmin(lo, sh->lumpedK[i]), hi = fmax(hi, sh->lumpedK[i]);
+        double lo, hi;
+        lumpedRange(sh, &lo, &hi);
         printf("lumped catenary: stiffness %.0f .. %.0f N/m along the span (static elasticity "
                "%.3f .. %.3f mm/N, every %.1f m of span %d)\n",
                lo, hi, 1e3 / hi, 1e3 / lo, LUMPED_DX, sh->lumpedSpanIndex);
