@@ -8,7 +8,8 @@
 #   determinism the same short run twice: identical time series, statistics and settle CSV
 #   compare    the short run under the three catenary models: three different sigmas, the
 #              rigid wire's farthest from the flexible one
-#   default    the embedded default, whole (label long): Fm inside 110..120 N
+#   default    the embedded default, whole (label long): Fm inside 110..120 N, the folder
+#              read back; run twice, identical CSV files
 #   badinput   bad options, a missing scenario file, a bad --set, an existing --out: exit 2
 #              with the culprit named, no folder made
 #   scenarios  every ready scenario file of demos/scenarios/ reads to its preset: the
@@ -60,6 +61,11 @@ compare)
 default)
     "$railsim" --quiet --out "$work/d" || fail "default run: exit $?"
     "$check" "$work/d" 110 120 || fail "the default run's folder"
+    "$railsim" --quiet --out "$work/e" >/dev/null || fail "default run 2: exit $?"
+    for f in timeseries.csv statistics.csv settle.csv; do
+        if cmp -s "$work/d/$f" "$work/e/$f"; then echo "  $f identical in two default runs"
+        else fail "$f differs between two default runs"; fi
+    done
     ;;
 badinput)
     expect() { # expect NAME WANTED-TEXT ARGS...: exit 2, stderr naming WANTED-TEXT, no folder
