@@ -234,12 +234,16 @@ wrStatus wrIrregularityEval(const wrIrregularity *irr, double s, wrRailIrregular
                      s, irr->s0, xEnd);
         return WR_EINVAL;
     }
-    /* a NULL accelerator makes GSL bisect: no shared state, safe from several threads */
+    /* an accelerator of this call only (no shared state: safe from several threads): the
+     * four channels' splines share their knots (col[0]), so the first of the 12 evaluations
+     * bisects for the interval and the other 11 find it in the cache; the interval, and so
+     * every result, is the one GSL's bisection without an accelerator gives */
+    gsl_interp_accel acc = {0, 0, 0};
     double v[4], d[4], d2[4];
     for (int i = 0; i < 4; i++) {
-        if (gsl_spline_eval_e(irr->spline[i], x, NULL, &v[i]) ||
-            gsl_spline_eval_deriv_e(irr->spline[i], x, NULL, &d[i]) ||
-            gsl_spline_eval_deriv2_e(irr->spline[i], x, NULL, &d2[i])) {
+        if (gsl_spline_eval_e(irr->spline[i], x, &acc, &v[i]) ||
+            gsl_spline_eval_deriv_e(irr->spline[i], x, &acc, &d[i]) ||
+            gsl_spline_eval_deriv2_e(irr->spline[i], x, &acc, &d2[i])) {
             wr_set_error(err, errSize,
                          "wrIrregularityEval: s = %.6g m is outside the spline's range", s);
             return WR_EINVAL;
