@@ -325,6 +325,15 @@ static int sharedBuild(const rsScenario *sc, Shared *sh) {
     if (!rsScenarioMakeProfiles(sc, &sh->wheel, &sh->rail, err, sizeof err) ||
         !rsScenarioMakeTrack(sc, &sh->irr, &sh->track, err, sizeof err))
         return fail("%s", err);
+    /* a rail file already canted is canted again by the track: said, not refused (a worn
+     * head is tilted too; wr_profile.h) */
+    if (wrProfileGetWarnings(sh->rail) & (1u << WR_WARN_RAIL_TILTED))
+        fprintf(stderr,
+                "railsim: warning: [profiles] rail_file %s: the rail's head is tilted by %.4f rad "
+                "(%s): the file looks canted already and the track cants it by %.4f rad more; "
+                "turn it back with [profiles] rail_cant, or set [track] rail_inclination\n",
+                sc->rail.file, wrProfileRailTilt(sh->rail), wrWarningName(WR_WARN_RAIL_TILTED),
+                sc->track.railInclination);
     return 1;
 }
 
@@ -1170,7 +1179,7 @@ int main(int argc, char **argv) {
             wrote &= writeSeries(&runs[k].ts, F_TS_FLEX + runs[k].model);
         if (runs[0].settle.rows) wrote &= writeSeries(&runs[0].settle, F_SETTLE);
         wrote &= writeStatistics(&sc, runs, count);
-        wrote &= writePlots(&sc, runs, count);
+        if (count > 0) wrote &= writePlots(&sc, runs, count); /* nothing to plot without a run */
         wrote &= writeJson(&sc, &sh, runs, count, argc, argv, partial ? "partial" : "complete");
     }
     for (int k = 0; k < 3; k++)
