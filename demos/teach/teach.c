@@ -50,3 +50,13 @@ int teachPlot(const teachOutput *o, int script, int first, int count) {
 }
 
 int teachCommit(const teachOutput *o, int force) { return cliRunFolderCommit(&o->run, force); }
+
+int teachFinish(const teachOutput *o, int ok, int force, int script, int first, int count) {
+    if (ok) teachPlot(o, script, first, count);
+    if (ok)
+        ok = teachCommit(o, force);
+    else
+        cliCleanupNow();
+    if (ok) printf("results in %s\n", o->run.dir);
+    return ok;
+}

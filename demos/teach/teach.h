@@ -47,4 +47,9 @@ int teachPlot(const teachOutput *o, int script, int first, int count);
 /* The run is complete: the partial folder becomes DIR; 0 on failure (printed). */
 int teachCommit(const teachOutput *o, int force);
 
+/* The end of every demo's output: when ok, the plot (teachPlot of script and its count
+ * figures from first) and the commit, with "results in DIR" printed; otherwise the partial
+ * folder removed.  Returns ok after the commit. */
+int teachFinish(const teachOutput *o, int ok, int force, int script, int first, int count);
+
 #endif

@@ -264,11 +264,6 @@ int main(int argc, char **argv) {
     f = ok ? teachOpen(&out, F_SCRIPT) : NULL;
     if (f) writeScript(f, &b);
     ok = ok && f && teachClose(&out, f, F_SCRIPT);
-    if (ok) teachPlot(&out, F_SCRIPT, F_PNG, 1);
-    if (ok)
-        ok = teachCommit(&out, force);
-    else
-        cliCleanupNow();
-    if (ok) printf("results in %s\n", out.run.dir);
+    ok = teachFinish(&out, ok, force, F_SCRIPT, F_PNG, 1);
     return cliFinishOutput("teach_cantilever", ok ? CLI_EXIT_OK : CLI_EXIT_FAILED);
 }

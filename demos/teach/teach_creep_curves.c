@@ -178,11 +178,6 @@ int main(int argc, char **argv) {
                 "t 'Polach', 1 w l lc rgb 'black' t 'mu N'\n",
                 1e3 * def.a, 1e3 * def.b, 1e-3 * def.N, def.mu, xic);
     ok = ok && g && teachClose(&out, g, F_SCRIPT);
-    if (ok) teachPlot(&out, F_SCRIPT, F_PNG, 1);
-    if (ok)
-        ok = teachCommit(&out, force);
-    else
-        cliCleanupNow();
-    if (ok) printf("results in %s\n", out.run.dir);
+    ok = teachFinish(&out, ok, force, F_SCRIPT, F_PNG, 1);
     return cliFinishOutput("teach_creep_curves", ok ? CLI_EXIT_OK : CLI_EXIT_FAILED);
 }

@@ -210,12 +210,7 @@ int main(int argc, char **argv) {
                 "unset multiplot\n",
                 lambda, V, LK);
     ok = ok && g && teachClose(&out, g, F_SCRIPT);
-    if (ok) teachPlot(&out, F_SCRIPT, F_PNG, 1);
-    if (ok)
-        ok = teachCommit(&out, force);
-    else
-        cliCleanupNow();
-    if (ok) printf("results in %s\n", out.run.dir);
+    ok = teachFinish(&out, ok, force, F_SCRIPT, F_PNG, 1);
     roStepperDestroy(st);
     dWorldDestroy(world);
     dCloseODE();

@@ -235,12 +235,7 @@ int main(int argc, char **argv) {
                 kmh, sf.mean, sf.sigma, sr.mean, sr.sigma, sdef.sectionStart, sdef.sectionStart,
                 sdef.sectionEnd, sdef.sectionEnd, F0);
     ok = ok && g && teachClose(&out, g, F_SCRIPT);
-    if (ok) teachPlot(&out, F_SCRIPT, F_PNG, 1);
-    if (ok)
-        ok = teachCommit(&out, force);
-    else
-        cliCleanupNow();
-    if (ok) printf("results in %s\n", out.run.dir);
+    ok = teachFinish(&out, ok, force, F_SCRIPT, F_PNG, 1);
     free(buf);
     free(wire.z);
     ancfCatenaryDestroy(cat);

@@ -261,12 +261,7 @@ int main(int argc, char **argv) {
     FILE *g = ok ? teachOpen(&out, F_SCRIPT) : NULL;
     if (g) writeScript(g, &o, c, t0, frames, every * o.h);
     ok = ok && g && teachClose(&out, g, F_SCRIPT);
-    if (ok) teachPlot(&out, F_SCRIPT, F_PNG, 2);
-    if (ok)
-        ok = teachCommit(&out, o.force);
-    else
-        cliCleanupNow();
-    if (ok) printf("results in %s\n", out.run.dir);
+    ok = teachFinish(&out, ok, o.force, F_SCRIPT, F_PNG, 2);
     ancfDynamicsDestroy(d);
     ancfMeshDestroy(m);
     free(x);
