@@ -268,7 +268,7 @@ enum {
 typedef struct Run {
     rsCatenaryModel model;
     Series ts;
-    int steps, done;               /* rows planned, rows recorded */
+    int steps;                     /* rows planned */
     int partial;                   /* 1 when stopped by a signal or a failure midway */
     char stopped[RO_ERR_MAX + 64]; /* why it stopped early ("" when complete) */
     roContactStats stats[RS_PANTOGRAPHS_MAX];
@@ -738,13 +738,14 @@ static int isRunFile(const char *name) {
 }
 static cliRunFolder gRun;
 
-static int writeSeries(const Series *s, int file) {
+/* Writes the named columns of every stride-th row (stride >= 1: [output] sample_rate). */
+static int writeSeries(const Series *s, int file, int stride) {
     FILE *f = cliRunFolderOpen(&gRun, file);
     if (!f) return 0;
     for (int c = 0, w = 0; c < s->cols; c++)
         if (s->name[c]) fprintf(f, "%s%s", w++ ? "," : "", s->name[c]);
     fprintf(f, "\n");
-    for (int r = 0; r < s->rows; r++) {
+    for (int r = 0; r < s->rows; r += stride) {
         for (int c = 0, w = 0; c < s->cols; c++) {
             if (!s->name[c]) continue;
             double v = seriesAt(s, r, c);
@@ -1175,9 +1176,12 @@ int main(int argc, char **argv) {
     int wrote = 1;
     if (count > 0 || runs[0].settle.rows) {
         wrote &= writeIni(&sc);
+        /* the CSV rows at [output] sample_rate (the statistics use every macro step) */
+        int stride = (int)lround(1.0 / (sc.stepper.catenary.h * sc.output.sampleRate));
+        if (stride < 1) stride = 1;
         for (int k = 0; k < count; k++)
-            wrote &= writeSeries(&runs[k].ts, F_TS_FLEX + runs[k].model);
-        if (runs[0].settle.rows) wrote &= writeSeries(&runs[0].settle, F_SETTLE);
+            wrote &= writeSeries(&runs[k].ts, F_TS_FLEX + runs[k].model, stride);
+        if (runs[0].settle.rows) wrote &= writeSeries(&runs[0].settle, F_SETTLE, stride);
         wrote &= writeStatistics(&sc, runs, count);
         if (count > 0) wrote &= writePlots(&sc, runs, count); /* nothing to plot without a run */
         wrote &= writeJson(&sc, &sh, runs, count, argc, argv, partial ? "partial" : "complete");

@@ -626,7 +626,9 @@ static const Key kOutput[] = {
         "\"\" = out/railsim-YYYYmmdd-HHMMSS, a new one each run"),
     BOOL("plots", output.plots, "", "1: gnuplot plots when gnuplot is installed; 1"),
     DBL("sample_rate", output.sampleRate, "Hz", 0, 1, 1e6, 0, "",
-        "time-series rows per simulated second, at most the macro steps' rate; 1000"),
+        "time-series rows per simulated second in the CSV files, at most the macro steps' "
+        "rate (every k-th step, k = round(rate / sample_rate)); the statistics use every "
+        "step; 1000"),
     BOOL("progress", output.progress, "", "1: a progress line on a terminal; 1"),
 };
 
