@@ -32,8 +32,9 @@
  * the two springs (contact stiffness k_c, catenary k) act in series:
  *     z_w = (k z0 + k_c (z_h + r)) / (k + k_c)   while the head presses (z_h + r > z0),
  * z_h the head's working surface, r the wire radius (derivation: k_c (z_h - (z_w - r)) =
- * k (z_w - z0)).  This needs the penalty contact (RO_CONTACT_PENALTY: its force is k_c
- * times the penetration); other modes are refused for the lumped model. */
+ * k (z_w - z0)).  This needs the penalty contact without damping (RO_CONTACT_PENALTY: its
+ * force is k_c times the penetration); other modes, or a contact damping, are refused for
+ * the lumped model before anything runs. */
 #include <cJSON.h>
 #include <errno.h>
 #include <math.h>
@@ -376,7 +377,7 @@ typedef struct Model {
     roVehicle *veh;
     roPantograph *p[RS_PANTOGRAPHS_MAX];
     WireModel wire;
-    double carZ0, bodyZ0[RO_VEHICLE_BODY_COUNT];
+    double bodyZ0[RO_VEHICLE_BODY_COUNT];
     double headZ0[RS_PANTOGRAPHS_MAX], frameZ0[RS_PANTOGRAPHS_MAX];
 } Model;
 
@@ -1131,6 +1132,19 @@ int main(int argc, char **argv) {
         rsScenarioDump(&sc, stdout);
         return cliFinishOutput("railsim", CLI_EXIT_OK);
     }
+    /* the lumped catenary solves its spring with the penalty contact's (the header) */
+    int lumped = sc.run.compare || sc.run.catenaryModel == RS_CATENARY_LUMPED;
+    for (int i = 0; lumped && i < sc.pantographs; i++)
+        if (sc.pantograph[i].contact.mode != RO_CONTACT_PENALTY ||
+            sc.pantograph[i].contact.damping != 0.0) {
+            fprintf(stderr,
+                    "railsim: [%s] contact_mode, contact_damping: the lumped catenary (%s) "
+                    "needs the penalty contact without damping (its wire point follows the "
+                    "head through the two springs in series)\n",
+                    i ? "pantograph2" : "pantograph",
+                    sc.run.compare ? "run.compare" : "run.catenary_model = lumped");
+            return CLI_EXIT_USAGE;
+        }
     if (sc.run.compare && sc.run.catenaryModel != RS_CATENARY_FLEXIBLE)
         return cliUsageError(&p, "run.compare = 1 runs all three catenary models: leave "
                                  "run.catenary_model flexible");

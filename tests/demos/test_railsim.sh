@@ -87,6 +87,8 @@ badinput)
     expect "--set without =" "nokey" --set nokey
     expect "run longer than the wire" "[run] length" --set run.length=5000
     expect "section beyond the run" "[statistics] section_start" --set run.length=100
+    expect "lumped with the joint contact" "[pantograph] contact_mode" --compare \
+        --set pantograph.contact_mode=ode_joint
     mkdir -p "$work/exists"
     err=$("$railsim" "${short[@]}" --out "$work/exists" 2>&1 >/dev/null)
     rc=$?
