@@ -370,6 +370,10 @@ static int lumpedBuild(Shared *sh) {
     return 1;
 }
 
+/* The level recorded as the pantograph's frame: level 1 (the articulation frame of the
+ * EN 50318 two-mass model), the head itself for a one-level pantograph. */
+static int frameLevel(const roPantographDef *p) { return p->levelCount > 1 ? 1 : 0; }
+
 /* One model in its own world: stepper, vehicle, pantographs. */
 typedef struct Model {
     dWorldID world;
@@ -432,7 +436,7 @@ static int modelBuild(const rsScenario *sc, Shared *sh, rsCatenaryModel kind, do
         roPantographState ps;
         roPantographGetState(m->p[i], &ps);
         m->headZ0[i] = ps.headHeight;
-        m->frameZ0[i] = ps.levelHeight[sc->pantograph[i].levelCount > 1 ? 1 : 0];
+        m->frameZ0[i] = ps.levelHeight[frameLevel(&sc->pantograph[i])];
         m->wire.surfaceOffset[i] =
             ps.headHeight - dBodyGetPosition(roPantographBody(m->p[i], 0))[2];
         m->wire.p[i] = m->p[i];
@@ -459,7 +463,7 @@ static void recordRow(const rsScenario *sc, const Shared *sh, Model *m, Run *r, 
         p[0] = ps.x;
         p[1] = ps.contactForce;
         p[3] = ps.headHeight - m->headZ0[i];
-        p[4] = ps.levelHeight[sc->pantograph[i].levelCount > 1 ? 1 : 0] - m->frameZ0[i];
+        p[4] = ps.levelHeight[frameLevel(&sc->pantograph[i])] - m->frameZ0[i];
         p[5] = ps.wireHeight;
     }
     if (r->model == RS_CATENARY_FLEXIBLE) {
@@ -595,8 +599,7 @@ static int runSettle(const rsScenario *sc, Shared *sh, Run *r, int progress) {
             roPantographGetState(m.p[i], &ps);
             row[1 + 3 * i] = k == 0 ? roPantographStaticForce(m.p[i]) : ps.contactForce;
             row[2 + 3 * i] = ps.headHeight - m.headZ0[i];
-            row[3 + 3 * i] =
-                ps.levelHeight[sc->pantograph[i].levelCount > 1 ? 1 : 0] - m.frameZ0[i];
+            row[3 + 3 * i] = ps.levelHeight[frameLevel(&sc->pantograph[i])] - m.frameZ0[i];
         }
         if (ok) r->settle.rows = k + 1;
         progressShow(&pr, row[0], steps * H, 0);
