@@ -17,8 +17,8 @@
  * (abbreviations of long names included), an option without its value (the next argument
  * is never taken as the value when it is an option: `--out --static-only`), an empty value,
  * a value given to a switch, an option given twice (unless CLI_VALUE_REPEATED), and a
- * positional argument.  A value
- * that starts with '-' is a value only when it starts as a number (`--xi -1e-3`).
+ * positional argument.  A value that starts with '-' is a value only when it starts as a
+ * number (`--xi -1e-3`).
  * -h and --help are added to every program's list: they print the program's usage text
  * followed by the exit codes (cliPrintExitCodes) on stdout.  Messages have the form
  *     PROGRAM: WHAT IS WRONG (see PROGRAM --help)
