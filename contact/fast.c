@@ -686,6 +686,17 @@ static void gridRun(wrFastContact *fc, const fastPose *c, size_t i0, size_t i1, 
     }
 }
 
+/* gridAt on the fields held as values by the caller (coarsePass's loops): the gap of grid
+ * point i, computed once per pose generation. */
+static inline double cachedGap(railTab r, fastPose c, const gridPoint *gp, double *gg,
+                               unsigned *stamp, unsigned gen, size_t i) {
+    if (stamp[i] == gen && gg[i] != NOT_COMPUTED) return gg[i];
+    double g = gapOf(r, c, gp + i);
+    gg[i] = g;
+    stamp[i] = gen;
+    return g;
+}
+
 /* The grid gap at i of this evaluation, computed and held on demand. */
 static inline double gridAt(wrFastContact *fc, const fastPose *c, size_t i) {
     if (fc->stamp[i] != fc->gen || fc->gg[i] == NOT_COMPUTED) {
@@ -986,14 +997,7 @@ static double coarsePass(wrFastContact *fc, const fastPose *c) {
                 double mY = dy + e->ab * dphi + dab, mZ = dz + e->ab * dphi + dab;
                 if (e->g0 - mZ - e->S * mY - 1e-12 >= thrBase + e->dip) continue; /* skipped */
             }
-            double g; /* gridAt */
-            if (stamp[i] == gen && gg[i] != NOT_COMPUTED)
-                g = gg[i];
-            else {
-                g = gapOf(r, cc, gp + i);
-                gg[i] = g;
-                stamp[i] = gen;
-            }
+            double g = cachedGap(r, cc, gp, gg, stamp, gen, i);
             if (g < gc) gc = g;
         }
         return gc;
@@ -1014,14 +1018,7 @@ static double coarsePass(wrFastContact *fc, const fastPose *c) {
             double S = refS[ci];
             if (S < HUGE_VAL && g0 - mZ - S * mY - 1e-12 >= thr) continue; /* skipped */
         }
-        double g; /* gridAt */
-        if (stamp[i] == gen && gg[i] != NOT_COMPUTED)
-            g = gg[i];
-        else {
-            g = gapOf(r, cc, gp + i);
-            gg[i] = g;
-            stamp[i] = gen;
-        }
+        double g = cachedGap(r, cc, gp, gg, stamp, gen, i);
         if (g < gc) gc = g;
     }
     return gc;
