@@ -29,6 +29,19 @@ int teachOutputPrepare(teachOutput *o, const char *program, const char *out, int
     return rc;
 }
 
+int teachOutputOption(const cliParser *p, int k, int outOption, int forceOption, const char *value,
+                      const char **out, int *force, int *ok) {
+    if (k == forceOption) {
+        *force = 1;
+        return 1;
+    }
+    if (k != outOption) return 0;
+    *out = value;
+    if (cliControlCharacter(value) >= 0)
+        *ok = !cliUsageError(p, "--out: the folder name holds a control character");
+    return 1;
+}
+
 FILE *teachOpen(const teachOutput *o, int i) { return cliRunFolderOpen(&o->run, i); }
 
 int teachClose(const teachOutput *o, FILE *f, int i) { return cliRunFolderClose(&o->run, f, i); }

@@ -20,6 +20,12 @@
     "                 once the new one is complete\n"                                              \
     "  --force        see --out\n"
 
+/* The two output options of every demo (its O_OUT and O_FORCE): 1 when option k is one of
+ * them, with --out's value in *out (refused, *ok 0 and the message printed, when it holds a
+ * control character) or *force set; 0 for any other option. */
+int teachOutputOption(const cliParser *p, int k, int outOption, int forceOption, const char *value,
+                      const char **out, int *force, int *ok);
+
 /* The run folder: cli.h's, with the names the program writes (files written with gnuplot
  * last: a figure that gnuplot did not make is removed, the run still succeeds). */
 typedef struct teachOutput {

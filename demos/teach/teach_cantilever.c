@@ -129,6 +129,7 @@ static int parseOptions(int argc, char **argv, Beam *b, const char **out, int *f
     int ok = 1;
     for (int k; ok && (k = cliParserNext(&p, &v)) != CLI_END;) {
         if (k < 0) return cliExitCode(k);
+        if (teachOutputOption(&p, k, O_OUT, O_FORCE, v, out, force, &ok)) continue;
         switch (k) {
         case O_LENGTH:
             ok = cliParseNumber(&p, k, v, 0.1, 100.0, CLI_CLOSED, &b->L);
@@ -144,14 +145,6 @@ static int parseOptions(int argc, char **argv, Beam *b, const char **out, int *f
             break;
         case O_RATIO:
             ok = cliParseNumber(&p, k, v, 0.01, 10.0, CLI_CLOSED, &b->ratio);
-            break;
-        case O_OUT:
-            *out = v;
-            if (cliControlCharacter(v) >= 0)
-                ok = !cliUsageError(&p, "--out: the folder name holds a control character");
-            break;
-        case O_FORCE:
-            *force = 1;
             break;
         }
     }

@@ -85,6 +85,7 @@ int main(int argc, char **argv) {
     int ok = 1;
     for (int k; ok && (k = cliParserNext(&p, &v)) != CLI_END;) {
         if (k < 0) return cliExitCode(k);
+        if (teachOutputOption(&p, k, O_OUT, O_FORCE, v, &outDir, &force, &ok)) continue;
         switch (k) {
         case O_A:
             ok = cliParseNumber(&p, k, v, 1e-4, 0.05, CLI_CLOSED, &def.a);
@@ -109,14 +110,6 @@ int main(int argc, char **argv) {
             break;
         case O_STEPS:
             ok = cliParseInt(&p, k, v, 10, 10000, &steps);
-            break;
-        case O_OUT:
-            outDir = v;
-            if (cliControlCharacter(v) >= 0)
-                ok = !cliUsageError(&p, "--out: the folder name holds a control character");
-            break;
-        case O_FORCE:
-            force = 1;
             break;
         }
     }

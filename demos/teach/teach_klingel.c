@@ -78,6 +78,7 @@ int main(int argc, char **argv) {
     cliParserInit(&p, "teach_klingel", usage, kOptions, O_COUNT, argc, argv);
     for (int k; ok && (k = cliParserNext(&p, &v)) != CLI_END;) {
         if (k < 0) return cliExitCode(k);
+        if (teachOutputOption(&p, k, O_OUT, O_FORCE, v, &outDir, &force, &ok)) continue;
         switch (k) {
         case O_CONICITY:
             ok = cliParseNumber(&p, k, v, 0.02, 0.5, CLI_CLOSED, &lambda);
@@ -90,14 +91,6 @@ int main(int argc, char **argv) {
             break;
         case O_WAVES:
             ok = cliParseNumber(&p, k, v, 1.5, 10.0, CLI_CLOSED, &waves);
-            break;
-        case O_OUT:
-            outDir = v;
-            if (cliControlCharacter(v) >= 0)
-                ok = !cliUsageError(&p, "--out: the folder name holds a control character");
-            break;
-        case O_FORCE:
-            force = 1;
             break;
         }
     }

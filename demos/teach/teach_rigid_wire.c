@@ -108,6 +108,7 @@ int main(int argc, char **argv) {
     cliParserInit(&p, "teach_rigid_wire", usage, kOptions, O_COUNT, argc, argv);
     for (int k; ok && (k = cliParserNext(&p, &v)) != CLI_END;) {
         if (k < 0) return cliExitCode(k);
+        if (teachOutputOption(&p, k, O_OUT, O_FORCE, v, &outDir, &force, &ok)) continue;
         switch (k) {
         case O_SPEED:
             ok = cliParseNumber(&p, k, v, 50.0, 300.0, CLI_CLOSED, &kmh);
@@ -120,14 +121,6 @@ int main(int argc, char **argv) {
             break;
         case O_UPLIFT:
             ok = cliParseNumber(&p, k, v, 50.0, 300.0, CLI_CLOSED, &uplift);
-            break;
-        case O_OUT:
-            outDir = v;
-            if (cliControlCharacter(v) >= 0)
-                ok = !cliUsageError(&p, "--out: the folder name holds a control character");
-            break;
-        case O_FORCE:
-            force = 1;
             break;
         }
     }

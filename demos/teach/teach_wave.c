@@ -67,6 +67,7 @@ static int parseOptions(int argc, char **argv, Opts *o) {
     int ok = 1;
     for (int k; ok && (k = cliParserNext(&p, &v)) != CLI_END;) {
         if (k < 0) return cliExitCode(k);
+        if (teachOutputOption(&p, k, O_OUT, O_FORCE, v, &o->out, &o->force, &ok)) continue;
         switch (k) {
         case O_TENSION:
             ok = cliParseNumber(&p, k, v, 1e3, 1e5, CLI_CLOSED, &o->T);
@@ -88,14 +89,6 @@ static int parseOptions(int argc, char **argv, Opts *o) {
             break;
         case O_DURATION:
             ok = cliParseNumber(&p, k, v, 0.1, 20.0, CLI_CLOSED, &o->duration);
-            break;
-        case O_OUT:
-            o->out = v;
-            if (cliControlCharacter(v) >= 0)
-                ok = !cliUsageError(&p, "--out: the folder name holds a control character");
-            break;
-        case O_FORCE:
-            o->force = 1;
             break;
         }
     }
