@@ -134,12 +134,14 @@ typedef struct Shared {
     wrIrregularity *irr;
     wrTrack *track;
     ancfCatenary *cat;
-    int supports;                          /* supports inside the statistics' section */
-    double supportX[SECTION_SUPPORTS_MAX]; /* their track positions [m] */
-    int lumpedN;                           /* samples of the lumped stiffness over one span */
-    double lumpedX0, lumpedSpan;           /* the span they cover: start [m], length [m] */
-    int lumpedSpanIndex;                   /* its index among the defined spans */
-    double *lumpedK;                       /* [N/m] */
+    int supports;                              /* supports inside the statistics' section */
+    double supportX[SECTION_SUPPORTS_MAX];     /* their track positions [m] */
+    ancfPoint supportPt[SECTION_SUPPORTS_MAX]; /* the contact wire's point there */
+    double supportZ0[SECTION_SUPPORTS_MAX];    /* its height in the form-found state [m] */
+    int lumpedN;                               /* samples of the lumped stiffness over one span */
+    double lumpedX0, lumpedSpan;               /* the span they cover: start [m], length [m] */
+    int lumpedSpanIndex;                       /* its index among the defined spans */
+    double *lumpedK;                           /* [N/m] */
 } Shared;
 
 /* The wire the head sees in the rigid and lumped models (roRigidWireFn's user). */
@@ -319,8 +321,18 @@ static int sharedBuild(const rsScenario *sc, Shared *sh) {
     int total = ancfCatenarySpanCount(sh->cat);
     for (int i = 0; i <= total && sh->supports < SECTION_SUPPORTS_MAX; i++) {
         double xs = ancfCatenarySupportX(sh->cat, i);
-        if (xs >= sc->stats.sectionStart - 1e-9 && xs <= sc->stats.sectionEnd + 1e-9)
-            sh->supportX[sh->supports++] = xs;
+        if (!(xs >= sc->stats.sectionStart - 1e-9 && xs <= sc->stats.sectionEnd + 1e-9)) continue;
+        /* a held point: its wire coordinate and static height are found once (the uplift is
+           measured from the catenary's own static position, without the pantograph) */
+        ancfPoint pt = {ancfCatenaryContactWire(sh->cat), 0.0};
+        double z0;
+        ancfMesh *mesh = ancfCatenaryMesh(sh->cat);
+        if (ancfWireLocateX(mesh, pt.wire, xs, &pt.s, err, sizeof err) != ANCF_OK ||
+            ancfCatenaryStaticHeight(sh->cat, xs, &z0, err, sizeof err) != ANCF_OK)
+            return fail("[statistics] the support at x = %g m: %s", xs, err);
+        sh->supportX[sh->supports] = xs;
+        sh->supportPt[sh->supports] = pt;
+        sh->supportZ0[sh->supports++] = z0;
     }
     if (!sc->run.vehicle) return 1;
     if (!rsScenarioMakeProfiles(sc, &sh->wheel, &sh->rail, err, sizeof err) ||
@@ -338,18 +350,9 @@ static int sharedBuild(const rsScenario *sc, Shared *sh) {
     return 1;
 }
 
-/* The static contact force of a pantograph at speed v [N] (railode.h, roPantographDef:
- * F0 = upliftForce + aeroA + aeroB v^2, less the levels' weights when they have weight). */
-static double staticForceOf(const roPantographDef *p, double v) {
-    double f = p->upliftForce + p->aeroA + p->aeroB * v * v;
-    if (p->weight)
-        for (int i = 0; i < p->levelCount; i++)
-            f -= p->mass[i] * 9.81;
-    return f;
-}
-
-/* The lumped model's stiffness over one middle span (computed once, on demand). */
-static int lumpedBuild(Shared *sh) {
+/* The lumped model's stiffness over one middle span (computed once, on demand), sampled
+ * under the static contact force f0 [N]. */
+static int lumpedBuild(Shared *sh, double f0) {
     if (sh->lumpedK) return 1;
     char err[ANCF_ERR_MAX];
     int ex = ancfCatenaryExtraSpans(sh->cat), spans = sh->sc->catenary.spanCount;
@@ -360,7 +363,6 @@ static int lumpedBuild(Shared *sh) {
     sh->lumpedN = (int)floor(sh->lumpedSpan / LUMPED_DX + 1e-9) + 1;
     sh->lumpedK = malloc(sizeof(double) * (size_t)sh->lumpedN);
     if (!sh->lumpedK) return fail("out of memory");
-    double f0 = staticForceOf(&sh->sc->pantograph[0], sh->sc->run.speed);
     for (int i = 0; i < sh->lumpedN; i++) {
         double x = sh->lumpedX0 + fmin(i * LUMPED_DX, sh->lumpedSpan), e;
         ancfStatus s = ancfCatenaryElasticity(sh->cat, x, f0, &e, err, sizeof err);
@@ -404,14 +406,12 @@ static int modelBuild(const rsScenario *sc, Shared *sh, rsCatenaryModel kind, do
                                  &sc->stepper, &m->st, err, sizeof err);
     if (s != RO_OK) return fail("[solver] %s: %s", roStatusName(s), err);
     if (kind != RS_CATENARY_FLEXIBLE) {
-        if (kind == RS_CATENARY_LUMPED && !lumpedBuild(sh)) return 0;
         m->wire.sh = sh;
         m->wire.lumped = kind == RS_CATENARY_LUMPED;
         m->wire.count = sc->pantographs;
         for (int i = 0; i < sc->pantographs; i++) {
             m->wire.kc[i] = sc->pantograph[i].contact.stiffness;
             m->wire.r[i] = sc->pantograph[i].contact.wireRadius;
-            m->wire.f0[i] = staticForceOf(&sc->pantograph[i], v);
         }
         s = roStepperSetRigidWire(m->st, wireFn, &m->wire, err, sizeof err);
         if (s != RO_OK) return fail("%s: %s", roStatusName(s), err);
@@ -429,7 +429,9 @@ static int modelBuild(const rsScenario *sc, Shared *sh, rsCatenaryModel kind, do
         pd.speed = v; /* a carrier's: 0 in the settling phase */
         s = roStepperAddPantograph(m->st, &pd, &m->p[i], err, sizeof err);
         if (s != RO_OK) return fail("[pantograph%s] %s: %s", i ? "2" : "", roStatusName(s), err);
+        m->wire.f0[i] = roPantographStaticForce(m->p[i]); /* the lumped wire's start */
     }
+    if (kind == RS_CATENARY_LUMPED && !lumpedBuild(sh, m->wire.f0[0])) return 0;
     s = roStepperStart(m->st, err, sizeof err);
     if (s != RO_OK) return fail("start: %s: %s", roStatusName(s), err);
     for (int i = 0; i < sc->pantographs; i++) {
@@ -467,15 +469,10 @@ static void recordRow(const rsScenario *sc, const Shared *sh, Model *m, Run *r, 
         p[5] = ps.wireHeight;
     }
     if (r->model == RS_CATENARY_FLEXIBLE) {
-        int cw = ancfCatenaryContactWire(sh->cat);
         for (int k = 0; k < sh->supports; k++) {
-            ancfPoint pt = {cw, 0.0};
-            double rr[2], z0;
-            double xs = sh->supportX[k];
-            if (ancfWireLocateX(mesh, cw, xs, &pt.s, NULL, 0) == ANCF_OK &&
-                ancfWireEval(mesh, pt, rr, NULL, NULL, NULL, 0) == ANCF_OK &&
-                ancfCatenaryStaticHeight(sh->cat, xs, &z0, NULL, 0) == ANCF_OK)
-                row[C_UPLIFT0 + k] = rr[1] - z0;
+            double rr[2];
+            if (ancfWireEval(mesh, sh->supportPt[k], rr, NULL, NULL, NULL, 0) == ANCF_OK)
+                row[C_UPLIFT0 + k] = rr[1] - sh->supportZ0[k];
         }
     }
     if (!m->veh || row[C_T] <= 0.0) return; /* the wheels' states exist after a first step */
